@@ -1,0 +1,54 @@
+# Compiler flags, ccache and the helpers every component uses to declare
+# libraries, tests and benchmarks the same way.
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O2 -g1 -DNDEBUG")
+
+find_program(MCQ_CCACHE ccache)
+if(MCQ_CCACHE)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${MCQ_CCACHE})
+endif()
+
+set(MCQ_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor)
+
+# mcq_library(NAME SOURCES ... [PUBLIC_LIBS ...] [PRIVATE_LIBS ...])
+# A plain C++ library of one component; its headers are included as
+# "<component>/<header>.hpp" from the component's parent directory.
+function(mcq_library name)
+  cmake_parse_arguments(A "" "" "SOURCES;PUBLIC_LIBS;PRIVATE_LIBS" ${ARGN})
+  add_library(${name} STATIC ${A_SOURCES})
+  target_include_directories(${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+  target_link_libraries(${name} PUBLIC ${A_PUBLIC_LIBS} PRIVATE ${A_PRIVATE_LIBS})
+  target_compile_options(${name} PRIVATE ${MCQ_WARNINGS})
+endfunction()
+
+# mcq_test(NAME SOURCES ... LIBS ... [LABELS ...] [TIMEOUT s])
+function(mcq_test name)
+  cmake_parse_arguments(A "" "TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
+  add_executable(${name} ${A_SOURCES})
+  target_link_libraries(${name} PRIVATE ${A_LIBS} GTest::gtest_main GTest::gmock)
+  target_compile_options(${name} PRIVATE ${MCQ_WARNINGS})
+  target_compile_definitions(${name} PRIVATE MCQ_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                             MCQ_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  if(NOT A_TIMEOUT)
+    set(A_TIMEOUT 300)
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
+    PROPERTIES TIMEOUT ${A_TIMEOUT} LABELS "${A_LABELS}")
+endfunction()
+
+# mcq_bench(NAME SOURCES ... LIBS ...): a Google Benchmark program, run by ./mcq bench.
+function(mcq_bench name)
+  cmake_parse_arguments(A "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${A_SOURCES})
+  target_link_libraries(${name} PRIVATE ${A_LIBS} benchmark::benchmark)
+  target_compile_options(${name} PRIVATE ${MCQ_WARNINGS})
+  target_compile_definitions(${name} PRIVATE MCQ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  set_property(GLOBAL APPEND PROPERTY MCQ_BENCHMARKS ${name})
+endfunction()

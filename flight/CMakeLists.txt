@@ -1,0 +1,6 @@
+add_subdirectory(mission)
+add_subdirectory(control)
+add_subdirectory(mapping)
+add_subdirectory(explorer)
+add_subdirectory(planner)
+add_subdirectory(app)

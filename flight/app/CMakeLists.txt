@@ -1,0 +1,1 @@
+# flight/app: component not written yet

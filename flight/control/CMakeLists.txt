@@ -1,0 +1,1 @@
+# flight/control: component not written yet

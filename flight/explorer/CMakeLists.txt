@@ -1,0 +1,1 @@
+# flight/explorer: component not written yet

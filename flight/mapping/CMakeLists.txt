@@ -1,0 +1,1 @@
+# flight/mapping: component not written yet

@@ -1,0 +1,1 @@
+# flight/mission: component not written yet

@@ -1,0 +1,1 @@
+# flight/planner: component not written yet

@@ -1,0 +1,3 @@
+add_subdirectory(plan)
+add_subdirectory(report)
+add_subdirectory(app)

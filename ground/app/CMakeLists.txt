@@ -1,0 +1,1 @@
+# ground/app: component not written yet

@@ -1,0 +1,1 @@
+# ground/plan: component not written yet

@@ -1,0 +1,1 @@
+# ground/report: component not written yet

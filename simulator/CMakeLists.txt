@@ -1,0 +1,4 @@
+add_subdirectory(dynamics)
+add_subdirectory(world)
+add_subdirectory(sensors)
+add_subdirectory(app)

@@ -1,0 +1,1 @@
+# simulator/app: component not written yet

@@ -1,0 +1,1 @@
+# simulator/dynamics: component not written yet

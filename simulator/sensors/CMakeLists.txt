@@ -1,0 +1,1 @@
+# simulator/sensors: component not written yet

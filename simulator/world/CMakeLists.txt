@@ -1,0 +1,1 @@
+# simulator/world: component not written yet
