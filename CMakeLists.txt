@@ -11,7 +11,7 @@ include(McqIdl)
 
 enable_testing()
 
-add_subdirectory(idl)
+mcq_components(idl)
 add_subdirectory(simulator)
 add_subdirectory(flight)
 add_subdirectory(ground)

@@ -52,3 +52,21 @@ function(mcq_bench name)
   target_compile_definitions(${name} PRIVATE MCQ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   set_property(GLOBAL APPEND PROPERTY MCQ_BENCHMARKS ${name})
 endfunction()
+
+# mcq_components(dir ...): add_subdirectory for each component folder.
+# -DMCQ_ONLY="simulator/dynamics;idl" restricts a build tree to some
+# components (handy while a component is being written); empty = all.
+set(MCQ_ONLY "" CACHE STRING "Build only these component folders (empty: all)")
+function(mcq_components)
+  file(RELATIVE_PATH here ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
+  foreach(dir ${ARGN})
+    if(here STREQUAL "")
+      set(path ${dir})
+    else()
+      set(path ${here}/${dir})
+    endif()
+    if(MCQ_ONLY STREQUAL "" OR path IN_LIST MCQ_ONLY)
+      add_subdirectory(${dir})
+    endif()
+  endforeach()
+endfunction()

@@ -1,6 +1,1 @@
-add_subdirectory(mission)
-add_subdirectory(control)
-add_subdirectory(mapping)
-add_subdirectory(explorer)
-add_subdirectory(planner)
-add_subdirectory(app)
+mcq_components(mission control mapping explorer planner autonomy app)

@@ -1,3 +1,1 @@
-add_subdirectory(plan)
-add_subdirectory(report)
-add_subdirectory(app)
+mcq_components(plan report app)

@@ -1,4 +1,1 @@
-add_subdirectory(dynamics)
-add_subdirectory(world)
-add_subdirectory(sensors)
-add_subdirectory(app)
+mcq_components(dynamics world sensors app)

@@ -1,9 +1,11 @@
 # Unit tests mirror the source tree; integration/ and scenarios/ run the
-# real processes over Fast DDS; bench/ holds the Google Benchmark programs.
+# real processes over Fast DDS; bench/ holds the Google Benchmark programs
+# (each registered by the test folder of its component).
 foreach(dir simulator/dynamics simulator/world simulator/sensors
             flight/mission flight/control flight/mapping flight/explorer flight/planner
-            ground/plan ground/report integration scenarios bench)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+            flight/autonomy ground/plan ground/report integration scenarios)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt
+     AND (MCQ_ONLY STREQUAL "" OR "${dir}" IN_LIST MCQ_ONLY))
     add_subdirectory(${dir})
   endif()
 endforeach()

@@ -1,0 +1,1 @@
+# flight/autonomy: not written yet

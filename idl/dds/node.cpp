@@ -1,0 +1,87 @@
+#include "dds/node.hpp"
+
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+
+namespace mcq::dds {
+
+namespace {
+std::mutex g_profiles_mutex;
+bool g_profiles_loaded = false;
+
+void loadProfilesOnce() {
+  std::lock_guard<std::mutex> lock(g_profiles_mutex);
+  if (g_profiles_loaded) return;
+  const std::string path = qosFilePath();
+  if (!std::filesystem::exists(path)) throw DdsError("QoS profile file not found: " + path);
+  // Fast DDS 2.9 does not read our file unless told; load it before any
+  // default QoS is asked for.
+  if (fdds::DomainParticipantFactory::get_instance()->load_XML_profiles_file(path) !=
+      ReturnCode_t::RETCODE_OK)
+    throw DdsError("cannot load QoS profile file " + path);
+  g_profiles_loaded = true;
+}
+}  // namespace
+
+std::string qosFilePath() {
+  if (const char* env = std::getenv("MCQ_QOS_FILE"); env && *env) return env;
+  std::error_code ec;
+  auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    auto candidate = exe.parent_path().parent_path() / "share" / "mcq" / "mcq_qos.xml";
+    if (std::filesystem::exists(candidate)) return candidate.string();
+    candidate = exe.parent_path() / "mcq_qos.xml";
+    if (std::filesystem::exists(candidate)) return candidate.string();
+  }
+  return MCQ_QOS_SOURCE_FILE;
+}
+
+int domainIdFromEnv(int fallback) {
+  const char* env = std::getenv("MCQ_DOMAIN");
+  if (!env || !*env) return fallback;
+  char* end = nullptr;
+  long v = std::strtol(env, &end, 10);
+  if (*end != '\0' || v < 0 || v > 232) throw DdsError(std::string("MCQ_DOMAIN must be an integer in 0..232, got '") + env + "'");
+  return static_cast<int>(v);
+}
+
+Node::Node(const std::string& name, int domain_id) : name_(name) {
+  loadProfilesOnce();
+  auto* factory = fdds::DomainParticipantFactory::get_instance();
+  participant_ = factory->create_participant_with_profile(domain_id, "mcq.participant");
+  if (!participant_) throw DdsError("cannot create participant '" + name + "' on domain " + std::to_string(domain_id));
+  publisher_ = participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
+  subscriber_ = participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
+  if (!publisher_ || !subscriber_) throw DdsError("cannot create publisher/subscriber for " + name);
+  waitset_.attach_condition(guard_);
+}
+
+Node::~Node() {
+  waitset_.detach_condition(guard_);
+  if (subscriber_) {
+    std::vector<fdds::DataReader*> readers;
+    subscriber_->get_datareaders(readers);
+    for (auto* r : readers) waitset_.detach_condition(r->get_statuscondition());
+  }
+  if (participant_) {
+    participant_->delete_contained_entities();
+    fdds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
+  }
+}
+
+bool Node::wait(std::chrono::milliseconds timeout) {
+  fdds::ConditionSeq active;
+  const auto secs = static_cast<int32_t>(timeout.count() / 1000);
+  const auto nsecs = static_cast<uint32_t>((timeout.count() % 1000) * 1000000);
+  const auto rc = waitset_.wait(active, eprosima::fastrtps::Duration_t(secs, nsecs));
+  if (guard_.get_trigger_value()) guard_.set_trigger_value(false);
+  return rc == ReturnCode_t::RETCODE_OK;
+}
+
+void Node::wake() { guard_.set_trigger_value(true); }
+
+}  // namespace mcq::dds

@@ -1,0 +1,155 @@
+#pragma once
+// One DDS participant per process, with typed writers and readers created
+// from the topic manifest's QoS profiles. This is the only place that knows
+// the Fast DDS entity lifecycle: participant, type, topic, publisher /
+// subscriber, writer / reader, all checked, torn down with
+// delete_contained_entities.
+
+#include <chrono>
+#include <functional>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <fastdds/dds/core/condition/GuardCondition.hpp>
+#include <fastdds/dds/core/condition/WaitSet.hpp>
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
+
+#include "dds/topics.hpp"
+
+namespace mcq::dds {
+
+namespace fdds = eprosima::fastdds::dds;
+using ReturnCode_t = eprosima::fastrtps::types::ReturnCode_t;
+
+class DdsError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// The QoS XML: $MCQ_QOS_FILE, else share/mcq/mcq_qos.xml next to the binary's
+// folder, else the source tree's copy.
+std::string qosFilePath();
+
+// Domain id: $MCQ_DOMAIN (0..232) or the given default.
+int domainIdFromEnv(int fallback = 0);
+
+template <typename T>
+class Writer {
+ public:
+  explicit Writer(fdds::DataWriter* w) : writer_(w) {}
+  bool write(T& sample) { return writer_->write(&sample); }
+  int matched() const {
+    fdds::PublicationMatchedStatus s;
+    writer_->get_publication_matched_status(s);
+    return s.current_count;
+  }
+  fdds::DataWriter* raw() const { return writer_; }
+
+ private:
+  fdds::DataWriter* writer_;
+};
+
+template <typename T>
+class Reader {
+ public:
+  explicit Reader(fdds::DataReader* r) : reader_(r) {}
+  // Takes the next valid sample; false when none is waiting.
+  bool take(T& out) {
+    fdds::SampleInfo info;
+    while (reader_->take_next_sample(&out, &info) == ReturnCode_t::RETCODE_OK) {
+      if (info.valid_data) return true;
+    }
+    return false;
+  }
+  int matched() const {
+    fdds::SubscriptionMatchedStatus s;
+    reader_->get_subscription_matched_status(s);
+    return s.current_count;
+  }
+  // Deadline misses so far (the QoS deadline of the profile).
+  int deadlineMisses() const {
+    fdds::RequestedDeadlineMissedStatus s;
+    reader_->get_requested_deadline_missed_status(s);
+    return s.total_count;
+  }
+  fdds::DataReader* raw() const { return reader_; }
+
+ private:
+  fdds::DataReader* reader_;
+};
+
+class Node {
+ public:
+  // Creates the participant (profile "mcq.participant") on the domain.
+  Node(const std::string& name, int domain_id);
+  ~Node();
+  Node(const Node&) = delete;
+  Node& operator=(const Node&) = delete;
+
+  // PubSubType is the fastddsgen-generated <T>PubSubType.
+  template <typename PubSubType>
+  Writer<typename PubSubType::type> writer(const TopicSpec& spec, const char* profile = nullptr) {
+    fdds::Topic* topic = topicFor<PubSubType>(spec.name);
+    fdds::DataWriter* w =
+        publisher_->create_datawriter_with_profile(topic, profile ? profile : spec.profile);
+    if (!w) throw DdsError(std::string("cannot create writer for ") + spec.name + " with profile " + (profile ? profile : spec.profile));
+    return Writer<typename PubSubType::type>(w);
+  }
+
+  template <typename PubSubType>
+  Reader<typename PubSubType::type> reader(const TopicSpec& spec, const char* profile = nullptr) {
+    fdds::Topic* topic = topicFor<PubSubType>(spec.name);
+    fdds::DataReader* r =
+        subscriber_->create_datareader_with_profile(topic, profile ? profile : spec.profile);
+    if (!r) throw DdsError(std::string("cannot create reader for ") + spec.name + " with profile " + (profile ? profile : spec.profile));
+    r->get_statuscondition().set_enabled_statuses(fdds::StatusMask::data_available());
+    waitset_.attach_condition(r->get_statuscondition());
+    return Reader<typename PubSubType::type>(r);
+  }
+
+  // Blocks until a reader has data, wake() is called, or the timeout passes.
+  // Returns false on timeout.
+  bool wait(std::chrono::milliseconds timeout);
+  // Wakes a wait() from another thread (GuardCondition).
+  void wake();
+
+  fdds::DomainParticipant* participant() const { return participant_; }
+  const std::string& name() const { return name_; }
+
+ private:
+  template <typename PubSubType>
+  fdds::Topic* topicFor(const std::string& topic_name) {
+    auto it = topics_.find(topic_name);
+    if (it != topics_.end()) return it->second;
+    fdds::TypeSupport type(new PubSubType());
+    if (participant_->find_type(type.get_type_name()) == nullptr) {
+      if (type.register_type(participant_) != ReturnCode_t::RETCODE_OK)
+        throw DdsError("cannot register type " + type.get_type_name());
+    }
+    fdds::Topic* t = participant_->create_topic(topic_name, type.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
+    if (!t) throw DdsError("cannot create topic " + topic_name);
+    topics_[topic_name] = t;
+    return t;
+  }
+
+  std::string name_;
+  fdds::DomainParticipant* participant_ = nullptr;
+  fdds::Publisher* publisher_ = nullptr;
+  fdds::Subscriber* subscriber_ = nullptr;
+  std::map<std::string, fdds::Topic*> topics_;
+  fdds::WaitSet waitset_;
+  fdds::GuardCondition guard_;
+};
+
+}  // namespace mcq::dds
