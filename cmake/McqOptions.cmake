@@ -70,3 +70,6 @@ function(mcq_components)
     endif()
   endforeach()
 endfunction()
+
+# Binaries in build/bin, next to build/share/mcq (the QoS profiles).
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
