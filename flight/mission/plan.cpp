@@ -1,0 +1,23 @@
+#include "mission/plan.hpp"
+
+namespace mcq::mission {
+
+namespace {
+bool sameParams(const ExplorationParams& a, const ExplorationParams& b) {
+  return a.n_neighbours == b.n_neighbours && a.known_radius_m == b.known_radius_m &&
+         a.fov_h_rad == b.fov_h_rad && a.height_band_m == b.height_band_m &&
+         a.w_angle == b.w_angle && a.w_height == b.w_height && a.w_distance == b.w_distance;
+}
+}  // namespace
+
+bool samePlanContent(const MissionPlan& a, const MissionPlan& b) {
+  return a.plan_id == b.plan_id && a.version == b.version && a.time_budget_s == b.time_budget_s &&
+         a.max_speed_m_s == b.max_speed_m_s && a.takeoff_height_m == b.takeoff_height_m &&
+         sameParams(a.exploration, b.exploration) &&
+         a.battery_reserve_frac == b.battery_reserve_frac && a.home_at_start == b.home_at_start &&
+         a.home_W == b.home_W && a.geofence.enabled == b.geofence.enabled &&
+         a.geofence.min_W == b.geofence.min_W && a.geofence.max_W == b.geofence.max_W &&
+         a.world == b.world && a.vehicle == b.vehicle;
+}
+
+}  // namespace mcq::mission

@@ -1,0 +1,52 @@
+#pragma once
+// The mission plan: what the ground uploads and the flight stack executes.
+// Mirrors mcq::msg::MissionPlan (idl/mcq_mission.idl) field for field.
+#include <cstdint>
+#include <string>
+
+#include <Eigen/Core>
+
+namespace mcq::mission {
+
+// Parameters of the incremental frontier exploration (paper Sec. 4,
+// Algorithms 1 and 2, Eq. 3). The paper gives no numbers; these defaults
+// suit a 5-15 m wide lava tube with a 0.2 m map.
+struct ExplorationParams {
+  int n_neighbours = 8;           // n: unknown-or-free neighbours a frontier needs (1..26)
+  double known_radius_m = 2.0;    // r: sphere around the vehicle counted as known, m (r < sensor range)
+  double fov_h_rad = 2.0943951;   // theta: horizontal FOV of the direct set D, rad (120 deg)
+  double height_band_m = 1.5;     // h_r: max height difference of a direct frontier, m
+  double w_angle = 1.0;           // W_alpha of Eq. 3, 1/rad
+  double w_height = 2.0;          // W_h of Eq. 3, 1/m
+  double w_distance = 0.2;        // W_d of Eq. 3, 1/m
+};
+
+struct Geofence {
+  Eigen::Vector3d min_W{-1000.0, -1000.0, -100.0};  // m
+  Eigen::Vector3d max_W{1000.0, 1000.0, 100.0};     // m
+  bool enabled = false;
+
+  bool contains(const Eigen::Vector3d& p_W) const {
+    return (p_W.array() >= min_W.array()).all() && (p_W.array() <= max_W.array()).all();
+  }
+};
+
+struct MissionPlan {
+  std::string plan_id;             // non-empty; (plan_id, version) identifies a plan
+  std::uint32_t version = 1;
+  double time_budget_s = 900.0;    // exploration time before homing (paper: 10 and 15 min), s
+  double max_speed_m_s = 0.8;      // speed limit (paper flies 0.8 and 1.5), m/s
+  double takeoff_height_m = 1.5;   // height above the start point, m
+  ExplorationParams exploration;
+  double battery_reserve_frac = 0.2;  // energy kept on arrival home, fraction of capacity
+  bool home_at_start = true;       // true: home is where the start command found the vehicle
+  Eigen::Vector3d home_W = Eigen::Vector3d::Zero();  // used when !home_at_start, m
+  Geofence geofence;
+  std::string world;               // informative (world file name)
+  std::string vehicle;             // informative (vehicle name)
+};
+
+// Field-by-field equality (exact doubles: a re-sent plan is a bit-identical copy).
+bool samePlanContent(const MissionPlan& a, const MissionPlan& b);
+
+}  // namespace mcq::mission

@@ -1,0 +1,125 @@
+#pragma once
+// The mission state machine of the flight stack. Pure: time comes in as
+// arguments, no clock, no threads. The flight process calls offerPlan() and
+// command() when the ground sends something, update() every control step,
+// and publishes phase()/missionTime_s()/lastReason() in its status.
+//
+//   Idle --start--> TakeOff --height reached--> Explore <--> Reposition
+//   Explore/Reposition --time budget | energy | no frontier | geofence | home cmd--> Homing
+//   Homing --at home--> Landing --landed--> Landed
+//   any airborne --pause--> Paused --resume--> previous phase
+//   any airborne --abort--> Aborted (land in place, stay down)
+//   any airborne --estimate/scans lost--> Failsafe (hold) --restored--> previous
+//                                                    --lasts--> Landing (in place)
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "mission/command.hpp"
+#include "mission/plan.hpp"
+#include "mission/validate.hpp"
+
+namespace mcq::mission {
+
+struct SupervisorConfig {
+  double battery_capacity_J = 5.4e5;  // usable battery energy (150 Wh), J; reserve = frac * this
+  double home_radius_m = 0.75;        // horizontal distance to home counted as "at home", m
+  double energy_lookahead_s = 2.0;    // homing starts if energy would cross the limit within this, s
+  double no_frontier_confirm_s = 2.0; // "no reachable frontier" must persist this long, s
+  double failsafe_enter_after_s = 0.5;  // estimate/scans lost this long -> Failsafe, s
+  double failsafe_land_after_s = 10.0;  // still lost this long in Failsafe -> land in place, s
+  double link_loss_home_after_s = 0.0;  // > 0: ground link lost this long -> homing; <= 0: ignore
+                                        // (Mars: the mission is autonomous by design)
+};
+
+// What the flight stack knows this step.
+struct SupervisorInput {
+  double t_s = 0.0;
+  Eigen::Vector3d p_W = Eigen::Vector3d::Zero();  // estimated position, m
+  bool takeoff_height_reached = false;
+  bool landed = true;
+  bool no_reachable_frontier = false;  // explorer: D and I empty or all inaccessible
+  bool reposition_active = false;      // explorer/planner: flying to a frontier of I
+  double energy_remaining_J = 0.0;
+  double energy_to_home_J = 0.0;       // e.g. energyToHome_J(path length home, hover power)
+  double power_W = 0.0;                // present electrical power, for the look-ahead
+  bool estimate_ok = true;
+  bool scans_ok = true;
+  bool link_ok = true;
+};
+
+struct PlanDecision {
+  bool accepted = false;
+  std::string reason;              // "accepted", "already accepted", or why rejected
+  std::vector<PlanIssue> issues;   // validation issues when rejected for content
+};
+
+struct CommandDecision {
+  bool accepted = false;
+  std::string reason;  // e.g. "start rejected: no plan accepted"
+};
+
+struct Transition {
+  double t_s = 0.0;
+  Phase from = Phase::Idle;
+  Phase to = Phase::Idle;
+  std::string reason;
+};
+
+class MissionSupervisor {
+ public:
+  using Config = SupervisorConfig;
+
+  explicit MissionSupervisor(const Config& config = {});
+
+  // Validates; the same (id, version) again is accepted without any reset;
+  // another plan while airborne is rejected.
+  PlanDecision offerPlan(const MissionPlan& plan, double t_s);
+
+  CommandDecision command(CommandKind kind, double t_s);
+
+  void update(const SupervisorInput& in);
+
+  Phase phase() const { return phase_; }
+  double missionTime_s() const { return mission_time_s_; }
+  const std::string& lastReason() const { return last_reason_; }
+  double lastTransitionTime_s() const { return last_transition_t_s_; }
+  bool hasPlan() const { return has_plan_; }
+  const MissionPlan& plan() const { return plan_; }  // meaningful if hasPlan()
+  const Eigen::Vector3d& home_W() const { return home_W_; }
+  double reserve_J() const;
+  const Config& config() const { return config_; }
+
+  // Transitions since the last call (for event logs); rare, so a vector is fine.
+  std::vector<Transition> takeTransitions();
+
+ private:
+  void transition(Phase to, double t_s, const std::string& reason);
+  bool healthy(const SupervisorInput& in) const { return in.estimate_ok && in.scans_ok; }
+  // Rules that end exploration; true if a transition happened.
+  bool checkReturnTriggers(const SupervisorInput& in, bool exploring);
+  CommandDecision reject(CommandKind kind, const std::string& why) const;
+  CommandDecision accept(const std::string& why) const { return {true, why}; }
+
+  Config config_;
+  MissionPlan plan_;
+  bool has_plan_ = false;
+  Phase phase_ = Phase::Idle;
+  Phase resume_phase_ = Phase::Explore;    // phase to return to after Paused
+  Phase failsafe_from_ = Phase::Explore;   // phase to return to after Failsafe
+  double mission_start_t_s_ = 0.0;
+  double mission_time_s_ = 0.0;
+  double last_transition_t_s_ = 0.0;
+  std::string last_reason_ = "waiting for a plan";
+  Eigen::Vector3d home_W_ = Eigen::Vector3d::Zero();
+  bool has_input_ = false;
+  SupervisorInput last_in_;
+  double unhealthy_since_t_s_ = -1.0;      // < 0: healthy
+  double no_frontier_since_t_s_ = -1.0;
+  double link_lost_since_t_s_ = -1.0;
+  bool aborted_down_ = false;
+  std::vector<Transition> transitions_;
+};
+
+}  // namespace mcq::mission

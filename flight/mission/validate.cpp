@@ -1,0 +1,102 @@
+#include "mission/validate.hpp"
+
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+namespace mcq::mission {
+
+namespace {
+
+std::string num(double v) {
+  std::ostringstream s;
+  s.precision(10);
+  s << v;
+  return s.str();
+}
+
+class Checker {
+ public:
+  explicit Checker(std::vector<PlanIssue>& out) : out_(out) {}
+
+  void add(const std::string& field, const std::string& msg) { out_.push_back({field, msg, -1}); }
+
+  // Finite and lo < v <= hi (open below) or lo <= v <= hi (closed).
+  bool range(const std::string& field, double v, double lo, double hi, bool open_lo,
+             const char* unit) {
+    if (!std::isfinite(v)) {
+      add(field, "must be a finite number, got " + num(v));
+      return false;
+    }
+    const bool ok_lo = open_lo ? v > lo : v >= lo;
+    if (!ok_lo || v > hi) {
+      add(field, "must be in " + std::string(open_lo ? "(" : "[") + num(lo) + ", " + num(hi) +
+                     "] " + unit + ", got " + num(v));
+      return false;
+    }
+    return true;
+  }
+
+  bool finite3(const std::string& field, const Eigen::Vector3d& v) {
+    if (!v.allFinite()) {
+      add(field, "must contain finite numbers, got [" + num(v.x()) + ", " + num(v.y()) + ", " +
+                     num(v.z()) + "]");
+      return false;
+    }
+    return true;
+  }
+
+ private:
+  std::vector<PlanIssue>& out_;
+};
+
+}  // namespace
+
+std::vector<PlanIssue> validatePlan(const MissionPlan& p) {
+  std::vector<PlanIssue> issues;
+  Checker c(issues);
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  constexpr double kTwoPi = 2.0 * 3.14159265358979323846;
+
+  if (p.plan_id.empty()) c.add("plan_id", "must not be empty");
+  c.range("time_budget_s", p.time_budget_s, 0.0, kMaxTimeBudget_s, true, "s");
+  c.range("max_speed_m_s", p.max_speed_m_s, 0.0, kMaxSpeed_m_s, true, "m/s");
+  c.range("takeoff_height_m", p.takeoff_height_m, 0.0, kMaxTakeoffHeight_m, true, "m");
+  c.range("battery_reserve_frac", p.battery_reserve_frac, 0.0, kMaxReserveFrac, false, "");
+
+  const ExplorationParams& e = p.exploration;
+  if (e.n_neighbours < 1 || e.n_neighbours > 26)
+    c.add("exploration.n_neighbours", "must be in [1, 26], got " + std::to_string(e.n_neighbours));
+  c.range("exploration.known_radius_m", e.known_radius_m, 0.0, kInf, true, "m");
+  c.range("exploration.fov_h_rad", e.fov_h_rad, 0.0, kTwoPi + 1e-9, true, "rad");
+  c.range("exploration.height_band_m", e.height_band_m, 0.0, kInf, true, "m");
+  const bool wa = c.range("exploration.w_angle", e.w_angle, 0.0, kInf, false, "");
+  const bool wh = c.range("exploration.w_height", e.w_height, 0.0, kInf, false, "");
+  const bool wd = c.range("exploration.w_distance", e.w_distance, 0.0, kInf, false, "");
+  if (wa && wh && wd && e.w_angle == 0.0 && e.w_height == 0.0 && e.w_distance == 0.0)
+    c.add("exploration", "weights w_angle, w_height, w_distance must not all be zero (Eq. 3 cost)");
+
+  const bool home_ok = c.finite3("home_W", p.home_W);
+  const bool min_ok = c.finite3("geofence.min_W", p.geofence.min_W);
+  const bool max_ok = c.finite3("geofence.max_W", p.geofence.max_W);
+  if (p.geofence.enabled && min_ok && max_ok) {
+    if (!(p.geofence.min_W.array() < p.geofence.max_W.array()).all()) {
+      c.add("geofence", "min_W must be below max_W on every axis");
+    } else if (home_ok && !p.home_at_start && !p.geofence.contains(p.home_W)) {
+      c.add("home_W", "lies outside the geofence");
+    }
+  }
+  return issues;
+}
+
+std::string formatIssues(const std::vector<PlanIssue>& issues) {
+  std::string s;
+  for (const auto& i : issues) {
+    if (!s.empty()) s += "; ";
+    if (i.line > 0) s += "line " + std::to_string(i.line) + ": ";
+    s += i.field + ": " + i.message;
+  }
+  return s;
+}
+
+}  // namespace mcq::mission

@@ -1,0 +1,29 @@
+#pragma once
+// Range checks of a mission plan, run by the ground before upload and by the
+// flight stack again on reception (never trust the link).
+#include <string>
+#include <vector>
+
+#include "mission/plan.hpp"
+
+namespace mcq::mission {
+
+struct PlanIssue {
+  std::string field;    // dotted path as in the plan file, e.g. "exploration.n_neighbours"
+  std::string message;  // what is wrong, with the offending value
+  int line = -1;        // 1-based line in the plan file, -1 if unknown
+};
+
+// Limits (documented in docs/mission.md).
+constexpr double kMaxTimeBudget_s = 3600.0;
+constexpr double kMaxSpeed_m_s = 3.0;
+constexpr double kMaxReserveFrac = 0.9;
+constexpr double kMaxTakeoffHeight_m = 50.0;
+
+// Empty result = valid plan.
+std::vector<PlanIssue> validatePlan(const MissionPlan& plan);
+
+// "field: message; field: message" -- for acks and logs.
+std::string formatIssues(const std::vector<PlanIssue>& issues);
+
+}  // namespace mcq::mission
