@@ -1,1 +1,1 @@
-mcq_components(dynamics world sensors app)
+mcq_components(dynamics world sensors engine app)

@@ -1,0 +1,90 @@
+#pragma once
+// Every conversion between the simulator's plain C++ types and DDS messages,
+// in one place.
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "mcq_lidar.h"
+#include "mcq_sim.h"
+#include "mcq_vehicle.h"
+
+#include "engine/simulation.hpp"
+
+namespace mcq::sim {
+
+inline msg::Vec3 toMsg(const Eigen::Vector3d& v) {
+  msg::Vec3 m;
+  m.x(v.x());
+  m.y(v.y());
+  m.z(v.z());
+  return m;
+}
+
+inline msg::Quat toMsg(const Eigen::Quaterniond& q) {
+  msg::Quat m;
+  m.w(q.w());
+  m.x(q.x());
+  m.y(q.y());
+  m.z(q.z());
+  return m;
+}
+
+inline msg::Stamp stampNs(std::int64_t t_ns) {
+  msg::Stamp s;
+  s.t_ns(t_ns);
+  return s;
+}
+
+inline void fillState(const Simulation& sim, msg::VehicleState& m) {
+  const auto& e = sim.estimate();
+  m.stamp(stampNs(sim.time_ns()));
+  m.step(sim.step());
+  m.p_W(toMsg(e.p_W));
+  m.v_W(toMsg(e.v_W));
+  m.q_WB(toMsg(e.q_WB));
+  m.w_B(toMsg(e.w_B));
+  m.valid(true);
+}
+
+// Points in the lidar frame; the time offset in units of 10 us (see idl).
+inline void fillScan(const Simulation& sim, msg::LidarScan& m) {
+  const auto& pts = sim.scan();
+  m.stamp(stampNs(sim.time_ns()));
+  m.seq(sim.scanSeq());
+  m.p_B_L(toMsg(sim.config().vehicle.vehicle.p_B_lidar_m));
+  m.max_range_m(static_cast<float>(sim.config().lidar.max_range_m));
+  m.rings(static_cast<uint16_t>(sim.config().lidar.rings));
+  auto& out = m.points();
+  out.resize(pts.size());
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    out[i].x(pts[i].x);
+    out[i].y(pts[i].y);
+    out[i].z(pts[i].z);
+    out[i].ring(pts[i].ring);
+    const double units = std::round(static_cast<double>(pts[i].t_offset_s) * 1e5);
+    out[i].t_offset_10us(static_cast<uint16_t>(units < 0 ? 0 : (units > 65535 ? 65535 : units)));
+  }
+}
+
+inline void fillBattery(const Simulation& sim, msg::BatteryState& m) {
+  const auto& e = sim.energy();
+  m.stamp(stampNs(sim.time_ns()));
+  m.soc(e.soc);
+  m.energy_used_J(e.energy_used_J);
+  m.capacity_J(e.battery_capacity_J);
+  m.power_W(e.total_power_W);
+  for (int i = 0; i < 8; ++i) m.rotor_power_W()[i] = e.rotor_power_W[i];
+}
+
+inline void fillEvent(const SimEvent& ev, std::int64_t t_ns, std::uint32_t seq, msg::Event& m) {
+  m.stamp(stampNs(t_ns));
+  m.seq(seq);
+  m.source("sim");
+  m.severity(ev.error ? msg::SEVERITY_ERROR : msg::SEVERITY_INFO);
+  m.code(ev.code);
+  m.text(ev.text);
+}
+
+}  // namespace mcq::sim

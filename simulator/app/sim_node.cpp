@@ -1,0 +1,215 @@
+#include "app/sim_node.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <thread>
+
+#include <spdlog/spdlog.h>
+
+#include "app/convert.hpp"
+#include "dds/node.hpp"
+#include "mcq_commonPubSubTypes.h"
+#include "mcq_lidarPubSubTypes.h"
+#include "mcq_simPubSubTypes.h"
+#include "mcq_vehiclePubSubTypes.h"
+
+namespace mcq::sim {
+
+using Clock = std::chrono::steady_clock;
+namespace topics = dds::topics;
+
+struct SimNode::Impl {
+  SimNodeConfig config;
+  std::unique_ptr<Simulation> sim;
+  dds::Node node;
+  dds::Writer<msg::SimClock> clock_w;
+  dds::Writer<msg::VehicleState> state_w;
+  dds::Writer<msg::LidarScan> scan_w;
+  dds::Writer<msg::BatteryState> battery_w;
+  dds::Writer<msg::Event> event_w;
+  dds::Reader<msg::ActuatorCommand> command_r;
+
+  msg::SimClock clock_msg;
+  msg::VehicleState state_msg;
+  msg::LidarScan scan_msg;
+  msg::BatteryState battery_msg;
+  msg::ActuatorCommand command_msg;
+  std::uint32_t event_seq = 0;
+  std::uint64_t rejected_samples = 0;
+  std::ofstream truth_csv;
+
+  Impl(const SimNodeConfig& c, std::unique_ptr<Simulation> s)
+      : config(c),
+        sim(std::move(s)),
+        node("mcq_sim", c.domain_id),
+        clock_w(node.writer<msg::SimClockPubSubType>(topics::kClock)),
+        state_w(node.writer<msg::VehicleStatePubSubType>(topics::kVehicleState)),
+        scan_w(node.writer<msg::LidarScanPubSubType>(
+            topics::kLidar, c.lockstep ? topics::kLidarLockstepProfile : nullptr)),
+        battery_w(node.writer<msg::BatteryStatePubSubType>(topics::kBattery)),
+        event_w(node.writer<msg::EventPubSubType>(topics::kSimEvent)),
+        command_r(node.reader<msg::ActuatorCommandPubSubType>(topics::kActuators)) {
+    if (!config.record_dir.empty()) {
+      truth_csv.open(config.record_dir + "/sim_truth.csv");
+      if (!truth_csv) throw std::runtime_error("cannot write " + config.record_dir + "/sim_truth.csv");
+      truth_csv << "t_s,x_m,y_m,z_m,vx_m_s,vy_m_s,vz_m_s,qw,qx,qy,qz,wx_rad_s,wy_rad_s,wz_rad_s,"
+                   "soc,energy_used_J,power_W,in_contact,collisions\n";
+    }
+  }
+
+  void publishEvents() {
+    for (const auto& ev : sim->takeEvents()) {
+      if (ev.error) spdlog::warn("[{:.2f}s] {}: {}", ev.t_s, ev.code, ev.text);
+      msg::Event m;
+      fillEvent(ev, static_cast<std::int64_t>(std::llround(ev.t_s * 1e9)), ++event_seq, m);
+      event_w.write(m);
+    }
+  }
+
+  void publishStep() {
+    fillState(*sim, state_msg);
+    state_w.write(state_msg);
+    if (sim->scanDue()) {
+      fillScan(*sim, scan_msg);
+      scan_w.write(scan_msg);
+    }
+    if (sim->batteryDue()) {
+      fillBattery(*sim, battery_msg);
+      battery_w.write(battery_msg);
+      recordTruth();
+    }
+    publishEvents();
+    publishClock(true);
+  }
+
+  void publishClock(bool running) {
+    clock_msg.step(sim->step());
+    clock_msg.stamp(stampNs(sim->time_ns()));
+    clock_msg.dt_ns(static_cast<long long>(std::llround(sim->config().dt_s * 1e9)));
+    clock_msg.lockstep(config.lockstep);
+    clock_msg.scan_seq(sim->scanSeq());
+    clock_msg.running(running);
+    clock_w.write(clock_msg);
+  }
+
+  void recordTruth() {
+    if (!truth_csv) return;
+    const auto& s = sim->truth();
+    const auto& e = sim->energy();
+    truth_csv << sim->time_s() << ',' << s.p_W.x() << ',' << s.p_W.y() << ',' << s.p_W.z() << ','
+              << s.v_W.x() << ',' << s.v_W.y() << ',' << s.v_W.z() << ',' << s.q_WB.w() << ','
+              << s.q_WB.x() << ',' << s.q_WB.y() << ',' << s.q_WB.z() << ',' << s.w_B.x() << ','
+              << s.w_B.y() << ',' << s.w_B.z() << ',' << e.soc << ',' << e.energy_used_J << ','
+              << e.total_power_W << ',' << (sim->inContact() ? 1 : 0) << ',' << sim->collisions()
+              << '\n';
+    truth_csv.flush();
+  }
+
+  // A command is used only if it is for this step (lockstep) and finite.
+  bool validCommand(const msg::ActuatorCommand& c) const {
+    for (double w : c.omega_rad_s())
+      if (!std::isfinite(w) || w < 0.0 || w > 1e4) return false;
+    return true;
+  }
+
+  void applyCommand(const msg::ActuatorCommand& c) {
+    std::array<double, 8> omega{};
+    for (int i = 0; i < 8; ++i) omega[i] = c.omega_rad_s()[i];
+    sim->applyCommand(omega);
+  }
+
+  void reject(const char* why) {
+    ++rejected_samples;
+    spdlog::warn("actuator command rejected: {} (rejected so far: {})", why, rejected_samples);
+    SimEvent ev{sim->time_s(), "command_rejected", why, true};
+    msg::Event m;
+    fillEvent(ev, sim->time_ns(), ++event_seq, m);
+    event_w.write(m);
+  }
+
+  // Lockstep: wait for the command answering this step.
+  // Returns 0 to go on, 1 to stop quietly, 3 on a stall.
+  int awaitCommand(const std::atomic<bool>& stop, bool first) {
+    const auto start = Clock::now();
+    auto last_note = start;
+    const std::uint64_t want = sim->step();
+    while (!stop.load()) {
+      while (command_r.take(command_msg)) {
+        if (command_msg.step() < want) continue;  // an old answer
+        if (command_msg.step() > want) {
+          reject("command for a future step");
+          continue;
+        }
+        if (!validCommand(command_msg)) {
+          reject("non-finite, negative or absurd rotor speed");
+          return 0;  // keep the previous command: the step goes on
+        }
+        applyCommand(command_msg);
+        return 0;
+      }
+      node.wait(std::chrono::milliseconds(50));
+      const auto now = Clock::now();
+      const double waited = std::chrono::duration<double>(now - start).count();
+      if (first && config.first_command_timeout_s > 0 && waited > config.first_command_timeout_s) {
+        spdlog::error("no flight stack answered within {:.0f} s", config.first_command_timeout_s);
+        return 3;
+      }
+      if (!first && waited > config.stall_timeout_s) {
+        spdlog::error("lockstep stalled: no command for step {} within {:.0f} s", want,
+                      config.stall_timeout_s);
+        return 3;
+      }
+      if (std::chrono::duration<double>(now - last_note).count() > 10.0) {
+        spdlog::info("waiting for the flight stack's command for step {} ({} matched)", want,
+                     command_r.matched());
+        last_note = now;
+      }
+      // Re-publish the clock so a peer that joined late sees where we are.
+      if (first) publishStep();
+    }
+    return 1;
+  }
+
+  int run(const std::atomic<bool>& stop) {
+    const auto wall0 = Clock::now();
+    bool first = true;
+    int rc = 0;
+    spdlog::info("simulator running: {} mode, dt {:.4f} s, world '{}'",
+                 config.lockstep ? "lockstep" : "real-time", sim->config().dt_s, sim->world().name());
+    while (!stop.load()) {
+      if (config.duration_s > 0 && sim->time_s() >= config.duration_s) break;
+      publishStep();
+      if (config.lockstep) {
+        rc = awaitCommand(stop, first);
+        if (rc != 0) break;
+        first = false;
+      } else {
+        while (command_r.take(command_msg)) {
+          if (validCommand(command_msg)) applyCommand(command_msg);
+          else reject("non-finite, negative or absurd rotor speed");
+        }
+        const auto due = wall0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(
+                                     sim->time_s() / config.realtime_factor));
+        std::this_thread::sleep_until(due);  // the process layer owns the pacing
+      }
+      sim->advance();
+    }
+    if (rc == 1) rc = 0;
+    publishEvents();
+    publishClock(false);
+    const double wall = std::chrono::duration<double>(Clock::now() - wall0).count();
+    spdlog::info("simulator stopped at t = {:.2f} s after {:.1f} s wall ({:.1f}x real time), "
+                 "{} collisions, {} rejected commands",
+                 sim->time_s(), wall, wall > 0 ? sim->time_s() / wall : 0.0, sim->collisions(),
+                 rejected_samples + sim->rejectedCommands());
+    return rc;
+  }
+};
+
+SimNode::SimNode(const SimNodeConfig& config, std::unique_ptr<Simulation> sim)
+    : impl_(std::make_unique<Impl>(config, std::move(sim))) {}
+SimNode::~SimNode() = default;
+int SimNode::run(const std::atomic<bool>& stop) { return impl_->run(stop); }
+
+}  // namespace mcq::sim

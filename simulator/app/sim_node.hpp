@@ -1,0 +1,38 @@
+#pragma once
+// The simulator process's DDS layer: publishes the step's state, scan,
+// battery, events and clock; in lockstep waits for the flight stack's command
+// for that step before advancing; in real time paces to the wall clock.
+
+#include <atomic>
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "engine/simulation.hpp"
+
+namespace mcq::sim {
+
+struct SimNodeConfig {
+  int domain_id = 0;
+  bool lockstep = true;
+  double duration_s = 0.0;            // simulated time limit, 0 = until stopped
+  double first_command_timeout_s = 0; // wall s to wait for the flight stack, 0 = forever
+  double stall_timeout_s = 60.0;      // wall s without the awaited command -> stop with error
+  double realtime_factor = 1.0;       // real-time mode: simulated s per wall s
+  std::string record_dir;             // if set: sim_truth.csv (ground truth at 10 Hz)
+};
+
+class SimNode {
+ public:
+  SimNode(const SimNodeConfig& config, std::unique_ptr<Simulation> sim);
+  ~SimNode();
+  // Runs until the duration is reached or stop is set. Returns the process
+  // exit code (0 ok, 3 the flight stack stalled in lockstep).
+  int run(const std::atomic<bool>& stop);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace mcq::sim

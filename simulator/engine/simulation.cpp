@@ -1,0 +1,110 @@
+#include "engine/simulation.hpp"
+
+#include <cmath>
+#include <sstream>
+
+namespace mcq::sim {
+
+namespace {
+std::uint64_t stepsPer(double period_s, double dt_s) {
+  const double n = std::round(period_s / dt_s);
+  return n < 1.0 ? 1u : static_cast<std::uint64_t>(n);
+}
+}  // namespace
+
+Simulation::Simulation(const SimulationConfig& config, std::shared_ptr<const world::World> world)
+    : config_(config),
+      world_(std::move(world)),
+      vehicle_(config.vehicle),
+      lidar_(config.lidar, world_->mesh()),
+      estimator_(config.estimator) {
+  steps_per_scan_ = stepsPer(config_.scan_period_s, config_.dt_s);
+  steps_per_battery_ = stepsPer(config_.battery_period_s, config_.dt_s);
+
+  // The mission starts landed on the tube floor below the world's start
+  // position, facing the start yaw.
+  dynamics::RigidBodyState s0;
+  s0.p_W = world_->startPosition();
+  s0.v_W.setZero();
+  s0.w_B.setZero();
+  s0.q_WB = Eigen::Quaterniond(Eigen::AngleAxisd(world_->startYaw(), Eigen::Vector3d::UnitZ()));
+  s0.omega_rad_s.fill(0.0);
+  const double gear_m = config_.vehicle.vehicle.landing_gear_height_m;
+  if (auto floor = world_->floorHeightBelow(s0.p_W)) {
+    s0.p_W.z() = *floor + gear_m;
+    vehicle_.setSupportHeight(*floor + gear_m);
+  }
+  vehicle_.reset(s0);
+  produceOutputs();
+}
+
+std::int64_t Simulation::time_ns() const {
+  return static_cast<std::int64_t>(step_) * static_cast<std::int64_t>(std::llround(config_.dt_s * 1e9));
+}
+
+bool Simulation::applyCommand(const std::array<double, 8>& omega_rad_s) {
+  for (double w : omega_rad_s) {
+    if (!std::isfinite(w) || w < 0.0) {
+      ++rejected_commands_;
+      std::ostringstream os;
+      os << "rotor command rejected at step " << step_ << ": non-finite or negative speed";
+      events_.push_back({time_s(), "command_rejected", os.str(), true});
+      return false;
+    }
+  }
+  return vehicle_.setRotorCommand(omega_rad_s);
+}
+
+void Simulation::advance() {
+  vehicle_.step(config_.dt_s);
+  ++step_;
+  checkContact();
+  produceOutputs();
+}
+
+void Simulation::produceOutputs() {
+  const auto& s = vehicle_.state();
+  estimate_ = estimator_.estimate(s.p_W, s.v_W, s.q_WB, s.w_B);
+  scan_due_ = (step_ % steps_per_scan_) == 0;
+  battery_due_ = (step_ % steps_per_battery_) == 0;
+  if (scan_due_) {
+    const Eigen::Isometry3d T_W_B = Eigen::Translation3d(s.p_W) * s.q_WB;
+    Eigen::Isometry3d T_B_L = Eigen::Isometry3d::Identity();
+    T_B_L.translation() = config_.vehicle.vehicle.p_B_lidar_m;
+    lidar_.scan(T_W_B * T_B_L, scan_);
+    ++scan_seq_;
+  }
+}
+
+void Simulation::checkContact() {
+  const auto& s = vehicle_.state();
+  // Resting on the landing gear is landing, not a collision.
+  if (vehicle_.onSupport()) {
+    in_contact_ = false;
+    return;
+  }
+  const double d = world_->distanceToSurface(s.p_W);
+  const double r = config_.vehicle.vehicle.bounding_radius_m + config_.collision_margin_m;
+  const bool contact = d < r || !world_->isFree(s.p_W);
+  if (contact && !in_contact_) {
+    ++collisions_;
+    std::ostringstream os;
+    os.setf(std::ios::fixed);
+    os.precision(2);
+    os << "bounding sphere touches the surface at (" << s.p_W.x() << ", " << s.p_W.y() << ", "
+       << s.p_W.z() << ") m, clearance " << d << " m < " << r << " m, speed " << s.v_W.norm()
+       << " m/s";
+    events_.push_back({time_s(), "collision", os.str(), true});
+  } else if (!contact && in_contact_) {
+    events_.push_back({time_s(), "collision_end", "clear of the surface again", false});
+  }
+  in_contact_ = contact;
+}
+
+std::vector<SimEvent> Simulation::takeEvents() {
+  std::vector<SimEvent> out;
+  out.swap(events_);
+  return out;
+}
+
+}  // namespace mcq::sim

@@ -1,0 +1,100 @@
+#pragma once
+// The simulated world around the vehicle, one physics step at a time: the
+// rigid-body dynamics (CVODE), the lidar, the state estimate, the battery and
+// collision detection. Pure C++: the simulator process (simulator/app) only
+// moves its inputs and outputs over DDS and decides when to step (lockstep or
+// real time). Time is the step counter; nothing here reads a clock.
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "dynamics/vehicle_simulator.hpp"
+#include "sensors/lidar.hpp"
+#include "sensors/state_estimator.hpp"
+#include "world/world.hpp"
+
+namespace mcq::sim {
+
+struct SimulationConfig {
+  double dt_s = 0.005;             // physics step (200 Hz), one lockstep exchange
+  double scan_period_s = 0.1;      // lidar at 10 Hz
+  double battery_period_s = 0.1;   // battery telemetry at 10 Hz
+  double collision_margin_m = 0.0; // added to the vehicle's bounding radius
+  dynamics::VehicleSimulator::Config vehicle;
+  sensors::LidarConfig lidar;
+  sensors::StateEstimator::Config estimator;
+};
+
+// Something the simulator reports (collision, rejected command, ...).
+struct SimEvent {
+  double t_s = 0.0;
+  std::string code;   // "collision", "collision_end", "command_rejected", ...
+  std::string text;
+  bool error = false;
+};
+
+class Simulation {
+ public:
+  Simulation(const SimulationConfig& config, std::shared_ptr<const world::World> world);
+
+  // Outputs valid for the current step, before advance():
+  std::uint64_t step() const { return step_; }
+  double time_s() const { return static_cast<double>(step_) * config_.dt_s; }
+  std::int64_t time_ns() const;
+  const sensors::StateEstimate& estimate() const { return estimate_; }
+  // True on the step at which a new scan was taken (scan() and scanSeq() updated).
+  bool scanDue() const { return scan_due_; }
+  const std::vector<sensors::LidarPoint>& scan() const { return scan_; }
+  std::uint32_t scanSeq() const { return scan_seq_; }
+  bool batteryDue() const { return battery_due_; }
+
+  // Applies the rotor-speed command for this step. Non-finite or negative
+  // values are rejected (the previous command stays) and reported as an event.
+  bool applyCommand(const std::array<double, 8>& omega_rad_s);
+
+  // Integrates one step, checks contact with the world, and prepares the next
+  // step's outputs (estimate, scan if due).
+  void advance();
+
+  // Events produced since the last call (collision begin/end, rejections).
+  std::vector<SimEvent> takeEvents();
+
+  const dynamics::RigidBodyState& truth() const { return vehicle_.state(); }
+  const dynamics::EnergyState& energy() const { return vehicle_.energy(); }
+  bool inContact() const { return in_contact_; }
+  std::uint64_t collisions() const { return collisions_; }
+  std::uint64_t rejectedCommands() const { return rejected_commands_; }
+  const world::World& world() const { return *world_; }
+  const SimulationConfig& config() const { return config_; }
+
+ private:
+  void produceOutputs();
+  void checkContact();
+
+  SimulationConfig config_;
+  std::shared_ptr<const world::World> world_;
+  dynamics::VehicleSimulator vehicle_;
+  sensors::Lidar lidar_;
+  sensors::StateEstimator estimator_;
+
+  std::uint64_t step_ = 0;
+  std::uint64_t steps_per_scan_ = 20;
+  std::uint64_t steps_per_battery_ = 20;
+  sensors::StateEstimate estimate_;
+  std::vector<sensors::LidarPoint> scan_;
+  std::uint32_t scan_seq_ = 0;
+  bool scan_due_ = false;
+  bool battery_due_ = false;
+  bool in_contact_ = false;
+  std::uint64_t collisions_ = 0;
+  std::uint64_t rejected_commands_ = 0;
+  std::vector<SimEvent> events_;
+};
+
+}  // namespace mcq::sim
