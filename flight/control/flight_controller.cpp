@@ -1,0 +1,98 @@
+#include "control/flight_controller.hpp"
+
+#include <cmath>
+
+namespace mcq::control {
+
+namespace {
+FlightControllerConfig propagate(FlightControllerConfig c) {
+  c.attitude.vehicle = c.vehicle;
+  c.nmpc.model.gravity_m_s2 = c.vehicle.gravity_m_s2;
+  return c;
+}
+}  // namespace
+
+FlightControllerConfig makeFlightControllerConfig(const VehicleConfig& vehicle) {
+  FlightControllerConfig c;
+  c.vehicle = vehicle;
+  const double drag = vehicle.linear_drag_N_per_m_s / vehicle.mass_kg;
+  c.nmpc.model.drag_1_s = Eigen::Vector3d::Constant(drag);
+  return propagate(c);
+}
+
+FlightController::FlightController(FlightControllerConfig config)
+    : config_(propagate(std::move(config))),
+      nmpc_(config_.nmpc),
+      attitude_(config_.attitude),
+      mixer_(MixerConfig{config_.vehicle}),
+      yaw_(config_.yaw) {
+  reset();
+}
+
+void FlightController::reset() {
+  nmpc_.resetWarmStart();
+  attitude_.reset();
+  u_applied_ = NmpcInput(config_.vehicle.gravity_m_s2, 0.0, 0.0);
+  setpoint_ = AttitudeSetpoint{};
+  setpoint_.thrust_m_s2 = u_applied_(0);
+  last_result_ = NmpcResult{};
+  started_ = false;
+}
+
+void FlightController::runNmpc(const Input& in) {
+  const Eigen::Vector3d euler = eulerFromQuaternion(in.q_WB);
+  // Yaw-compensated frame C: world axes rotated by the current yaw.
+  const Eigen::Matrix3d r_wc =
+      Eigen::AngleAxisd(euler(2), Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  // Speed limit on the reference: carrot within max_speed * lookahead, and a reference
+  // velocity no faster than max_speed.
+  Eigen::Vector3d dp = in.p_ref_W - in.p_W;
+  Eigen::Vector3d v_ref = in.v_ref_W;
+  const double vmax = config_.max_speed_m_s;
+  const double dmax = vmax * config_.carrot_lookahead_s;
+  if (dp.norm() > dmax) {
+    dp *= dmax / dp.norm();
+    v_ref = dp.normalized() * vmax;  // move the carrot on at the allowed speed
+  }
+  if (v_ref.norm() > vmax) v_ref *= vmax / v_ref.norm();
+
+  NmpcState x0;
+  x0.segment<3>(0).setZero();  // positions relative to the vehicle (well-conditioned)
+  x0.segment<3>(3) = r_wc.transpose() * in.v_W;
+  x0(6) = euler(0);
+  x0(7) = euler(1);
+  NmpcReference ref;
+  ref.p_C = r_wc.transpose() * dp;
+  ref.v_C = r_wc.transpose() * v_ref;
+  last_result_ = nmpc_.solve(x0, ref, u_applied_);
+  u_applied_ = last_result_.u0;
+  setpoint_.thrust_m_s2 = u_applied_(0);
+  setpoint_.roll_rad = u_applied_(1);
+  setpoint_.pitch_rad = u_applied_(2);
+}
+
+std::array<double, 8> FlightController::update(const Input& in) {
+  double dt = 0.0;
+  if (!started_) {
+    yaw_.reset(eulerFromQuaternion(in.q_WB)(2));
+    t_next_nmpc_s_ = in.t_s;
+    started_ = true;
+  } else {
+    dt = in.t_s - t_last_s_;
+  }
+  t_last_s_ = in.t_s;
+  // 1e-9 s slack: t_s built by repeated addition of 5 ms must still hit every 10th call.
+  if (in.t_s + 1e-9 >= t_next_nmpc_s_) {
+    runNmpc(in);
+    t_next_nmpc_s_ += config_.nmpc_period_s;
+    if (t_next_nmpc_s_ < in.t_s) t_next_nmpc_s_ = in.t_s + config_.nmpc_period_s;  // gap
+  }
+  const YawSetpoint ys = yaw_.update(in.yaw_ref_rad, dt);
+  setpoint_.yaw_rad = ys.yaw_rad;
+  setpoint_.yaw_rate_rad_s = ys.yaw_rate_rad_s;
+  wrench_ = attitude_.update(setpoint_, in.q_WB, in.w_B, dt);
+  mix_ = mixer_.mix(wrench_);
+  return mix_.omega_rad_s;
+}
+
+}  // namespace mcq::control

@@ -1,0 +1,72 @@
+#pragma once
+// The whole control chain for the process layer: speed-limited reference -> NMPC
+// (20 Hz, by t_s) -> yaw reference + attitude loop + mixer (every call, 200 Hz).
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <array>
+
+#include "control/attitude_controller.hpp"
+#include "control/mixer.hpp"
+#include "control/nmpc.hpp"
+#include "control/vehicle_config.hpp"
+#include "control/yaw_reference.hpp"
+
+namespace mcq::control {
+
+struct FlightControllerConfig {
+  VehicleConfig vehicle;           // copied into the attitude loop, mixer and NMPC gravity
+  NmpcConfig nmpc;
+  AttitudeControllerConfig attitude;  // its .vehicle is overwritten by `vehicle`
+  YawReferenceConfig yaw;
+  double nmpc_period_s = 0.05;     // NMPC runs when t_s has advanced this much (20 Hz)
+  double max_speed_m_s = 1.0;      // mission-plan speed limit applied to the reference
+  double carrot_lookahead_s = 2.0; // |p_ref - p| <= max_speed * lookahead
+};
+
+class FlightController {
+ public:
+  struct Input {
+    double t_s = 0.0;
+    Eigen::Vector3d p_W = Eigen::Vector3d::Zero();
+    Eigen::Vector3d v_W = Eigen::Vector3d::Zero();
+    Eigen::Quaterniond q_WB = Eigen::Quaterniond::Identity();
+    Eigen::Vector3d w_B = Eigen::Vector3d::Zero();
+    Eigen::Vector3d p_ref_W = Eigen::Vector3d::Zero();
+    Eigen::Vector3d v_ref_W = Eigen::Vector3d::Zero();  // may be zero
+    double yaw_ref_rad = 0.0;
+  };
+
+  explicit FlightController(FlightControllerConfig config = {});
+  void reset();
+  // Eight rotor speeds (rad/s), rotor i at index i-1 (paper Eq. 1 numbering).
+  std::array<double, 8> update(const Input& in);
+
+  void setMaxSpeed(double max_speed_m_s) { config_.max_speed_m_s = max_speed_m_s; }
+  const NmpcResult& lastNmpcResult() const { return last_result_; }
+  const NmpcStatistics& nmpcStatistics() const { return nmpc_.statistics(); }
+  const AttitudeSetpoint& attitudeSetpoint() const { return setpoint_; }
+  const Wrench& lastWrench() const { return wrench_; }
+  const MixerOutput& lastMixerOutput() const { return mix_; }
+  const Nmpc& nmpc() const { return nmpc_; }
+  const FlightControllerConfig& config() const { return config_; }
+
+ private:
+  void runNmpc(const Input& in);
+
+  FlightControllerConfig config_;
+  Nmpc nmpc_;
+  AttitudeController attitude_;
+  Mixer mixer_;
+  YawReference yaw_;
+  NmpcResult last_result_;
+  AttitudeSetpoint setpoint_;
+  Wrench wrench_;
+  MixerOutput mix_;
+  NmpcInput u_applied_;
+  double t_last_s_ = 0.0, t_next_nmpc_s_ = 0.0;
+  bool started_ = false;
+};
+
+FlightControllerConfig makeFlightControllerConfig(const VehicleConfig& vehicle);
+
+}  // namespace mcq::control

@@ -1,0 +1,6 @@
+# Tests of flight/control (mcq_control). Ipopt is used here only, as a reference solver.
+add_library(mcq_control_ipopt_reference STATIC ipopt_reference.cpp)
+target_link_libraries(mcq_control_ipopt_reference PUBLIC mcq_control PkgConfig::IPOPT)
+target_include_directories(mcq_control_ipopt_reference PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+
+mcq_test(test_control_panoc SOURCES test_panoc.cpp LIBS mcq_control LABELS control)
