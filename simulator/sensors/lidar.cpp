@@ -1,0 +1,125 @@
+#include "sensors/lidar.hpp"
+
+#include <cmath>
+#include <random>
+#include <stdexcept>
+#include <string>
+
+#include "world/embree_scene.hpp"
+
+namespace mcq::sensors {
+namespace {
+
+void require(bool ok, const char* field, const char* what) {
+  if (!ok) throw std::invalid_argument(std::string("LidarConfig.") + field + " " + what);
+}
+
+constexpr int kPacket = 16;  // rtcIntersect16
+
+}  // namespace
+
+Eigen::Isometry3d lidarPose(const Eigen::Isometry3d& T_W_B, const Eigen::Vector3d& p_B_L) {
+  Eigen::Isometry3d T_B_L = Eigen::Isometry3d::Identity();
+  T_B_L.translation() = p_B_L;  // mounted level: no rotation
+  return T_W_B * T_B_L;
+}
+
+struct Lidar::Impl {
+  LidarConfig config;
+  int n_az{0};
+  // Ray directions in L, azimuth-major (index a * rings + r), so consecutive
+  // packets of 16 are neighbouring rays (coherent for Embree).
+  std::vector<Eigen::Vector3f> dir_L;
+  std::vector<std::uint16_t> ring_of;
+  std::vector<float> t_of;
+  std::unique_ptr<world::EmbreeScene> scene;
+  std::mt19937_64 rng;
+  std::normal_distribution<float> normal{0.0f, 1.0f};
+};
+
+Lidar::Lidar(const LidarConfig& c, const world::TriangleMesh& mesh) : impl_(std::make_unique<Impl>()) {
+  require(c.rings >= 1 && c.rings <= 65535, "rings", "must be in 1..65535");
+  require(c.fov_v_deg >= 0.0 && c.fov_v_deg < 180.0, "fov_v_deg", "must be in [0, 180)");
+  require(c.az_step_deg > 0.0 && c.az_step_deg <= 360.0, "az_step_deg", "must be in (0, 360]");
+  require(c.rate_hz > 0.0 && std::isfinite(c.rate_hz), "rate_hz", "must be > 0");
+  require(c.min_range_m >= 0.0, "min_range_m", "must be >= 0");
+  require(c.max_range_m > c.min_range_m && std::isfinite(c.max_range_m), "max_range_m", "must be > min_range_m");
+  require(c.range_noise_std_m >= 0.0 && std::isfinite(c.range_noise_std_m), "range_noise_std_m", "must be >= 0");
+  Impl& m = *impl_;
+  m.config = c;
+  m.n_az = static_cast<int>(std::lround(360.0 / c.az_step_deg));
+  m.rng.seed(c.seed);
+  const std::size_t n = static_cast<std::size_t>(m.n_az) * static_cast<std::size_t>(c.rings);
+  m.dir_L.reserve(n);
+  for (int a = 0; a < m.n_az; ++a)
+    for (int r = 0; r < c.rings; ++r) {
+      const double el = c.rings == 1 ? 0.0 : (-0.5 * c.fov_v_deg + c.fov_v_deg * r / (c.rings - 1)) * M_PI / 180.0;
+      const double az = 2.0 * M_PI * a / m.n_az;
+      m.dir_L.emplace_back(static_cast<float>(std::cos(el) * std::cos(az)),
+                           static_cast<float>(std::cos(el) * std::sin(az)), static_cast<float>(std::sin(el)));
+      m.ring_of.push_back(static_cast<std::uint16_t>(r));
+      m.t_of.push_back(static_cast<float>(a / (m.n_az * c.rate_hz)));
+    }
+  m.scene = std::make_unique<world::EmbreeScene>(mesh);  // Embree copies the mesh data
+}
+
+Lidar::~Lidar() = default;
+Lidar::Lidar(Lidar&&) noexcept = default;
+Lidar& Lidar::operator=(Lidar&&) noexcept = default;
+
+const LidarConfig& Lidar::config() const { return impl_->config; }
+int Lidar::azimuths() const { return impl_->n_az; }
+int Lidar::rayCount() const { return static_cast<int>(impl_->dir_L.size()); }
+Eigen::Vector3f Lidar::rayDirection(int ring, int azimuth) const {
+  return impl_->dir_L[static_cast<std::size_t>(azimuth) * static_cast<std::size_t>(impl_->config.rings) +
+                      static_cast<std::size_t>(ring)];
+}
+
+void Lidar::scan(const Eigen::Isometry3d& T_W_L, std::vector<LidarPoint>& out) {
+  Impl& m = *impl_;
+  out.clear();
+  out.reserve(m.dir_L.size());
+  const Eigen::Matrix3f R_WL = T_W_L.rotation().cast<float>();
+  const Eigen::Vector3f o_W = T_W_L.translation().cast<float>();
+  const float t_near = static_cast<float>(m.config.min_range_m);
+  const float t_far = static_cast<float>(m.config.max_range_m);
+  const float noise_std = static_cast<float>(m.config.range_noise_std_m);
+  RTCIntersectContext ctx;
+  rtcInitIntersectContext(&ctx);
+  ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+  RTCRayHit16 rh;
+  int valid[kPacket];
+  const int n = static_cast<int>(m.dir_L.size());
+  for (int base = 0; base < n; base += kPacket) {
+    const int count = std::min(kPacket, n - base);
+    for (int k = 0; k < kPacket; ++k) {
+      valid[k] = k < count ? -1 : 0;
+      const Eigen::Vector3f d = k < count ? (R_WL * m.dir_L[static_cast<std::size_t>(base + k)]).eval()
+                                          : Eigen::Vector3f::UnitX();
+      rh.ray.org_x[k] = o_W.x();
+      rh.ray.org_y[k] = o_W.y();
+      rh.ray.org_z[k] = o_W.z();
+      rh.ray.dir_x[k] = d.x();
+      rh.ray.dir_y[k] = d.y();
+      rh.ray.dir_z[k] = d.z();
+      rh.ray.tnear[k] = t_near;
+      rh.ray.tfar[k] = t_far;
+      rh.ray.time[k] = 0.0f;
+      rh.ray.mask[k] = 0xFFFFFFFFu;  // ray masks are compiled in: 0 would hit nothing
+      rh.ray.id[k] = static_cast<unsigned>(k);
+      rh.ray.flags[k] = 0;
+      rh.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
+      rh.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
+    }
+    rtcIntersect16(valid, m.scene->handle(), &ctx, &rh);
+    for (int k = 0; k < count; ++k) {
+      if (rh.hit.geomID[k] == RTC_INVALID_GEOMETRY_ID) continue;
+      const std::size_t i = static_cast<std::size_t>(base + k);
+      const float range = rh.ray.tfar[k] + (noise_std > 0.0f ? noise_std * m.normal(m.rng) : 0.0f);
+      const Eigen::Vector3f p = range * m.dir_L[i];
+      out.push_back(LidarPoint{p.x(), p.y(), p.z(), m.ring_of[i], m.t_of[i]});
+    }
+  }
+}
+
+}  // namespace mcq::sensors

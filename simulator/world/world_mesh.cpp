@@ -1,0 +1,222 @@
+#include "world/world_mesh.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <utility>
+
+namespace mcq::world {
+namespace {
+
+// A vertex counts as inside another piece's air only if it is clearly inside
+// (by kInsideEps): where two pieces share a surface (two domes of equal radius
+// at a junction) both copies are kept rather than both dropped.
+constexpr double kInsideEps = 1e-3;
+
+// One piece of surface under construction, with per-vertex "covered" flags.
+struct Piece {
+  std::vector<Eigen::Vector3d> v;
+  std::vector<Eigen::Vector3i> t;
+};
+
+// Rows of ring vertices joined by quads; rows may start/end with a pole
+// vertex (a row of size 1) that is joined by a fan.
+void stitchRows(const std::vector<int>& row_start, const std::vector<int>& row_size, int n_theta,
+                std::vector<Eigen::Vector3i>& tris) {
+  for (std::size_t r = 0; r + 1 < row_start.size(); ++r) {
+    const int a0 = row_start[r], b0 = row_start[r + 1];
+    if (row_size[r] == 1) {
+      for (int k = 0; k < n_theta; ++k) tris.emplace_back(a0, b0 + k, b0 + (k + 1) % n_theta);
+    } else if (row_size[r + 1] == 1) {
+      for (int k = 0; k < n_theta; ++k) tris.emplace_back(a0 + k, b0, a0 + (k + 1) % n_theta);
+    } else {
+      for (int k = 0; k < n_theta; ++k) {
+        const int k1 = (k + 1) % n_theta;
+        tris.emplace_back(a0 + k, b0 + k, b0 + k1);
+        tris.emplace_back(a0 + k, b0 + k1, a0 + k1);
+      }
+    }
+  }
+}
+
+Piece tubePiece(const CaveModel& m, const Tube& t, double edge_m) {
+  Piece p;
+  const int n_theta = std::max(16, static_cast<int>(std::ceil(2.0 * M_PI * t.maxRadius() / edge_m)));
+  const int n_s = std::max(2, static_cast<int>(std::ceil(t.length_m / edge_m)));
+  const int n_cap_a = std::max(3, static_cast<int>(std::ceil(0.5 * M_PI * t.radius_a_m / edge_m)));
+  const int n_cap_b = std::max(3, static_cast<int>(std::ceil(0.5 * M_PI * t.radius_b_m / edge_m)));
+  std::vector<int> row_start, row_size;
+  // A ring: centre c, direction = ca * axis + sa * (cos th u + sin th v).
+  auto ring = [&](const Eigen::Vector3d& c, double ca, double sa, double r0) {
+    row_start.push_back(static_cast<int>(p.v.size()));
+    row_size.push_back(n_theta);
+    for (int k = 0; k < n_theta; ++k) {
+      const double th = 2.0 * M_PI * k / n_theta;
+      const Eigen::Vector3d dir = ca * t.axis_W + sa * (std::cos(th) * t.u_W + std::sin(th) * t.v_W);
+      p.v.push_back(c + m.wallRadius(c, dir, r0) * dir);
+    }
+  };
+  auto pole = [&](const Eigen::Vector3d& c, const Eigen::Vector3d& dir, double r0) {
+    row_start.push_back(static_cast<int>(p.v.size()));
+    row_size.push_back(1);
+    p.v.push_back(c + m.wallRadius(c, dir, r0) * dir);
+  };
+  // Dome at a (pointing -axis), the cylinder, dome at b (pointing +axis).
+  pole(t.a_W, -t.axis_W, t.radius_a_m);
+  for (int j = 1; j < n_cap_a; ++j) {
+    const double phi = 0.5 * M_PI * j / n_cap_a;  // from the pole
+    ring(t.a_W, -std::cos(phi), std::sin(phi), t.radius_a_m);
+  }
+  for (int i = 0; i <= n_s; ++i) {
+    const double s = t.length_m * i / n_s;
+    ring(t.a_W + s * t.axis_W, 0.0, 1.0, t.radiusAt(s));
+  }
+  for (int j = n_cap_b - 1; j >= 1; --j) {
+    const double phi = 0.5 * M_PI * j / n_cap_b;
+    ring(t.b_W, std::cos(phi), std::sin(phi), t.radius_b_m);
+  }
+  pole(t.b_W, t.axis_W, t.radius_b_m);
+  stitchRows(row_start, row_size, n_theta, p.t);
+  return p;
+}
+
+Piece shaftPiece(const CaveModel& m, double edge_m) {
+  Piece p;
+  const Shaft& s = m.shaft();
+  const int n_theta = std::max(16, static_cast<int>(std::ceil(2.0 * M_PI * s.radius_m / edge_m)));
+  const double h = s.z_top_m - s.z_bottom_m;
+  const int n_z = std::max(2, static_cast<int>(std::ceil(h / edge_m)));
+  std::vector<int> row_start, row_size;
+  for (int i = 0; i <= n_z; ++i) {
+    const Eigen::Vector3d c(s.centre_xy.x(), s.centre_xy.y(), s.z_bottom_m + h * i / n_z);
+    row_start.push_back(static_cast<int>(p.v.size()));
+    row_size.push_back(n_theta);
+    for (int k = 0; k < n_theta; ++k) {
+      const double th = 2.0 * M_PI * k / n_theta;
+      const Eigen::Vector3d dir(std::cos(th), std::sin(th), 0.0);
+      // Keep the rim exactly at z_top so the opening is a clean cut.
+      p.v.push_back(c + m.wallRadius(c, dir, s.radius_m) * dir);
+    }
+  }
+  stitchRows(row_start, row_size, n_theta, p.t);
+  return p;
+}
+
+Piece icosphere(int subdivisions) {
+  Piece p;
+  const double g = (1.0 + std::sqrt(5.0)) / 2.0;
+  const double raw[12][3] = {{-1, g, 0}, {1, g, 0}, {-1, -g, 0}, {1, -g, 0}, {0, -1, g}, {0, 1, g},
+                             {0, -1, -g}, {0, 1, -g}, {g, 0, -1}, {g, 0, 1}, {-g, 0, -1}, {-g, 0, 1}};
+  for (const auto& r : raw) p.v.push_back(Eigen::Vector3d(r[0], r[1], r[2]).normalized());
+  const int faces[20][3] = {{0, 11, 5}, {0, 5, 1}, {0, 1, 7}, {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
+                            {11, 10, 2}, {10, 7, 6}, {7, 1, 8}, {3, 9, 4}, {3, 4, 2}, {3, 2, 6}, {3, 6, 8},
+                            {3, 8, 9}, {4, 9, 5}, {2, 4, 11}, {6, 2, 10}, {8, 6, 7}, {9, 8, 1}};
+  for (const auto& f : faces) p.t.emplace_back(f[0], f[1], f[2]);
+  for (int level = 0; level < subdivisions; ++level) {
+    std::map<std::pair<int, int>, int> mid;
+    auto midpoint = [&](int a, int b) {
+      const auto key = std::minmax(a, b);
+      const auto it = mid.find(key);
+      if (it != mid.end()) return it->second;
+      p.v.push_back((p.v[static_cast<std::size_t>(a)] + p.v[static_cast<std::size_t>(b)]).normalized());
+      const int idx = static_cast<int>(p.v.size()) - 1;
+      mid.emplace(key, idx);
+      return idx;
+    };
+    std::vector<Eigen::Vector3i> next;
+    for (const auto& t : p.t) {
+      const int ab = midpoint(t[0], t[1]), bc = midpoint(t[1], t[2]), ca = midpoint(t[2], t[0]);
+      next.emplace_back(t[0], ab, ca);
+      next.emplace_back(t[1], bc, ab);
+      next.emplace_back(t[2], ca, bc);
+      next.emplace_back(ab, bc, ca);
+    }
+    p.t = std::move(next);
+  }
+  return p;
+}
+
+// Appends the triangles of 'piece' that are not covered; a triangle is covered
+// (dropped) when all three of its vertices are covered.
+void appendUncovered(const Piece& piece, const std::vector<char>& covered, TriangleMesh& out) {
+  std::vector<int> remap(piece.v.size(), -1);
+  for (const auto& t : piece.t) {
+    if (covered[static_cast<std::size_t>(t[0])] && covered[static_cast<std::size_t>(t[1])] &&
+        covered[static_cast<std::size_t>(t[2])])
+      continue;
+    Eigen::Vector3i tri;
+    for (int k = 0; k < 3; ++k) {
+      int& r = remap[static_cast<std::size_t>(t[k])];
+      if (r < 0) {
+        r = static_cast<int>(out.vertices.size());
+        out.vertices.push_back(piece.v[static_cast<std::size_t>(t[k])].cast<float>());
+      }
+      tri[k] = r;
+    }
+    out.triangles.push_back(tri);
+  }
+}
+
+bool clearlyInBoulder(const CaveModel& m, const Eigen::Vector3d& p, int except) {
+  const auto& bs = m.boulders();
+  for (int i = 0; i < static_cast<int>(bs.size()); ++i) {
+    if (i == except) continue;
+    const double r = bs[static_cast<std::size_t>(i)].radius_m - kInsideEps;
+    if ((p - bs[static_cast<std::size_t>(i)].centre_W).squaredNorm() < r * r) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+TriangleMesh buildWorldMesh(const WorldSpec& spec, const MeshConfig& config) {
+  return buildWorldMesh(CaveModel(spec, config.cave), config);
+}
+
+TriangleMesh buildWorldMesh(const CaveModel& m, const MeshConfig& config) {
+  if (!(config.edge_length_m > 0.0)) throw WorldError("MeshConfig.edge_length_m must be > 0");
+  TriangleMesh out;
+  const auto& tubes = m.tubes();
+  const int n_tubes = static_cast<int>(tubes.size());
+  auto clearlyInOtherTube = [&](const Eigen::Vector3d& p, int self) {
+    for (int j = 0; j < n_tubes; ++j) {
+      if (j == self || !tubes[static_cast<std::size_t>(j)].box_W.contains(p)) continue;
+      if (m.tubeField(j, p) < -kInsideEps) return true;
+    }
+    return false;
+  };
+
+  for (int i = 0; i < n_tubes; ++i) {
+    const Piece p = tubePiece(m, tubes[static_cast<std::size_t>(i)], config.edge_length_m);
+    std::vector<char> covered(p.v.size());
+    for (std::size_t k = 0; k < p.v.size(); ++k)
+      covered[k] = clearlyInOtherTube(p.v[k], i) || m.shaftField(p.v[k]) < -kInsideEps ||
+                   clearlyInBoulder(m, p.v[k], -1);
+    appendUncovered(p, covered, out);
+  }
+  {
+    const Piece p = shaftPiece(m, config.edge_length_m);
+    std::vector<char> covered(p.v.size());
+    for (std::size_t k = 0; k < p.v.size(); ++k)
+      covered[k] = clearlyInOtherTube(p.v[k], -1) || clearlyInBoulder(m, p.v[k], -1);
+    appendUncovered(p, covered, out);
+  }
+  const Piece unit = icosphere(config.boulder_subdivisions);
+  for (int b = 0; b < static_cast<int>(m.boulders().size()); ++b) {
+    const Boulder& bd = m.boulders()[static_cast<std::size_t>(b)];
+    Piece p = unit;
+    std::vector<char> covered(p.v.size());
+    for (std::size_t k = 0; k < p.v.size(); ++k) {
+      p.v[k] = bd.centre_W + bd.radius_m * p.v[k];
+      // Buried in the rock (outside all air) or inside another boulder.
+      bool in_air = m.shaftField(p.v[k]) < kInsideEps;
+      for (int j = 0; j < n_tubes && !in_air; ++j)
+        in_air = tubes[static_cast<std::size_t>(j)].box_W.contains(p.v[k]) && m.tubeField(j, p.v[k]) < kInsideEps;
+      covered[k] = !in_air || clearlyInBoulder(m, p.v[k], b);
+    }
+    appendUncovered(p, covered, out);
+  }
+  return out;
+}
+
+}  // namespace mcq::world
