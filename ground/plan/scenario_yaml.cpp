@@ -1,0 +1,116 @@
+#include "plan/scenario_yaml.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <limits>
+
+#include "plan/plan_yaml.hpp"
+#include "plan/yaml_fields.hpp"
+
+#ifndef MCQ_GROUND_REPO_ROOT
+#define MCQ_GROUND_REPO_ROOT ""
+#endif
+
+namespace mcq::ground {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string findRepoRoot(const std::string& scenario_dir, const ScenarioLoadOptions& o) {
+  if (!o.repo_root.empty()) return o.repo_root;
+  std::error_code ec;
+  fs::path p = fs::absolute(scenario_dir.empty() ? "." : scenario_dir, ec);
+  for (; !ec && !p.empty(); p = p.parent_path()) {
+    if (fs::is_directory(p / "ground", ec) && fs::is_directory(p / "simulator", ec))
+      return p.string();
+    if (p == p.parent_path()) break;
+  }
+  return MCQ_GROUND_REPO_ROOT;
+}
+
+// Resolves a relative path against the scenario folder, then the repo root.
+std::string resolve(const std::string& field, const std::string& value,
+                    const std::string& scenario_dir, const std::string& repo_root,
+                    const ScenarioLoadOptions& o, detail::Report& report) {
+  if (value.empty()) return value;
+  const fs::path v(value);
+  std::vector<fs::path> candidates;
+  if (v.is_absolute()) {
+    candidates.push_back(v);
+  } else {
+    candidates.push_back(fs::path(scenario_dir.empty() ? "." : scenario_dir) / v);
+    if (!repo_root.empty()) candidates.push_back(fs::path(repo_root) / v);
+  }
+  std::error_code ec;
+  for (const auto& c : candidates)
+    if (fs::is_regular_file(c, ec)) return c.lexically_normal().string();
+  if (o.require_files) {
+    std::string tried;
+    for (const auto& c : candidates) tried += (tried.empty() ? "" : ", ") + c.string();
+    const auto it = report.lines.find(field);
+    report.add(field, "file '" + value + "' not found (looked at " + tried + ")",
+               it == report.lines.end() ? -1 : it->second);
+    return value;
+  }
+  return candidates.back().lexically_normal().string();
+}
+
+}  // namespace
+
+Scenario parseScenarioYaml(const std::string& text, const std::string& scenario_dir,
+                           const ScenarioLoadOptions& options, const std::string& source) {
+  detail::Report report;
+  Scenario s;
+  try {
+    const auto root = detail::parseDocument(text, report);
+    if (root) {
+      detail::MapReader top(*root, "", report);
+      top.text("name", s.name, true);
+      top.text("world", s.world, true);
+      top.text("plan", s.plan, true);
+      long long seed = static_cast<long long>(s.seed);
+      top.integer("seed", seed, 0, std::numeric_limits<long long>::max());
+      s.seed = static_cast<std::uint64_t>(seed);
+      top.boolean("lockstep", s.lockstep);
+      top.number("wall_time_limit_s", s.wall_time_limit_s);
+      top.number("sim_time_limit_s", s.sim_time_limit_s);
+      top.finish();
+    }
+  } catch (const std::exception& e) {
+    report.add("yaml", std::string("cannot read document: ") + e.what(), -1);
+  }
+  auto line = [&](const char* f) {
+    const auto it = report.lines.find(f);
+    return it == report.lines.end() ? -1 : it->second;
+  };
+  if (report.issues.empty()) {
+    if (s.name.empty()) report.add("name", "must not be empty", line("name"));
+    if (s.world.empty()) report.add("world", "must not be empty", line("world"));
+    if (s.plan.empty()) report.add("plan", "must not be empty", line("plan"));
+    for (const char* f : {"wall_time_limit_s", "sim_time_limit_s"}) {
+      const double v = std::string(f) == "wall_time_limit_s" ? s.wall_time_limit_s
+                                                             : s.sim_time_limit_s;
+      if (!std::isfinite(v) || v <= 0.0)
+        report.add(f, "must be a finite number > 0 s, got " + std::to_string(v), line(f));
+    }
+    const std::string root = findRepoRoot(scenario_dir, options);
+    s.world = resolve("world", s.world, scenario_dir, root, options, report);
+    s.plan = resolve("plan", s.plan, scenario_dir, root, options, report);
+  }
+  if (!report.issues.empty()) throw ScenarioError(source, std::move(report.issues));
+  return s;
+}
+
+Scenario loadScenarioYaml(const std::string& path, const ScenarioLoadOptions& options) {
+  detail::Report report;
+  const auto text = detail::readSmallFile(path, report);
+  if (!text) throw ScenarioError(path, std::move(report.issues));
+  return parseScenarioYaml(*text, fs::path(path).parent_path().string(), options, path);
+}
+
+mission::MissionPlan loadScenarioPlan(const Scenario& scenario) {
+  return loadPlanYaml(scenario.plan);
+}
+
+}  // namespace mcq::ground

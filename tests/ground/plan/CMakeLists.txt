@@ -1,0 +1,2 @@
+mcq_test(test_ground_plan SOURCES test_plan_yaml.cpp test_scenario_yaml.cpp
+  LIBS mcq_ground_plan LABELS unit)

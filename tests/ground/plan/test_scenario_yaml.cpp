@@ -1,0 +1,118 @@
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "plan/scenario_yaml.hpp"
+
+namespace mcq::ground {
+namespace {
+
+namespace fs = std::filesystem;
+const std::string kRepo = MCQ_SOURCE_DIR;
+
+class ScenarioTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir = fs::temp_directory_path() / ("mcq_gnd_scn_" + std::to_string(::getpid()));
+    fs::create_directories(dir / "sub");
+    write(dir / "sub" / "w.yaml", "x: 1\n");
+    write(dir / "p.yaml", "plan_id: a\nversion: 1\n");
+  }
+  void TearDown() override { fs::remove_all(dir); }
+  static void write(const fs::path& p, const std::string& text) {
+    std::ofstream(p) << text;
+  }
+  fs::path dir;
+};
+
+TEST_F(ScenarioTest, ResolvesAgainstScenarioFolderThenRepoRoot) {
+  // scenario in dir/sub: world next to it, plan in the "repo root" dir.
+  write(dir / "sub" / "s.yaml",
+        "name: s\nworld: w.yaml\nplan: p.yaml\nseed: 42\nlockstep: false\n"
+        "wall_time_limit_s: 60\nsim_time_limit_s: 30\n");
+  ScenarioLoadOptions o;
+  o.repo_root = dir.string();
+  const Scenario s = loadScenarioYaml((dir / "sub" / "s.yaml").string(), o);
+  EXPECT_EQ(s.name, "s");
+  EXPECT_EQ(fs::path(s.world), (dir / "sub" / "w.yaml").lexically_normal());
+  EXPECT_EQ(fs::path(s.plan), (dir / "p.yaml").lexically_normal());
+  EXPECT_EQ(s.seed, 42u);
+  EXPECT_FALSE(s.lockstep);
+  EXPECT_DOUBLE_EQ(s.wall_time_limit_s, 60.0);
+  EXPECT_DOUBLE_EQ(s.sim_time_limit_s, 30.0);
+  EXPECT_EQ(loadScenarioPlan(s).plan_id, "a");
+}
+
+TEST_F(ScenarioTest, MissingFileNamesFieldAndLine) {
+  write(dir / "s.yaml", "name: s\nworld: nowhere.yaml\nplan: p.yaml\n");
+  ScenarioLoadOptions o;
+  o.repo_root = dir.string();
+  try {
+    loadScenarioYaml((dir / "s.yaml").string(), o);
+    FAIL();
+  } catch (const ScenarioError& e) {
+    ASSERT_EQ(e.issues().size(), 1u) << e.what();
+    EXPECT_EQ(e.issues()[0].field, "world");
+    EXPECT_EQ(e.issues()[0].line, 2);
+    EXPECT_NE(e.issues()[0].message.find("not found"), std::string::npos);
+  }
+  o.require_files = false;
+  EXPECT_NO_THROW(loadScenarioYaml((dir / "s.yaml").string(), o));
+}
+
+struct Bad {
+  const char* name;
+  const char* text;
+  const char* field;
+};
+
+class BadScenario : public ::testing::TestWithParam<Bad> {};
+
+TEST_P(BadScenario, Rejected) {
+  ScenarioLoadOptions o;
+  o.require_files = false;
+  try {
+    parseScenarioYaml(GetParam().text, "/tmp", o);
+    FAIL() << "accepted";
+  } catch (const ScenarioError& e) {
+    bool found = false;
+    for (const auto& i : e.issues()) found = found || i.field == GetParam().field;
+    EXPECT_TRUE(found) << e.what();
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Table, BadScenario,
+    ::testing::Values(Bad{"no_name", "world: w\nplan: p\n", "name"},
+                      Bad{"no_plan", "name: n\nworld: w\n", "plan"},
+                      Bad{"seed_negative", "name: n\nworld: w\nplan: p\nseed: -3\n", "seed"},
+                      Bad{"seed_text", "name: n\nworld: w\nplan: p\nseed: abc\n", "seed"},
+                      Bad{"lockstep_num", "name: n\nworld: w\nplan: p\nlockstep: 7\n", "lockstep"},
+                      Bad{"limit_zero", "name: n\nworld: w\nplan: p\nsim_time_limit_s: 0\n",
+                          "sim_time_limit_s"},
+                      Bad{"unknown", "name: n\nworld: w\nplan: p\nspeed: 3\n", "speed"},
+                      Bad{"empty", "", "file"}),
+    [](const ::testing::TestParamInfo<Bad>& i) { return std::string(i.param.name); });
+
+TEST(ExampleScenarios, PointAtTheRepoFiles) {
+  ScenarioLoadOptions o;
+  o.require_files = false;  // the world files belong to the world engineer
+  const Scenario d = loadScenarioYaml(kRepo + "/ground/scenarios/default.yaml", o);
+  EXPECT_EQ(d.name, "default");
+  EXPECT_EQ(fs::path(d.plan), fs::path(kRepo + "/ground/plans/default.yaml").lexically_normal());
+  EXPECT_EQ(fs::path(d.world),
+            fs::path(kRepo + "/simulator/worlds/lava-tube.yaml").lexically_normal());
+  EXPECT_EQ(d.seed, 1u);
+  EXPECT_TRUE(d.lockstep);
+  EXPECT_DOUBLE_EQ(loadScenarioPlan(d).time_budget_s, 900.0);
+  const Scenario t = loadScenarioYaml(kRepo + "/ground/scenarios/two-branch.yaml", o);
+  EXPECT_EQ(fs::path(t.world),
+            fs::path(kRepo + "/simulator/worlds/two-branch.yaml").lexically_normal());
+}
+
+}  // namespace
+}  // namespace mcq::ground
