@@ -1,1 +1,6 @@
-# flight/autonomy: not written yet
+# flight/autonomy: the flight stack as plain C++ (mission supervisor, path
+# following, APF, control chain, exploration pipeline, mission log).
+# The DDS wiring is flight/app.
+mcq_library(mcq_autonomy
+  SOURCES flight_stack.cpp exploration_pipeline.cpp path_follower.cpp mission_log.cpp
+  PUBLIC_LIBS mcq_control mcq_mission mcq_mapping mcq_explorer mcq_planner Eigen3::Eigen)

@@ -1,0 +1,156 @@
+#pragma once
+// Every conversion between the flight stack's plain C++ types and DDS
+// messages, in one place, with the validation of incoming samples: a sample
+// that fails is refused with a reason (counted by the caller), never asserted.
+
+#include <cmath>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "mcq_lidar.h"
+#include "mcq_mission.h"
+#include "mcq_sim.h"
+#include "mcq_vehicle.h"
+
+#include "autonomy/flight_stack.hpp"
+#include "mission/command.hpp"
+#include "mission/plan.hpp"
+
+namespace mcq::flight {
+
+inline double toSeconds(const msg::Stamp& s) { return static_cast<double>(s.t_ns()) * 1e-9; }
+inline msg::Stamp stampOf(double t_s) {
+  msg::Stamp s;
+  s.t_ns(static_cast<long long>(std::llround(t_s * 1e9)));
+  return s;
+}
+inline bool finite(const msg::Vec3& v) {
+  return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z());
+}
+inline Eigen::Vector3d toEigen(const msg::Vec3& v) { return {v.x(), v.y(), v.z()}; }
+inline msg::Vec3 toMsg(const Eigen::Vector3d& v) {
+  msg::Vec3 m;
+  m.x(v.x());
+  m.y(v.y());
+  m.z(v.z());
+  return m;
+}
+
+// State estimate: finite, unit quaternion, plausible magnitudes.
+inline std::optional<std::string> toEstimate(const msg::VehicleState& m, autonomy::VehicleEstimate& out) {
+  if (!m.valid()) return "estimate flagged invalid";
+  if (!finite(m.p_W()) || !finite(m.v_W()) || !finite(m.w_B())) return "non-finite position, velocity or rate";
+  const auto& q = m.q_WB();
+  const double qn = std::sqrt(q.w() * q.w() + q.x() * q.x() + q.y() * q.y() + q.z() * q.z());
+  if (!std::isfinite(qn) || std::abs(qn - 1.0) > 1e-3) return "attitude quaternion not unit";
+  const Eigen::Vector3d p = toEigen(m.p_W()), v = toEigen(m.v_W()), w = toEigen(m.w_B());
+  if (p.cwiseAbs().maxCoeff() > 1e5) return "position beyond 100 km";
+  if (v.norm() > 50.0) return "speed above 50 m/s";
+  if (w.norm() > 50.0) return "angular rate above 50 rad/s";
+  out.t_s = toSeconds(m.stamp());
+  out.p_W = p;
+  out.v_W = v;
+  out.q_WB = Eigen::Quaterniond(q.w(), q.x(), q.y(), q.z()).normalized();
+  out.w_B = w;
+  return std::nullopt;
+}
+
+// Scan to world-frame points with the estimate at its stamp. Non-finite or
+// out-of-range points are dropped (counted in `dropped`).
+inline void scanToWorld(const msg::LidarScan& m, const autonomy::VehicleEstimate& est,
+                        std::vector<Eigen::Vector3f>& points_W, Eigen::Vector3d& origin_W,
+                        std::size_t& dropped) {
+  const Eigen::Vector3d p_B_L = finite(m.p_B_L()) ? toEigen(m.p_B_L()) : Eigen::Vector3d::Zero();
+  const Eigen::Matrix3f R = est.q_WB.toRotationMatrix().cast<float>();
+  origin_W = est.p_W + est.q_WB * p_B_L;
+  const Eigen::Vector3f o = origin_W.cast<float>();
+  const float max_r = (std::isfinite(m.max_range_m()) && m.max_range_m() > 0 ? m.max_range_m() : 100.f) * 1.05f;
+  points_W.clear();
+  points_W.reserve(m.points().size());
+  dropped = 0;
+  for (const auto& pt : m.points()) {
+    const Eigen::Vector3f pl(pt.x(), pt.y(), pt.z());
+    if (!pl.allFinite() || pl.norm() > max_r || pt.ring() >= 128) {
+      ++dropped;
+      continue;
+    }
+    points_W.push_back(R * pl + o);
+  }
+}
+
+inline std::optional<std::string> toBattery(const msg::BatteryState& m, autonomy::BatteryReading& out) {
+  if (!std::isfinite(m.soc()) || m.soc() < -0.01 || m.soc() > 1.01) return "state of charge outside 0..1";
+  if (!std::isfinite(m.energy_used_J()) || m.energy_used_J() < 0) return "energy used not finite and >= 0";
+  if (!std::isfinite(m.capacity_J()) || m.capacity_J() <= 0) return "capacity not finite and > 0";
+  if (!std::isfinite(m.power_W()) || m.power_W() < 0 || m.power_W() > 1e5) return "power not finite in 0..100 kW";
+  out.t_s = toSeconds(m.stamp());
+  out.soc = m.soc();
+  out.energy_used_J = m.energy_used_J();
+  out.capacity_J = m.capacity_J();
+  out.power_W = m.power_W();
+  return std::nullopt;
+}
+
+inline mission::MissionPlan toPlan(const msg::MissionPlan& m) {
+  mission::MissionPlan p;
+  p.plan_id = m.plan_id();
+  p.version = m.version();
+  p.time_budget_s = m.time_budget_s();
+  p.max_speed_m_s = m.max_speed_m_s();
+  p.takeoff_height_m = m.takeoff_height_m();
+  p.exploration.n_neighbours = m.exploration().n_neighbours();
+  p.exploration.known_radius_m = m.exploration().known_radius_m();
+  p.exploration.fov_h_rad = m.exploration().fov_h_rad();
+  p.exploration.height_band_m = m.exploration().height_band_m();
+  p.exploration.w_angle = m.exploration().w_angle();
+  p.exploration.w_height = m.exploration().w_height();
+  p.exploration.w_distance = m.exploration().w_distance();
+  p.battery_reserve_frac = m.battery_reserve_frac();
+  p.home_at_start = m.home_at_start();
+  p.home_W = toEigen(m.home_W());
+  p.geofence.enabled = m.geofence().enabled();
+  p.geofence.min_W = toEigen(m.geofence().min_W());
+  p.geofence.max_W = toEigen(m.geofence().max_W());
+  p.world = m.world();
+  p.vehicle = m.vehicle();
+  return p;
+}
+
+inline msg::Phase toMsg(mission::Phase p) { return static_cast<msg::Phase>(static_cast<int>(p)); }
+inline std::optional<mission::CommandKind> toCommand(msg::CommandKind k) {
+  const int v = static_cast<int>(k);
+  if (v < 0 || v > static_cast<int>(mission::CommandKind::Abort)) return std::nullopt;
+  return static_cast<mission::CommandKind>(v);
+}
+
+inline void fillStatus(const autonomy::FlightStatus& s, std::uint32_t seq, msg::MissionStatus& m) {
+  m.stamp(stampOf(s.t_s));
+  m.seq(seq);
+  m.phase(toMsg(s.phase));
+  m.plan_id(s.plan_id);
+  m.plan_version(s.plan_version);
+  m.mission_time_s(s.mission_time_s);
+  m.time_budget_s(s.time_budget_s);
+  m.battery_soc(s.battery.soc);
+  m.energy_used_J(s.battery.energy_used_J);
+  m.power_W(s.battery.power_W);
+  m.energy_to_home_J(s.energy_to_home_J);
+  m.explored_volume_m3(s.explored_volume_m3);
+  m.distance_from_base_m(s.distance_from_base_m);
+  m.goal_valid(s.goal_valid);
+  m.goal_W(toMsg(s.goal_W));
+  m.goal_kind(s.goal_valid ? autonomy::toString(s.goal_kind) : "");
+  m.p_W(toMsg(s.estimate.p_W));
+  m.v_W(toMsg(s.estimate.v_W));
+  m.yaw_rad(s.yaw_rad);
+  m.forward_speed_m_s(s.forward_speed_m_s);
+  m.frontiers_direct(static_cast<uint32_t>(s.frontiers_direct));
+  m.frontiers_indirect(static_cast<uint32_t>(s.frontiers_indirect));
+  m.repositions(static_cast<uint32_t>(s.repositions));
+  m.rejected_samples(static_cast<uint32_t>(s.rejected_samples));
+  m.near_hover_frac(s.near_hover_frac);
+  m.reason(s.reason);
+}
+
+}  // namespace mcq::flight

@@ -1,0 +1,104 @@
+#pragma once
+// One persistent worker thread that runs ExplorationPipeline::run() for one
+// scan at a time (starting a thread per scan costs ~1 ms here). The owner
+// decides when a result takes effect: in lockstep at the scan's stamp plus a
+// fixed simulated latency, waiting for the job if it is not done yet, so
+// thread scheduling never changes a run.
+
+#include <condition_variable>
+#include <functional>
+#include <mutex>
+#include <optional>
+#include <thread>
+
+#include "autonomy/exploration_pipeline.hpp"
+
+namespace mcq::flight {
+
+class ExplorationWorker {
+ public:
+  explicit ExplorationWorker(autonomy::ExplorationPipeline& pipeline) : pipeline_(pipeline) {
+    thread_ = std::thread([this] { loop(); });
+  }
+  ~ExplorationWorker() {
+    {
+      std::lock_guard<std::mutex> lock(m_);
+      quit_ = true;
+    }
+    cv_.notify_all();
+    thread_.join();
+  }
+
+  bool busy() const {
+    std::lock_guard<std::mutex> lock(m_);
+    return job_.has_value() || result_.has_value();
+  }
+  // Starts a job; the worker must not be busy.
+  void submit(autonomy::ExplorationInput&& in) {
+    {
+      std::lock_guard<std::mutex> lock(m_);
+      job_ = std::move(in);
+    }
+    cv_.notify_all();
+  }
+  double jobStamp() const {
+    std::lock_guard<std::mutex> lock(m_);
+    return stamp_;
+  }
+  // Non-blocking: the result if the job is done.
+  std::optional<autonomy::ExplorationOutput> poll() {
+    std::lock_guard<std::mutex> lock(m_);
+    return takeLocked();
+  }
+  // Blocks until the job is done (nullopt when there was none).
+  std::optional<autonomy::ExplorationOutput> wait() {
+    std::unique_lock<std::mutex> lock(m_);
+    cv_.wait(lock, [this] { return !job_.has_value() || result_.has_value(); });
+    return takeLocked();
+  }
+  // Runs fn on the pipeline while no job is running (e.g. writing the map).
+  template <typename Fn>
+  auto withIdlePipeline(Fn&& fn) {
+    std::unique_lock<std::mutex> lock(m_);
+    cv_.wait(lock, [this] { return !running_; });
+    return fn(static_cast<const autonomy::ExplorationPipeline&>(pipeline_));
+  }
+
+ private:
+  std::optional<autonomy::ExplorationOutput> takeLocked() {
+    if (!result_) return std::nullopt;
+    auto r = std::move(result_);
+    result_.reset();
+    job_.reset();
+    return r;
+  }
+  void loop() {
+    std::unique_lock<std::mutex> lock(m_);
+    while (true) {
+      cv_.wait(lock, [this] { return quit_ || (job_.has_value() && !result_.has_value() && !running_); });
+      if (quit_) return;
+      stamp_ = job_->t_s;
+      running_ = true;
+      autonomy::ExplorationInput in = std::move(*job_);
+      lock.unlock();
+      autonomy::ExplorationOutput out = pipeline_.run(in);
+      lock.lock();
+      running_ = false;
+      result_ = std::move(out);
+      if (!job_) job_.emplace();  // keep "busy" until the result is taken
+      cv_.notify_all();
+    }
+  }
+
+  autonomy::ExplorationPipeline& pipeline_;
+  mutable std::mutex m_;
+  std::condition_variable cv_;
+  std::optional<autonomy::ExplorationInput> job_;
+  std::optional<autonomy::ExplorationOutput> result_;
+  double stamp_ = 0.0;
+  bool running_ = false;
+  bool quit_ = false;
+  std::thread thread_;
+};
+
+}  // namespace mcq::flight

@@ -1,0 +1,374 @@
+#include "app/flight_node.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <sstream>
+
+#include <spdlog/spdlog.h>
+
+#include "app/convert.hpp"
+#include "app/exploration_worker.hpp"
+#include "autonomy/mission_log.hpp"
+#include "dds/node.hpp"
+#include "mcq_commonPubSubTypes.h"
+#include "mcq_lidarPubSubTypes.h"
+#include "mcq_missionPubSubTypes.h"
+#include "mcq_simPubSubTypes.h"
+#include "mcq_vehiclePubSubTypes.h"
+#include "mission/validate.hpp"
+
+namespace mcq::flight {
+
+namespace topics = dds::topics;
+using mission::Phase;
+
+struct FlightNode::Impl {
+  FlightNodeConfig config;
+  autonomy::FlightStack stack;
+  autonomy::ExplorationPipeline pipeline;
+  ExplorationWorker worker;
+  dds::Node node;
+
+  dds::Reader<msg::SimClock> clock_r;
+  dds::Reader<msg::VehicleState> state_r;
+  std::optional<dds::Reader<msg::LidarScan>> scan_r;
+  dds::Reader<msg::BatteryState> battery_r;
+  dds::Reader<msg::MissionPlan> plan_r;
+  dds::Reader<msg::MissionCommand> command_r;
+  dds::Reader<msg::MapRequest> map_req_r;
+  dds::Writer<msg::ActuatorCommand> actuators_w;
+  dds::Writer<msg::MissionStatus> status_w;
+  dds::Writer<msg::Event> event_w;
+  dds::Writer<msg::PlanAck> plan_ack_w;
+  dds::Writer<msg::CommandAck> command_ack_w;
+  dds::Writer<msg::MapChunk> map_chunk_w;
+
+  std::unique_ptr<autonomy::MissionLog> log;
+
+  // Lockstep bookkeeping.
+  bool lockstep_known = false;
+  bool lockstep = true;
+  bool have_clock = false;
+  msg::SimClock clock;
+  bool have_state = false;
+  std::uint64_t state_step = 0;
+  long long last_state_ns = std::numeric_limits<long long>::min();
+  autonomy::VehicleEstimate est;
+  std::uint64_t answered_step = std::numeric_limits<std::uint64_t>::max();
+  std::uint32_t last_scan_seq = 0;
+  msg::LidarScan scan_msg;
+  bool scan_pending = false;
+  bool sim_stopped = false;
+
+  double next_status_t = 0.0, next_log_t = 0.0, next_map_t = 0.0;
+  std::uint32_t status_seq = 0, event_seq = 0;
+  std::uint64_t late_results = 0;
+  bool end_reported = false;
+
+  // Scratch samples.
+  msg::SimClock clock_in;
+  msg::VehicleState state_in;
+  msg::BatteryState battery_in;
+  msg::MissionPlan plan_in;
+  msg::MissionCommand command_in;
+  msg::MapRequest map_req_in;
+  msg::ActuatorCommand command_out;
+  msg::MissionStatus status_out;
+
+  Impl(const FlightNodeConfig& c, const autonomy::FlightStackConfig& sc,
+       const autonomy::ExplorationPipelineConfig& pc)
+      : config(c),
+        stack(sc),
+        pipeline(pc),
+        worker(pipeline),
+        node("mcq_flight", c.domain_id),
+        clock_r(node.reader<msg::SimClockPubSubType>(topics::kClock)),
+        state_r(node.reader<msg::VehicleStatePubSubType>(topics::kVehicleState)),
+        battery_r(node.reader<msg::BatteryStatePubSubType>(topics::kBattery)),
+        plan_r(node.reader<msg::MissionPlanPubSubType>(topics::kPlan)),
+        command_r(node.reader<msg::MissionCommandPubSubType>(topics::kCommand)),
+        map_req_r(node.reader<msg::MapRequestPubSubType>(topics::kMapRequest)),
+        actuators_w(node.writer<msg::ActuatorCommandPubSubType>(topics::kActuators)),
+        status_w(node.writer<msg::MissionStatusPubSubType>(topics::kStatus)),
+        event_w(node.writer<msg::EventPubSubType>(topics::kFlightEvent)),
+        plan_ack_w(node.writer<msg::PlanAckPubSubType>(topics::kPlanAck)),
+        command_ack_w(node.writer<msg::CommandAckPubSubType>(topics::kCommandAck)),
+        map_chunk_w(node.writer<msg::MapChunkPubSubType>(topics::kMapChunk)) {
+    if (!config.log_dir.empty()) log = std::make_unique<autonomy::MissionLog>(config.log_dir);
+  }
+
+  double now_s() const { return have_clock ? toSeconds(clock.stamp()) : est.t_s; }
+
+  void event(const std::string& code, const std::string& text, bool error = false) {
+    msg::Event m;
+    m.stamp(stampOf(now_s()));
+    m.seq(++event_seq);
+    m.source("flight");
+    m.severity(error ? msg::SEVERITY_WARNING : msg::SEVERITY_INFO);
+    m.code(code);
+    m.text(text);
+    event_w.write(m);
+    if (log) log->event(now_s(), code, text);
+    if (error) spdlog::warn("{}: {}", code, text);
+    else spdlog::info("{}: {}", code, text);
+  }
+
+  void rejectSample(const std::string& topic, const std::string& why) {
+    stack.countRejectedSample();
+    const auto n = stack.status().rejected_samples;
+    // Report the first ones and then every 100th: a flood must not flood the log.
+    if (n <= 10 || n % 100 == 0)
+      event("sample_rejected", topic + ": " + why + " (" + std::to_string(n) + " rejected so far)", true);
+  }
+
+  // ---- ground side ---------------------------------------------------------
+  void handleGround() {
+    while (plan_r.take(plan_in)) {
+      const auto plan = toPlan(plan_in);
+      const auto d = stack.offerPlan(plan, now_s());
+      msg::PlanAck ack;
+      ack.stamp(stampOf(now_s()));
+      ack.plan_id(plan_in.plan_id());
+      ack.version(plan_in.version());
+      ack.accepted(d.accepted);
+      ack.reason(d.issues.empty() ? d.reason : d.reason + ": " + mission::formatIssues(d.issues));
+      plan_ack_w.write(ack);
+      event(d.accepted ? "plan_accepted" : "plan_rejected",
+            "plan '" + plan.plan_id + "' v" + std::to_string(plan.version) + ": " + ack.reason(), !d.accepted);
+    }
+    while (command_r.take(command_in)) {
+      msg::CommandAck ack;
+      ack.stamp(stampOf(now_s()));
+      ack.command_id(command_in.command_id());
+      ack.issuer(command_in.issuer());
+      ack.kind(command_in.kind());
+      const auto kind = toCommand(command_in.kind());
+      if (!kind) {
+        ack.accepted(false);
+        ack.reason("unknown command kind " + std::to_string(static_cast<int>(command_in.kind())));
+      } else {
+        const auto d = stack.command(*kind, now_s());
+        ack.accepted(d.accepted);
+        ack.reason(d.reason);
+        event(d.accepted ? "command_accepted" : "command_rejected",
+              std::string(mission::toString(*kind)) + " from " + command_in.issuer() + ": " + d.reason, !d.accepted);
+      }
+      command_ack_w.write(ack);
+    }
+    while (map_req_r.take(map_req_in)) serveMap(map_req_in);
+  }
+
+  void serveMap(const msg::MapRequest& req) {
+    const std::string tmp = std::filesystem::temp_directory_path() /
+                            ("mcq_map_" + std::to_string(::getpid()) + ".bt");
+    const bool ok = worker.withIdlePipeline([&](const autonomy::ExplorationPipeline& p) { return p.writeMap(tmp); });
+    std::vector<unsigned char> bytes;
+    if (ok) {
+      std::ifstream in(tmp, std::ios::binary);
+      bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    }
+    std::filesystem::remove(tmp);
+    constexpr std::size_t kChunk = 256 * 1024;
+    const auto count = static_cast<std::uint32_t>(std::max<std::size_t>(1, (bytes.size() + kChunk - 1) / kChunk));
+    for (std::uint32_t i = 0; i < count; ++i) {
+      msg::MapChunk c;
+      c.request_id(req.request_id());
+      c.issuer(req.issuer());
+      c.index(i);
+      c.count(ok ? count : 0);  // count 0: the map could not be written
+      c.resolution_m(pipeline.mapper().config().resolution_m);
+      const std::size_t b = i * kChunk, e = std::min(bytes.size(), b + kChunk);
+      c.data().assign(bytes.begin() + static_cast<long>(b), bytes.begin() + static_cast<long>(e));
+      map_chunk_w.write(c);
+    }
+    event("map_sent", std::to_string(bytes.size()) + " bytes to " + req.issuer(), !ok);
+  }
+
+  // ---- vehicle side --------------------------------------------------------
+  void takeVehicleSamples() {
+    while (battery_r.take(battery_in)) {
+      autonomy::BatteryReading b;
+      if (auto why = toBattery(battery_in, b)) rejectSample("battery", *why);
+      else stack.onBattery(b);
+    }
+    while (clock_r.take(clock_in)) {
+      if (!lockstep_known) {
+        lockstep = clock_in.lockstep();
+        lockstep_known = true;
+        // Scans are reliable in lockstep (the clock announces them and we
+        // wait for them), best effort in real time; the reader follows.
+        scan_r.emplace(node.reader<msg::LidarScanPubSubType>(
+            topics::kLidar, lockstep ? topics::kLidarLockstepProfile : nullptr));
+        spdlog::info("simulator found: {} mode", lockstep ? "lockstep" : "real-time");
+      }
+      if (have_clock && clock_in.step() < clock.step()) continue;
+      clock = clock_in;
+      have_clock = true;
+      if (!clock.running()) sim_stopped = true;
+    }
+    while (state_r.take(state_in)) {
+      if (state_in.stamp().t_ns() < last_state_ns) {
+        rejectSample("vehicle state", "stamp goes backwards");
+        continue;
+      }
+      if (state_in.stamp().t_ns() == last_state_ns) continue;  // a repeat of the same step
+      autonomy::VehicleEstimate e;
+      if (auto why = toEstimate(state_in, e)) {
+        rejectSample("vehicle state", *why);
+        continue;
+      }
+      last_state_ns = state_in.stamp().t_ns();
+      est = e;
+      state_step = state_in.step();
+      have_state = true;
+    }
+    if (scan_r) {
+      while (scan_r->take(state_scan_scratch)) {
+        if (state_scan_scratch.seq() == last_scan_seq) continue;  // a repeat
+        if (state_scan_scratch.seq() < last_scan_seq) {
+          rejectSample("lidar scan", "sequence number goes backwards");
+          continue;
+        }
+        if (state_scan_scratch.points().size() > 200000) {
+          rejectSample("lidar scan", "more than 200,000 points");
+          continue;
+        }
+        last_scan_seq = state_scan_scratch.seq();
+        std::swap(scan_msg, state_scan_scratch);
+        scan_pending = true;
+      }
+    }
+  }
+  msg::LidarScan state_scan_scratch;
+
+  bool readyToAnswer() const {
+    if (!have_state || state_step == answered_step) return false;
+    if (!lockstep) return true;
+    return have_clock && clock.step() == state_step && last_scan_seq >= clock.scan_seq();
+  }
+
+  void applyResult(const autonomy::ExplorationOutput& out) {
+    const auto before = stack.status();
+    stack.applyExploration(out);
+    if (out.kind == autonomy::GoalKind::Reposition && out.new_goal)
+      event("reposition", "global re-position to (" + fmt3(out.goal_W) + "): no directly accessible frontier");
+    if (!out.note.empty() && out.kind == autonomy::GoalKind::None && before.goal_valid)
+      event("no_goal", out.note);
+  }
+
+  static std::string fmt3(const Eigen::Vector3d& v) {
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "%.1f, %.1f, %.1f", v.x(), v.y(), v.z());
+    return buf;
+  }
+
+  void controlStep() {
+    const double t = est.t_s;
+    // Exploration results take effect at scan stamp + latency (simulated time).
+    if (worker.busy()) {
+      if (lockstep) {
+        if (t + 1e-9 >= worker.jobStamp() + config.exploration_latency_s)
+          if (auto out = worker.wait()) applyResult(*out);
+      } else if (auto out = worker.poll()) {
+        if (t > out->t_s + config.exploration_latency_s) ++late_results;
+        applyResult(*out);
+      }
+    }
+    if (scan_pending && !worker.busy()) {
+      autonomy::ExplorationInput in;
+      in.t_s = toSeconds(scan_msg.stamp());
+      std::size_t dropped = 0;
+      scanToWorld(scan_msg, est, in.points_W, in.origin_W, dropped);
+      if (dropped > 0) rejectSample("lidar scan", std::to_string(dropped) + " non-finite or out-of-range points dropped");
+      stack.onScan(in.t_s, in.points_W, in.origin_W);
+      stack.fillExplorationRequest(in);
+      worker.submit(std::move(in));
+      scan_pending = false;
+    }
+
+    const auto omega = stack.step(est);
+    command_out.step(state_step);
+    command_out.stamp(stampOf(t));
+    for (int i = 0; i < 8; ++i) command_out.omega_rad_s()[i] = omega[i];
+    actuators_w.write(command_out);
+    answered_step = state_step;
+
+    for (const auto& tr : stack.takeTransitions())
+      event("phase", std::string(mission::toString(tr.from)) + " -> " + mission::toString(tr.to) + ": " + tr.reason);
+
+    if (t >= next_status_t) {
+      fillStatus(stack.status(), ++status_seq, status_out);
+      status_w.write(status_out);
+      next_status_t = t + config.status_period_s;
+    }
+    if (log && t >= next_log_t && stack.phase() != Phase::Idle) {
+      log->record(stack.status());
+      next_log_t = t + config.log_period_s;
+    }
+    if (log && t >= next_map_t && stack.phase() != Phase::Idle) {
+      saveMap();
+      next_map_t = t + config.map_save_period_s;
+    }
+    if (!end_reported && stack.missionEnded()) {
+      end_reported = true;
+      const auto s = stack.status();
+      event("mission_end", std::string("mission over: ") + mission::toString(s.phase) + ", explored " +
+                               std::to_string(static_cast<int>(s.explored_volume_m3)) + " m^3, " +
+                               std::to_string(s.repositions) + " re-positions");
+      finish();
+      fillStatus(stack.status(), ++status_seq, status_out);
+      status_w.write(status_out);
+    }
+  }
+
+  void saveMap() {
+    if (!log) return;
+    const std::string path = config.log_dir + "/map.bt";
+    const std::string tmp = path + ".tmp";
+    // Write then rename: a reader never sees half a map.
+    if (worker.withIdlePipeline([&](const autonomy::ExplorationPipeline& p) { return p.writeMap(tmp); }))
+      std::filesystem::rename(tmp, path);
+  }
+
+  void finish() {
+    if (!log) return;
+    saveMap();
+    std::ostringstream extra;
+    extra << "late_exploration_results: " << late_results << "\n"
+          << "nmpc_time_capped: " << stack.controller().nmpcStatistics().time_capped << "\n";
+    log->summary(stack.status(), extra.str());
+  }
+
+  int run(const std::atomic<bool>& stop) {
+    spdlog::info("flight stack up on domain {}, waiting for the simulator clock", config.domain_id);
+    while (!stop.load()) {
+      node.wait(std::chrono::milliseconds(20));
+      handleGround();
+      takeVehicleSamples();
+      while (readyToAnswer()) {
+        controlStep();
+        takeVehicleSamples();
+      }
+      if (sim_stopped) {
+        spdlog::info("simulator stopped: flight stack ends");
+        break;
+      }
+    }
+    worker.wait();
+    if (!end_reported) finish();
+    fillStatus(stack.status(), ++status_seq, status_out);
+    status_w.write(status_out);
+    return 0;
+  }
+};
+
+FlightNode::FlightNode(const FlightNodeConfig& config, const autonomy::FlightStackConfig& stack,
+                       const autonomy::ExplorationPipelineConfig& pipeline)
+    : impl_(std::make_unique<Impl>(config, stack, pipeline)) {}
+FlightNode::~FlightNode() = default;
+int FlightNode::run(const std::atomic<bool>& stop) { return impl_->run(stop); }
+
+}  // namespace mcq::flight

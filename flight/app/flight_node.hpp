@@ -1,0 +1,39 @@
+#pragma once
+// The flight process's DDS layer: takes the simulator's (or the vehicle's)
+// clock, state, scans and battery, and the ground's plans, commands and map
+// requests; runs the FlightStack at every state step and the exploration
+// pipeline on its worker; publishes rotor commands, status, events and map
+// chunks; writes the mission log.
+
+#include <atomic>
+#include <memory>
+#include <string>
+
+#include "autonomy/exploration_pipeline.hpp"
+#include "autonomy/flight_stack.hpp"
+
+namespace mcq::flight {
+
+struct FlightNodeConfig {
+  int domain_id = 0;
+  std::string log_dir;                   // mission log, map.bt; empty = none
+  double exploration_latency_s = 0.1;    // a scan's result takes effect this much later
+  double status_period_s = 0.5;          // MissionStatus at 2 Hz
+  double log_period_s = 0.1;             // flight_log.csv at 10 Hz
+  double map_save_period_s = 60.0;       // map.bt refreshed every this much simulated time
+  double idle_timeout_s = 0.0;           // wall s without any clock before exiting, 0 = never
+};
+
+class FlightNode {
+ public:
+  FlightNode(const FlightNodeConfig& config, const autonomy::FlightStackConfig& stack,
+             const autonomy::ExplorationPipelineConfig& pipeline);
+  ~FlightNode();
+  int run(const std::atomic<bool>& stop);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace mcq::flight

@@ -1,0 +1,57 @@
+// mcq_flight: the onboard flight stack process.
+//   mcq_flight [--log-dir DIR] [--domain N] [--map-resolution M] [--max-range M]
+#include <csignal>
+#include <cstdio>
+
+#include <CLI/CLI.hpp>
+#include <spdlog/sinks/basic_file_sink.h>
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
+
+#include "app/flight_node.hpp"
+#include "dds/node.hpp"
+
+namespace {
+std::atomic<bool> g_stop{false};
+void onSignal(int) { g_stop.store(true); }
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"mcq_flight: MCQ onboard flight stack (mapping, frontiers, D*+, APF, NMPC) over Fast DDS"};
+  std::string log_dir, log_file;
+  int domain = -1;
+  double resolution = 0.2, max_range = 30.0, latency = 0.1;
+  app.add_option("--log-dir", log_dir, "mission log folder (flight_log.csv, events.csv, map.bt, summary.txt)");
+  app.add_option("--log-file", log_file, "also write the process log to this file");
+  app.add_option("--domain", domain, "DDS domain id (default $MCQ_DOMAIN or 0)")->check(CLI::Range(0, 232));
+  app.add_option("--map-resolution", resolution, "OctoMap resolution, m")->check(CLI::Range(0.05, 2.0));
+  app.add_option("--max-range", max_range, "sensor range R used for mapping, m")->check(CLI::Range(1.0, 200.0));
+  app.add_option("--latency", latency, "exploration result latency after a scan, s")->check(CLI::Range(0.01, 2.0));
+  CLI11_PARSE(app, argc, argv);
+
+  try {
+    auto logger = spdlog::stderr_color_mt("flight");
+    if (!log_file.empty())
+      logger->sinks().push_back(std::make_shared<spdlog::sinks::basic_file_sink_mt>(log_file, true));
+    logger->flush_on(spdlog::level::info);
+    spdlog::set_default_logger(logger);
+
+    mcq::flight::FlightNodeConfig cfg;
+    cfg.domain_id = domain >= 0 ? domain : mcq::dds::domainIdFromEnv(0);
+    cfg.log_dir = log_dir;
+    cfg.exploration_latency_s = latency;
+
+    mcq::autonomy::FlightStackConfig stack;
+    mcq::autonomy::ExplorationPipelineConfig pipeline;
+    pipeline.mapper.resolution_m = resolution;
+    pipeline.mapper.max_range_m = max_range;
+
+    std::signal(SIGINT, onSignal);
+    std::signal(SIGTERM, onSignal);
+    mcq::flight::FlightNode node(cfg, stack, pipeline);
+    return node.run(g_stop);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "mcq_flight: error: %s\n", e.what());
+    return 1;
+  }
+}

@@ -1,0 +1,87 @@
+#pragma once
+// The exploration step of the paper's autonomy framework (Fig. "autonomy"):
+// scan -> OctoMap (mapping) -> frontiers on the changed cells (Alg. 1) ->
+// classification into D and I (Alg. 2) -> goal (least alpha in D, else
+// Eq. 3 in I: a re-position) -> D*+ path to it. Also keeps a D*+ search
+// rooted at home, whose path length prices the energy-aware return.
+//
+// One call per scan, on the flight process's worker thread; the control loop
+// never touches these objects, it only receives the Output.
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "explorer/explorer.hpp"
+#include "mapping/mapper.hpp"
+#include "planner/dstar_plus.hpp"
+
+namespace mcq::autonomy {
+
+enum class GoalKind { None, Direct, Reposition, Home };
+const char* toString(GoalKind kind);
+
+struct ExplorationPipelineConfig {
+  mapping::MapperConfig mapper;
+  explorer::ExplorerConfig explorer;
+  planner::DStarPlus::Config planner;
+  double goal_change_m = 1.0;       // a goal closer than this to the current one is the same goal
+  int home_path_every_scans = 10;   // re-price the way home every this many scans (1 s)
+};
+
+struct ExplorationInput {
+  double t_s = 0.0;                            // scan stamp
+  std::vector<Eigen::Vector3f> points_W;       // scan in the world frame
+  Eigen::Vector3d origin_W = Eigen::Vector3d::Zero();  // sensor origin
+  Eigen::Vector3d p_W = Eigen::Vector3d::Zero();       // vehicle position
+  Eigen::Vector3d v_fwd_W = Eigen::Vector3d::UnitX();  // direction of travel (paper Eq. 2)
+  bool explore = true;                         // false: map only (take-off, homing, landing)
+  bool plan_home = false;                      // homing: the goal is home
+  Eigen::Vector3d home_W = Eigen::Vector3d::Zero();
+};
+
+struct ExplorationOutput {
+  double t_s = 0.0;
+  GoalKind kind = GoalKind::None;
+  Eigen::Vector3d goal_W = Eigen::Vector3d::Zero();
+  std::vector<Eigen::Vector3d> path_W;   // empty: no path
+  bool new_goal = false;                 // goal differs from the previous output's
+  bool no_reachable_frontier = false;    // D and I empty or all inaccessible
+  std::size_t frontiers_direct = 0;      // |D|
+  std::size_t frontiers_indirect = 0;    // |I|
+  double explored_volume_m3 = 0.0;       // known volume of the map
+  double home_path_length_m = -1.0;      // < 0: not known yet
+  std::string note;                      // why there is no goal / path
+};
+
+class ExplorationPipeline {
+ public:
+  explicit ExplorationPipeline(const ExplorationPipelineConfig& config);
+  ExplorationOutput run(const ExplorationInput& in);
+
+  const mapping::Mapper& mapper() const { return mapper_; }
+  bool writeMap(const std::string& path_bt) const { return mapper_.writeBinary(path_bt); }
+
+ private:
+  bool planTo(const Eigen::Vector3d& p_W, const Eigen::Vector3d& goal_W, bool same_goal,
+              ExplorationOutput& out);
+
+  ExplorationPipelineConfig config_;
+  mapping::Mapper mapper_;
+  explorer::Explorer explorer_;
+  planner::DStarPlus goal_planner_;
+  planner::DStarPlus home_planner_;
+  bool has_goal_ = false;
+  Eigen::Vector3d goal_W_ = Eigen::Vector3d::Zero();
+  GoalKind goal_kind_ = GoalKind::None;
+  bool home_planned_ = false;
+  Eigen::Vector3d home_W_ = Eigen::Vector3d::Zero();
+  double home_path_length_m_ = -1.0;
+  std::uint64_t scans_ = 0;
+  std::vector<octomap::OcTreeKey> changed_;
+};
+
+}  // namespace mcq::autonomy

@@ -1,0 +1,266 @@
+#include "autonomy/flight_stack.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "mission/energy.hpp"
+
+namespace mcq::autonomy {
+
+using mission::Phase;
+
+namespace {
+double yawOf(const Eigen::Quaterniond& q) {
+  return std::atan2(2.0 * (q.w() * q.z() + q.x() * q.y()), 1.0 - 2.0 * (q.y() * q.y() + q.z() * q.z()));
+}
+bool following(Phase p) { return p == Phase::Explore || p == Phase::Reposition || p == Phase::Homing; }
+bool holds(Phase p) { return p == Phase::Paused || p == Phase::Failsafe; }
+bool descends(Phase p) { return p == Phase::Landing || p == Phase::Aborted; }
+}  // namespace
+
+FlightStack::FlightStack(const FlightStackConfig& config)
+    : config_(config),
+      supervisor_(config.supervisor),
+      controller_(config.controller),
+      apf_(config.apf),
+      follower_(config.follower) {}
+
+mission::PlanDecision FlightStack::offerPlan(const mission::MissionPlan& plan, double t_s) {
+  auto d = supervisor_.offerPlan(plan, t_s);
+  if (d.accepted) controller_.setMaxSpeed(plan.max_speed_m_s);
+  return d;
+}
+
+mission::CommandDecision FlightStack::command(mission::CommandKind kind, double t_s) {
+  return supervisor_.command(kind, t_s);
+}
+
+void FlightStack::onBattery(const BatteryReading& battery) { battery_ = battery; }
+
+void FlightStack::onScan(double t_s, const std::vector<Eigen::Vector3f>& points_W,
+                         const Eigen::Vector3d& origin_W) {
+  last_scan_t_s_ = t_s;
+  // The APF only needs the points near the vehicle: crop once per scan (10 Hz)
+  // instead of walking 28,800 points at the control rate.
+  apf_points_W_.clear();
+  const float r2 = static_cast<float>(config_.apf_crop_m * config_.apf_crop_m);
+  const Eigen::Vector3f o = origin_W.cast<float>();
+  for (const auto& p : points_W)
+    if ((p - o).squaredNorm() <= r2) apf_points_W_.push_back(p);
+}
+
+void FlightStack::fillExplorationRequest(ExplorationInput& in) {
+  const Phase ph = supervisor_.phase();
+  in.explore = ph == Phase::Explore || ph == Phase::Reposition;
+  in.plan_home = ph == Phase::Homing;
+  // Fly home at take-off height; the landing happens below it.
+  in.home_W = supervisor_.home_W() + Eigen::Vector3d(0, 0, supervisor_.hasPlan() ? supervisor_.plan().takeoff_height_m : 0.0);
+  in.p_W = last_est_.p_W;
+  // Direction of travel (paper Eq. 2): the normalised displacement since the
+  // last scan; at (near) hover, the heading.
+  const Eigen::Vector3d d = last_est_.p_W - p_prev_scan_W_;
+  if (d.norm() > config_.explore_speed_floor_m_s * 0.1) {
+    v_fwd_W_ = d.normalized();
+  } else {
+    const double yaw = yawOf(last_est_.q_WB);
+    v_fwd_W_ = Eigen::Vector3d(std::cos(yaw), std::sin(yaw), 0.0);
+  }
+  p_prev_scan_W_ = last_est_.p_W;
+  in.v_fwd_W = v_fwd_W_;
+}
+
+void FlightStack::applyExploration(const ExplorationOutput& out) {
+  const bool was_reposition = has_exploration_ && last_exploration_.kind == GoalKind::Reposition;
+  last_exploration_ = out;
+  has_exploration_ = true;
+  if (out.kind == GoalKind::None) {
+    if (!holding_) {
+      hold_W_ = last_est_.p_W;
+      holding_ = true;
+    }
+    follower_.clear();
+    following_ = GoalKind::None;
+    return;
+  }
+  if (!out.path_W.empty()) {
+    follower_.setPath(out.path_W, last_est_.p_W);
+    holding_ = false;
+    following_ = out.kind;
+  }
+  if (out.kind == GoalKind::Reposition && (out.new_goal || !was_reposition)) ++repositions_;
+}
+
+bool FlightStack::detectLanded(const VehicleEstimate& est) {
+  if (est.v_W.norm() < config_.landed_speed_m_s) {
+    if (slow_since_t_s_ < 0) slow_since_t_s_ = est.t_s;
+    return est.t_s - slow_since_t_s_ >= config_.landed_confirm_s;
+  }
+  slow_since_t_s_ = -1.0;
+  return false;
+}
+
+Eigen::Vector3d FlightStack::referenceFor(const VehicleEstimate& est, double dt_s, double& yaw_ref) {
+  const Phase ph = supervisor_.phase();
+  const double yaw = yawOf(est.q_WB);
+  yaw_ref = yaw_hold_;
+  if (ph == Phase::TakeOff) {
+    yaw_ref = start_yaw_;
+    return start_W_ + Eigen::Vector3d(0, 0, supervisor_.plan().takeoff_height_m);
+  }
+  if (descends(ph)) {
+    return Eigen::Vector3d(hold_W_.x(), hold_W_.y(), est.p_W.z() - config_.landing_descent_m);
+  }
+  Eigen::Vector3d target = hold_W_;
+  if (following(ph) && follower_.hasPath() && !holding_) {
+    target = follower_.carrot(est.p_W);
+    const Eigen::Vector3d dir = follower_.direction();
+    // Heading along the path when it is clearly horizontal; otherwise keep
+    // the yaw: on a coaxial vehicle every yaw manoeuvre costs energy.
+    if (dir.head<2>().norm() > 0.5) yaw_hold_ = std::atan2(dir.y(), dir.x());
+    yaw_ref = yaw_hold_;
+  } else if (holds(ph) || following(ph)) {
+    yaw_ref = yaw_hold_;
+  } else {
+    yaw_ref = yaw;
+  }
+  apf_rel_.resize(apf_points_W_.size());
+  const Eigen::Vector3f p = est.p_W.cast<float>();
+  for (std::size_t i = 0; i < apf_points_W_.size(); ++i) apf_rel_[i] = apf_points_W_[i] - p;
+  return apf_.update(est.p_W, target, apf_rel_, dt_s).p_ref_W;
+}
+
+void FlightStack::updateStatistics(const VehicleEstimate& est, double dt_s) {
+  const Phase ph = supervisor_.phase();
+  if ((ph == Phase::Explore || ph == Phase::Reposition) && dt_s > 0) {
+    const bool frontiers_remain = has_exploration_ && (last_exploration_.frontiers_direct +
+                                                       last_exploration_.frontiers_indirect) > 0;
+    if (frontiers_remain) {
+      explore_time_s_ += dt_s;
+      if (est.v_W.norm() < config_.near_hover_speed_m_s) near_hover_time_s_ += dt_s;
+    }
+  }
+  // Acceleration from the velocity at 10 Hz (per-step differences of a noisy
+  // estimate would be noise).
+  if (accel_t_s_ < 0) {
+    accel_t_s_ = est.t_s;
+    prev_v_W_ = est.v_W;
+  } else if (est.t_s - accel_t_s_ >= 0.1) {
+    accel_m_s2_ = (est.v_W - prev_v_W_).norm() / (est.t_s - accel_t_s_);
+    prev_v_W_ = est.v_W;
+    accel_t_s_ = est.t_s;
+  }
+  if (mission::isAirborne(ph) && battery_.power_W > 0) {
+    // Low-passed electrical power (tau 10 s): prices the way home.
+    const double a = std::min(1.0, dt_s / 10.0);
+    hover_power_W_ = hover_power_W_ <= 0 ? battery_.power_W : hover_power_W_ + a * (battery_.power_W - hover_power_W_);
+  }
+}
+
+std::array<double, 8> FlightStack::step(const VehicleEstimate& est) {
+  const double dt_s = prev_step_t_s_ < 0 ? 0.005 : std::max(0.0, est.t_s - prev_step_t_s_);
+  prev_step_t_s_ = est.t_s;
+  last_est_ = est;
+  has_estimate_ = true;
+  updateStatistics(est, dt_s);
+
+  const Phase before = supervisor_.phase();
+  mission::SupervisorInput in;
+  in.t_s = est.t_s;
+  in.p_W = est.p_W;
+  const double h = supervisor_.hasPlan() ? supervisor_.plan().takeoff_height_m : 0.0;
+  in.takeoff_height_reached = started_ && est.p_W.z() >= start_W_.z() + h - config_.takeoff_tolerance_m;
+  in.landed = landed_;
+  in.no_reachable_frontier = has_exploration_ && last_exploration_.no_reachable_frontier;
+  in.reposition_active = following_ == GoalKind::Reposition;
+  const double capacity = battery_.capacity_J > 0 ? battery_.capacity_J : config_.supervisor.battery_capacity_J;
+  in.energy_remaining_J = capacity - battery_.energy_used_J;
+  const double home_len = has_exploration_ && last_exploration_.home_path_length_m >= 0
+                              ? last_exploration_.home_path_length_m
+                              : 1.5 * (est.p_W - supervisor_.home_W()).norm();
+  in.energy_to_home_J = mission::energyToHome_J(home_len, std::max(hover_power_W_, battery_.power_W), config_.energy);
+  in.power_W = battery_.power_W;
+  in.estimate_ok = true;
+  in.scans_ok = !mission::isAirborne(before) || (last_scan_t_s_ >= 0 && est.t_s - last_scan_t_s_ < config_.scan_timeout_s);
+  supervisor_.update(in);
+  last_energy_to_home_J_ = in.energy_to_home_J;
+
+  const Phase ph = supervisor_.phase();
+  if (ph != prev_phase_) {
+    hold_W_ = est.p_W;
+    yaw_hold_ = yawOf(est.q_WB);
+    slow_since_t_s_ = -1.0;
+    if (ph == Phase::TakeOff) {
+      start_W_ = est.p_W;
+      start_yaw_ = yaw_hold_;
+      started_ = true;
+      landed_ = false;
+      controller_.reset();
+      apf_.reset();
+    }
+    if (ph == Phase::Homing) follower_.clear();  // the next plan is the way home
+    prev_phase_ = ph;
+  }
+  if (mission::isAirborne(ph)) airborne_seen_ = true;
+
+  if (descends(ph) && !landed_ && detectLanded(est)) landed_ = true;
+  if (ph == Phase::Idle || ph == Phase::Landed || (descends(ph) && landed_)) {
+    controller_.reset();
+    std::array<double, 8> off{};
+    return off;
+  }
+
+  double yaw_ref = 0.0;
+  control::FlightController::Input ci;
+  ci.t_s = est.t_s;
+  ci.p_W = est.p_W;
+  ci.v_W = est.v_W;
+  ci.q_WB = est.q_WB;
+  ci.w_B = est.w_B;
+  ci.p_ref_W = referenceFor(est, dt_s, yaw_ref);
+  ci.v_ref_W.setZero();
+  ci.yaw_ref_rad = yaw_ref;
+  return controller_.update(ci);
+}
+
+bool FlightStack::missionEnded() const {
+  const Phase ph = supervisor_.phase();
+  return started_ && airborne_seen_ && landed_ && (ph == Phase::Landed || ph == Phase::Aborted);
+}
+
+FlightStatus FlightStack::status() const {
+  FlightStatus s;
+  s.t_s = last_est_.t_s;
+  s.phase = supervisor_.phase();
+  s.mission_time_s = supervisor_.missionTime_s();
+  if (supervisor_.hasPlan()) {
+    s.time_budget_s = supervisor_.plan().time_budget_s;
+    s.plan_id = supervisor_.plan().plan_id;
+    s.plan_version = supervisor_.plan().version;
+  }
+  s.estimate = last_est_;
+  s.yaw_rad = yawOf(last_est_.q_WB);
+  const Eigen::Vector3d heading(std::cos(s.yaw_rad), std::sin(s.yaw_rad), 0.0);
+  s.forward_speed_m_s = last_est_.v_W.dot(heading);
+  s.accel_m_s2 = accel_m_s2_;
+  s.yaw_rate_rad_s = (last_est_.q_WB * last_est_.w_B).z();
+  s.battery = battery_;
+  s.energy_to_home_J = last_energy_to_home_J_;
+  s.explored_volume_m3 = has_exploration_ ? last_exploration_.explored_volume_m3 : 0.0;
+  s.distance_from_base_m = (last_est_.p_W - supervisor_.home_W()).norm();
+  s.goal_valid = has_exploration_ && last_exploration_.kind != GoalKind::None;
+  if (s.goal_valid) {
+    s.goal_W = last_exploration_.goal_W;
+    s.goal_kind = last_exploration_.kind;
+  }
+  if (has_exploration_) {
+    s.frontiers_direct = last_exploration_.frontiers_direct;
+    s.frontiers_indirect = last_exploration_.frontiers_indirect;
+  }
+  s.repositions = repositions_;
+  s.rejected_samples = rejected_samples_;
+  s.near_hover_frac = explore_time_s_ > 0 ? near_hover_time_s_ / explore_time_s_ : 0.0;
+  s.reason = supervisor_.lastReason();
+  return s;
+}
+
+}  // namespace mcq::autonomy

@@ -1,0 +1,164 @@
+#pragma once
+// The onboard flight stack as one plain C++ object: mission supervisor,
+// path following, reactive avoidance (APF), NMPC control chain, failsafes and
+// mission statistics. The flight process (flight/app) feeds it samples and
+// time, runs the ExplorationPipeline on a worker thread when it asks for it,
+// and sends the rotor speeds step() returns. Nothing here reads a clock.
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "autonomy/exploration_pipeline.hpp"
+#include "autonomy/path_follower.hpp"
+#include "control/flight_controller.hpp"
+#include "control/potential_field.hpp"
+#include "mission/supervisor.hpp"
+
+namespace mcq::autonomy {
+
+struct FlightStackConfig {
+  control::FlightControllerConfig controller = control::makeFlightControllerConfig({});
+  control::PotentialFieldConfig apf;
+  PathFollowerConfig follower;
+  mission::SupervisorConfig supervisor;
+  mission::EnergyModelConfig energy;
+  double state_timeout_s = 0.25;     // no estimate this long: estimate lost
+  double scan_timeout_s = 0.6;       // no scan this long: scans lost
+  double takeoff_tolerance_m = 0.3;  // take-off height reached within this
+  double landing_descent_m = 0.5;    // landing reference this far below the vehicle
+  double landed_speed_m_s = 0.08;    // below this while descending ...
+  double landed_confirm_s = 1.0;     // ... for this long: landed
+  double near_hover_speed_m_s = 0.15;  // "near hover" for the plan-while-flying statistic
+  double apf_crop_m = 4.0;           // scan points kept for the APF (around the sensor)
+  double explore_speed_floor_m_s = 0.2;  // direction of travel needs this much speed
+};
+
+struct VehicleEstimate {
+  double t_s = 0.0;
+  Eigen::Vector3d p_W = Eigen::Vector3d::Zero();
+  Eigen::Vector3d v_W = Eigen::Vector3d::Zero();
+  Eigen::Quaterniond q_WB = Eigen::Quaterniond::Identity();
+  Eigen::Vector3d w_B = Eigen::Vector3d::Zero();
+};
+
+struct BatteryReading {
+  double t_s = 0.0;
+  double soc = 1.0;
+  double energy_used_J = 0.0;
+  double capacity_J = 0.0;
+  double power_W = 0.0;
+};
+
+// What the status topic and the mission log carry.
+struct FlightStatus {
+  double t_s = 0.0;
+  mission::Phase phase = mission::Phase::Idle;
+  double mission_time_s = 0.0;
+  double time_budget_s = 0.0;
+  std::string plan_id;
+  std::uint32_t plan_version = 0;
+  VehicleEstimate estimate;
+  double yaw_rad = 0.0;
+  double forward_speed_m_s = 0.0;
+  double accel_m_s2 = 0.0;
+  double yaw_rate_rad_s = 0.0;
+  BatteryReading battery;
+  double energy_to_home_J = 0.0;
+  double explored_volume_m3 = 0.0;
+  double distance_from_base_m = 0.0;
+  bool goal_valid = false;
+  Eigen::Vector3d goal_W = Eigen::Vector3d::Zero();
+  GoalKind goal_kind = GoalKind::None;
+  std::size_t frontiers_direct = 0;
+  std::size_t frontiers_indirect = 0;
+  std::uint64_t repositions = 0;
+  std::uint64_t rejected_samples = 0;
+  double near_hover_frac = 0.0;
+  std::string reason;
+};
+
+class FlightStack {
+ public:
+  explicit FlightStack(const FlightStackConfig& config = {});
+
+  // From the ground.
+  mission::PlanDecision offerPlan(const mission::MissionPlan& plan, double t_s);
+  mission::CommandDecision command(mission::CommandKind kind, double t_s);
+
+  // Sensor inputs (already validated by the process layer).
+  void onBattery(const BatteryReading& battery);
+  // A scan in the world frame; keeps the points near the sensor for the APF.
+  void onScan(double t_s, const std::vector<Eigen::Vector3f>& points_W, const Eigen::Vector3d& origin_W);
+  // The process layer counts samples it refused.
+  void countRejectedSample() { ++rejected_samples_; }
+
+  // What the next exploration job should do (mode, home), and its result.
+  void fillExplorationRequest(ExplorationInput& in);
+  void applyExploration(const ExplorationOutput& out);
+
+  // The 200 Hz step: rotor speeds for the vehicle state at est.t_s.
+  std::array<double, 8> step(const VehicleEstimate& est);
+
+  FlightStatus status() const;
+  mission::Phase phase() const { return supervisor_.phase(); }
+  const mission::MissionSupervisor& supervisor() const { return supervisor_; }
+  std::vector<mission::Transition> takeTransitions() { return supervisor_.takeTransitions(); }
+  const control::FlightController& controller() const { return controller_; }
+  // True once a mission has been flown and the vehicle is down again.
+  bool missionEnded() const;
+
+ private:
+  Eigen::Vector3d referenceFor(const VehicleEstimate& est, double dt_s, double& yaw_ref);
+  void updateStatistics(const VehicleEstimate& est, double dt_s);
+  bool detectLanded(const VehicleEstimate& est);
+
+  FlightStackConfig config_;
+  mission::MissionSupervisor supervisor_;
+  control::FlightController controller_;
+  control::PotentialField apf_;
+  PathFollower follower_;
+
+  bool has_estimate_ = false;
+  VehicleEstimate last_est_;
+  double last_scan_t_s_ = -1.0;
+  BatteryReading battery_;
+  std::vector<Eigen::Vector3f> apf_points_W_;   // near the sensor, world frame
+  std::vector<Eigen::Vector3f> apf_rel_;        // scratch: relative to the vehicle
+
+  Eigen::Vector3d start_W_ = Eigen::Vector3d::Zero();
+  double start_yaw_ = 0.0;
+  bool started_ = false;       // a mission has begun (left Idle)
+  bool airborne_seen_ = false;
+  Eigen::Vector3d hold_W_ = Eigen::Vector3d::Zero();
+  bool holding_ = false;
+  double yaw_hold_ = 0.0;
+  double slow_since_t_s_ = -1.0;
+  bool landed_ = true;
+
+  ExplorationOutput last_exploration_;
+  bool has_exploration_ = false;
+  std::uint64_t repositions_ = 0;
+  GoalKind following_ = GoalKind::None;
+  Eigen::Vector3d p_prev_scan_W_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d v_fwd_W_ = Eigen::Vector3d::UnitX();
+  double hover_power_W_ = 0.0;
+  mission::Phase prev_phase_ = mission::Phase::Idle;
+  double accel_t_s_ = -1.0;
+  double last_energy_to_home_J_ = 0.0;
+
+  // statistics
+  std::uint64_t rejected_samples_ = 0;
+  double explore_time_s_ = 0.0;
+  double near_hover_time_s_ = 0.0;
+  Eigen::Vector3d prev_v_W_ = Eigen::Vector3d::Zero();
+  double accel_m_s2_ = 0.0;
+  double prev_step_t_s_ = -1.0;
+};
+
+}  // namespace mcq::autonomy

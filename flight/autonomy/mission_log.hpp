@@ -1,0 +1,33 @@
+#pragma once
+// The flight stack's own mission record, written as it flies (not only at the
+// end): flight_log.csv (trajectory, explored volume, distance from base,
+// forward velocity, acceleration, yaw rate, energy; 10 Hz), events.csv, and
+// summary.txt at the end. Each row is flushed, so a crash loses nothing
+// already written. The map (.bt) is written by the process next to these.
+
+#include <fstream>
+#include <string>
+
+#include "autonomy/flight_stack.hpp"
+
+namespace mcq::autonomy {
+
+class MissionLog {
+ public:
+  // Creates the folder and the files; throws std::runtime_error naming the path.
+  explicit MissionLog(const std::string& dir);
+  void record(const FlightStatus& s);
+  void event(double t_s, const std::string& code, const std::string& text);
+  void summary(const FlightStatus& s, const std::string& extra);
+  const std::string& dir() const { return dir_; }
+
+ private:
+  std::string dir_;
+  std::ofstream log_;
+  std::ofstream events_;
+};
+
+// CSV quoting of a text field.
+std::string csvQuote(const std::string& text);
+
+}  // namespace mcq::autonomy
