@@ -16,13 +16,19 @@ struct NmpcConfig {
   NmpcModelConfig model;
   NmpcWeights weights;
   NmpcBounds bounds;
-  PanocConfig panoc;                    // inner solver (its now_s is set from now_s below)
-  double initial_penalty = 100.0;       // c_0 of the augmented Lagrangian
-  double penalty_factor = 5.0;          // c <- factor * c when infeasibility stalls
+  // Inner solver (its now_s is set from now_s below). Tolerance 1e-3 on the gradient-like
+  // residual: u_0 then agrees with a 1e-6 solve to ~1e-4 (docs/control.md).
+  PanocConfig panoc = [] {
+    PanocConfig p;
+    p.tolerance = 1e-3;
+    return p;
+  }();
+  double initial_penalty = 1000.0;      // c_0 of the augmented Lagrangian
+  double penalty_factor = 10.0;         // c <- factor * c when infeasibility stalls
   double sufficient_decrease = 0.1;     // ... i.e. did not shrink by this ratio
   int max_outer_iterations = 8;
-  double constraint_tolerance_rad = 1e-4;  // accepted rate-constraint violation
-  int max_inner_iterations_total = 2000;   // iteration cap over all outer iterations
+  double constraint_tolerance_rad = 1e-3;  // accepted rate-constraint violation (u_0 is clamped)
+  int max_inner_iterations_total = 1000;   // iteration cap over all outer iterations
   // Optional time cap: the process layer supplies the clock; the library never reads one.
   std::function<double()> now_s;
   double max_solve_time_s = 0.0;        // <= 0: no time cap

@@ -17,8 +17,11 @@ void YawReference::reset(double yaw_rad) { sp_ = YawSetpoint{wrapAngle(yaw_rad),
 YawSetpoint YawReference::update(double target_yaw_rad, double dt_s) {
   if (!(dt_s > 0.0)) return sp_;
   const double err = wrapAngle(target_yaw_rad - sp_.yaw_rad);
-  // Rate that would stop exactly at the target under max deceleration, capped.
-  const double stop_rate = std::sqrt(2.0 * config_.max_accel_rad_s2 * std::abs(err));
+  // Largest rate from which the discrete (dt_s-step) deceleration at max_accel stops at
+  // the target: v = a dt (sqrt(1/4 + 2|e|/(a dt^2)) - 1/2); no overshoot, no reversal.
+  const double adt = config_.max_accel_rad_s2 * dt_s;
+  const double stop_rate =
+      adt * (std::sqrt(0.25 + 2.0 * std::abs(err) / (adt * dt_s)) - 0.5);
   double want = std::copysign(std::min({config_.max_rate_rad_s, stop_rate,
                                         std::abs(err) / dt_s}), err);
   const double dr = config_.max_accel_rad_s2 * dt_s;

@@ -4,3 +4,7 @@ target_link_libraries(mcq_control_ipopt_reference PUBLIC mcq_control PkgConfig::
 target_include_directories(mcq_control_ipopt_reference PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
 mcq_test(test_control_panoc SOURCES test_panoc.cpp LIBS mcq_control LABELS control)
+mcq_test(test_control_nmpc SOURCES test_nmpc.cpp LIBS mcq_control_ipopt_reference LABELS control)
+mcq_test(test_control_mixer SOURCES test_mixer.cpp LIBS mcq_control LABELS control)
+mcq_test(test_control_potential_field SOURCES test_potential_field.cpp LIBS mcq_control LABELS control)
+mcq_test(test_control_attitude SOURCES test_attitude.cpp LIBS mcq_control LABELS control)

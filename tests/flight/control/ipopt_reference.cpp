@@ -1,6 +1,7 @@
 #include "ipopt_reference.hpp"
 
 #include <IpIpoptApplication.hpp>
+#include <IpSolveStatistics.hpp>
 #include <IpTNLP.hpp>
 
 #include <cmath>
@@ -8,7 +9,7 @@
 #include <utility>
 #include <vector>
 
-namespace mcq::control::testing {
+namespace mcq::control::reference {
 namespace {
 
 using Ipopt::Index;
@@ -340,8 +341,8 @@ IpoptResult solveWithIpopt(const NmpcProblem& problem, const Eigen::VectorXd& z_
   const Ipopt::ApplicationReturnStatus st = app->OptimizeTNLP(nlp);
   IpoptResult r = nlp->result;
   r.status = static_cast<int>(st);
-  r.iterations = app->Statistics() ? app->Statistics()->IterationCount() : -1;
+  r.iterations = Ipopt::IsValid(app->Statistics()) ? app->Statistics()->IterationCount() : -1;
   return r;
 }
 
-}  // namespace mcq::control::testing
+}  // namespace mcq::control::reference

@@ -8,7 +8,7 @@
 
 #include "control/nmpc_problem.hpp"
 
-namespace mcq::control::testing {
+namespace mcq::control::reference {
 
 struct IpoptResult {
   Eigen::VectorXd z;      // inputs [u_0 ... u_{N-1}]
@@ -23,4 +23,4 @@ struct IpoptResult {
 IpoptResult solveWithIpopt(const NmpcProblem& problem, const Eigen::VectorXd& z_init = {},
                            double tol = 1e-10);
 
-}  // namespace mcq::control::testing
+}  // namespace mcq::control::reference
