@@ -1,1 +1,14 @@
-# ground/report: component not written yet
+# ground/report: run recording (CSV), the `mcq_ground watch` status line and
+# the mission report (make_report.py, matplotlib). See docs/ground.md.
+mcq_library(mcq_ground_report
+  SOURCES
+    csv_recorder.cpp
+    run_files.cpp
+    status_line.cpp
+    report.cpp
+  PUBLIC_LIBS mcq_ground_plan)
+# Default location of the drawing script: next to this file in the source tree,
+# and a copy in the build tree's share/mcq for installed-style runs.
+configure_file(make_report.py ${PROJECT_BINARY_DIR}/share/mcq/make_report.py COPYONLY)
+target_compile_definitions(mcq_ground_report PRIVATE
+  MCQ_REPORT_SCRIPT_DEFAULT="${CMAKE_CURRENT_SOURCE_DIR}/make_report.py")

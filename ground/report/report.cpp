@@ -1,0 +1,155 @@
+#include "report/report.hpp"
+
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <vector>
+
+#include "report/run_files.hpp"
+
+#ifndef MCQ_REPORT_SCRIPT_DEFAULT
+#define MCQ_REPORT_SCRIPT_DEFAULT "make_report.py"
+#endif
+
+extern char** environ;
+
+namespace mcq::ground {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// Runs argv with stdout+stderr into log_path (or /dev/null); returns the exit
+// code, 127 if it could not be started, 128+signal if killed.
+int run(const std::vector<std::string>& args, const std::string& log_path) {
+  std::vector<char*> argv;
+  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_addopen(&fa, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
+  posix_spawn_file_actions_addopen(&fa, STDOUT_FILENO, log_path.c_str(),
+                                   O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_adddup2(&fa, STDOUT_FILENO, STDERR_FILENO);
+  pid_t pid = 0;
+  const int rc = posix_spawn(&pid, argv[0], &fa, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&fa);
+  if (rc != 0) return 127;
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0) {
+    if (errno != EINTR) return 127;
+  }
+  if (WIFEXITED(status)) return WEXITSTATUS(status);
+  if (WIFSIGNALED(status)) return 128 + WTERMSIG(status);
+  return 127;
+}
+
+std::string lastLine(const std::string& path) {
+  std::ifstream f(path);
+  std::string line, last;
+  while (std::getline(f, line))
+    if (line.find_first_not_of(" \t\r") != std::string::npos) last = line;
+  return last;
+}
+
+// Header and at least one data row.
+bool checkTelemetry(const fs::path& csv, std::string& error) {
+  std::error_code ec;
+  if (!fs::is_regular_file(csv, ec)) {
+    error = "no " + std::string(kTelemetryCsv) + " in the run directory (" + csv.string() + ")";
+    return false;
+  }
+  std::ifstream f(csv);
+  std::string header, row;
+  if (!std::getline(f, header) || header.empty()) {
+    error = csv.string() + " is empty (no header)";
+    return false;
+  }
+  if (header.rfind("t_s", 0) != 0) {
+    error = csv.string() + ": first column must be t_s, header is '" + header.substr(0, 60) + "'";
+    return false;
+  }
+  while (std::getline(f, row))
+    if (row.find_first_not_of(" \t\r") != std::string::npos) return true;
+  error = csv.string() + " has a header but no rows (nothing was recorded)";
+  return false;
+}
+
+}  // namespace
+
+std::string reportScriptPath(const ReportConfig& c) {
+  if (!c.script.empty()) return c.script;
+  if (const char* env = std::getenv("MCQ_REPORT_SCRIPT"); env != nullptr && *env != '\0')
+    return env;
+  return MCQ_REPORT_SCRIPT_DEFAULT;
+}
+
+bool reportToolsAvailable(const ReportConfig& c, std::string& why) {
+  if (::access(c.python.c_str(), X_OK) != 0) {
+    why = "python interpreter '" + c.python + "' not found or not executable";
+    return false;
+  }
+  const std::string script = reportScriptPath(c);
+  if (::access(script.c_str(), R_OK) != 0) {
+    why = "report script '" + script + "' not found";
+    return false;
+  }
+  if (run({c.python, "-c", "import matplotlib"}, "/dev/null") != 0) {
+    why = "matplotlib is not importable by " + c.python + " (install python3-matplotlib)";
+    return false;
+  }
+  return true;
+}
+
+int buildReport(const std::string& run_dir, std::string& out_path, std::string& error) {
+  return buildReport(run_dir, ReportConfig{}, out_path, error);
+}
+
+int buildReport(const std::string& run_dir, const ReportConfig& c, std::string& out_path,
+                std::string& error) {
+  out_path.clear();
+  error.clear();
+  std::error_code ec;
+  const fs::path dir(run_dir);
+  if (run_dir.empty() || !fs::is_directory(dir, ec)) {
+    error = "run directory '" + run_dir + "' does not exist";
+    return kReportBadInput;
+  }
+  if (!checkTelemetry(dir / kTelemetryCsv, error)) return kReportBadInput;
+  std::string why;
+  if (::access(c.python.c_str(), X_OK) != 0) {
+    error = "cannot make the report: python interpreter '" + c.python + "' not found";
+    return kReportNoTools;
+  }
+  const std::string script = reportScriptPath(c);
+  if (::access(script.c_str(), R_OK) != 0) {
+    error = "cannot make the report: script '" + script + "' not found";
+    return kReportNoTools;
+  }
+  const std::string out = (dir / kReportHtml).string();
+  const std::string log = (dir / "report.log").string();
+  std::vector<std::string> args{c.python, script, run_dir, "--out", out};
+  if (!c.title.empty()) {
+    args.push_back("--title");
+    args.push_back(c.title);
+  }
+  const int rc = run(args, log);
+  if (rc == 0 && fs::is_regular_file(out, ec)) {
+    out_path = out;
+    return kReportOk;
+  }
+  std::string msg = lastLine(log);
+  if (rc == 127) msg = "cannot start " + c.python;
+  if (msg.empty()) msg = "make_report.py exited with code " + std::to_string(rc);
+  error = msg + " (full output: " + log + ")";
+  // The script exits 4 when matplotlib is missing (see make_report.py).
+  return rc == 4 || rc == 127 ? kReportNoTools : kReportScriptFailed;
+}
+
+}  // namespace mcq::ground
