@@ -1,0 +1,57 @@
+#pragma once
+// An octomap::OcTree that can apply one scan's worth of updates in a single
+// depth-first descent. Behaviourally it is a plain OcTree (same type name in .bt
+// files, same node type); it only adds applySortedUpdates().
+#include <cstdint>
+#include <vector>
+
+#include <octomap/OcTree.h>
+
+#include "mapping/flat_key_set.hpp"
+
+namespace mcq::mapping {
+
+/// One leaf update is a 64-bit code: the key's Morton code (mapping/key_utils.hpp)
+/// in bits 0..47, and kOccupiedBit set for a hit (clear for a miss).
+constexpr std::uint64_t kOccupiedBit = 1ull << 63;
+constexpr std::uint64_t kMortonMask = (1ull << 48) - 1;
+
+/// A cell whose state changed: newly known (was unknown) or occupancy flipped.
+struct ChangedCell {
+  octomap::OcTreeKey key;
+  bool newly_known;
+};
+
+class MapTree : public octomap::OcTree {
+ public:
+  explicit MapTree(double resolution_m) : octomap::OcTree(resolution_m) {}
+
+  struct BatchStats {
+    std::size_t leaves_created = 0;  ///< new max-depth leaves (newly known cells)
+    std::size_t leaves_updated = 0;  ///< leaves whose log-odds were touched
+  };
+
+  /// Applies each update once (codes sorted by Morton code, keys unique). The result
+  /// equals calling updateNode(key, occupied, false) for each update in turn
+  /// (pruning, inner-node occupancy, clamping and change detection included), but the
+  /// shared upper levels of the tree are visited once instead of once per key.
+  BatchStats applySortedUpdates(const std::vector<std::uint64_t>& codes);
+
+  /// Cells changed by applySortedUpdates since clearChangeLog(), each listed once.
+  /// Cheaper than OctoMap's own change map (a node-based hash map), which is kept
+  /// in addition only while enableChangeDetection(true).
+  const std::vector<ChangedCell>& changeLog() const { return change_log_; }
+  void clearChangeLog();
+
+ private:
+  void applyRecurs(octomap::OcTreeNode* node, bool just_created, unsigned depth,
+                   const std::uint64_t* begin, const std::uint64_t* end, BatchStats& stats);
+  void updateLeaf(octomap::OcTreeNode* leaf, bool just_created, std::uint64_t code,
+                  BatchStats& stats);
+  std::vector<ChangedCell> change_log_;
+  FlatKeySet flipped_;  // cells already in change_log_ because they flipped
+  bool wouldChange(const octomap::OcTreeNode* node, const std::uint64_t* begin,
+                   const std::uint64_t* end) const;
+};
+
+}  // namespace mcq::mapping

@@ -1,0 +1,121 @@
+#pragma once
+// Occupancy mapping of lidar scans into an OctoMap OcTree, fast enough for a
+// VLP-16 scan every 100 ms (see docs/mapping.md for the method and the figures).
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <octomap/OcTree.h>
+
+#include "mapping/dense_cell_set.hpp"
+#include "mapping/flat_key_set.hpp"
+#include "mapping/map_tree.hpp"
+#include "mapping/ray_tracer.hpp"
+
+namespace mcq::mapping {
+
+/// Thrown for an invalid Mapper::Config; what() names the field.
+class ConfigError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct MapperConfig {
+  double resolution_m = 0.2;
+  /// Sensor range R: longer rays are truncated here and only clear free space.
+  double max_range_m = 30.0;
+  double prob_hit = 0.7;
+  double prob_miss = 0.4;
+  double clamping_min = 0.1192;
+  double clamping_max = 0.971;
+  /// PCL voxel-grid leaf size applied to the end points first; 0 disables it.
+  /// End points are always de-duplicated by map voxel, which is exact at the map
+  /// resolution; a coarser filter trades map detail for speed.
+  double voxel_filter_size_m = 0.0;
+  /// A ray (walked from its end back to the sensor) stops after this many
+  /// consecutive cells already cleared by this scan's earlier rays; 0 walks every
+  /// ray to the sensor (exactly insertPointCloud's free cells for the binned rays).
+  int ray_stop_after_seen = 0;
+  /// Largest scan bounding box (in cells) cleared through a bitmap (1 bit a cell);
+  /// larger boxes use a hash set (slower, any size). 2^27 cells = 16 MB.
+  std::size_t max_bitmap_cells = std::size_t{1} << 27;
+  /// Also fill OctoMap's change map (enableChangeDetection); costs ~0.1 us per
+  /// changed cell (a node-based hash map), so it is off unless a user needs it.
+  bool octomap_change_map = false;
+  /// Points closer than this to the origin (the vehicle itself) are ignored.
+  double min_range_m = 0.0;
+
+  /// Throws ConfigError naming the first invalid field.
+  void validate() const;
+};
+
+struct InsertStats {
+  std::size_t points_in = 0;        ///< points given
+  std::size_t points_used = 0;      ///< after the optional voxel filter and range gate
+  std::size_t end_voxels = 0;       ///< unique occupied end voxels (hits within range)
+  std::size_t maxrange_rays = 0;    ///< unique truncated rays (free only)
+  std::size_t free_cells = 0;       ///< unique cells updated as free
+  std::size_t ray_cells_visited = 0;  ///< cells walked by the ray tracer
+  std::size_t cells_created = 0;    ///< newly known leaf cells
+  std::size_t changed_cells = 0;    ///< changed keys accumulated since the last reset
+};
+
+class Mapper {
+ public:
+  using Config = MapperConfig;
+
+  explicit Mapper(const Config& config = Config{});
+  ~Mapper();
+  Mapper(const Mapper&) = delete;
+  Mapper& operator=(const Mapper&) = delete;
+
+  /// Integrates one scan (points and origin in the world frame). Each cell is
+  /// updated once per scan: occupied for the voxels holding in-range end points,
+  /// free along one ray per unique end voxel (hits) or per unique truncated end
+  /// point (rays longer than max_range_m), occupied winning over free.
+  InsertStats insertScan(const std::vector<Eigen::Vector3f>& points_W,
+                         const Eigen::Vector3d& origin_W);
+
+  const octomap::OcTree& tree() const;
+  const Config& config() const { return config_; }
+
+  /// Cells that changed since the last resetChangeDetection(), each once:
+  /// newly known cells and cells whose occupancy flipped. This is what the
+  /// frontier detector examines instead of the whole map.
+  const std::vector<ChangedCell>& changedCells() const;
+  /// OctoMap's own change map (tree().changedKeysBegin()), filled only when
+  /// Config::octomap_change_map is set: value true = new cell, false = flipped.
+  const octomap::KeyBoolMap& changedKeys() const;
+  void resetChangeDetection();
+  /// Number of insertScan() calls so far.
+  std::uint64_t scanCount() const { return scan_count_; }
+
+  /// Explored volume: every known (free or occupied) cell, kept incrementally.
+  double knownVolume_m3() const;
+  std::size_t knownCellCount() const { return known_cells_; }
+
+  /// Writes the tree as an OctoMap binary (.bt) file; false on I/O failure.
+  bool writeBinary(const std::string& path) const;
+
+ private:
+  Config config_;
+  std::unique_ptr<MapTree> tree_;
+  std::size_t known_cells_ = 0;
+  std::uint64_t scan_count_ = 0;
+  // Scratch reused across scans so the steady state does not allocate.
+  FlatKeySet end_keys_;
+  FlatKeySet maxrange_keys_;
+  DenseCellSet free_keys_;
+  std::vector<Eigen::Vector3f> ray_ends_;
+  std::vector<Eigen::Vector3f> truncated_;
+  std::vector<Eigen::Vector3f> filtered_;
+  std::vector<std::uint64_t> codes_;
+  std::vector<std::uint64_t> sort_scratch_;
+  RayTracer tracer_;
+};
+
+}  // namespace mcq::mapping

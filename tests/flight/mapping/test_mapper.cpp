@@ -1,0 +1,256 @@
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <random>
+
+#include <octomap/OcTree.h>
+
+#include "mapping/key_utils.hpp"
+#include "mapping/map_tree.hpp"
+#include "mapping/mapper.hpp"
+#include "mapping/radix_sort.hpp"
+#include "mapping/ray_tracer.hpp"
+#include "synthetic_tube_scan.hpp"
+#include "tree_compare.hpp"
+
+namespace mcq::mapping {
+namespace {
+
+octomap::Pointcloud toOctomap(const std::vector<Eigen::Vector3f>& pts) {
+  octomap::Pointcloud pc;
+  for (const auto& p : pts) pc.push_back(p.x(), p.y(), p.z());
+  return pc;
+}
+
+octomap::point3d toPoint(const Eigen::Vector3d& p) {
+  return octomap::point3d(static_cast<float>(p.x()), static_cast<float>(p.y()),
+                          static_cast<float>(p.z()));
+}
+
+// Short tube and coarse azimuth keep the plain reference call quick.
+testing::TubeScanConfig smallScan() {
+  testing::TubeScanConfig c;
+  c.tube_half_length_m = 15.0;
+  c.azimuth_steps = 900;
+  return c;
+}
+
+TEST(Mapper, AgreesWithPlainInsertPointCloudOnTubeScan) {
+  Mapper::Config cfg;
+  cfg.max_range_m = 10.0;  // some rays truncated (free only), most hit the wall
+  Mapper mapper(cfg);
+  octomap::OcTree plain(cfg.resolution_m);
+  const Eigen::Vector3d origins[] = {{0.0, 0.0, 0.15}, {1.7, 0.3, -0.2}};
+  for (const auto& o : origins) {
+    const auto pts = testing::tubeScan(o, smallScan());
+    const InsertStats st = mapper.insertScan(pts, o);
+    EXPECT_EQ(st.points_in, pts.size());
+    EXPECT_GT(st.maxrange_rays, 0u);
+    EXPECT_LT(st.end_voxels, pts.size() / 2) << "binning should merge rays";
+    plain.insertPointCloud(toOctomap(pts), toPoint(o), cfg.max_range_m);
+  }
+  const auto agree = testing::compareTrees(mapper.tree(), plain);
+  EXPECT_GT(agree.known_either, 20000u);
+  RecordProperty("agreement", std::to_string(agree.fraction()));
+  EXPECT_GE(agree.fraction(), 0.99) << "differ " << agree.differ << " only fast "
+                                    << agree.only_a << " only plain " << agree.only_b;
+}
+
+TEST(Mapper, AgreesFromAnOffAxisOrigin) {
+  // ray_stop_after_seen = 0: every binned ray walks to the sensor.
+  Mapper::Config cfg;
+  cfg.max_range_m = 10.0;
+  cfg.ray_stop_after_seen = 0;
+  Mapper mapper(cfg);
+  octomap::OcTree plain(cfg.resolution_m);
+  const Eigen::Vector3d o(0.3, -0.4, 0.15);
+  const auto pts = testing::tubeScan(o, smallScan());
+  mapper.insertScan(pts, o);
+  plain.insertPointCloud(toOctomap(pts), toPoint(o), cfg.max_range_m);
+  EXPECT_GE(testing::compareTrees(mapper.tree(), plain).fraction(), 0.99);
+}
+
+TEST(RayTracer, SameCellsAsComputeRayKeys) {
+  octomap::OcTree tree(0.2);
+  RayTracer tracer(0.2, 32768u);
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> u(-12.0, 12.0);
+  octomap::KeyRay ray;
+  FlatKeySet mine;
+  std::size_t mismatched_rays = 0;
+  for (int i = 0; i < 500; ++i) {
+    const Eigen::Vector3d o(u(rng) * 0.1, u(rng) * 0.1, u(rng) * 0.1);
+    const Eigen::Vector3d e(u(rng), u(rng), u(rng));
+    ASSERT_TRUE(tree.computeRayKeys(toPoint(o), toPoint(e), ray));
+    mine.clear();
+    RayTraceStats st;
+    tracer.trace(o, e, 0, mine, st);
+    std::set<std::uint64_t> ref;
+    for (const auto& k : ray) ref.insert(packKey(k));
+    std::set<std::uint64_t> got(mine.keys().begin(), mine.keys().end());
+    // Float (octomap) and double (ours) may break exact corner ties differently.
+    if (ref != got) ++mismatched_rays;
+    EXPECT_NEAR(static_cast<double>(got.size()), static_cast<double>(ref.size()), 2.0);
+  }
+  EXPECT_LE(mismatched_rays, 10u);
+}
+
+TEST(Mapper, KnownVolumeCountsEveryKnownCell) {
+  Mapper mapper;
+  const Eigen::Vector3d o(0.0, 0.0, 0.0);
+  mapper.insertScan(testing::tubeScan(o, smallScan()), o);
+  std::uint64_t cells = 0;
+  const auto& t = mapper.tree();
+  for (auto it = t.begin_leafs(), end = t.end_leafs(); it != end; ++it)
+    cells += 1ull << (3u * (t.getTreeDepth() - it.getDepth()));
+  EXPECT_EQ(mapper.knownCellCount(), cells);
+  EXPECT_NEAR(mapper.knownVolume_m3(), static_cast<double>(cells) * 0.008, 1e-6);
+  // A tube of radius 5 m and 30 m length holds pi*5^2*30 = 2356 m^3 inside.
+  EXPECT_GT(mapper.knownVolume_m3(), 50.0);
+  EXPECT_LT(mapper.knownVolume_m3(), 2400.0);
+}
+
+TEST(Mapper, ChangeDetectionReportsNewCellsThenNothingForARepeatedScan) {
+  Mapper::Config cfg;
+  cfg.octomap_change_map = true;
+  Mapper mapper(cfg);
+  const Eigen::Vector3d o(0.0, 0.0, 0.0);
+  const auto pts = testing::tubeScan(o, smallScan());
+  const InsertStats first = mapper.insertScan(pts, o);
+  EXPECT_EQ(mapper.changedCells().size(), first.cells_created);
+  EXPECT_EQ(mapper.changedKeys().size(), first.cells_created);
+  for (const auto& c : mapper.changedCells()) {
+    EXPECT_TRUE(c.newly_known);
+    EXPECT_EQ(mapper.changedKeys().count(c.key), 1u);
+  }
+  mapper.resetChangeDetection();
+  EXPECT_TRUE(mapper.changedCells().empty());
+  EXPECT_TRUE(mapper.changedKeys().empty());
+  const InsertStats second = mapper.insertScan(pts, o);
+  EXPECT_EQ(second.cells_created, 0u);
+  EXPECT_EQ(mapper.changedCells().size(), 0u) << "same scan: no cell flips";
+  EXPECT_EQ(mapper.scanCount(), 2u);
+}
+
+TEST(Mapper, AFlippedCellIsReportedOnce) {
+  Mapper::Config cfg;
+  cfg.prob_hit = 0.9;
+  cfg.prob_miss = 0.05;  // one miss outweighs one hit: a single observation flips a cell
+  Mapper mapper(cfg);
+  const Eigen::Vector3d o(0.1, 0.1, 0.1);
+  mapper.insertScan({Eigen::Vector3f(2.1f, 0.1f, 0.1f)}, o);  // (2.1,.1,.1) occupied
+  mapper.resetChangeDetection();
+  mapper.insertScan({Eigen::Vector3f(4.1f, 0.1f, 0.1f)}, o);  // ray through it: free
+  const auto key = mapper.tree().coordToKey(2.1, 0.1, 0.1);
+  int listed = 0;
+  for (const auto& c : mapper.changedCells())
+    if (c.key == key) {
+      ++listed;
+      EXPECT_FALSE(c.newly_known);
+    }
+  EXPECT_EQ(listed, 1);
+  EXPECT_FALSE(mapper.tree().isNodeOccupied(mapper.tree().search(key)));
+  mapper.insertScan({Eigen::Vector3f(2.1f, 0.1f, 0.1f)}, o);  // flips back: still once
+  listed = 0;
+  for (const auto& c : mapper.changedCells()) listed += (c.key == key);
+  EXPECT_EQ(listed, 1);
+}
+
+TEST(Mapper, MaxRangeRaysClearFreeSpaceButMarkNothingOccupied) {
+  Mapper::Config cfg;
+  cfg.max_range_m = 5.0;
+  Mapper mapper(cfg);
+  const Eigen::Vector3d o(0.1, 0.1, 0.1);
+  // One point 20 m ahead: the ray is cut at 5 m.
+  mapper.insertScan({Eigen::Vector3f(20.1f, 0.1f, 0.1f)}, o);
+  const auto& t = mapper.tree();
+  const octomap::OcTreeNode* n = t.search(2.5, 0.1, 0.1);
+  ASSERT_NE(n, nullptr);
+  EXPECT_FALSE(t.isNodeOccupied(n));
+  EXPECT_EQ(t.search(6.0, 0.1, 0.1), nullptr);
+  EXPECT_EQ(t.search(20.1, 0.1, 0.1), nullptr);
+  // And a hit within range is occupied.
+  mapper.insertScan({Eigen::Vector3f(0.1f, 3.1f, 0.1f)}, o);
+  const octomap::OcTreeNode* hit = t.search(0.1, 3.1, 0.1);
+  ASSERT_NE(hit, nullptr);
+  EXPECT_TRUE(t.isNodeOccupied(hit));
+}
+
+TEST(Mapper, RejectsBadConfigNamingTheField) {
+  Mapper::Config cfg;
+  cfg.resolution_m = -1.0;
+  try {
+    Mapper m(cfg);
+    FAIL() << "no throw";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("resolution_m"), std::string::npos);
+  }
+  cfg = Mapper::Config{};
+  cfg.prob_hit = 0.3;
+  EXPECT_THROW(Mapper{cfg}, ConfigError);
+}
+
+TEST(Mapper, WritesABinaryTreeThatReadsBack) {
+  Mapper mapper;
+  const Eigen::Vector3d o(0.0, 0.0, 0.0);
+  mapper.insertScan(testing::tubeScan(o, smallScan()), o);
+  const std::string path = std::string(MCQ_BINARY_DIR) + "/test_mapping_tree.bt";
+  ASSERT_TRUE(mapper.writeBinary(path));
+  octomap::OcTree back(0.1);
+  ASSERT_TRUE(back.readBinary(path));
+  EXPECT_DOUBLE_EQ(back.getResolution(), 0.2);
+  const auto agree = testing::compareTrees(mapper.tree(), back);
+  EXPECT_EQ(agree.same_state, agree.known_either);
+  std::remove(path.c_str());
+  EXPECT_FALSE(mapper.writeBinary("/nonexistent-dir/x.bt"));
+}
+
+TEST(MapTree, BatchUpdateEqualsSequentialUpdateNode) {
+  // Random hits and misses, clustered so that pruning and pruned-node expansion occur.
+  std::mt19937_64 rng(42);
+  MapTree batch(0.2);
+  octomap::OcTree seq(0.2);
+  batch.enableChangeDetection(true);
+  seq.enableChangeDetection(true);
+  for (int round = 0; round < 6; ++round) {
+    std::vector<std::uint64_t> codes;
+    std::set<std::uint64_t> seen;
+    std::uniform_int_distribution<int> off(0, 15);
+    for (int i = 0; i < 3000; ++i) {
+      const octomap::OcTreeKey k(static_cast<octomap::key_type>(32768 + off(rng)),
+                                 static_cast<octomap::key_type>(32768 + off(rng)),
+                                 static_cast<octomap::key_type>(32760 + off(rng)));
+      if (!seen.insert(packKey(k)).second) continue;
+      // Mostly free so that blocks saturate and prune, a few hits.
+      const bool occupied = (rng() % 10) == 0;
+      seq.updateNode(k, occupied, false);
+      codes.push_back(mortonCode(k) | (occupied ? kOccupiedBit : 0u));
+    }
+    std::vector<std::uint64_t> scratch;
+    radixSort48(codes, scratch);
+    ASSERT_TRUE(std::is_sorted(codes.begin(), codes.end(), [](std::uint64_t a, std::uint64_t b) {
+      return (a & kMortonMask) < (b & kMortonMask);
+    }));
+    batch.applySortedUpdates(codes);
+    ASSERT_EQ(batch.size(), seq.size()) << "round " << round;
+    ASSERT_EQ(batch.getNumLeafNodes(), seq.getNumLeafNodes());
+    for (auto it = seq.begin_leafs(), end = seq.end_leafs(); it != end; ++it) {
+      const octomap::OcTreeNode* n = batch.search(it.getKey(), it.getDepth());
+      ASSERT_NE(n, nullptr);
+      ASSERT_FLOAT_EQ(n->getLogOdds(), it->getLogOdds());
+    }
+    ASSERT_EQ(batch.numChangesDetected(), seq.numChangesDetected());
+    for (auto it = seq.changedKeysBegin(); it != seq.changedKeysEnd(); ++it) {
+      bool found = false;
+      for (auto jt = batch.changedKeysBegin(); jt != batch.changedKeysEnd(); ++jt)
+        if (jt->first == it->first) found = (jt->second == it->second);
+      ASSERT_TRUE(found);
+    }
+    batch.resetChangeDetection();
+    seq.resetChangeDetection();
+  }
+}
+
+}  // namespace
+}  // namespace mcq::mapping
