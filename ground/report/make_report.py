@@ -85,7 +85,9 @@ def read_map_points(run_dir):
                         ys.append(y)
     else:
         return None
-    return xs, ys
+    # A long tube maps to millions of voxels; 200k dots draw the same picture fast.
+    step = max(1, len(xs) // 200000)
+    return xs[::step], ys[::step]
 
 
 def summary(cols, rows, events):
