@@ -1,5 +1,6 @@
 #include "mission/supervisor.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <utility>
 
@@ -22,7 +23,8 @@ std::string planName(const MissionPlan& p) {
 MissionSupervisor::MissionSupervisor(const Config& config) : config_(config) {}
 
 double MissionSupervisor::reserve_J() const {
-  return has_plan_ ? plan_.battery_reserve_frac * config_.battery_capacity_J : 0.0;
+  const double capacity_J = capacity_J_ > 0.0 ? capacity_J_ : config_.battery_capacity_J;
+  return has_plan_ ? plan_.battery_reserve_frac * capacity_J : 0.0;
 }
 
 std::vector<Transition> MissionSupervisor::takeTransitions() {
@@ -167,6 +169,7 @@ bool MissionSupervisor::checkReturnTriggers(const SupervisorInput& in, bool expl
 void MissionSupervisor::update(const SupervisorInput& in) {
   has_input_ = true;
   last_in_ = in;
+  if (in.energy_capacity_J > 0.0 && std::isfinite(in.energy_capacity_J)) capacity_J_ = in.energy_capacity_J;
   const bool ok = healthy(in);
   if (ok) unhealthy_since_t_s_ = -1.0;
   else if (unhealthy_since_t_s_ < 0.0) unhealthy_since_t_s_ = in.t_s;
@@ -180,7 +183,7 @@ void MissionSupervisor::update(const SupervisorInput& in) {
   mission_time_s_ = in.t_s - mission_start_t_s_;
 
   const double unhealthy_for_s = ok ? 0.0 : in.t_s - unhealthy_since_t_s_;
-  const std::string health_why = !in.estimate_ok ? "state estimate lost" : "lidar scans lost";
+  const char* health_why = !in.estimate_ok ? "state estimate lost" : "lidar scans lost";
 
   switch (phase_) {
     case Phase::Aborted:
@@ -198,7 +201,7 @@ void MissionSupervisor::update(const SupervisorInput& in) {
         transition(failsafe_from_, in.t_s, "failsafe cleared: estimate and scans restored");
       } else if (in.t_s - last_transition_t_s_ >= config_.failsafe_land_after_s) {
         transition(Phase::Landing, in.t_s,
-                   "failsafe: " + health_why + " for " + fmt("%.1f", unhealthy_for_s) +
+                   std::string("failsafe: ") + health_why + " for " + fmt("%.1f", unhealthy_for_s) +
                        " s, landing in place");
       }
       return;
@@ -209,7 +212,7 @@ void MissionSupervisor::update(const SupervisorInput& in) {
   // Airborne phases that can fall into failsafe.
   if (!ok && unhealthy_for_s >= config_.failsafe_enter_after_s) {
     failsafe_from_ = phase_;
-    transition(Phase::Failsafe, in.t_s, "failsafe: " + health_why + ", holding position");
+    transition(Phase::Failsafe, in.t_s, std::string("failsafe: ") + health_why + ", holding position");
     return;
   }
 

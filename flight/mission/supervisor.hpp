@@ -44,6 +44,7 @@ struct SupervisorInput {
   double energy_remaining_J = 0.0;
   double energy_to_home_J = 0.0;       // e.g. energyToHome_J(path length home, hover power)
   double power_W = 0.0;                // present electrical power, for the look-ahead
+  double energy_capacity_J = 0.0;      // > 0: battery capacity (overrides Config), for the reserve
   bool estimate_ok = true;
   bool scans_ok = true;
   bool link_ok = true;
@@ -88,7 +89,7 @@ class MissionSupervisor {
   bool hasPlan() const { return has_plan_; }
   const MissionPlan& plan() const { return plan_; }  // meaningful if hasPlan()
   const Eigen::Vector3d& home_W() const { return home_W_; }
-  double reserve_J() const;
+  double reserve_J() const;  // battery_reserve_frac * capacity (input's if given, else Config's)
   const Config& config() const { return config_; }
 
   // Transitions since the last call (for event logs); rare, so a vector is fine.
@@ -119,6 +120,7 @@ class MissionSupervisor {
   double no_frontier_since_t_s_ = -1.0;
   double link_lost_since_t_s_ = -1.0;
   bool aborted_down_ = false;
+  double capacity_J_ = 0.0;  // from the input; <= 0: use config_.battery_capacity_J
   std::vector<Transition> transitions_;
 };
 

@@ -304,3 +304,30 @@ TEST_F(SupervisorTest, LinkLossIgnoredByDefaultOrSendsHomeIfConfigured) {
 
 }  // namespace
 }  // namespace mcq::mission
+
+namespace mcq::mission {
+namespace {
+
+TEST(SupervisorCapacity, InputCapacityOverridesConfigForTheReserve) {
+  MissionSupervisor s;
+  MissionPlan p;
+  p.plan_id = "c";
+  p.battery_reserve_frac = 0.25;
+  ASSERT_TRUE(s.offerPlan(p, 0).accepted);
+  EXPECT_DOUBLE_EQ(s.reserve_J(), 0.25 * SupervisorConfig{}.battery_capacity_J);
+  SupervisorInput in;
+  in.energy_capacity_J = 2.0e5;
+  in.energy_remaining_J = 2.0e5;
+  s.update(in);
+  EXPECT_DOUBLE_EQ(s.reserve_J(), 5.0e4);
+  // Starting with less than the reserve left: homing on the first step after take-off begins.
+  ASSERT_TRUE(s.command(CommandKind::Start, 0).accepted);
+  in.landed = false;
+  in.energy_remaining_J = 4.9e4;
+  in.t_s = 0.1;
+  s.update(in);
+  EXPECT_EQ(s.phase(), Phase::Homing);
+}
+
+}  // namespace
+}  // namespace mcq::mission
