@@ -1,0 +1,59 @@
+#pragma once
+// Planning-grid cell index and the 26-neighbourhood.
+// A planning cell is an octree node at the planning depth (see cost_map.hpp);
+// its signed index c satisfies centre_W = (c + 0.5) * resolution_m.
+#include <array>
+#include <cmath>
+#include <cstdint>
+
+namespace mcq::planner {
+
+struct CellIndex {
+  std::int32_t x = 0;
+  std::int32_t y = 0;
+  std::int32_t z = 0;
+
+  friend bool operator==(const CellIndex& a, const CellIndex& b) {
+    return a.x == b.x && a.y == b.y && a.z == b.z;
+  }
+  friend bool operator!=(const CellIndex& a, const CellIndex& b) { return !(a == b); }
+  CellIndex operator+(const CellIndex& o) const { return {x + o.x, y + o.y, z + o.z}; }
+};
+
+// 21 bits per axis (octree keys are 16 bits, so any planning depth fits).
+inline std::uint64_t packCell(const CellIndex& c) {
+  constexpr std::int64_t kOff = 1 << 20;
+  return (static_cast<std::uint64_t>(c.x + kOff) << 42) |
+         (static_cast<std::uint64_t>(c.y + kOff) << 21) | static_cast<std::uint64_t>(c.z + kOff);
+}
+inline CellIndex unpackCell(std::uint64_t k) {
+  constexpr std::int64_t kOff = 1 << 20;
+  constexpr std::uint64_t kMask = (1u << 21) - 1;
+  return {static_cast<std::int32_t>(static_cast<std::int64_t>((k >> 42) & kMask) - kOff),
+          static_cast<std::int32_t>(static_cast<std::int64_t>((k >> 21) & kMask) - kOff),
+          static_cast<std::int32_t>(static_cast<std::int64_t>(k & kMask) - kOff)};
+}
+
+struct Neighbour {
+  CellIndex d;
+  double length_cells;  // 1, sqrt(2) or sqrt(3)
+};
+
+// 26-connectivity (brief: edge cost = length * mean cell cost).
+inline const std::array<Neighbour, 26>& neighbours26() {
+  static const std::array<Neighbour, 26> kN = [] {
+    std::array<Neighbour, 26> n{};
+    int i = 0;
+    for (int dx = -1; dx <= 1; ++dx)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dz = -1; dz <= 1; ++dz) {
+          if (dx == 0 && dy == 0 && dz == 0) continue;
+          n[static_cast<std::size_t>(i++)] = {
+              {dx, dy, dz}, std::sqrt(static_cast<double>(dx * dx + dy * dy + dz * dz))};
+        }
+    return n;
+  }();
+  return kN;
+}
+
+}  // namespace mcq::planner

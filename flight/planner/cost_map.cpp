@@ -1,0 +1,316 @@
+#include "planner/cost_map.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <octomap/OcTree.h>
+
+namespace mcq::planner {
+namespace {
+constexpr float kUncached = -1.0f;
+
+std::string num(double v) { return std::to_string(v); }
+}  // namespace
+
+void CostConfig::validate() const {
+  if (!(resolution_m > 0.0) || !std::isfinite(resolution_m))
+    throw PlannerConfigError("planner.resolution_m must be > 0, got " + num(resolution_m));
+  if (!(cost_unknown >= 1.0) || !std::isfinite(cost_unknown))
+    throw PlannerConfigError("planner.cost_unknown (C_u) must be >= 1, got " + num(cost_unknown));
+  if (!(cost_occupied >= cost_unknown) || !std::isfinite(cost_occupied))
+    throw PlannerConfigError("planner.cost_occupied (C_o) must be finite and >= C_u, got " +
+                             num(cost_occupied));
+  if (risk_radius_vox < 0 || risk_radius_vox > 30)
+    throw PlannerConfigError("planner.risk_radius_vox must be in [0, 30], got " +
+                             std::to_string(risk_radius_vox));
+  if (!(vehicle_radius_m >= 0.0) || vehicle_radius_m > 30.0 * resolution_m)
+    throw PlannerConfigError("planner.vehicle_radius_m must be in [0, 30 cells], got " +
+                             num(vehicle_radius_m));
+  if (!(bound_margin_m >= 0.0) || !std::isfinite(bound_margin_m))
+    throw PlannerConfigError("planner.bound_margin_m must be >= 0, got " + num(bound_margin_m));
+}
+
+CostMap::CostMap(const CostConfig& config) : config_(config) {
+  config_.validate();
+  // A cell is blocked when its centre is closer than vehicle_radius + half a
+  // cell to an occupied cell centre, i.e. its clearance to the wall surface
+  // (half a cell nearer than the wall cell's centre) is below the vehicle
+  // radius. A passage of free width w is then passable iff w >= 2 radius.
+  if (config_.vehicle_radius_m > 0.0) {
+    const double r_cells = config_.vehicle_radius_m / config_.resolution_m + 0.5;
+    blocked_dist_sq_ = static_cast<int>(std::ceil(r_cells * r_cells - 1e-9));
+  }
+  const int risk_sq = config_.risk_radius_vox * config_.risk_radius_vox;
+  layer_radius_sq_ = std::max({risk_sq, blocked_dist_sq_, 1});
+  const int n = static_cast<int>(std::ceil(std::sqrt(layer_radius_sq_)));
+  for (int dx = -n; dx <= n; ++dx)
+    for (int dy = -n; dy <= n; ++dy)
+      for (int dz = -n; dz <= n; ++dz) {
+        const int d2 = dx * dx + dy * dy + dz * dz;
+        if (d2 < layer_radius_sq_) offsets_.push_back({{dx, dy, dz}, d2});
+      }
+  std::sort(offsets_.begin(), offsets_.end(),
+            [](const Offset& a, const Offset& b) { return a.dist_sq < b.dist_sq; });
+}
+
+CellIndex CostMap::cellOf(const Eigen::Vector3d& p_W) const {
+  const double r = config_.resolution_m;
+  return {static_cast<std::int32_t>(std::floor(p_W.x() / r)),
+          static_cast<std::int32_t>(std::floor(p_W.y() / r)),
+          static_cast<std::int32_t>(std::floor(p_W.z() / r))};
+}
+
+Eigen::Vector3d CostMap::centreOf(const CellIndex& c) const {
+  const double r = config_.resolution_m;
+  return {(c.x + 0.5) * r, (c.y + 0.5) * r, (c.z + 0.5) * r};
+}
+
+bool CostMap::inBound(const CellIndex& c) const {
+  return c.x >= bound_min_.x && c.y >= bound_min_.y && c.z >= bound_min_.z &&
+         c.x <= bound_max_.x && c.y <= bound_max_.y && c.z <= bound_max_.z;
+}
+
+CellState CostMap::state(const CellIndex& c) const {
+  if (map_ == nullptr) return CellState::kUnknown;
+  // Planning cell c is octree node (key >> shift_) at depth (tree depth - shift_).
+  const std::int64_t half = 32768 >> shift_;
+  const std::int64_t jx = c.x + half, jy = c.y + half, jz = c.z + half;
+  const std::int64_t jmax = 65536 >> shift_;
+  if (jx < 0 || jy < 0 || jz < 0 || jx >= jmax || jy >= jmax || jz >= jmax)
+    return CellState::kUnknown;
+  const octomap::OcTreeKey key(static_cast<octomap::key_type>(jx << shift_),
+                               static_cast<octomap::key_type>(jy << shift_),
+                               static_cast<octomap::key_type>(jz << shift_));
+  const octomap::OcTreeNode* node = map_->search(key, map_->getTreeDepth() - shift_);
+  if (node == nullptr) return CellState::kUnknown;
+  return map_->isNodeOccupied(node) ? CellState::kOccupied : CellState::kFree;
+}
+
+bool CostMap::isOccupiedCell(const CellIndex& c) const {
+  const std::uint8_t* v = occupied_.find(packCell(c));
+  return v != nullptr && *v == 1;
+}
+
+int CostMap::distanceSq(const CellIndex& c) const {
+  const std::uint16_t* v = dist_sq_.find(packCell(c));
+  return (v == nullptr || *v == kNoDist) ? -1 : static_cast<int>(*v);
+}
+
+void CostMap::build(const octomap::OcTree& map) {
+  const double ratio = config_.resolution_m / map.getResolution();
+  const double k = std::log2(ratio);
+  if (ratio < 1.0 - 1e-9 || std::fabs(k - std::round(k)) > 1e-6 ||
+      std::round(k) >= map.getTreeDepth())
+    throw PlannerConfigError("planner.resolution_m (" + num(config_.resolution_m) +
+                             ") must be the map resolution (" + num(map.getResolution()) +
+                             ") times a power of two");
+  shift_ = static_cast<unsigned>(std::lround(k));
+  map_ = &map;
+  occupied_.clear();
+  dist_sq_.clear();
+  cost_cache_.clear();
+  stamp_.clear();
+  processed_.clear();
+  occupied_count_ = 0;
+
+  const unsigned depth = map.getTreeDepth() - shift_;
+  const double res = config_.resolution_m;
+  for (auto it = map.begin_leafs(depth), end = map.end_leafs(); it != end; ++it) {
+    if (!map.isNodeOccupied(*it)) continue;
+    // A pruned node above the planning depth covers several planning cells.
+    const double size = it.getSize();
+    const int n = std::max(1, static_cast<int>(std::lround(size / res)));
+    const octomap::point3d c = it.getCoordinate();
+    const CellIndex c0 = cellOf(Eigen::Vector3d(c.x() - 0.5 * size + 0.5 * res,
+                                                c.y() - 0.5 * size + 0.5 * res,
+                                                c.z() - 0.5 * size + 0.5 * res));
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j)
+        for (int l = 0; l < n; ++l) {
+          if (occupied_.insert(packCell(c0 + CellIndex{i, j, l}), 1).second) ++occupied_count_;
+        }
+  }
+
+  // Distance layer by dilation from surface cells only: the nearest occupied
+  // cell to any non-occupied cell always has a non-occupied 6-neighbour.
+  std::vector<CellIndex> touched;
+  std::vector<CellIndex> occ;
+  occ.reserve(occupied_count_);
+  occupied_.forEach([&](std::uint64_t key, std::uint8_t) { occ.push_back(unpackCell(key)); });
+  static const CellIndex k6[6] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0},
+                                  {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+  for (const CellIndex& c : occ) {
+    bool surface = false;
+    for (const CellIndex& d : k6)
+      if (!isOccupiedCell(c + d)) {
+        surface = true;
+        break;
+      }
+    if (surface) {
+      addOccupied(c, touched);
+    } else {
+      dist_sq_.insert(packCell(c), 0).first[0] = 0;
+    }
+    touched.clear();
+  }
+
+  // Search bound: bounding box of the known map plus a margin.
+  double x0, y0, z0, x1, y1, z1;
+  map.getMetricMin(x0, y0, z0);
+  map.getMetricMax(x1, y1, z1);
+  const double m = config_.bound_margin_m;
+  if (map.size() == 0) {
+    x0 = y0 = z0 = x1 = y1 = z1 = 0.0;
+  }
+  bound_min_ = cellOf(Eigen::Vector3d(x0 - m, y0 - m, z0 - m));
+  bound_max_ = cellOf(Eigen::Vector3d(x1 + m, y1 + m, z1 + m));
+}
+
+void CostMap::addOccupied(const CellIndex& c, std::vector<CellIndex>& touched) {
+  for (const Offset& o : offsets_) {
+    const CellIndex n = c + o.d;
+    auto [v, inserted] = dist_sq_.insert(packCell(n), kNoDist);
+    if (inserted || *v == kNoDist || static_cast<int>(*v) > o.dist_sq) {
+      *v = static_cast<std::uint16_t>(o.dist_sq);
+      touched.push_back(n);
+    }
+  }
+}
+
+void CostMap::recomputeAround(const CellIndex& c, std::vector<CellIndex>& touched) {
+  // c stopped being occupied: every cell whose nearest occupied cell may have
+  // been c (stored distance equals its distance to c) is recomputed by a
+  // nearest-first scan of its neighbourhood.
+  for (const Offset& o : offsets_) {
+    const CellIndex n = c + o.d;
+    std::uint16_t* v = dist_sq_.find(packCell(n));
+    if (v == nullptr || *v == kNoDist || static_cast<int>(*v) != o.dist_sq) continue;
+    std::uint16_t best = kNoDist;
+    for (const Offset& q : offsets_) {
+      if (isOccupiedCell(n + q.d)) {
+        best = static_cast<std::uint16_t>(q.dist_sq);
+        break;  // offsets sorted by distance
+      }
+    }
+    *dist_sq_.find(packCell(n)) = best;
+    touched.push_back(n);
+  }
+}
+
+void CostMap::growBoundTo(const CellIndex& c) {
+  const int m = static_cast<int>(std::ceil(config_.bound_margin_m / config_.resolution_m));
+  bound_min_.x = std::min(bound_min_.x, c.x - m);
+  bound_min_.y = std::min(bound_min_.y, c.y - m);
+  bound_min_.z = std::min(bound_min_.z, c.z - m);
+  bound_max_.x = std::max(bound_max_.x, c.x + m);
+  bound_max_.y = std::max(bound_max_.y, c.y + m);
+  bound_max_.z = std::max(bound_max_.z, c.z + m);
+}
+
+bool CostMap::update(const std::vector<octomap::OcTreeKey>& changed,
+                     std::vector<CellIndex>& cost_changed) {
+  if (map_ == nullptr) throw PlannerConfigError("planner: update() before build()");
+  ++stamp_counter_;
+  bool bound_grew = false;
+  std::vector<CellIndex> touched;
+  auto mark = [&](const CellIndex& c) {
+    auto [s, inserted] = stamp_.insert(packCell(c), 0);
+    if (!inserted && *s == stamp_counter_) return;
+    *s = stamp_counter_;
+    if (float* cc = cost_cache_.find(packCell(c))) *cc = kUncached;
+    cost_changed.push_back(c);
+  };
+  const std::int32_t half = 32768 >> shift_;
+  for (const octomap::OcTreeKey& k : changed) {
+    const CellIndex c{static_cast<std::int32_t>(k[0] >> shift_) - half,
+                      static_cast<std::int32_t>(k[1] >> shift_) - half,
+                      static_cast<std::int32_t>(k[2] >> shift_) - half};
+    // Several fine keys map to one planning cell: handle each cell once.
+    {
+      auto [s, inserted] = processed_.insert(packCell(c), 0);
+      if (!inserted && *s == stamp_counter_) continue;
+      *s = stamp_counter_;
+    }
+    if (!inBound(c)) {
+      growBoundTo(c);
+      bound_grew = true;
+    }
+    const bool now_occ = state(c) == CellState::kOccupied;
+    const bool was_occ = isOccupiedCell(c);
+    if (now_occ && !was_occ) {
+      auto [v, inserted] = occupied_.insert(packCell(c), 1);
+      *v = 1;
+      ++occupied_count_;
+      (void)inserted;
+      addOccupied(c, touched);
+    } else if (!now_occ && was_occ) {
+      *occupied_.find(packCell(c)) = 0;
+      --occupied_count_;
+      recomputeAround(c, touched);
+    }
+    mark(c);  // free <-> unknown changes the cost without touching the layer
+    for (const CellIndex& t : touched) mark(t);
+    touched.clear();
+  }
+  return bound_grew;
+}
+
+double CostMap::computeCost(const CellIndex& c) const {
+  if (!inBound(c)) return kInf;
+  const int d2 = distanceSq(c);
+  if (d2 >= 0 && d2 < blocked_dist_sq_) return kInf;  // no clearance for the vehicle
+  const CellState s = state(c);
+  double cost = s == CellState::kFree       ? 1.0
+                : s == CellState::kOccupied ? config_.cost_occupied
+                                            : config_.cost_unknown;
+  // Risk layer, added once per cell (paper D*+ cost, d < r).
+  const int r = config_.risk_radius_vox;
+  if (d2 >= 0 && d2 < r * r) cost += config_.cost_unknown / (std::sqrt(double(d2)) + 1.0);
+  return cost;
+}
+
+double CostMap::cost(const CellIndex& c) {
+  if (!inBound(c)) return kInf;  // not cached: the bound may grow
+  auto [v, inserted] = cost_cache_.insert(packCell(c), kUncached);
+  if (inserted || *v == kUncached) {
+    const float f = static_cast<float>(computeCost(c));
+    *cost_cache_.find(packCell(c)) = f;
+    return f;
+  }
+  return *v;
+}
+
+double CostMap::edgeCost(const CellIndex& a, double cost_a, const CellIndex& b,
+                         double cost_b) const {
+  if (cost_a == kInf || cost_b == kInf) return kInf;
+  const int dx = a.x - b.x, dy = a.y - b.y, dz = a.z - b.z;
+  const int n = dx * dx + dy * dy + dz * dz;
+  static const double kLen[4] = {0.0, 1.0, std::sqrt(2.0), std::sqrt(3.0)};
+  return kLen[n] * config_.resolution_m * 0.5 * (cost_a + cost_b);
+}
+
+bool CostMap::snap(const CellIndex& c, double radius_m, CellIndex& out) {
+  const double r_cells = radius_m / config_.resolution_m;
+  const int r2 = static_cast<int>(std::floor(r_cells * r_cells + 1e-9));
+  const int n = static_cast<int>(std::ceil(r_cells));
+  // Nearest first: a small radius keeps this scan tiny.
+  std::vector<Offset> cand;
+  for (int dx = -n; dx <= n; ++dx)
+    for (int dy = -n; dy <= n; ++dy)
+      for (int dz = -n; dz <= n; ++dz) {
+        const int d2 = dx * dx + dy * dy + dz * dz;
+        if (d2 <= r2) cand.push_back({{dx, dy, dz}, d2});
+      }
+  std::stable_sort(cand.begin(), cand.end(),
+                   [](const Offset& a, const Offset& b) { return a.dist_sq < b.dist_sq; });
+  for (const Offset& o : cand) {
+    const CellIndex q = c + o.d;
+    if (state(q) == CellState::kFree && traversable(q)) {
+      out = q;
+      return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace mcq::planner

@@ -1,0 +1,122 @@
+#pragma once
+// D*+ cost layer over an OctoMap (paper Sec. "Incrementally Built Map Based
+// Planning", Karlsson et al. 2021): per-cell traversal cost
+//   C = 1 (free) | C_o (occupied) | C_u (unknown), plus C_u/(d+1) once per
+//   cell when d < r, d = Euclidean distance in cells to the closest occupied cell,
+// and cells whose clearance is below the vehicle radius are not traversable.
+//
+// The planning grid is the octree read at a coarser depth (default 0.4 m on a
+// 0.2 m map: 8x fewer cells; a coarse node is occupied when any child is, since
+// OctoMap stores the max child log-odds in inner nodes). Storage is sparse
+// (hash maps over cells), never a dense grid over the cave.
+#include <Eigen/Core>
+#include <cstdint>
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <octomap/OcTreeKey.h>
+
+#include "planner/cell.hpp"
+#include "planner/flat_map.hpp"
+
+namespace octomap {
+class OcTree;
+}
+
+namespace mcq::planner {
+
+// Bad configuration or map (names the offending field).
+class PlannerConfigError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct CostConfig {
+  double resolution_m = 0.4;        // planning cell edge; map resolution * 2^k, k >= 0
+  double cost_unknown = 5.0;        // C_u
+  double cost_occupied = 100.0;     // C_o (>> C_u); only reachable when vehicle_radius_m == 0
+  int risk_radius_vox = 5;          // r, in planning cells
+  double vehicle_radius_m = 1.0;    // clearance needed from the wall surface (incl. margin)
+  double bound_margin_m = 3.0;      // search bound = known-map bbox grown by this
+  void validate() const;            // throws PlannerConfigError naming the field
+};
+
+enum class CellState : std::uint8_t { kUnknown = 0, kFree = 1, kOccupied = 2 };
+
+class CostMap {
+ public:
+  static constexpr double kInf = std::numeric_limits<double>::infinity();
+
+  explicit CostMap(const CostConfig& config);
+
+  // From scratch: reads every occupied node at the planning depth, builds the
+  // distance (risk/clearance) layer and the search bound. Throws
+  // PlannerConfigError if the map resolution does not divide resolution_m.
+  void build(const octomap::OcTree& map);
+
+  // The map changed at these (full-resolution) keys: refresh occupancy and the
+  // distance layer around them. Appends every cell whose cost may have changed
+  // to `cost_changed` (no duplicates within one call). Returns true if the
+  // search bound grew (cells outside the old bound became traversable).
+  bool update(const std::vector<octomap::OcTreeKey>& changed,
+              std::vector<CellIndex>& cost_changed);
+
+  bool built() const { return map_ != nullptr; }
+  const octomap::OcTree* map() const { return map_; }
+  const CostConfig& config() const { return config_; }
+
+  // Traversal cost of a cell; kInf if outside the bound or without clearance.
+  double cost(const CellIndex& c);
+  bool traversable(const CellIndex& c) { return cost(c) < kInf; }
+  CellState state(const CellIndex& c) const;
+  bool inBound(const CellIndex& c) const;
+  // Squared distance (cells^2) to the closest occupied cell, or -1 if beyond
+  // the layer radius.
+  int distanceSq(const CellIndex& c) const;
+
+  // Edge cost between 26-neighbours: length * mean cell cost (brief).
+  double edgeCost(const CellIndex& a, double cost_a, const CellIndex& b, double cost_b) const;
+
+  CellIndex cellOf(const Eigen::Vector3d& p_W) const;
+  Eigen::Vector3d centreOf(const CellIndex& c) const;
+  double resolution() const { return config_.resolution_m; }
+
+  // Nearest known-free traversable cell within radius_m of c (c itself if it
+  // qualifies). False if none.
+  bool snap(const CellIndex& c, double radius_m, CellIndex& out);
+
+  std::size_t occupiedCount() const { return occupied_count_; }
+  std::size_t layerSize() const { return dist_sq_.size(); }
+
+ private:
+  struct Offset {
+    CellIndex d;
+    int dist_sq;
+  };
+  static constexpr std::uint16_t kNoDist = 0xFFFF;
+
+  bool isOccupiedCell(const CellIndex& c) const;
+  void addOccupied(const CellIndex& c, std::vector<CellIndex>& touched);
+  void recomputeAround(const CellIndex& c, std::vector<CellIndex>& touched);
+  void growBoundTo(const CellIndex& c);
+  double computeCost(const CellIndex& c) const;
+
+  CostConfig config_;
+  const octomap::OcTree* map_ = nullptr;
+  unsigned shift_ = 0;   // planning depth = tree depth - shift_
+  std::vector<Offset> offsets_;  // within the layer radius, sorted by distance
+  int layer_radius_sq_ = 0;      // strict upper bound of stored dist_sq
+  int blocked_dist_sq_ = 0;      // dist_sq < this -> not traversable
+  CellIndex bound_min_, bound_max_;
+  FlatMap<std::uint8_t> occupied_;    // 1 occupied, 0 formerly occupied
+  FlatMap<std::uint16_t> dist_sq_;    // distance layer; kNoDist = beyond radius
+  FlatMap<float> cost_cache_;         // lazily filled, invalidated by update()
+  FlatMap<std::uint32_t> stamp_;      // de-duplicates cost_changed per update()
+  FlatMap<std::uint32_t> processed_;  // de-duplicates changed cells per update()
+  std::uint32_t stamp_counter_ = 0;
+  std::size_t occupied_count_ = 0;
+};
+
+}  // namespace mcq::planner

@@ -1,0 +1,296 @@
+#include "planner/dstar_plus.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <octomap/OcTree.h>
+
+#include "planner/path_builder.hpp"
+
+namespace mcq::planner {
+
+DStarPlus::DStarPlus(const Config& config)
+    : config_(config), costs_(config.cost), nodes_(1 << 14), touched_(1 << 10) {}
+
+bool DStarPlus::fail(PlanResult r, const std::string& reason) {
+  stats_.result = r;
+  stats_.reason = reason;
+  return false;
+}
+
+void DStarPlus::ensureCostLayer(const octomap::OcTree& map) {
+  if (&map == map_ && !map_dirty_ && costs_.built()) return;
+  costs_.build(map);
+  map_ = &map;
+  map_dirty_ = false;
+  restart_ = true;
+}
+
+double DStarPlus::h(const CellIndex& a, const CellIndex& b) const {
+  // Admissible and consistent: every cell costs >= 1, so an edge costs at
+  // least its length.
+  // Shrunk by 1e-9 so that rounding can never make it inconsistent (keys
+  // of cells along a shortest path then strictly increase towards the start).
+  const double dx = a.x - b.x, dy = a.y - b.y, dz = a.z - b.z;
+  return std::sqrt(dx * dx + dy * dy + dz * dz) * costs_.resolution() * (1.0 - 1e-9);
+}
+
+DStarPlus::Key DStarPlus::calculateKey(const CellIndex& s, const Node& n) const {
+  const double m = std::min(n.g, n.rhs);
+  return {m + h(start_, s) + km_, m};  // D* Lite CalculateKey
+}
+
+void DStarPlus::updateVertex(const CellIndex& s) {
+  Node* n = nodes_.find(packCell(s));
+  if (n->g != n->rhs) {
+    const Key k = calculateKey(s, *n);
+    if (n->open && n->key == k) return;
+    n->key = k;
+    n->open = true;
+    open_.push({k, packCell(s)});  // the old entry, if any, is now stale
+  } else {
+    n->open = false;  // lazy deletion
+  }
+}
+
+double DStarPlus::minSuccessor(const CellIndex& s) {
+  const double cs = costs_.cost(s);
+  if (cs == CostMap::kInf) return CostMap::kInf;
+  double best = CostMap::kInf;
+  for (const Neighbour& nb : neighbours26()) {
+    const CellIndex v = s + nb.d;
+    const Node* n = nodes_.find(packCell(v));
+    if (n == nullptr || n->g == CostMap::kInf) continue;
+    const double c = costs_.edgeCost(s, cs, v, costs_.cost(v));
+    best = std::min(best, c + n->g);
+  }
+  return best;
+}
+
+bool DStarPlus::topKey(Key& k) {
+  while (!open_.empty()) {
+    const Entry& e = open_.top();
+    const Node* n = nodes_.find(e.cell);
+    if (n != nullptr && n->open && n->key == e.key) {
+      k = e.key;
+      return true;
+    }
+    open_.pop();
+  }
+  return false;
+}
+
+void DStarPlus::startSearch() {
+  nodes_.clear();
+  open_ = decltype(open_)();
+  km_ = 0.0;
+  last_ = start_;
+  Node* g = nodes_.insert(packCell(goal_), Node{}).first;
+  g->rhs = 0.0;
+  updateVertex(goal_);
+  nodes_.insert(packCell(start_), Node{});
+  restart_ = false;
+  stats_.full_search = true;
+}
+
+bool DStarPlus::computeShortestPath() {
+  const std::uint64_t start_key = packCell(start_);
+  nodes_.insert(start_key, Node{});
+  const std::uint64_t goal_key = packCell(goal_);
+  while (true) {
+    Key top;
+    const bool have = topKey(top);
+    const Node* ns = nodes_.find(start_key);
+    const Key k_start = calculateKey(start_, *ns);
+    if (!have) return true;  // queue exhausted: g(start) is final (maybe inf)
+    // Stop once the start is consistent (rhs == g, not only rhs <= g) and
+    // every queued key is strictly above k_start. Ties are expanded too
+    // (unlike the paper's "<"): otherwise an underconsistent neighbour with a
+    // key equal to k_start keeps a too-low g and the greedy path extraction
+    // can cycle. With ties settled, each step of the extraction lands on a
+    // consistent cell with strictly lower g.
+    if (k_start < top && ns->rhs == ns->g) return true;
+    if (stats_.expanded >= config_.max_expansions) return false;
+
+    const Entry e = open_.top();
+    open_.pop();
+    const CellIndex u = unpackCell(e.cell);
+    Node* nu = nodes_.find(e.cell);
+    const Key k_new = calculateKey(u, *nu);
+    if (top < k_new) {  // key outdated by km: reinsert
+      nu->key = k_new;
+      open_.push({k_new, e.cell});
+      continue;
+    }
+    ++stats_.expanded;
+    nu->open = false;
+    const double cu = costs_.cost(u);
+    if (nu->g > nu->rhs) {  // overconsistent: settle and relax predecessors
+      nu->g = nu->rhs;
+      const double gu = nu->g;
+      for (const Neighbour& nb : neighbours26()) {
+        const CellIndex s = u + nb.d;
+        const std::uint64_t sk = packCell(s);
+        if (sk == goal_key) continue;
+        const double cs = costs_.cost(s);
+        if (cs == CostMap::kInf) continue;  // blocked: rhs stays inf, keep the map small
+        const double c = costs_.edgeCost(s, cs, u, cu) + gu;
+        Node* n = nodes_.insert(sk, Node{}).first;
+        if (c < n->rhs) {
+          n->rhs = c;
+          updateVertex(s);
+        }
+      }
+    } else {  // underconsistent: raise and re-evaluate dependants
+      const double g_old = nu->g;
+      nu->g = CostMap::kInf;
+      for (const Neighbour& nb : neighbours26()) {
+        const CellIndex s = u + nb.d;
+        const std::uint64_t sk = packCell(s);
+        if (sk == goal_key) continue;
+        Node* n = nodes_.find(sk);
+        if (n == nullptr) continue;
+        const double c = costs_.edgeCost(s, costs_.cost(s), u, cu);
+        if (n->rhs == c + g_old) {
+          n->rhs = minSuccessor(s);
+          updateVertex(s);
+        }
+      }
+      if (e.cell != goal_key) nodes_.find(e.cell)->rhs = minSuccessor(u);
+      updateVertex(u);
+    }
+  }
+}
+
+bool DStarPlus::plan(const octomap::OcTree& map, const Eigen::Vector3d& start_W,
+                     const Eigen::Vector3d& goal_W, Path& out) {
+  stats_ = PlanStats{};
+  out = Path{};
+  ensureCostLayer(map);
+  has_goal_ = false;
+  CellIndex goal, start;
+  if (!costs_.snap(costs_.cellOf(goal_W), config_.snap_radius_m, goal))
+    return fail(PlanResult::kGoalInvalid,
+                "no free traversable cell within snap radius of the goal");
+  goal_ = goal;
+  goal_W_ = goal_W;
+  goal_snapped_ = goal != costs_.cellOf(goal_W);
+  has_goal_ = true;
+  restart_ = true;
+  return replan(start_W, out);
+}
+
+void DStarPlus::updateCells(const octomap::OcTree& map,
+                            const std::vector<octomap::OcTreeKey>& changed) {
+  stats_.cells_changed = 0;
+  stats_.vertex_updates = 0;
+  if (&map != map_ || map_dirty_ || !costs_.built()) {
+    ensureCostLayer(map);  // different map object: rebuild, search afresh
+    return;
+  }
+  changed_cells_.clear();
+  if (costs_.update(changed, changed_cells_)) restart_ = true;
+  stats_.cells_changed = changed_cells_.size();
+  if (!has_goal_ || restart_) return;
+  // Edge costs changed around each changed cell: re-evaluate rhs of the cell
+  // and of its neighbours that the search has reached (a vertex never reached
+  // has only inf-g neighbours, so its rhs stays inf). D* Lite main loop.
+  ++touch_stamp_;
+  const std::uint64_t goal_key = packCell(goal_);
+  auto visit = [&](const CellIndex& s, bool create) {
+    const std::uint64_t sk = packCell(s);
+    if (sk == goal_key) return;
+    auto [t, ins] = touched_.insert(sk, 0);
+    if (!ins && *t == touch_stamp_) return;
+    *t = touch_stamp_;
+    Node* n = create ? nodes_.insert(sk, Node{}).first : nodes_.find(sk);
+    if (n == nullptr) return;
+    const double rhs = minSuccessor(s);
+    n = nodes_.find(sk);
+    n->rhs = rhs;
+    updateVertex(s);
+    ++stats_.vertex_updates;
+  };
+  for (const CellIndex& c : changed_cells_) {
+    visit(c, true);
+    for (const Neighbour& nb : neighbours26()) visit(c + nb.d, false);
+  }
+}
+
+bool DStarPlus::replan(const Eigen::Vector3d& start_W, Path& out) {
+  out = Path{};
+  stats_.expanded = 0;
+  stats_.path_cells = 0;
+  stats_.full_search = false;
+  stats_.result = PlanResult::kOk;
+  stats_.reason.clear();
+  stats_.goal_snapped = goal_snapped_;
+  if (!has_goal_) return fail(PlanResult::kNoGoal, "replan() called before plan()");
+  CellIndex s;
+  if (!costs_.snap(costs_.cellOf(start_W), config_.snap_radius_m, s))
+    return fail(PlanResult::kStartInvalid,
+                "no free traversable cell within snap radius of the start");
+  stats_.start_snapped = s != costs_.cellOf(start_W);
+  // The goal is the free traversable cell nearest goal_W (as for A*): when
+  // map changes move that cell, it is a new goal and a new search.
+  CellIndex g;
+  if (!costs_.snap(costs_.cellOf(goal_W_), config_.snap_radius_m, g))
+    return fail(PlanResult::kGoalInvalid,
+                "no free traversable cell within snap radius of the goal any more");
+  if (g != goal_) {
+    goal_ = g;
+    restart_ = true;
+  }
+  goal_snapped_ = g != costs_.cellOf(goal_W_);
+  stats_.goal_snapped = goal_snapped_;
+  if (restart_) {
+    start_ = s;
+    startSearch();
+  } else {
+    km_ += h(last_, s);  // D* Lite: the start moved
+    last_ = s;
+    start_ = s;
+  }
+  if (!computeShortestPath())
+    return fail(PlanResult::kExpansionCap,
+                "D*+: expansion cap " + std::to_string(config_.max_expansions) +
+                    " reached (the next replan continues the search)");
+  if (nodes_.find(packCell(start_))->g == CostMap::kInf)
+    return fail(PlanResult::kUnreachable, "D*+: goal unreachable inside the search bound");
+  return extractPath(start_W, out);
+}
+
+bool DStarPlus::extractPath(const Eigen::Vector3d& start_W, Path& out) {
+  std::vector<CellIndex> cells{start_};
+  CellIndex s = start_;
+  const std::size_t max_steps = nodes_.size() + 1;
+  while (s != goal_) {
+    if (cells.size() > max_steps)
+      return fail(PlanResult::kUnreachable, "D*+: path extraction did not reach the goal");
+    const double cs = costs_.cost(s);
+    double best = CostMap::kInf;
+    CellIndex next = s;
+    for (const Neighbour& nb : neighbours26()) {
+      const CellIndex v = s + nb.d;
+      const Node* n = nodes_.find(packCell(v));
+      if (n == nullptr || n->g == CostMap::kInf) continue;
+      const double c = costs_.edgeCost(s, cs, v, costs_.cost(v)) + n->g;
+      if (c < best) {
+        best = c;
+        next = v;
+      }
+    }
+    if (best == CostMap::kInf)
+      return fail(PlanResult::kUnreachable, "D*+: path extraction hit a dead end");
+    s = next;
+    cells.push_back(s);
+  }
+  stats_.path_cells = cells.size();
+  out.cost = nodes_.find(packCell(start_))->g;
+  buildWaypoints(costs_, cells, start_W, goal_W_, stats_.start_snapped, goal_snapped_,
+                 config_.simplify, out);
+  stats_.result = PlanResult::kOk;
+  return true;
+}
+
+}  // namespace mcq::planner

@@ -1,0 +1,105 @@
+#pragma once
+// D*+ (Karlsson et al. 2021): D* Lite (Koenig & Likhachev 2002, optimised
+// version: km, g/rhs, priority queue with lazy deletion) on the D*+ cost
+// model with unknown-space and risk costs (see cost_map.hpp).
+//
+// The search runs backward from the goal, so moving the start and map
+// changes near the vehicle are repaired incrementally by replan().
+//
+// Contract: the cost layer is built from the map on the first plan() and
+// whenever plan()/updateCells() is given a different map object; after that
+// the caller reports every map change through updateCells() (the explorer
+// already knows the keys each scan changed). resetMap() forces a rebuild.
+#include <Eigen/Core>
+#include <cstddef>
+#include <queue>
+#include <vector>
+
+#include <octomap/OcTreeKey.h>
+
+#include "planner/cost_map.hpp"
+#include "planner/path.hpp"
+
+namespace octomap {
+class OcTree;
+}
+
+namespace mcq::planner {
+
+class DStarPlus {
+ public:
+  struct Config {
+    CostConfig cost;
+    std::size_t max_expansions = 2'000'000;  // per call; reported as kExpansionCap
+    double snap_radius_m = 1.0;              // start/goal snapping to a free cell
+    bool simplify = true;                    // line-of-sight shortcut of the output
+  };
+
+  explicit DStarPlus(const Config& config);
+
+  // New goal: a new search (the cost layer is reused if `map` is the map it
+  // was built from). False with lastStats().reason on failure.
+  bool plan(const octomap::OcTree& map, const Eigen::Vector3d& start_W,
+            const Eigen::Vector3d& goal_W, Path& out);
+
+  // The map changed at these full-resolution keys: update the affected cells'
+  // costs (risk layer included) and the D* Lite vertices on their edges.
+  void updateCells(const octomap::OcTree& map, const std::vector<octomap::OcTreeKey>& changed);
+
+  // The vehicle moved and/or cells changed: incremental repair (km update).
+  bool replan(const Eigen::Vector3d& start_W, Path& out);
+
+  void resetMap() { map_dirty_ = true; }
+  bool hasGoal() const { return has_goal_; }
+  const PlanStats& lastStats() const { return stats_; }
+  CostMap& costMap() { return costs_; }
+  std::size_t nodeCount() const { return nodes_.size(); }
+
+ private:
+  struct Key {
+    double k1 = CostMap::kInf, k2 = CostMap::kInf;
+    bool operator<(const Key& o) const { return k1 < o.k1 || (k1 == o.k1 && k2 < o.k2); }
+    bool operator==(const Key& o) const { return k1 == o.k1 && k2 == o.k2; }
+  };
+  struct Node {
+    double g = CostMap::kInf;
+    double rhs = CostMap::kInf;
+    Key key;          // key of the live queue entry when open
+    bool open = false;
+  };
+  struct Entry {
+    Key key;
+    std::uint64_t cell;
+    bool operator>(const Entry& o) const { return o.key < key; }
+  };
+
+  void ensureCostLayer(const octomap::OcTree& map);
+  void startSearch();
+  double h(const CellIndex& a, const CellIndex& b) const;
+  Key calculateKey(const CellIndex& s, const Node& n) const;
+  void updateVertex(const CellIndex& s);
+  double minSuccessor(const CellIndex& s);
+  bool topKey(Key& k);
+  bool computeShortestPath();
+  bool extractPath(const Eigen::Vector3d& start_W, Path& out);
+  bool fail(PlanResult r, const std::string& reason);
+
+  Config config_;
+  CostMap costs_;
+  const octomap::OcTree* map_ = nullptr;
+  bool map_dirty_ = true;
+  bool restart_ = false;  // bound grew or map replaced: next replan searches afresh
+  bool has_goal_ = false;
+  CellIndex start_, last_, goal_;
+  Eigen::Vector3d goal_W_ = Eigen::Vector3d::Zero();
+  bool goal_snapped_ = false;
+  double km_ = 0.0;
+  FlatMap<Node> nodes_;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open_;
+  std::vector<CellIndex> changed_cells_;  // scratch, kept to avoid reallocation
+  FlatMap<std::uint32_t> touched_;        // de-duplicates vertex updates
+  std::uint32_t touch_stamp_ = 0;
+  PlanStats stats_;
+};
+
+}  // namespace mcq::planner

@@ -1,0 +1,202 @@
+// D*+ incremental repair against A* from scratch on the same map: random
+// map edits (many seeds), start moves, and the work saved by repairing.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "planner/astar.hpp"
+#include "planner/dstar_plus.hpp"
+#include "test_maps.hpp"
+
+namespace mcq::planner {
+namespace {
+using Eigen::Vector3d;
+using test::fillBox;
+
+CostConfig cost() {
+  CostConfig c;
+  c.resolution_m = 0.4;
+  c.cost_unknown = 5.0;
+  c.cost_occupied = 100.0;
+  c.risk_radius_vox = 3;
+  c.vehicle_radius_m = 0.4;
+  c.bound_margin_m = 0.8;
+  return c;
+}
+
+// 8 x 8 x 2.4 m room, a third of it unknown, a few random boulders.
+void randomRoom(octomap::OcTree& t, std::mt19937_64& rng) {
+  test::makeShell(t, Vector3d(-4, -4, 0), Vector3d(4, 4, 2.4));
+  fillBox(t, Vector3d(-4, -4, 0), Vector3d(4, 1.2, 2.4), false);
+  std::uniform_real_distribution<double> u(-3.6, 3.2), us(0.4, 1.2);
+  for (int i = 0; i < 4; ++i) {
+    const Vector3d lo(u(rng), u(rng), 0.0);
+    fillBox(t, lo, lo + Vector3d(us(rng), us(rng), 1.6), true);
+  }
+}
+
+Vector3d randomFreePoint(CostMap& m, std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> u(-3.8, 3.8), uz(0.2, 2.2);
+  for (int i = 0; i < 1000; ++i) {
+    const Vector3d p(u(rng), u(rng), uz(rng));
+    if (m.state(m.cellOf(p)) == CellState::kFree && m.traversable(m.cellOf(p))) return p;
+  }
+  return Vector3d(0, -3, 1.2);
+}
+
+void expectSameOutcome(DStarPlus& ds, bool ok, const Path& p, AStarPlanner& as, bool ok_a,
+                       const Path& pa, const std::string& where) {
+  ASSERT_EQ(ok, ok_a) << where << " D*+: " << ds.lastStats().reason
+                      << " A*: " << as.lastStats().reason;
+  if (!ok) {
+    EXPECT_EQ(ds.lastStats().result, as.lastStats().result) << where;
+    return;
+  }
+  EXPECT_NEAR(p.cost, pa.cost, 1e-9 * pa.cost + 1e-9) << where;
+}
+
+// The walked D*+ path must cost what g(start) claims.
+double walkedCost(CostMap& m, const Path& p, bool start_snapped) {
+  double c = 0.0;
+  for (std::size_t i = start_snapped ? 1 : 0; i + 1 < p.waypoints_W.size(); ++i) {
+    const CellIndex a = m.cellOf(p.waypoints_W[i]), b = m.cellOf(p.waypoints_W[i + 1]);
+    c += m.edgeCost(a, m.cost(a), b, m.cost(b));
+  }
+  return c;
+}
+
+TEST(PlannerDStar, SameCostAsAStarAfterRandomEditsManySeeds) {
+  int compared = 0, reachable = 0;
+  for (std::uint64_t seed = 1; seed <= 30; ++seed) {
+    std::mt19937_64 rng(seed);
+    octomap::OcTree tree(0.2);
+    randomRoom(tree, rng);
+    DStarPlus::Config dc;
+    dc.cost = cost();
+    dc.simplify = false;
+    AStarPlanner::Config ac;
+    ac.cost = cost();
+    ac.simplify = false;
+    DStarPlus ds(dc);
+    AStarPlanner as(ac);
+    CostMap probe(cost());
+    probe.build(tree);
+    Vector3d start = randomFreePoint(probe, rng);
+    const Vector3d goal = randomFreePoint(probe, rng);
+    Path p, pa;
+    bool ok = ds.plan(tree, start, goal, p);
+    bool ok_a = as.plan(tree, start, goal, pa);
+    expectSameOutcome(ds, ok, p, as, ok_a, pa, "seed " + std::to_string(seed) + " initial");
+    std::uniform_real_distribution<double> u(-3.6, 3.2), uz(0.0, 2.0), us(0.2, 1.2);
+    std::uniform_int_distribution<int> kind(0, 2);
+    for (int round = 0; round < 6; ++round) {
+      // Edits: boulders appear, others vanish (free), unknown gets seen.
+      std::vector<octomap::OcTreeKey> keys;
+      for (int e = 0; e < 3; ++e) {
+        const Vector3d lo(u(rng), u(rng), uz(rng));
+        fillBox(tree, lo, lo + Vector3d(us(rng), us(rng), us(rng)), kind(rng) == 0, &keys);
+      }
+      ds.updateCells(tree, keys);
+      // Half the rounds the vehicle also moves a few cells along its path.
+      if (ok && round % 2 == 1 && p.waypoints_W.size() > 4) start = p.waypoints_W[3];
+      ok = ds.replan(start, p);
+      ok_a = as.plan(tree, start, goal, pa);
+      const std::string where = "seed " + std::to_string(seed) + " round " + std::to_string(round);
+      expectSameOutcome(ds, ok, p, as, ok_a, pa, where);
+      if (ok) {
+        EXPECT_NEAR(walkedCost(ds.costMap(), p, ds.lastStats().start_snapped), p.cost, 1e-6 * p.cost + 1e-9) << where;
+        ++reachable;
+      }
+      ++compared;
+    }
+  }
+  EXPECT_EQ(compared, 180);
+  EXPECT_GT(reachable, 60);  // the comparison exercised real paths
+}
+
+TEST(PlannerDStar, ReplanAfterMovingTheStartIsIncremental) {
+  octomap::OcTree tree(0.2);
+  test::makeRoom(tree, Vector3d(-10, -3, 0), Vector3d(10, 3, 2.4));
+  fillBox(tree, Vector3d(-2, -3, 0), Vector3d(-1.2, 1.2, 2.4), true);  // a rib
+  DStarPlus::Config dc;
+  dc.cost = cost();
+  DStarPlus ds(dc);
+  AStarPlanner::Config ac;
+  ac.cost = cost();
+  AStarPlanner as(ac);
+  const Vector3d goal(8, 0, 1.2);
+  Path p, pa;
+  ASSERT_TRUE(ds.plan(tree, Vector3d(-8, 0, 1.2), goal, p));
+  const std::size_t initial = ds.lastStats().expanded;
+  EXPECT_TRUE(ds.lastStats().full_search);
+  // Move 1.6 m towards the goal.
+  const Vector3d moved(-6.4, 0.2, 1.2);
+  ASSERT_TRUE(ds.replan(moved, p)) << ds.lastStats().reason;
+  EXPECT_FALSE(ds.lastStats().full_search);
+  EXPECT_LT(ds.lastStats().expanded, initial / 4);
+  ASSERT_TRUE(as.plan(tree, moved, goal, pa));
+  EXPECT_NEAR(p.cost, pa.cost, 1e-9 * pa.cost);
+  EXPECT_EQ(p.waypoints_W.front(), moved);
+  // A new wall next to the vehicle: repaired, still optimal, cheaper than a new search.
+  std::vector<octomap::OcTreeKey> keys;
+  fillBox(tree, Vector3d(-5.2, -1.2, 0), Vector3d(-4.4, 3, 2.4), true, &keys);
+  ds.updateCells(tree, keys);
+  EXPECT_GT(ds.lastStats().cells_changed, 0u);
+  ASSERT_TRUE(ds.replan(moved, p)) << ds.lastStats().reason;
+  const std::size_t repair = ds.lastStats().expanded;
+  ASSERT_TRUE(as.plan(tree, moved, goal, pa));
+  EXPECT_NEAR(p.cost, pa.cost, 1e-9 * pa.cost);
+  DStarPlus fresh(dc);
+  Path pf;
+  ASSERT_TRUE(fresh.plan(tree, moved, goal, pf));
+  EXPECT_LT(repair, fresh.lastStats().expanded);
+  EXPECT_NEAR(pf.cost, p.cost, 1e-9 * p.cost);
+}
+
+TEST(PlannerDStar, GoalCellBecomingBlockedMovesOrInvalidatesTheGoal) {
+  octomap::OcTree tree(0.2);
+  test::makeRoom(tree, Vector3d(-4, -3, 0), Vector3d(4, 3, 2.4));
+  DStarPlus::Config dc;
+  dc.cost = cost();
+  DStarPlus ds(dc);
+  Path p;
+  ASSERT_TRUE(ds.plan(tree, Vector3d(-3, 0, 1.2), Vector3d(3, 0, 1.2), p));
+  std::vector<octomap::OcTreeKey> keys;
+  fillBox(tree, Vector3d(2.8, -0.4, 0.8), Vector3d(3.6, 0.4, 1.6), true, &keys);
+  ds.updateCells(tree, keys);
+  // Within the snap radius (1 m) there is still free space: a new goal cell.
+  ASSERT_TRUE(ds.replan(Vector3d(-3, 0, 1.2), p)) << ds.lastStats().reason;
+  EXPECT_TRUE(ds.lastStats().goal_snapped);
+  EXPECT_TRUE(ds.lastStats().full_search);
+  EXPECT_GT((p.waypoints_W.back() - Vector3d(3, 0, 1.2)).norm(), 0.5);
+  // Fill the whole neighbourhood: no goal cell left.
+  keys.clear();
+  fillBox(tree, Vector3d(1.6, -2, 0), Vector3d(4, 2, 2.4), true, &keys);
+  ds.updateCells(tree, keys);
+  EXPECT_FALSE(ds.replan(Vector3d(-3, 0, 1.2), p));
+  EXPECT_EQ(ds.lastStats().result, PlanResult::kGoalInvalid);
+}
+
+TEST(PlannerDStar, GrowingMapRestartsTheSearchAndStaysOptimal) {
+  octomap::OcTree tree(0.2);
+  test::makeRoom(tree, Vector3d(-4, -3, 0), Vector3d(4, 3, 2.4));
+  DStarPlus::Config dc;
+  dc.cost = cost();
+  DStarPlus ds(dc);
+  AStarPlanner::Config ac;
+  ac.cost = cost();
+  AStarPlanner as(ac);
+  Path p, pa;
+  ASSERT_TRUE(ds.plan(tree, Vector3d(-3, 0, 1.2), Vector3d(3, 0, 1.2), p));
+  // The map grows well beyond the old bound (a new free region outside).
+  std::vector<octomap::OcTreeKey> keys;
+  fillBox(tree, Vector3d(8, -2, 0), Vector3d(10, 2, 2), false, &keys);
+  ds.updateCells(tree, keys);
+  ASSERT_TRUE(ds.replan(Vector3d(-3, 0, 1.2), p));
+  EXPECT_TRUE(ds.lastStats().full_search);
+  ASSERT_TRUE(as.plan(tree, Vector3d(-3, 0, 1.2), Vector3d(3, 0, 1.2), pa));
+  EXPECT_NEAR(p.cost, pa.cost, 1e-9 * pa.cost);
+}
+
+}  // namespace
+}  // namespace mcq::planner
