@@ -11,8 +11,8 @@ namespace mcq::control {
 struct AttitudeControllerConfig {
   VehicleConfig vehicle;
   // Angular-acceleration gains per body axis (torque = J * (...)).
-  Eigen::Vector3d kp_1_s2 = Eigen::Vector3d(30.0, 30.0, 4.0);
-  Eigen::Vector3d kd_1_s = Eigen::Vector3d(8.0, 8.0, 3.0);
+  Eigen::Vector3d kp_1_s2 = Eigen::Vector3d(60.0, 60.0, 4.0);
+  Eigen::Vector3d kd_1_s = Eigen::Vector3d(12.0, 12.0, 3.0);  // ~4 % overshoot with the 0.05 s motors
   Eigen::Vector3d ki_1_s3 = Eigen::Vector3d(0.0, 0.0, 0.0);
   double integral_limit_rad_s = 0.2;  // anti-windup bound on the integrated error
   double max_tilt_rad = 0.5;          // safety clamp on the commanded roll/pitch

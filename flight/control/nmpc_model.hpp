@@ -18,8 +18,8 @@ struct NmpcModelConfig {
   // the attitude loop flying mcq_dynamics (docs/control.md, "Identification").
   double gain_roll = 1.0;
   double gain_pitch = 1.0;
-  double tau_roll_s = 0.20;
-  double tau_pitch_s = 0.20;
+  double tau_roll_s = 0.23;   // identified: K = 1.000, tau = 0.232 s (R^2 0.955)
+  double tau_pitch_s = 0.23;
 };
 
 // x_{k+1} = zeta(x_k, u_k) (paper Eq. 4, forward Euler).

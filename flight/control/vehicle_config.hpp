@@ -8,7 +8,7 @@ namespace mcq::control {
 struct VehicleConfig {
   double mass_kg = 2.5;
   double arm_length_m = 0.60;                 // d in paper Eq. 1
-  double thrust_coeff_N_s2 = 1.64e-5;         // K_T: T_i = K_T * Omega_i^2
+  double thrust_coeff_N_s2 = 1.6407e-5;       // K_T = C_T rho pi R_r^4, C_T = 0.012 (T_i = K_T Omega_i^2)
   double drag_torque_coeff_Nm_s2 = 1.06e-6;   // K_D: yaw torque = +-K_D * Omega_i^2
   Eigen::Vector3d inertia_kg_m2 = Eigen::Vector3d(0.12, 0.12, 0.20);  // body diag
   double omega_min_rad_s = 0.0;

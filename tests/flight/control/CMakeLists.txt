@@ -8,3 +8,9 @@ mcq_test(test_control_nmpc SOURCES test_nmpc.cpp LIBS mcq_control_ipopt_referenc
 mcq_test(test_control_mixer SOURCES test_mixer.cpp LIBS mcq_control LABELS control)
 mcq_test(test_control_potential_field SOURCES test_potential_field.cpp LIBS mcq_control LABELS control)
 mcq_test(test_control_attitude SOURCES test_attitude.cpp LIBS mcq_control LABELS control)
+
+# Tests that fly the simulator's dynamics (mcq_dynamics, simulator/dynamics).
+if(TARGET mcq_dynamics)
+  mcq_test(test_control_identification SOURCES test_identification.cpp
+           LIBS mcq_control mcq_dynamics LABELS control)
+endif()
