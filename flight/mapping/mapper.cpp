@@ -66,6 +66,28 @@ bool Mapper::writeBinary(const std::string& path) const {
   return const_cast<MapTree&>(*tree_).writeBinary(path);
 }
 
+InsertStats Mapper::insertCells(const std::vector<octomap::OcTreeKey>& free_cells,
+                                const std::vector<octomap::OcTreeKey>& occupied_cells) {
+  InsertStats stats;
+  ++scan_count_;
+  end_keys_.clear();
+  for (const auto& k : occupied_cells) end_keys_.insert(packKey(k));
+  maxrange_keys_.clear();  // reused as the set of free cells
+  for (const auto& k : free_cells) maxrange_keys_.insert(packKey(k));
+  codes_.clear();
+  for (std::uint64_t pk : maxrange_keys_.keys())
+    if (!end_keys_.contains(pk)) codes_.push_back(mortonFromPacked(pk));
+  stats.free_cells = codes_.size();
+  for (std::uint64_t pk : end_keys_.keys()) codes_.push_back(mortonFromPacked(pk) | kOccupiedBit);
+  stats.end_voxels = end_keys_.size();
+  radixSort48(codes_, sort_scratch_);
+  const MapTree::BatchStats b = tree_->applySortedUpdates(codes_);
+  known_cells_ += b.leaves_created;
+  stats.cells_created = b.leaves_created;
+  stats.changed_cells = tree_->changeLog().size();
+  return stats;
+}
+
 InsertStats Mapper::insertScan(const std::vector<Eigen::Vector3f>& points_W,
                                const Eigen::Vector3d& origin_W) {
   InsertStats stats;

@@ -80,6 +80,12 @@ class Mapper {
   InsertStats insertScan(const std::vector<Eigen::Vector3f>& points_W,
                          const Eigen::Vector3d& origin_W);
 
+  /// Integrates single observations of given cells (free misses, occupied hits),
+  /// each once, through the same path as insertScan (change log included). For
+  /// hand-built maps in tests and tools; a cell listed in both counts as occupied.
+  InsertStats insertCells(const std::vector<octomap::OcTreeKey>& free_cells,
+                          const std::vector<octomap::OcTreeKey>& occupied_cells);
+
   const octomap::OcTree& tree() const;
   const Config& config() const { return config_; }
 

@@ -1,0 +1,173 @@
+#include "explorer/explorer.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+
+namespace mcq::explorer {
+
+namespace {
+std::uint64_t packKey(const octomap::OcTreeKey& k) {
+  return static_cast<std::uint64_t>(k[0]) | (static_cast<std::uint64_t>(k[1]) << 16) |
+         (static_cast<std::uint64_t>(k[2]) << 32);
+}
+octomap::OcTreeKey unpackKey(std::uint64_t p) {
+  return octomap::OcTreeKey(static_cast<octomap::key_type>(p & 0xFFFFu),
+                            static_cast<octomap::key_type>((p >> 16) & 0xFFFFu),
+                            static_cast<octomap::key_type>((p >> 32) & 0xFFFFu));
+}
+Eigen::Vector3d centre(const octomap::OcTree& t, const octomap::OcTreeKey& k) {
+  const octomap::point3d p = t.keyToCoord(k);
+  return Eigen::Vector3d(p.x(), p.y(), p.z());
+}
+}  // namespace
+
+void ExplorerConfig::validate() const {
+  detector.validate();
+  auto need = [](bool ok, const char* what) {
+    if (!ok) throw ConfigError(std::string("explorer config: ") + what);
+  };
+  need(cluster_size_m > 0.0, "cluster_size_m must be > 0");
+  need(fov_theta_rad > 0.0 && fov_theta_rad <= 2.0 * M_PI, "fov_theta_rad must be in (0, 2 pi]");
+  need(max_height_diff_m >= 0.0, "max_height_diff_m must be >= 0");
+  need(max_direct_distance_m >= 0.0, "max_direct_distance_m must be >= 0");
+  need(segment.vehicle_radius_m >= 0.0, "segment.vehicle_radius_m must be >= 0");
+  need(w_alpha >= 0.0 && w_height >= 0.0 && w_distance >= 0.0,
+       "w_alpha, w_height, w_distance must be >= 0");
+  need(unmark_after_changes >= 1, "unmark_after_changes must be >= 1");
+}
+
+Explorer::Explorer(const Config& config)
+    : config_((config.validate(), config)),
+      store_(config.cluster_size_m, config.unmark_after_changes),
+      offsets_(neighbourOffsets(config.detector.use_26_neighbourhood)),
+      all26_(neighbourOffsets(true)) {}
+
+void Explorer::processChanges(const mapping::Mapper& mapper, const Eigen::Vector3d& p_W,
+                              ExplorationResult& r) {
+  const octomap::OcTree& tree = mapper.tree();
+  CellStateReader& reader = *reader_;
+  const auto& changes = mapper.changedCells();
+  r.changed_cells = changes.size();
+  // Alg. 1 examines the changed cells; a change can also end (or, for an occupied
+  // cell turned free, start) the frontier status of a neighbour, so those are
+  // re-examined too: stored neighbours always, all neighbours after such a flip.
+  candidates_.clear();
+  octomap::OcTreeKey nk;
+  for (const mapping::ChangedCell& c : changes) {
+    candidates_.insert(packKey(c.key));
+    store_.noteMapChange(centre(tree, c.key));
+    const bool freed = !c.newly_known && reader.state(c.key) == CellState::Free;
+    for (const auto& d : all26_) {
+      if (!neighbourKey(c.key, d, nk)) continue;
+      if (freed || store_.contains(nk)) candidates_.insert(packKey(nk));
+    }
+  }
+  r.cells_examined = candidates_.size();
+  for (std::uint64_t pk : candidates_.keys()) {
+    const octomap::OcTreeKey k = unpackKey(pk);
+    if (isFrontierCell(reader, k, p_W, config_.detector, offsets_)) {
+      r.frontiers_added += store_.add(k, centre(tree, k)) ? 1 : 0;
+    } else {
+      r.frontiers_removed += store_.remove(k) ? 1 : 0;
+    }
+  }
+}
+
+ExplorationResult Explorer::update(const mapping::Mapper& mapper, const Eigen::Vector3d& p_W,
+                                   const Eigen::Vector3d& v_fwd_W, double t_s) {
+  ExplorationResult r;
+  r.t_s = t_s;
+  const octomap::OcTree& tree = mapper.tree();
+  if (!reader_ || reader_tree_ != &tree) {
+    reader_ = std::make_unique<CellStateReader>(tree);
+    reader_tree_ = &tree;
+  }
+  reader_->invalidate();  // the tree changed since the last update
+
+  // Each scan's changes are examined once (update may be called more often).
+  if (last_mapper_ != &mapper || last_scan_count_ != mapper.scanCount()) {
+    processChanges(mapper, p_W, r);
+    last_mapper_ = &mapper;
+    last_scan_count_ = mapper.scanCount();
+  }
+  // Alg. 1: the sphere of radius r around the vehicle is known space.
+  r.frontiers_removed += store_.removeWithin(p_W, config_.detector.known_radius_m);
+  store_.refresh(*reader_);
+
+  // Alg. 2: classify the clusters into D and I.
+  classified_.clear();
+  const double v_norm = v_fwd_W.norm();
+  const double half_fov = 0.5 * config_.fov_theta_rad;
+  const ClassifiedCluster* best_d = nullptr;
+  const ClassifiedCluster* best_i = nullptr;
+  for (const FrontierCluster& c : store_.clusters()) {
+    if (c.inaccessible) {
+      ++r.num_inaccessible;
+      continue;
+    }
+    if (c.num_cells < config_.min_cluster_cells) continue;
+    ClassifiedCluster cc;
+    cc.cluster = c;
+    const Eigen::Vector3d f = c.view_point_W - p_W;  // frontier vector
+    cc.distance_m = f.norm();
+    cc.height_diff_m = f.z();
+    if (v_norm > 1e-9 && cc.distance_m > 1e-9) {
+      // alpha_i = acos(p_f . V_fwd / (|p_f| |V_fwd|))
+      const double cosa = f.dot(v_fwd_W) / (cc.distance_m * v_norm);
+      cc.alpha_rad = std::acos(std::clamp(cosa, -1.0, 1.0));
+    }
+    // Eq. 3: C = W_alpha alpha + W_h |dH| + W_d d
+    cc.cost = config_.w_alpha * cc.alpha_rad + config_.w_height * std::abs(cc.height_diff_m) +
+              config_.w_distance * cc.distance_m;
+    cc.direct = cc.alpha_rad <= half_fov &&
+                std::abs(cc.height_diff_m) <= config_.max_height_diff_m &&
+                (config_.max_direct_distance_m <= 0.0 ||
+                 cc.distance_m <= config_.max_direct_distance_m) &&
+                segmentClear(*reader_, p_W, c.view_point_W, config_.segment);
+    classified_.push_back(cc);
+  }
+  for (const ClassifiedCluster& cc : classified_) {
+    if (cc.direct) {
+      ++r.num_direct;
+      if (!best_d || cc.alpha_rad < best_d->alpha_rad ||
+          (cc.alpha_rad == best_d->alpha_rad && cc.distance_m < best_d->distance_m))
+        best_d = &cc;
+    } else {
+      ++r.num_indirect;
+      if (!best_i || cc.cost < best_i->cost) best_i = &cc;
+    }
+  }
+  r.num_clusters = store_.numClusters();
+  r.num_frontier_cells = store_.numCells();
+  const ClassifiedCluster* goal = best_d ? best_d : best_i;
+  if (goal) {
+    r.kind = best_d ? GoalKind::Direct : GoalKind::Reposition;
+    r.goal_W = goal->cluster.view_point_W;
+    r.cluster_id = goal->cluster.id;
+    r.alpha_rad = goal->alpha_rad;
+    r.cost = goal->cost;
+  }
+  return r;
+}
+
+bool Explorer::markInaccessible(ClusterId id) { return store_.markInaccessible(id); }
+
+bool Explorer::markInaccessible(const Eigen::Vector3d& p_W) {
+  double best = config_.cluster_size_m;
+  ClusterId id = 0;
+  bool found = false;
+  for (const FrontierCluster& c : store_.clusters()) {
+    const double d = (c.view_point_W - p_W).norm();
+    if (d <= best) {
+      best = d;
+      id = c.id;
+      found = true;
+    }
+  }
+  if (!found) id = store_.clusterIdOf(p_W);
+  return store_.markInaccessible(id);
+}
+
+}  // namespace mcq::explorer

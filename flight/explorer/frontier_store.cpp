@@ -1,0 +1,163 @@
+#include "explorer/frontier_store.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace mcq::explorer {
+
+namespace {
+constexpr long kBucketOffset = 1L << 20;  // 21 bits a coordinate
+std::uint64_t packKey(const octomap::OcTreeKey& k) {
+  return static_cast<std::uint64_t>(k[0]) | (static_cast<std::uint64_t>(k[1]) << 16) |
+         (static_cast<std::uint64_t>(k[2]) << 32);
+}
+octomap::OcTreeKey unpackKey(std::uint64_t p) {
+  return octomap::OcTreeKey(static_cast<octomap::key_type>(p & 0xFFFFu),
+                            static_cast<octomap::key_type>((p >> 16) & 0xFFFFu),
+                            static_cast<octomap::key_type>((p >> 32) & 0xFFFFu));
+}
+}  // namespace
+
+FrontierStore::FrontierStore(double cluster_size_m, int unmark_after_changes)
+    : cluster_size_m_(cluster_size_m), unmark_after_changes_(unmark_after_changes) {}
+
+ClusterId FrontierStore::bucketOf(long ix, long iy, long iz) const {
+  return static_cast<ClusterId>(ix + kBucketOffset) |
+         (static_cast<ClusterId>(iy + kBucketOffset) << 21) |
+         (static_cast<ClusterId>(iz + kBucketOffset) << 42);
+}
+
+ClusterId FrontierStore::bucketOf(const Eigen::Vector3d& p_W) const {
+  return bucketOf(static_cast<long>(std::floor(p_W.x() / cluster_size_m_)),
+                  static_cast<long>(std::floor(p_W.y() / cluster_size_m_)),
+                  static_cast<long>(std::floor(p_W.z() / cluster_size_m_)));
+}
+
+ClusterId FrontierStore::clusterIdOf(const Eigen::Vector3d& p_W) const { return bucketOf(p_W); }
+
+bool FrontierStore::add(const octomap::OcTreeKey& key, const Eigen::Vector3d& p_W) {
+  const std::uint64_t pk = packKey(key);
+  if (cells_.count(pk)) return false;
+  const ClusterId id = bucketOf(p_W);
+  cells_.emplace(pk, CellEntry{id, p_W});
+  auto [it, created] = buckets_.try_emplace(id);
+  Bucket& b = it->second;
+  if (created) {
+    b.info.id = id;
+    b.info.inaccessible = inaccessible_.count(id) > 0;
+  }
+  b.cells.insert(pk);
+  b.sum_W += p_W;
+  b.dirty = true;
+  return true;
+}
+
+bool FrontierStore::remove(const octomap::OcTreeKey& key) {
+  const auto it = cells_.find(packKey(key));
+  if (it == cells_.end()) return false;
+  const auto bit = buckets_.find(it->second.cluster);
+  Bucket& b = bit->second;
+  b.cells.erase(it->first);
+  b.sum_W -= it->second.p_W;
+  b.dirty = true;
+  if (b.cells.empty()) buckets_.erase(bit);
+  cells_.erase(it);
+  return true;
+}
+
+bool FrontierStore::contains(const octomap::OcTreeKey& key) const {
+  return cells_.count(packKey(key)) > 0;
+}
+
+std::size_t FrontierStore::removeWithin(const Eigen::Vector3d& p_W, double radius_m) {
+  if (radius_m <= 0.0) return 0;
+  std::size_t removed = 0;
+  const double r2 = radius_m * radius_m;
+  const auto lo = [&](double v) { return static_cast<long>(std::floor((v - radius_m) / cluster_size_m_)); };
+  const auto hi = [&](double v) { return static_cast<long>(std::floor((v + radius_m) / cluster_size_m_)); };
+  std::vector<std::uint64_t> doomed;
+  for (long ix = lo(p_W.x()); ix <= hi(p_W.x()); ++ix)
+    for (long iy = lo(p_W.y()); iy <= hi(p_W.y()); ++iy)
+      for (long iz = lo(p_W.z()); iz <= hi(p_W.z()); ++iz) {
+        const auto bit = buckets_.find(bucketOf(ix, iy, iz));
+        if (bit == buckets_.end()) continue;
+        doomed.clear();
+        for (std::uint64_t pk : bit->second.cells)
+          if ((cells_.at(pk).p_W - p_W).squaredNorm() < r2) doomed.push_back(pk);
+        for (std::uint64_t pk : doomed) removed += remove(unpackKey(pk)) ? 1 : 0;
+      }
+  return removed;
+}
+
+void FrontierStore::noteMapChange(const Eigen::Vector3d& p_W) {
+  if (inaccessible_.empty()) return;
+  // A change in the cluster's cube or in one of the 26 cubes around it counts.
+  const long cx = static_cast<long>(std::floor(p_W.x() / cluster_size_m_));
+  const long cy = static_cast<long>(std::floor(p_W.y() / cluster_size_m_));
+  const long cz = static_cast<long>(std::floor(p_W.z() / cluster_size_m_));
+  for (long dx = -1; dx <= 1; ++dx)
+    for (long dy = -1; dy <= 1; ++dy)
+      for (long dz = -1; dz <= 1; ++dz) {
+        const ClusterId id = bucketOf(cx + dx, cy + dy, cz + dz);
+        const auto it = inaccessible_.find(id);
+        if (it == inaccessible_.end()) continue;
+        if (--it->second > 0) continue;
+        inaccessible_.erase(it);
+        const auto bit = buckets_.find(id);
+        if (bit != buckets_.end()) bit->second.info.inaccessible = false;
+      }
+}
+
+bool FrontierStore::markInaccessible(ClusterId id) {
+  const auto bit = buckets_.find(id);
+  if (bit == buckets_.end()) return false;
+  bit->second.info.inaccessible = true;
+  inaccessible_[id] = unmark_after_changes_;
+  return true;
+}
+
+void FrontierStore::refresh(CellStateReader& reader) {
+  const octomap::OcTree& tree = reader.tree();
+  for (auto& [id, b] : buckets_) {
+    if (!b.dirty) continue;
+    b.dirty = false;
+    b.info.num_cells = b.cells.size();
+    b.info.centroid_W = b.sum_W / static_cast<double>(b.cells.size());
+    // View point: the centroid's cell if free, else the member nearest the centroid
+    // (members are free cells by definition).
+    const Eigen::Vector3d& c = b.info.centroid_W;
+    octomap::OcTreeKey ck;
+    if (tree.coordToKeyChecked(c.x(), c.y(), c.z(), ck) && reader.state(ck) == CellState::Free) {
+      const octomap::point3d p = tree.keyToCoord(ck);
+      b.info.view_point_W = Eigen::Vector3d(p.x(), p.y(), p.z());
+      continue;
+    }
+    double best = std::numeric_limits<double>::infinity();
+    for (std::uint64_t pk : b.cells) {
+      const Eigen::Vector3d& p = cells_.at(pk).p_W;
+      const double d2 = (p - c).squaredNorm();
+      if (d2 < best) {
+        best = d2;
+        b.info.view_point_W = p;
+      }
+    }
+  }
+}
+
+std::vector<FrontierCluster> FrontierStore::clusters() const {
+  std::vector<FrontierCluster> out;
+  out.reserve(buckets_.size());
+  for (const auto& kv : buckets_) out.push_back(kv.second.info);
+  // Hash-map order is not stable across runs; ids are.
+  std::sort(out.begin(), out.end(),
+            [](const FrontierCluster& a, const FrontierCluster& b) { return a.id < b.id; });
+  return out;
+}
+
+const FrontierCluster* FrontierStore::cluster(ClusterId id) const {
+  const auto it = buckets_.find(id);
+  return it == buckets_.end() ? nullptr : &it->second.info;
+}
+
+}  // namespace mcq::explorer

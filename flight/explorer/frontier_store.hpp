@@ -1,0 +1,84 @@
+#pragma once
+// The global frontier store: every frontier cell found so far that is still a
+// frontier (leftovers of areas the vehicle left are kept), grouped into clusters.
+// A cluster is the set of frontier cells in one cube of a coarse grid; its goal is a
+// view point, a free cell near the cluster centroid, not a lone voxel.
+#include <cstddef>
+#include <cstdint>
+#include <unordered_map>
+#include <unordered_set>
+#include <vector>
+
+#include <Eigen/Core>
+#include <octomap/OcTree.h>
+
+#include "explorer/cell_state.hpp"
+
+namespace mcq::explorer {
+
+using ClusterId = std::uint64_t;
+
+struct FrontierCluster {
+  ClusterId id = 0;
+  Eigen::Vector3d centroid_W = Eigen::Vector3d::Zero();
+  Eigen::Vector3d view_point_W = Eigen::Vector3d::Zero();
+  std::size_t num_cells = 0;
+  bool inaccessible = false;
+};
+
+class FrontierStore {
+ public:
+  /// cluster_size_m: edge of the clustering grid cube.
+  /// unmark_after_changes: changed cells in a cluster's cube that lift its
+  /// inaccessible mark.
+  FrontierStore(double cluster_size_m, int unmark_after_changes);
+
+  /// Adds a frontier cell (no-op if present: a re-detected leftover merges back).
+  /// Returns true when it was new.
+  bool add(const octomap::OcTreeKey& key, const Eigen::Vector3d& p_W);
+  /// Removes a cell that is no longer a frontier; true if it was stored.
+  bool remove(const octomap::OcTreeKey& key);
+  bool contains(const octomap::OcTreeKey& key) const;
+
+  /// Removes the stored cells within radius_m of p_W (Alg. 1's known sphere).
+  std::size_t removeWithin(const Eigen::Vector3d& p_W, double radius_m);
+
+  /// A map cell at p_W changed: it counts towards lifting the inaccessible mark of
+  /// the clusters in its cube and the 26 cubes around it (the planner may now find
+  /// a way there).
+  void noteMapChange(const Eigen::Vector3d& p_W);
+  /// Marks a cluster inaccessible; false if no such cluster.
+  bool markInaccessible(ClusterId id);
+  ClusterId clusterIdOf(const Eigen::Vector3d& p_W) const;
+
+  /// Recomputes centroids and view points of clusters changed since the last call.
+  void refresh(CellStateReader& reader);
+
+  std::vector<FrontierCluster> clusters() const;
+  const FrontierCluster* cluster(ClusterId id) const;
+  std::size_t numCells() const { return cells_.size(); }
+  std::size_t numClusters() const { return buckets_.size(); }
+
+ private:
+  struct Bucket {
+    FrontierCluster info;
+    std::unordered_set<std::uint64_t> cells;  // packed keys
+    Eigen::Vector3d sum_W = Eigen::Vector3d::Zero();
+    bool dirty = true;
+  };
+  ClusterId bucketOf(const Eigen::Vector3d& p_W) const;
+  ClusterId bucketOf(long ix, long iy, long iz) const;
+  struct CellEntry {
+    ClusterId cluster;
+    Eigen::Vector3d p_W;
+  };
+  double cluster_size_m_;
+  int unmark_after_changes_;
+  std::unordered_map<std::uint64_t, CellEntry> cells_;  // packed key -> entry
+  std::unordered_map<ClusterId, Bucket> buckets_;
+  // Inaccessible marks -> changes still needed to lift them; kept while a cluster
+  // is empty too, so a cluster that reappears in the same cube stays marked.
+  std::unordered_map<ClusterId, int> inaccessible_;
+};
+
+}  // namespace mcq::explorer

@@ -1,0 +1,207 @@
+// Alg. 1 on hand-built maps with counted answers, incremental against brute force.
+#include <gtest/gtest.h>
+
+#include <set>
+
+#include "../mapping/synthetic_tube_scan.hpp"
+#include "explorer/explorer.hpp"
+#include "map_builder.hpp"
+
+namespace mcq::explorer {
+namespace {
+
+using testing::addBox;
+using testing::addWalls;
+using testing::CellBox;
+
+const Eigen::Vector3d kFarAway(100.0, 100.0, 100.0);
+
+Explorer::Config detectorOnly(int n, bool use26, double r = 0.0) {
+  Explorer::Config c;
+  c.detector.min_unknown_neighbours = n;
+  c.detector.use_26_neighbourhood = use26;
+  c.detector.known_radius_m = r;
+  return c;
+}
+
+std::size_t frontiersOfBox(int n, bool use26) {
+  mapping::Mapper m;
+  std::vector<octomap::OcTreeKey> free, occ;
+  addBox(free, {0, 9, 0, 9, 0, 9});  // 10^3 free cells, all else unknown
+  m.insertCells(free, occ);
+  Explorer e(detectorOnly(n, use26));
+  return e.update(m, kFarAway, Eigen::Vector3d::UnitX(), 0.0).num_frontier_cells;
+}
+
+TEST(FrontierDetection, FreeBoxCountsMatchTheNeighbourhoodArithmetic) {
+  // A free 10^3 box in unknown space: 10^3 - 8^3 = 488 boundary cells; a face cell
+  // has 9 (26-nbhd) / 1 (6-nbhd) unknown neighbours, an edge cell 15 / 2, a corner
+  // 19 / 3. Edges and corners: 12*8 + 8 = 104.
+  EXPECT_EQ(frontiersOfBox(1, true), 488u);
+  EXPECT_EQ(frontiersOfBox(9, true), 488u);
+  EXPECT_EQ(frontiersOfBox(10, true), 104u);
+  EXPECT_EQ(frontiersOfBox(19, true), 8u);
+  EXPECT_EQ(frontiersOfBox(20, true), 0u);
+  EXPECT_EQ(frontiersOfBox(1, false), 488u);
+  EXPECT_EQ(frontiersOfBox(2, false), 104u);
+  EXPECT_EQ(frontiersOfBox(3, false), 8u);
+}
+
+TEST(FrontierDetection, AnOccupiedNeighbourRejectsTheCell) {
+  mapping::Mapper m;
+  std::vector<octomap::OcTreeKey> free, occ;
+  addBox(free, {0, 9, 0, 9, 0, 9});
+  addBox(occ, {-1, -1, -1, 10, -1, 10});  // a wall against the -x face
+  m.insertCells(free, occ);
+  Explorer e(detectorOnly(1, true));
+  // The 100 cells of the x = 0 layer touch the wall; the other 388 remain.
+  EXPECT_EQ(e.update(m, kFarAway, Eigen::Vector3d::UnitX(), 0.0).num_frontier_cells, 388u);
+}
+
+TEST(FrontierDetection, CellsWithinRadiusROfTheVehicleAreNotFrontiers) {
+  mapping::Mapper m;
+  std::vector<octomap::OcTreeKey> free, occ;
+  addBox(free, {0, 9, 0, 9, 0, 9});
+  m.insertCells(free, occ);
+  const double r = 0.9;
+  const Eigen::Vector3d p(0.0, 0.0, 0.0);  // at the box corner
+  Explorer e(detectorOnly(1, true, r));
+  const auto res = e.update(m, p, Eigen::Vector3d::UnitX(), 0.0);
+  // Count the boundary cells at least r from p.
+  std::size_t expected = 0;
+  for (int x = 0; x < 10; ++x)
+    for (int y = 0; y < 10; ++y)
+      for (int z = 0; z < 10; ++z) {
+        const bool boundary = x == 0 || y == 0 || z == 0 || x == 9 || y == 9 || z == 9;
+        if (boundary && (testing::cellCentre(x, y, z) - p).norm() >= r) ++expected;
+      }
+  EXPECT_LT(expected, 488u);
+  EXPECT_EQ(res.num_frontier_cells, expected);
+}
+
+TEST(FrontierDetection, IncrementalGrowthEqualsOneShotDetection) {
+  // The box arrives in two halves: the first half's +x face stops being frontier.
+  mapping::Mapper m;
+  Explorer e(detectorOnly(1, true));
+  std::vector<octomap::OcTreeKey> a, b, none;
+  addBox(a, {0, 4, 0, 9, 0, 9});
+  addBox(b, {5, 9, 0, 9, 0, 9});
+  m.insertCells(a, none);
+  EXPECT_EQ(e.update(m, kFarAway, Eigen::Vector3d::UnitX(), 0.0).num_frontier_cells,
+            5u * 100u - 3u * 64u);  // 5x10x10 box: 500 - 3*8*8 interior
+  m.resetChangeDetection();
+  m.insertCells(b, none);
+  const auto r = e.update(m, kFarAway, Eigen::Vector3d::UnitX(), 1.0);
+  EXPECT_EQ(r.num_frontier_cells, 488u);
+  EXPECT_GT(r.frontiers_removed, 0u);
+  // Only the changed half and its neighbours were examined, not the whole map.
+  EXPECT_LE(r.cells_examined, 500u + 100u);
+  // A second update without a new scan does not re-examine anything.
+  EXPECT_EQ(e.update(m, kFarAway, Eigen::Vector3d::UnitX(), 1.1).cells_examined, 0u);
+}
+
+TEST(FrontierDetection, LeftoversStayAndRedetectedCellsMergeWithoutDuplicates) {
+  mapping::Mapper::Config mc;
+  mc.prob_hit = 0.97;
+  mc.prob_miss = 0.05;  // single observations flip cells (after clamping)
+  mapping::Mapper m(mc);
+  Explorer e(detectorOnly(1, true));
+  std::vector<octomap::OcTreeKey> free, occ, none;
+  addBox(free, {0, 9, 0, 9, 0, 9});
+  m.insertCells(free, none);
+  const auto first = e.update(m, kFarAway, Eigen::Vector3d::UnitX(), 0.0);
+  ASSERT_EQ(first.num_frontier_cells, 488u);
+  const std::size_t clusters_before = first.num_clusters;
+  // A far-away change leaves the box's frontiers as leftovers.
+  m.resetChangeDetection();
+  std::vector<octomap::OcTreeKey> far;
+  addBox(far, {200, 201, 0, 1, 0, 1});
+  m.insertCells(far, none);
+  const auto second = e.update(m, kFarAway, Eigen::Vector3d::UnitX(), 1.0);
+  EXPECT_EQ(second.num_frontier_cells, 488u + 8u);  // 2x2x2 all boundary
+  EXPECT_EQ(second.num_clusters, clusters_before + 1);
+  // A cell on the box face turns occupied then free again: its neighbours (stored
+  // frontiers) are examined again and re-detected, and merge back: same count.
+  m.resetChangeDetection();
+  occ.push_back(testing::cellKey(4, 4, 9));
+  m.insertCells(none, occ);
+  const auto third = e.update(m, kFarAway, Eigen::Vector3d::UnitX(), 2.0);
+  EXPECT_LT(third.num_frontier_cells, second.num_frontier_cells);
+  m.resetChangeDetection();
+  m.insertCells(occ, none);  // the same cell seen free again
+  const auto fourth = e.update(m, kFarAway, Eigen::Vector3d::UnitX(), 3.0);
+  EXPECT_EQ(fourth.num_frontier_cells, second.num_frontier_cells);
+  EXPECT_EQ(fourth.num_clusters, second.num_clusters);
+}
+
+// Brute-force Alg. 1 over every known cell of the tree.
+std::set<std::uint64_t> bruteForceFrontiers(const octomap::OcTree& t, int n) {
+  std::set<std::uint64_t> out;
+  CellStateReader reader(t);
+  FrontierDetectorConfig cfg;
+  cfg.min_unknown_neighbours = n;
+  cfg.known_radius_m = 0.0;
+  const auto offsets = neighbourOffsets(true);
+  for (auto it = t.begin_leafs(), end = t.end_leafs(); it != end; ++it) {
+    const int span = 1 << (t.getTreeDepth() - it.getDepth());
+    const octomap::OcTreeKey base = it.getIndexKey();
+    for (int dx = 0; dx < span; ++dx)
+      for (int dy = 0; dy < span; ++dy)
+        for (int dz = 0; dz < span; ++dz) {
+          const octomap::OcTreeKey k(static_cast<octomap::key_type>(base[0] + dx),
+                                     static_cast<octomap::key_type>(base[1] + dy),
+                                     static_cast<octomap::key_type>(base[2] + dz));
+          if (isFrontierCell(reader, k, kFarAway, cfg, offsets))
+            out.insert(static_cast<std::uint64_t>(k[0]) | (static_cast<std::uint64_t>(k[1]) << 16) |
+                       (static_cast<std::uint64_t>(k[2]) << 32));
+        }
+  }
+  return out;
+}
+
+TEST(FrontierDetection, IncrementalStoreEqualsBruteForceAfterTubeScans) {
+  mapping::Mapper::Config mc;
+  mc.max_range_m = 8.0;
+  mapping::Mapper m(mc);
+  Explorer e(detectorOnly(2, true));
+  mapping::testing::TubeScanConfig sc;
+  sc.tube_radius_m = 2.5;
+  sc.tube_half_length_m = 30.0;
+  sc.azimuth_steps = 360;
+  ExplorationResult r;
+  for (double x : {0.0, 1.5, 3.0}) {
+    const Eigen::Vector3d o(x, 0.2, 0.0);
+    m.insertScan(mapping::testing::tubeScan(o, sc), o);
+    r = e.update(m, kFarAway, Eigen::Vector3d::UnitX(), x);
+    m.resetChangeDetection();
+  }
+  const auto expected = bruteForceFrontiers(m.tree(), 2);
+  ASSERT_GT(expected.size(), 100u);
+  EXPECT_EQ(r.num_frontier_cells, expected.size());
+  std::size_t missing = 0;
+  for (std::uint64_t pk : expected) {
+    const octomap::OcTreeKey k(static_cast<octomap::key_type>(pk & 0xFFFF),
+                               static_cast<octomap::key_type>((pk >> 16) & 0xFFFF),
+                               static_cast<octomap::key_type>((pk >> 32) & 0xFFFF));
+    missing += e.store().contains(k) ? 0 : 1;
+  }
+  EXPECT_EQ(missing, 0u);
+}
+
+TEST(FrontierDetection, BadConfigIsRejectedByName) {
+  Explorer::Config c;
+  c.detector.min_unknown_neighbours = 7;
+  c.detector.use_26_neighbourhood = false;
+  try {
+    Explorer e(c);
+    FAIL();
+  } catch (const ConfigError& err) {
+    EXPECT_NE(std::string(err.what()).find("min_unknown_neighbours"), std::string::npos);
+  }
+  Explorer::Config d;
+  d.cluster_size_m = 0.0;
+  EXPECT_THROW(Explorer{d}, ConfigError);
+}
+
+}  // namespace
+}  // namespace mcq::explorer
