@@ -66,10 +66,12 @@ struct VehicleSimulator::Impl {
   double z_support_W = -std::numeric_limits<double>::infinity();
   bool is_landed = false;
   bool need_reinit = true;
+  bool roots_armed = false;
+  mutable bool outputs_dirty = true;  // energy/derived are computed on demand
 
   RigidBodyState state;
-  EnergyState energy;
-  Derived derived;
+  mutable EnergyState energy;
+  mutable Derived derived;
   Stats stats_acc;  // totals of earlier CVODE runs (counters reset on ReInit)
 
   explicit Impl(const Config& c) : cfg(c) {
@@ -112,9 +114,6 @@ struct VehicleSimulator::Impl {
       if (NLS == nullptr) throw DynamicsError("CVODE: fixed-point solver creation failed");
       check(CVodeSetNonlinearSolver(mem, NLS), "CVodeSetNonlinearSolver");
     }
-    check(CVodeRootInit(mem, 1, &Impl::root), "CVodeRootInit");
-    check(CVodeSetNoInactiveRootWarn(mem), "CVodeSetNoInactiveRootWarn");
-    updateRootDirection();
     energy.battery_capacity_J = p.battery.capacity_Wh * 3600.0;
     energy.soc = cfg.battery.initial_soc;
     reset(RigidBodyState{}, 0.0);
@@ -234,9 +233,19 @@ struct VehicleSimulator::Impl {
     return 0;
   }
 
-  void updateRootDirection() {
-    int dir = is_landed ? 1 : -1;
-    check(CVodeSetRootDirection(mem, &dir), "CVodeSetRootDirection");
+  // Event detection costs a g() evaluation per internal step: only armed
+  // while a support height is set.
+  void configureRoots() {
+    const bool want = std::isfinite(z_support_W);
+    if (want != roots_armed) {
+      check(CVodeRootInit(mem, want ? 1 : 0, want ? &Impl::root : nullptr), "CVodeRootInit");
+      roots_armed = want;
+    }
+    if (roots_armed) {
+      check(CVodeSetNoInactiveRootWarn(mem), "CVodeSetNoInactiveRootWarn");
+      int dir = is_landed ? 1 : -1;
+      check(CVodeSetRootDirection(mem, &dir), "CVodeSetRootDirection");
+    }
   }
 
   // Touchdown: inelastic contact, no sliding, legs level the vehicle.
@@ -272,8 +281,17 @@ struct VehicleSimulator::Impl {
     const double n = std::sqrt(x[kQ] * x[kQ] + x[kQ + 1] * x[kQ + 1] + x[kQ + 2] * x[kQ + 2] +
                                x[kQ + 3] * x[kQ + 3]);
     for (int k = 0; k < 4; ++k) x[kQ + k] /= n;
+    // CVODE restarts at order 1; starting from the last step size that
+    // worked (instead of CVODE's conservative estimate) saves most of the
+    // restart cost. The error test still rejects it if it is too long.
+    double h0 = cfg.restart_initial_step_s;
+    if (h0 < 0.0) {
+      h0 = 0.0;
+      CVodeGetLastStep(mem, &h0);
+    }
     check(CVodeReInit(mem, t_s, y), "CVodeReInit");
-    updateRootDirection();
+    check(CVodeSetInitStep(mem, h0), "CVodeSetInitStep");  // 0: CVODE estimates
+    configureRoots();
     need_reinit = false;
   }
 
@@ -354,6 +372,8 @@ struct VehicleSimulator::Impl {
     updateOutputs();
   }
 
+  // The state is copied out after every change; power, specific force and
+  // state of charge need a right-hand-side evaluation and are made lazily.
   void updateOutputs() {
     const double* x = data();
     state.p_W = Eigen::Vector3d(x[kP], x[kP + 1], x[kP + 2]);
@@ -361,12 +381,19 @@ struct VehicleSimulator::Impl {
     state.q_WB = Eigen::Quaterniond(x[kQ], x[kQ + 1], x[kQ + 2], x[kQ + 3]).normalized();
     state.w_B = Eigen::Vector3d(x[kW], x[kW + 1], x[kW + 2]);
     for (int i = 0; i < kNumRotors; ++i) state.omega_rad_s[static_cast<std::size_t>(i)] = x[kOm + i];
+    outputs_dirty = true;
+  }
+
+  void refreshDerived() const {
+    if (!outputs_dirty) return;
+    const double* x = N_VGetArrayPointer(y);
     std::array<double, kN> xd{};
     derivatives(x, xd.data(), &derived);
     energy.rotor_power_W = derived.rotor_power_W;
     energy.total_power_W = derived.total_power_W;
     energy.energy_used_J = x[kE];
     energy.soc = std::clamp(cfg.battery.initial_soc - x[kE] / energy.battery_capacity_J, 0.0, 1.0);
+    outputs_dirty = false;
   }
 };
 
@@ -385,9 +412,14 @@ bool VehicleSimulator::setRotorCommand(const std::array<double, 8>& omega_cmd_ra
   std::array<double, 8> clamped{};
   for (std::size_t i = 0; i < clamped.size(); ++i) clamped[i] = impl_->clampOmega(omega_cmd_rad_s[i]);
   if (clamped != impl_->cmd) {
+    double max_change = 0.0;
+    for (std::size_t i = 0; i < clamped.size(); ++i) {
+      max_change = std::max(max_change, std::abs(clamped[i] - impl_->cmd[i]));
+    }
     impl_->cmd = clamped;
-    impl_->need_reinit = true;  // the right-hand side jumps: restart CVODE's history
-    impl_->updateOutputs();
+    // The right-hand side jumps: restart CVODE's history if the jump is large.
+    if (max_change > impl_->cfg.restart_threshold_rad_s) impl_->need_reinit = true;
+    impl_->outputs_dirty = true;  // power depends on the command
   }
   return true;
 }
@@ -395,10 +427,19 @@ bool VehicleSimulator::setRotorCommand(const std::array<double, 8>& omega_cmd_ra
 const std::array<double, 8>& VehicleSimulator::rotorCommand() const { return impl_->cmd; }
 void VehicleSimulator::step(double dt_s) { impl_->step(dt_s); }
 const RigidBodyState& VehicleSimulator::state() const { return impl_->state; }
-const EnergyState& VehicleSimulator::energy() const { return impl_->energy; }
+const EnergyState& VehicleSimulator::energy() const {
+  impl_->refreshDerived();
+  return impl_->energy;
+}
 double VehicleSimulator::time_s() const { return impl_->t_s; }
-Eigen::Vector3d VehicleSimulator::specificForce_B() const { return impl_->derived.specific_force_B; }
-Eigen::Vector3d VehicleSimulator::acceleration_W() const { return impl_->derived.a_W; }
+Eigen::Vector3d VehicleSimulator::specificForce_B() const {
+  impl_->refreshDerived();
+  return impl_->derived.specific_force_B;
+}
+Eigen::Vector3d VehicleSimulator::acceleration_W() const {
+  impl_->refreshDerived();
+  return impl_->derived.a_W;
+}
 void VehicleSimulator::setSupportHeight(double z_W) { impl_->setSupport(z_W); }
 double VehicleSimulator::supportHeight() const { return impl_->z_support_W; }
 bool VehicleSimulator::landed() const { return impl_->is_landed; }

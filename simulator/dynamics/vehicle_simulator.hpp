@@ -35,8 +35,12 @@ struct BatteryConfig {
 class VehicleSimulator {
  public:
   enum class Method {
-    kBdfNewtonDense,   // BDF + Newton with the SUNDIALS dense linear solver (robust; default)
-    kAdamsFixedPoint,  // Adams-Moulton + fixed-point iteration (non-stiff, no Jacobian)
+    // Adams-Moulton + fixed-point iteration: the MCQ model is not stiff at the
+    // baseline (fastest mode: rotors, 1/tau_m = 20 1/s), no Jacobian needed.
+    kAdamsFixedPoint,
+    // BDF + Newton with the SUNDIALS dense linear solver: for stiff variants
+    // (e.g. motor_tau_s of a few ms); ~2.5x slower at the baseline.
+    kBdfNewtonDense,
   };
 
   struct Config {
@@ -44,7 +48,21 @@ class VehicleSimulator {
     double rel_tol = 1e-6;
     double abs_tol = 1e-8;
     double max_internal_step_s = 0.01;  // cap on CVODE's internal step (0 = no cap)
-    Method method = Method::kBdfNewtonDense;
+    Method method = Method::kAdamsFixedPoint;
+    // A new rotor command makes the rotor derivatives jump at the step
+    // boundary (the stop time keeps every internal step on one side of it).
+    // If any rotor command changes by more than this (rad/s), CVODE is
+    // restarted there (CVodeReInit: clean history, order 1), which applies the
+    // command exactly as a zero-order hold. Changes up to the threshold keep
+    // the history: ~2x fewer internal steps, but the multistep formula then
+    // blends old and new right-hand sides, i.e. the change acts up to about
+    // half a step early, an error the tolerances do not control (measured in
+    // docs/dynamics.md). 0 (default) = exact; +inf = never restart.
+    double restart_threshold_rad_s = 0.0;
+    // First internal step after a restart: > 0 this value (s), 0 CVODE's own
+    // estimate, < 0 the last successful internal step (saves most of the
+    // restart cost; the error test still rejects a step that is too long).
+    double restart_initial_step_s = -1.0;
     BatteryConfig battery;
   };
 

@@ -57,8 +57,8 @@ TEST(DynamicsParams, IdealHoverPowerFromMomentumTheory) {
 }
 
 TEST(DynamicsParams, ShippedYamlLoadsAsBaseline) {
-  const VehicleParams p = VehicleParams::fromYaml(std::string(MCQ_SOURCE_DIR) +
-                                                  "/simulator/dynamics/params/mcq_baseline.yaml");
+  const VehicleParams p = VehicleParams::fromYaml(std::string(MCQ_DYNAMICS_PARAMS_DIR) +
+                                                  "/mcq_baseline.yaml");
   const VehicleParams b = VehicleParams::marsBaseline();
   EXPECT_DOUBLE_EQ(p.mass_kg, b.mass_kg);
   EXPECT_DOUBLE_EQ(p.K_T_N_s2, b.K_T_N_s2);

@@ -221,6 +221,83 @@ TEST(DynamicsSimulator, YawTurnCostsMoreEnergyThanStraightFlight) {
   EXPECT_LT(turn.energy().soc, straight.energy().soc);
 }
 
+// Runs `sims` in lockstep for 2 s with a new command every 5 ms:
+// cmd_i = Omega_h (1 + amp sin(freq t + 0.7 i)), plus an optional +-10 % yaw
+// step between 0.5 s and 1 s.
+void runCommanded(std::initializer_list<VehicleSimulator*> sims, double amp, double freq,
+                  bool yaw_step) {
+  const double wh = VehicleParams::marsBaseline().hoverOmega_rad_s();
+  RigidBodyState s;
+  s.p_W.z() = 10.0;
+  s.omega_rad_s = filled(wh);
+  for (VehicleSimulator* sim : sims) sim->reset(s);
+  for (int k = 0; k < 400; ++k) {
+    const double t = k * kDt;
+    const double step = (yaw_step && k >= 100 && k < 200) ? 0.1 : 0.0;
+    std::array<double, 8> cmd{};
+    for (int i = 0; i < 8; ++i) {
+      cmd[static_cast<std::size_t>(i)] =
+          wh * (1.0 + amp * std::sin(freq * t + 0.7 * i) + step * (i % 2 == 0 ? -1.0 : 1.0));
+    }
+    for (VehicleSimulator* sim : sims) {
+      ASSERT_TRUE(sim->setRotorCommand(cmd));
+      sim->step(kDt);
+    }
+  }
+}
+
+VehicleSimulator::Config referenceConfig() {
+  VehicleSimulator::Config c = tight(VehicleSimulator::Config{});
+  c.method = VehicleSimulator::Method::kBdfNewtonDense;
+  c.restart_threshold_rad_s = 0.0;  // CVODE restarted at every command change
+  return c;
+}
+
+void expectClose(const VehicleSimulator& sim, const VehicleSimulator& ref, double tol_p_m,
+                 double tol_w_rad_s, double tol_q_rad) {
+  EXPECT_LT((sim.state().p_W - ref.state().p_W).norm(), tol_p_m);
+  EXPECT_LT((sim.state().v_W - ref.state().v_W).norm(), 2.0 * tol_p_m);
+  EXPECT_LT(sim.state().q_WB.angularDistance(ref.state().q_WB), tol_q_rad);
+  EXPECT_LT((sim.state().w_B - ref.state().w_B).norm(), tol_w_rad_s);
+  EXPECT_NEAR(sim.energy().energy_used_J, ref.energy().energy_used_J,
+              1e-5 * ref.energy().energy_used_J);
+}
+
+// Large command changes (above restart_threshold_rad_s) restart CVODE: the
+// defaults (Adams) and BDF agree with the tight reference on a tumbling,
+// open-loop run (errors grow with the instability; bound ~ 1e-4 relative).
+TEST(DynamicsSimulator, RestartedIntegrationMatchesReference) {
+  VehicleSimulator ref(referenceConfig());
+  VehicleSimulator fast;  // defaults
+  VehicleSimulator::Config bdf_cfg;
+  bdf_cfg.method = VehicleSimulator::Method::kBdfNewtonDense;
+  VehicleSimulator bdf(bdf_cfg);
+  runCommanded({&ref, &fast, &bdf}, 0.02, 3.0, true);
+  EXPECT_GT(ref.state().w_B.norm(), 0.1);  // it did rotate
+  EXPECT_GT((ref.state().p_W - Eigen::Vector3d(0, 0, 10)).norm(), 0.5);  // and move
+  expectClose(fast, ref, 5e-4, 5e-5, 1e-4);
+  expectClose(bdf, ref, 5e-4, 5e-5, 1e-4);
+}
+
+// Small, smooth command changes: the exact default still matches the tight
+// reference closely; keeping CVODE's history (threshold = inf) needs far fewer
+// internal steps and stays within 0.1 % on the body rate.
+TEST(DynamicsSimulator, SmallCommandChangesWithAndWithoutRestart) {
+  VehicleSimulator ref(referenceConfig());
+  VehicleSimulator exact;  // defaults: restart at every change
+  VehicleSimulator::Config keep_cfg;
+  keep_cfg.restart_threshold_rad_s = std::numeric_limits<double>::infinity();
+  VehicleSimulator keep(keep_cfg);
+  // amplitude 0.002 Omega_h at 0.3 rad/s: < 1e-3 rad/s change per 5 ms step
+  runCommanded({&ref, &exact, &keep}, 0.002, 0.3, false);
+  const double w = ref.state().w_B.norm();
+  EXPECT_GT(w, 0.05);
+  expectClose(exact, ref, 2e-4, 1e-6, 5e-5);
+  EXPECT_LT((keep.state().w_B - ref.state().w_B).norm(), 1e-3 * w);
+  EXPECT_LT((keep.state().p_W - ref.state().p_W).norm(), 1e-3);
+  EXPECT_LT(2 * keep.stats().steps, exact.stats().steps);
+}
+
 TEST(DynamicsSimulator, BadRotorCommandsAreRejectedOrClamped) {
   VehicleSimulator sim;
   const VehicleParams& p = sim.config().vehicle;
