@@ -49,8 +49,31 @@ CostMap::CostMap(const CostConfig& config) : config_(config) {
         const int d2 = dx * dx + dy * dy + dz * dz;
         if (d2 < layer_radius_sq_) offsets_.push_back({{dx, dy, dz}, d2});
       }
-  std::sort(offsets_.begin(), offsets_.end(),
-            [](const Offset& a, const Offset& b) { return a.dist_sq < b.dist_sq; });
+  offsets_xyz_ = offsets_;  // generated in x, y, z order
+  std::stable_sort(offsets_.begin(), offsets_.end(),
+                   [](const Offset& a, const Offset& b) { return a.dist_sq < b.dist_sq; });
+}
+
+namespace {
+inline std::uint64_t blockKey(const CellIndex& c) {
+  return packCell({c.x >> 3, c.y >> 3, c.z >> 3});  // arithmetic shift: floor division
+}
+inline std::size_t localIndex(const CellIndex& c) {
+  return static_cast<std::size_t>((c.x & 7) | ((c.y & 7) << 3) | ((c.z & 7) << 6));
+}
+}  // namespace
+
+std::uint16_t* CostMap::distSlot(const CellIndex& c, bool create) {
+  const std::uint64_t bk = blockKey(c);
+  std::uint32_t* bi = block_of_.find(bk);
+  if (bi == nullptr) {
+    if (!create) return nullptr;
+    Block b;
+    b.fill(kNoDist);
+    blocks_.push_back(b);
+    bi = block_of_.insert(bk, static_cast<std::uint32_t>(blocks_.size() - 1)).first;
+  }
+  return &blocks_[*bi][localIndex(c)];
 }
 
 CellIndex CostMap::cellOf(const Eigen::Vector3d& p_W) const {
@@ -92,8 +115,10 @@ bool CostMap::isOccupiedCell(const CellIndex& c) const {
 }
 
 int CostMap::distanceSq(const CellIndex& c) const {
-  const std::uint16_t* v = dist_sq_.find(packCell(c));
-  return (v == nullptr || *v == kNoDist) ? -1 : static_cast<int>(*v);
+  const std::uint32_t* bi = block_of_.find(blockKey(c));
+  if (bi == nullptr) return -1;
+  const std::uint16_t v = blocks_[*bi][localIndex(c)];
+  return v == kNoDist ? -1 : static_cast<int>(v);
 }
 
 void CostMap::build(const octomap::OcTree& map) {
@@ -107,7 +132,8 @@ void CostMap::build(const octomap::OcTree& map) {
   shift_ = static_cast<unsigned>(std::lround(k));
   map_ = &map;
   occupied_.clear();
-  dist_sq_.clear();
+  block_of_.clear();
+  blocks_.clear();
   cost_cache_.clear();
   stamp_.clear();
   processed_.clear();
@@ -133,7 +159,6 @@ void CostMap::build(const octomap::OcTree& map) {
 
   // Distance layer by dilation from surface cells only: the nearest occupied
   // cell to any non-occupied cell always has a non-occupied 6-neighbour.
-  std::vector<CellIndex> touched;
   std::vector<CellIndex> occ;
   occ.reserve(occupied_count_);
   occupied_.forEach([&](std::uint64_t key, std::uint8_t) { occ.push_back(unpackCell(key)); });
@@ -146,12 +171,10 @@ void CostMap::build(const octomap::OcTree& map) {
         surface = true;
         break;
       }
-    if (surface) {
-      addOccupied(c, touched);
-    } else {
-      dist_sq_.insert(packCell(c), 0).first[0] = 0;
-    }
-    touched.clear();
+    if (surface)
+      addOccupied(c, nullptr);
+    else
+      *distSlot(c, true) = 0;
   }
 
   // Search bound: bounding box of the known map plus a margin.
@@ -166,13 +189,22 @@ void CostMap::build(const octomap::OcTree& map) {
   bound_max_ = cellOf(Eigen::Vector3d(x1 + m, y1 + m, z1 + m));
 }
 
-void CostMap::addOccupied(const CellIndex& c, std::vector<CellIndex>& touched) {
-  for (const Offset& o : offsets_) {
+void CostMap::addOccupied(const CellIndex& c, std::vector<CellIndex>* touched) {
+  // Offsets in x, y, z order: consecutive cells mostly share a block, so the
+  // block is looked up once per run instead of once per cell.
+  std::uint64_t last = FlatMap<int>::kEmpty;
+  std::uint16_t* base = nullptr;
+  for (const Offset& o : offsets_xyz_) {
     const CellIndex n = c + o.d;
-    auto [v, inserted] = dist_sq_.insert(packCell(n), kNoDist);
-    if (inserted || *v == kNoDist || static_cast<int>(*v) > o.dist_sq) {
-      *v = static_cast<std::uint16_t>(o.dist_sq);
-      touched.push_back(n);
+    const std::uint64_t bk = blockKey(n);
+    if (bk != last) {
+      base = distSlot({n.x & ~7, n.y & ~7, n.z & ~7}, true);  // slot 0 of the block
+      last = bk;
+    }
+    std::uint16_t& v = base[localIndex(n)];
+    if (static_cast<int>(v) > o.dist_sq) {  // kNoDist is larger than any distance
+      v = static_cast<std::uint16_t>(o.dist_sq);
+      if (touched) touched->push_back(n);
     }
   }
 }
@@ -183,7 +215,7 @@ void CostMap::recomputeAround(const CellIndex& c, std::vector<CellIndex>& touche
   // nearest-first scan of its neighbourhood.
   for (const Offset& o : offsets_) {
     const CellIndex n = c + o.d;
-    std::uint16_t* v = dist_sq_.find(packCell(n));
+    std::uint16_t* v = distSlot(n, false);
     if (v == nullptr || *v == kNoDist || static_cast<int>(*v) != o.dist_sq) continue;
     std::uint16_t best = kNoDist;
     for (const Offset& q : offsets_) {
@@ -192,7 +224,7 @@ void CostMap::recomputeAround(const CellIndex& c, std::vector<CellIndex>& touche
         break;  // offsets sorted by distance
       }
     }
-    *dist_sq_.find(packCell(n)) = best;
+    *v = best;  // isOccupiedCell() does not touch the blocks: v stays valid
     touched.push_back(n);
   }
 }
@@ -242,7 +274,7 @@ bool CostMap::update(const std::vector<octomap::OcTreeKey>& changed,
       *v = 1;
       ++occupied_count_;
       (void)inserted;
-      addOccupied(c, touched);
+      addOccupied(c, &touched);
     } else if (!now_occ && was_occ) {
       *occupied_.find(packCell(c)) = 0;
       --occupied_count_;

@@ -10,6 +10,7 @@
 // OctoMap stores the max child log-odds in inner nodes). Storage is sparse
 // (hash maps over cells), never a dense grid over the cave.
 #include <Eigen/Core>
+#include <array>
 #include <cstdint>
 #include <limits>
 #include <stdexcept>
@@ -88,17 +89,21 @@ class CostMap {
   bool snap(const CellIndex& c, double radius_m, CellIndex& out);
 
   std::size_t occupiedCount() const { return occupied_count_; }
-  std::size_t layerSize() const { return dist_sq_.size(); }
+  // Cells held by the distance layer (8^3-cell blocks allocated around walls).
+  std::size_t layerCells() const { return blocks_.size() * kBlockCells; }
 
  private:
   struct Offset {
     CellIndex d;
     int dist_sq;
   };
-  static constexpr std::uint16_t kNoDist = 0xFFFF;
+  static constexpr std::uint16_t kNoDist = 0xFFFF;  // beyond the layer radius
+  static constexpr std::size_t kBlockCells = 512;   // 8^3 cells per layer block
+  using Block = std::array<std::uint16_t, kBlockCells>;
 
   bool isOccupiedCell(const CellIndex& c) const;
-  void addOccupied(const CellIndex& c, std::vector<CellIndex>& touched);
+  void addOccupied(const CellIndex& c, std::vector<CellIndex>* touched);
+  std::uint16_t* distSlot(const CellIndex& c, bool create);
   void recomputeAround(const CellIndex& c, std::vector<CellIndex>& touched);
   void growBoundTo(const CellIndex& c);
   double computeCost(const CellIndex& c) const;
@@ -106,12 +111,16 @@ class CostMap {
   CostConfig config_;
   const octomap::OcTree* map_ = nullptr;
   unsigned shift_ = 0;   // planning depth = tree depth - shift_
-  std::vector<Offset> offsets_;  // within the layer radius, sorted by distance
+  std::vector<Offset> offsets_;      // within the layer radius, sorted by distance
+  std::vector<Offset> offsets_xyz_;  // the same sorted by x, y, z (block locality)
   int layer_radius_sq_ = 0;      // strict upper bound of stored dist_sq
   int blocked_dist_sq_ = 0;      // dist_sq < this -> not traversable
   CellIndex bound_min_, bound_max_;
   FlatMap<std::uint8_t> occupied_;    // 1 occupied, 0 formerly occupied
-  FlatMap<std::uint16_t> dist_sq_;    // distance layer; kNoDist = beyond radius
+  // Distance layer (squared cells to the nearest occupied cell): sparse
+  // 8^3 blocks so that dilation writes arrays instead of hashing every cell.
+  FlatMap<std::uint32_t> block_of_;   // packed block index -> blocks_ index
+  std::vector<Block> blocks_;
   FlatMap<float> cost_cache_;         // lazily filled, invalidated by update()
   FlatMap<std::uint32_t> stamp_;      // de-duplicates cost_changed per update()
   FlatMap<std::uint32_t> processed_;  // de-duplicates changed cells per update()

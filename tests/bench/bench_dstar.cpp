@@ -1,0 +1,180 @@
+// D*+ incremental repair vs A* from scratch on the same changed map.
+// Map: a 60 m synthetic lava tube (radius 4 m, gently winding, 0.2 m voxels,
+// occupied wall shell, closed ends). The vehicle is at x = 10 m, the goal at
+// x = 55 m. A "scan" then reports the keys of a 3 m cube 3 m ahead of the
+// vehicle (3375 keys, all re-observed), in which an obstacle appears, and the
+// vehicle moves 0.8 m. Argument 0: a 0.4 m rock on the wall beside the path
+// (typical); 1: a 0.7 m boulder near the tube axis that closes most of the
+// flyable cross-section (the path must be rebuilt around it: worst case).
+//   BM_DStarRepair      updateCells(scan) + replan(moved start)   (timed manually)
+//   BM_AStarFromScratch A* with its cost layer built from the changed map
+//   BM_AStarSearchOnly  A* on an already built cost layer of the changed map
+//   BM_DStarInitialPlan D*+ first plan (cost layer + full search)
+//   BM_CostLayerBuild   cost layer alone
+#include <benchmark/benchmark.h>
+
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+#include <octomap/OcTree.h>
+
+#include "planner/astar.hpp"
+#include "planner/dstar_plus.hpp"
+
+namespace {
+using mcq::planner::AStarPlanner;
+using mcq::planner::CostMap;
+using mcq::planner::DStarPlus;
+using mcq::planner::Path;
+using Eigen::Vector3d;
+
+constexpr double kLength = 60.0, kRadius = 4.0, kWall = 0.4;
+
+double centreY(double x) { return 2.0 * std::sin(2.0 * M_PI * x / 30.0); }
+
+struct Scene {
+  octomap::OcTree tree{0.2};
+  Vector3d start{10.0, centreY(10.0), 0.0};
+  Vector3d moved{10.8, centreY(10.8), 0.0};
+  Vector3d goal{55.0, centreY(55.0), 0.0};
+  std::vector<octomap::OcTreeKey> scan_keys;
+  std::vector<float> before, after;  // log-odds of scan_keys before / after the scan
+
+  explicit Scene(int kind) {
+    const double r = tree.getResolution();
+    for (double x = -kWall + 0.5 * r; x < kLength + kWall; x += r)
+      for (double y = -6.5; y < 6.5; y += r)
+        for (double z = -kRadius - kWall; z < kRadius + kWall; z += r) {
+          const double yc = y + 0.5 * r, zc = z + 0.5 * r;
+          const double d = std::hypot(yc - centreY(x), zc);
+          const bool cap = x < 0.0 || x > kLength;
+          if (d >= kRadius + kWall) continue;  // outside: unknown
+          const bool occ = cap || d >= kRadius;
+          tree.setNodeValue(tree.coordToKey(x, yc, zc), occ ? 2.0f : -2.0f);
+        }
+    // The scan: a 3 m cube ahead of the vehicle; a boulder of radius 0.7 m
+    // at its centre becomes occupied, the rest is re-observed free.
+    const Vector3d b = kind == 0 ? Vector3d(13.0, centreY(13.0) + 3.4, -1.4)
+                                 : Vector3d(13.0, centreY(13.0) + 0.8, -0.6);
+    const double rb = kind == 0 ? 0.4 : 0.7;
+    for (double x = b.x() - 1.5 + 0.1; x < b.x() + 1.5; x += r)
+      for (double y = b.y() - 1.5 + 0.1; y < b.y() + 1.5; y += r)
+        for (double z = b.z() - 1.5 + 0.1; z < b.z() + 1.5; z += r) {
+          const octomap::OcTreeKey k = tree.coordToKey(x, y, z);
+          const octomap::OcTreeNode* n = tree.search(k);
+          if (n == nullptr) continue;  // only known voxels (no deletes needed to revert)
+          scan_keys.push_back(k);
+          before.push_back(n->getLogOdds());
+          const bool boulder = (Vector3d(x, y, z) - b).norm() < rb;
+          after.push_back(boulder ? 2.0f : n->getLogOdds());
+        }
+  }
+  void applyScan() {
+    for (std::size_t i = 0; i < scan_keys.size(); ++i) tree.setNodeValue(scan_keys[i], after[i]);
+  }
+  void revertScan() {
+    for (std::size_t i = 0; i < scan_keys.size(); ++i) tree.setNodeValue(scan_keys[i], before[i]);
+  }
+};
+
+Scene& scene(int kind) {
+  static Scene rock(0), boulder(1);
+  return kind == 0 ? rock : boulder;
+}
+
+DStarPlus::Config dsConfig() { return DStarPlus::Config{}; }
+AStarPlanner::Config asConfig() { return AStarPlanner::Config{}; }
+
+void BM_DStarRepair(benchmark::State& state) {
+  Scene& s = scene(static_cast<int>(state.range(0)));
+  DStarPlus base(dsConfig());
+  Path p;
+  if (!base.plan(s.tree, s.start, s.goal, p)) throw std::runtime_error(base.lastStats().reason);
+  double cost = 0.0;
+  std::size_t expanded = 0, vertex_updates = 0, cells = 0;
+  double update_ms = 0.0;
+  for (auto _ : state) {
+    DStarPlus ds = base;  // untimed: the planner state before the scan
+    s.applyScan();
+    const auto t0 = std::chrono::steady_clock::now();
+    ds.updateCells(s.tree, s.scan_keys);
+    const auto tu = std::chrono::steady_clock::now();
+    update_ms += std::chrono::duration<double, std::milli>(tu - t0).count();
+    vertex_updates = ds.lastStats().vertex_updates;
+    cells = ds.lastStats().cells_changed;
+    const bool ok = ds.replan(s.moved, p);
+    const auto t1 = std::chrono::steady_clock::now();
+    if (!ok || ds.lastStats().full_search) throw std::runtime_error("repair failed");
+    state.SetIterationTime(std::chrono::duration<double>(t1 - t0).count());
+    expanded = ds.lastStats().expanded;
+    cost = p.cost;
+    s.revertScan();
+  }
+  state.counters["expanded"] = static_cast<double>(expanded);
+  state.counters["vertex_updates"] = static_cast<double>(vertex_updates);
+  state.counters["cells_changed"] = static_cast<double>(cells);
+  state.counters["scan_keys"] = static_cast<double>(s.scan_keys.size());
+  state.counters["path_cost"] = cost;
+  state.counters["update_ms"] = update_ms / static_cast<double>(state.iterations());
+}
+BENCHMARK(BM_DStarRepair)->Arg(0)->Arg(1)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(20);
+
+void BM_AStarFromScratch(benchmark::State& state) {
+  Scene& s = scene(static_cast<int>(state.range(0)));
+  s.applyScan();
+  AStarPlanner as(asConfig());
+  Path p;
+  for (auto _ : state) {
+    if (!as.plan(s.tree, s.moved, s.goal, p)) throw std::runtime_error(as.lastStats().reason);
+  }
+  state.counters["expanded"] = static_cast<double>(as.lastStats().expanded);
+  state.counters["path_cost"] = p.cost;
+  s.revertScan();
+}
+BENCHMARK(BM_AStarFromScratch)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(5);
+
+void BM_AStarSearchOnly(benchmark::State& state) {
+  Scene& s = scene(static_cast<int>(state.range(0)));
+  s.applyScan();
+  CostMap costs(asConfig().cost);
+  costs.build(s.tree);
+  AStarPlanner as(asConfig());
+  Path p;
+  for (auto _ : state) {
+    if (!as.plan(costs, s.moved, s.goal, p)) throw std::runtime_error(as.lastStats().reason);
+  }
+  state.counters["expanded"] = static_cast<double>(as.lastStats().expanded);
+  state.counters["path_cost"] = p.cost;
+  s.revertScan();
+}
+BENCHMARK(BM_AStarSearchOnly)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(10);
+
+void BM_DStarInitialPlan(benchmark::State& state) {
+  Scene& s = scene(static_cast<int>(state.range(0)));
+  Path p;
+  std::size_t expanded = 0, nodes = 0;
+  for (auto _ : state) {
+    DStarPlus ds(dsConfig());
+    if (!ds.plan(s.tree, s.start, s.goal, p)) throw std::runtime_error(ds.lastStats().reason);
+    expanded = ds.lastStats().expanded;
+    nodes = ds.nodeCount();
+  }
+  state.counters["expanded"] = static_cast<double>(expanded);
+  state.counters["nodes"] = static_cast<double>(nodes);
+  state.counters["waypoints"] = static_cast<double>(p.waypoints_W.size());
+}
+BENCHMARK(BM_DStarInitialPlan)->Arg(0)->Unit(benchmark::kMillisecond)->Iterations(5);
+
+void BM_CostLayerBuild(benchmark::State& state) {
+  Scene& s = scene(static_cast<int>(state.range(0)));
+  CostMap costs(dsConfig().cost);
+  for (auto _ : state) costs.build(s.tree);
+  state.counters["occupied_cells"] = static_cast<double>(costs.occupiedCount());
+  state.counters["layer_cells"] = static_cast<double>(costs.layerCells());
+}
+BENCHMARK(BM_CostLayerBuild)->Arg(0)->Unit(benchmark::kMillisecond)->Iterations(5);
+
+}  // namespace
+
+BENCHMARK_MAIN();
