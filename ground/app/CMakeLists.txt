@@ -1,1 +1,44 @@
-# ground/app: component not written yet
+# ground/app: the ground-station processes.
+#   mcq_ground   -- the operator CLI (validate/upload/commands/watch/record/map/report)
+#   mcq_scenario -- the mission runner (starts mcq_sim, mcq_flight, mcq_ground)
+# Logic lives in small classes here; the DDS messages meet plain structs only
+# in convert.hpp. See docs/ground-station.md.
+
+# DDS-free pieces (unit-tested without a DDS peer).
+mcq_library(mcq_ground_app_core
+  SOURCES
+    telemetry.cpp
+    map_assembler.cpp
+    record_sink.cpp
+    process.cpp
+    scenario_runner.cpp
+  PUBLIC_LIBS mcq_ground_report mcq_mission Eigen3::Eigen)
+
+# The DDS operations of the ground station.
+mcq_library(mcq_ground_app_dds
+  SOURCES
+    ground_client.cpp
+    recorder.cpp
+    watcher.cpp
+  PUBLIC_LIBS mcq_ground_app_core mcq_dds)
+
+# OctoMap + PCL in one translation unit. pcl_io drags in VTK, whose VTK::mpi
+# names MPI::MPI_C; FindMPI cannot make that target in a C++-only project, so
+# without it generation fails. The MPI libraries reach the link through the
+# VTK shared libraries' own dependencies, so an empty global placeholder is
+# enough (TODO lead: move this next to find_package(PCL) in McqDependencies).
+if(NOT TARGET MPI::MPI_C)
+  add_library(MPI::MPI_C INTERFACE IMPORTED GLOBAL)
+endif()
+mcq_library(mcq_ground_map_export
+  SOURCES map_export.cpp
+  PRIVATE_LIBS mcq::octomap mcq::pcl_io)
+
+add_executable(mcq_ground main_ground.cpp)
+target_link_libraries(mcq_ground PRIVATE mcq_ground_app_dds mcq_ground_map_export mcq_ground_plan
+                                         mcq_ground_report CLI11::CLI11)
+target_compile_options(mcq_ground PRIVATE ${MCQ_WARNINGS})
+
+add_executable(mcq_scenario main_scenario.cpp)
+target_link_libraries(mcq_scenario PRIVATE mcq_ground_app_core mcq_ground_plan CLI11::CLI11)
+target_compile_options(mcq_scenario PRIVATE ${MCQ_WARNINGS})

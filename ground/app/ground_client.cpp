@@ -1,0 +1,170 @@
+#include "app/ground_client.hpp"
+
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+
+#include "mcq_missionPubSubTypes.h"
+
+#include "app/convert.hpp"
+#include "app/dds_wait.hpp"
+#include "dds/node.hpp"
+#include "dds/topics.hpp"
+
+namespace mcq::ground::app {
+
+namespace {
+
+std::string secondsText(double s) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", s);
+  return buf;
+}
+
+std::int64_t wallNs() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(
+             std::chrono::system_clock::now().time_since_epoch())
+      .count();
+}
+
+}  // namespace
+
+std::string defaultIssuer() { return "ground-" + std::to_string(::getpid()); }
+
+std::uint32_t nextCommandId() {
+  static std::atomic<std::uint32_t> counter{0};
+  const auto us = std::chrono::duration_cast<std::chrono::microseconds>(
+                      std::chrono::system_clock::now().time_since_epoch())
+                      .count();
+  std::uint32_t id = static_cast<std::uint32_t>(us) + counter.fetch_add(1);
+  return id == 0 ? 1 : id;
+}
+
+GroundClient::GroundClient(const Config& config) : config_(config) {
+  if (config_.issuer.empty()) config_.issuer = defaultIssuer();
+  node_ = std::make_unique<dds::Node>(config_.issuer, config_.domain_id);
+}
+
+GroundClient::~GroundClient() = default;
+
+Outcome GroundClient::upload(const mission::MissionPlan& plan, double timeout_s) {
+  auto writer = node_->writer<msg::MissionPlanPubSubType>(dds::topics::kPlan);
+  auto acks = node_->reader<msg::PlanAckPubSubType>(dds::topics::kPlanAck);
+  const auto deadline = deadlineAfter(timeout_s);
+
+  // Transient-local: written once, delivered to every flight stack that
+  // matches while this writer lives -- so it lives until the ack arrives.
+  msg::MissionPlan m = toMsg(plan, wallNs());
+  if (!writer.write(m)) return {kExitRejected, "could not publish the plan (DDS write failed)"};
+
+  msg::PlanAck ack;
+  bool got = false;
+  waitUntil(*node_, deadline, [&] {
+    while (acks.take(ack)) {
+      if (ack.plan_id() == plan.plan_id && ack.version() == plan.version) {
+        got = true;
+        return true;
+      }
+    }
+    return false;
+  });
+  const std::string what = "plan '" + plan.plan_id + "' version " + std::to_string(plan.version);
+  if (!got) {
+    const bool seen = writer.matched() > 0;
+    return {kExitNoAnswer, "no flight stack answered within " + secondsText(timeout_s) + " s" +
+                               (seen ? " (a flight stack was discovered but sent no plan ack)"
+                                     : " (none discovered)")};
+  }
+  // Let the reliable protocol finish acknowledging before the writer goes.
+  writer.raw()->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(1, 0));
+  if (ack.accepted()) return {kExitOk, what + " accepted" + (ack.reason().empty() || ack.reason() == "accepted" ? "" : ": " + ack.reason())};
+  return {kExitRejected, what + " rejected: " + ack.reason()};
+}
+
+Outcome GroundClient::command(mission::CommandKind kind, double timeout_s) {
+  auto writer = node_->writer<msg::MissionCommandPubSubType>(dds::topics::kCommand);
+  auto acks = node_->reader<msg::CommandAckPubSubType>(dds::topics::kCommandAck);
+  const auto deadline = deadlineAfter(timeout_s);
+  const std::string name = mission::toString(kind);
+  const std::string no_ack = "command '" + name + "' not acknowledged within " +
+                             secondsText(timeout_s) + " s";
+
+  // Commands are volatile (a restarted flight must not replay them): send
+  // only once the flight's command reader and its ack writer are matched.
+  if (!waitUntil(*node_, deadline, [&] { return writer.matched() > 0 && acks.matched() > 0; }))
+    return {kExitNoAnswer, no_ack + " (no flight stack discovered)"};
+
+  msg::MissionCommand cmd;
+  cmd.stamp(stampNs(wallNs()));
+  cmd.command_id(nextCommandId());
+  cmd.issuer(config_.issuer);
+  cmd.kind(toMsg(kind));
+  if (!writer.write(cmd)) return {kExitRejected, "could not publish the command (DDS write failed)"};
+
+  msg::CommandAck ack;
+  bool got = false;
+  waitUntil(*node_, deadline, [&] {
+    while (acks.take(ack)) {
+      if (ack.command_id() == cmd.command_id() && ack.issuer() == cmd.issuer()) {
+        got = true;
+        return true;
+      }
+    }
+    return false;
+  });
+  if (!got) return {kExitNoAnswer, no_ack};
+  if (ack.accepted())
+    return {kExitOk, "command '" + name + "' accepted" + (ack.reason().empty() ? "" : ": " + ack.reason())};
+  return {kExitRejected, "command '" + name + "' rejected: " + ack.reason()};
+}
+
+MapResult GroundClient::fetchMap(double timeout_s) {
+  MapResult result;
+  auto writer = node_->writer<msg::MapRequestPubSubType>(dds::topics::kMapRequest);
+  auto chunks = node_->reader<msg::MapChunkPubSubType>(dds::topics::kMapChunk);
+  const auto deadline = deadlineAfter(timeout_s);
+  const std::string late = "no complete map within " + secondsText(timeout_s) + " s";
+
+  if (!waitUntil(*node_, deadline, [&] { return writer.matched() > 0 && chunks.matched() > 0; })) {
+    result.outcome = {kExitNoAnswer, late + " (no flight stack discovered)"};
+    return result;
+  }
+  msg::MapRequest req;
+  req.stamp(stampNs(wallNs()));
+  req.request_id(nextCommandId());
+  req.issuer(config_.issuer);
+  if (!writer.write(req)) {
+    result.outcome = {kExitRejected, "could not publish the map request (DDS write failed)"};
+    return result;
+  }
+
+  MapAssembler assembler(req.request_id(), req.issuer());
+  msg::MapChunk chunk;
+  bool failed = false;
+  waitUntil(*node_, deadline, [&] {
+    while (chunks.take(chunk)) {
+      const auto st = assembler.add(viewOf(chunk));
+      if (st == MapAssembler::Status::Error) failed = true;
+      if (st == MapAssembler::Status::Complete || failed) return true;
+    }
+    return false;
+  });
+  result.chunks = assembler.received();
+  if (failed) {
+    result.outcome = {kExitRejected, "map transfer failed: " + assembler.error()};
+  } else if (!assembler.complete()) {
+    result.outcome = {kExitNoAnswer, late + " (" + std::to_string(assembler.received()) + " of " +
+                                         (assembler.count() ? std::to_string(assembler.count()) : "?") +
+                                         " chunks received)"};
+  } else {
+    result.bytes = assembler.bytes();
+    result.resolution_m = assembler.resolution_m();
+    result.outcome = {kExitOk, "map received: " + std::to_string(result.bytes.size()) + " bytes in " +
+                                   std::to_string(result.chunks) + " chunks"};
+  }
+  return result;
+}
+
+}  // namespace mcq::ground::app

@@ -1,0 +1,65 @@
+#pragma once
+// The request/answer operations of the ground station over DDS: upload a plan
+// and wait for its PlanAck, send a command and wait for its CommandAck, fetch
+// the map. One DDS participant per client (per process). Every wait is
+// bounded by the caller's timeout; nothing is assumed without an answer.
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "app/outcome.hpp"
+#include "mission/command.hpp"
+#include "mission/plan.hpp"
+
+namespace mcq::dds {
+class Node;
+}
+
+namespace mcq::ground::app {
+
+struct ClientConfig {
+  int domain_id = 0;
+  std::string issuer;  // "ground-<pid>" by default (see defaultIssuer())
+};
+
+// "ground-<pid>".
+std::string defaultIssuer();
+// Unique within this process and, in practice, across restarts of it
+// (wall-clock microseconds plus a counter); never 0.
+std::uint32_t nextCommandId();
+
+struct MapResult {
+  Outcome outcome;
+  std::vector<std::uint8_t> bytes;  // the .bt file, when outcome is kExitOk
+  double resolution_m = 0.0;
+  std::uint32_t chunks = 0;
+};
+
+class GroundClient {
+ public:
+  using Config = ClientConfig;
+  explicit GroundClient(const Config& config);
+  ~GroundClient();
+  GroundClient(const GroundClient&) = delete;
+  GroundClient& operator=(const GroundClient&) = delete;
+
+  // Publishes the plan (latched: a flight that starts later still gets it)
+  // and waits for the PlanAck with the same (plan_id, version).
+  Outcome upload(const mission::MissionPlan& plan, double timeout_s);
+
+  // Sends the command once both ends have matched, waits for the CommandAck
+  // with the same command_id and issuer.
+  Outcome command(mission::CommandKind kind, double timeout_s);
+
+  // MapRequest, then every MapChunk of that request.
+  MapResult fetchMap(double timeout_s);
+
+  const Config& config() const { return config_; }
+
+ private:
+  Config config_;
+  std::unique_ptr<dds::Node> node_;
+};
+
+}  // namespace mcq::ground::app

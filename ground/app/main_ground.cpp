@@ -1,0 +1,203 @@
+// mcq_ground: the ground-station command line.
+//   mcq_ground validate PLAN.yaml
+//   mcq_ground upload PLAN.yaml [--timeout S]
+//   mcq_ground start|pause|resume|home|land|abort [--timeout S]
+//   mcq_ground watch [--once] [--timeout S]
+//   mcq_ground record --out DIR [--until-end] [--timeout S]
+//   mcq_ground map get OUT.bt [--pcd OUT.pcd] [--xyz OUT.xyz] [--timeout S]
+//   mcq_ground report RUN_DIR
+// Exit codes: 0 ok, 1 invalid or rejected, 2 no answer in time, 3 mission
+// did not end in time (record --until-end). See docs/ground-station.md.
+#include <unistd.h>
+
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <fstream>
+
+#include <CLI/CLI.hpp>
+
+#include "app/ground_client.hpp"
+#include "app/map_export.hpp"
+#include "app/recorder.hpp"
+#include "app/watcher.hpp"
+#include "dds/node.hpp"
+#include "plan/plan_yaml.hpp"
+#include "report/report.hpp"
+
+namespace {
+
+using namespace mcq::ground;
+using namespace mcq::ground::app;
+
+std::atomic<bool> g_stop{false};
+void onSignal(int) { g_stop.store(true); }
+
+int finish(const Outcome& o) {
+  if (!o.message.empty()) std::fprintf(o.exit_code == kExitOk ? stdout : stderr, "%s\n", o.message.c_str());
+  return o.exit_code;
+}
+
+void printIssues(const PlanError& e) {
+  std::fprintf(stderr, "%s: invalid plan\n", e.source().c_str());
+  for (const auto& i : e.issues()) {
+    if (i.line > 0)
+      std::fprintf(stderr, "  %s (line %d): %s\n", i.field.c_str(), i.line, i.message.c_str());
+    else
+      std::fprintf(stderr, "  %s: %s\n", i.field.c_str(), i.message.c_str());
+  }
+}
+
+int writeFile(const std::string& path, const std::vector<std::uint8_t>& bytes) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+  out.close();
+  if (!out) {
+    std::fprintf(stderr, "cannot write %s\n", path.c_str());
+    return kExitRejected;
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"mcq_ground: MCQ ground station (plans, commands, telemetry, map, report) over Fast DDS"};
+  app.require_subcommand(1);
+  int domain = -1;
+  app.add_option("--domain", domain, "DDS domain id (default $MCQ_DOMAIN or 0)")->check(CLI::Range(0, 232));
+
+  std::string plan_path;
+  auto* validate = app.add_subcommand("validate", "check a plan file (no DDS): OK or every issue");
+  validate->add_option("plan", plan_path, "plan YAML")->required();
+
+  double upload_timeout = 10.0;
+  auto* upload = app.add_subcommand("upload", "validate and send a plan, wait for the flight's answer");
+  upload->add_option("plan", plan_path, "plan YAML")->required();
+  upload->add_option("--timeout", upload_timeout, "seconds to wait for the plan ack")->check(CLI::PositiveNumber);
+
+  double cmd_timeout = 5.0;
+  std::vector<std::pair<mcq::mission::CommandKind, CLI::App*>> commands;
+  for (auto kind : {mcq::mission::CommandKind::Start, mcq::mission::CommandKind::Pause,
+                    mcq::mission::CommandKind::Resume, mcq::mission::CommandKind::Home,
+                    mcq::mission::CommandKind::Land, mcq::mission::CommandKind::Abort}) {
+    const std::string name = mcq::mission::toString(kind);
+    auto* sub = app.add_subcommand(name, "send the '" + name + "' command, wait for its ack");
+    sub->add_option("--timeout", cmd_timeout, "seconds to wait for the ack")->check(CLI::PositiveNumber);
+    commands.emplace_back(kind, sub);
+  }
+
+  WatchConfig watch_cfg;
+  auto* watch = app.add_subcommand("watch", "live mission status line");
+  watch->add_flag("--once", watch_cfg.once, "print the first status and exit");
+  watch->add_option("--timeout", watch_cfg.timeout_s, "stop after S s (with --once: exit 2 if no status)")
+      ->check(CLI::NonNegativeNumber);
+  watch->add_option("--width", watch_cfg.width, "line width (default: the terminal's)");
+  bool watch_lines = false;
+  watch->add_flag("--lines", watch_lines, "one line per update instead of refreshing in place");
+
+  RecorderConfig rec_cfg;
+  auto* record = app.add_subcommand("record", "record telemetry and events to DIR/telemetry.csv, events.csv");
+  record->add_option("--out", rec_cfg.out_dir, "run directory")->required();
+  record->add_flag("--until-end", rec_cfg.until_end, "exit 0 when the mission ended (landed or aborted)");
+  record->add_option("--timeout", rec_cfg.timeout_s, "stop after S s (with --until-end: exit 3)")
+      ->check(CLI::NonNegativeNumber);
+
+  std::string bt_out, pcd_out, xyz_out;
+  double map_timeout = 30.0;
+  auto* map = app.add_subcommand("map", "map operations");
+  map->require_subcommand(1);
+  auto* map_get = map->add_subcommand("get", "fetch the onboard map as an OctoMap .bt");
+  map_get->add_option("out", bt_out, "output .bt file")->required();
+  map_get->add_option("--pcd", pcd_out, "also write the occupied voxel centres as a binary PCD");
+  map_get->add_option("--xyz", xyz_out, "also write the occupied voxel centres as 'x y z' text");
+  map_get->add_option("--timeout", map_timeout, "seconds to wait for the whole map")->check(CLI::PositiveNumber);
+
+  std::string run_dir;
+  auto* report = app.add_subcommand("report", "build RUN_DIR/report.html from the recorded run");
+  report->add_option("run_dir", run_dir, "run directory")->required()->check(CLI::ExistingDirectory);
+
+  CLI11_PARSE(app, argc, argv);
+
+  try {
+    if (validate->parsed()) {
+      try {
+        const auto plan = loadPlanYaml(plan_path);
+        std::printf("OK: plan '%s' version %u\n", plan.plan_id.c_str(), plan.version);
+        return kExitOk;
+      } catch (const PlanError& e) {
+        printIssues(e);
+        return kExitRejected;
+      }
+    }
+    if (report->parsed()) {
+      std::string out_path, error;
+      const int rc = buildReport(run_dir, out_path, error);
+      if (rc != kReportOk) {
+        std::fprintf(stderr, "report failed: %s\n", error.c_str());
+        return kExitRejected;
+      }
+      std::printf("%s\n", out_path.c_str());
+      return kExitOk;
+    }
+
+    std::signal(SIGINT, onSignal);
+    std::signal(SIGTERM, onSignal);
+    const int domain_id = domain >= 0 ? domain : mcq::dds::domainIdFromEnv(0);
+
+    if (watch->parsed()) {
+      watch_cfg.domain_id = domain_id;
+      watch_cfg.in_place = !watch_lines && ::isatty(::fileno(stdout));
+      return finish(runWatch(watch_cfg, g_stop, stdout));
+    }
+    if (record->parsed()) {
+      rec_cfg.domain_id = domain_id;
+      return finish(runRecorder(rec_cfg, g_stop));
+    }
+
+    ClientConfig client_cfg;
+    client_cfg.domain_id = domain_id;
+    if (upload->parsed()) {
+      mcq::mission::MissionPlan plan;
+      try {
+        plan = loadPlanYaml(plan_path);
+      } catch (const PlanError& e) {
+        printIssues(e);
+        return kExitRejected;
+      }
+      GroundClient client(client_cfg);
+      return finish(client.upload(plan, upload_timeout));
+    }
+    for (const auto& [kind, sub] : commands) {
+      if (!sub->parsed()) continue;
+      GroundClient client(client_cfg);
+      return finish(client.command(kind, cmd_timeout));
+    }
+    if (map_get->parsed()) {
+      MapResult result;
+      {
+        GroundClient client(client_cfg);
+        result = client.fetchMap(map_timeout);
+      }
+      if (result.outcome.exit_code != kExitOk) return finish(result.outcome);
+      if (int rc = writeFile(bt_out, result.bytes); rc != kExitOk) return rc;
+      std::printf("%s -> %s\n", result.outcome.message.c_str(), bt_out.c_str());
+      if (!pcd_out.empty() || !xyz_out.empty()) {
+        const auto ex = exportOccupied(bt_out, pcd_out, xyz_out);
+        if (!ex.ok) {
+          std::fprintf(stderr, "map export failed: %s\n", ex.error.c_str());
+          return kExitRejected;
+        }
+        std::printf("%zu occupied voxels (%.3f m)%s%s%s%s\n", ex.occupied, ex.resolution_m,
+                    pcd_out.empty() ? "" : " -> ", pcd_out.c_str(), xyz_out.empty() ? "" : " -> ",
+                    xyz_out.c_str());
+      }
+      return kExitOk;
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "mcq_ground: error: %s\n", e.what());
+    return kExitRejected;
+  }
+  std::fprintf(stderr, "mcq_ground: nothing to do\n");
+  return kExitRejected;
+}

@@ -1,0 +1,53 @@
+// mcq_scenario: the mission runner.
+//   mcq_scenario SCENARIO.yaml [--world FILE] [--seed N] [--out DIR] [--wall-limit S]
+// Starts mcq_sim, mcq_flight and `mcq_ground record` on a fresh DDS domain,
+// uploads the plan, starts the mission, waits for its end, fetches the map,
+// stops everything and builds the report; the last line printed is the
+// report's path. Exit 0 only if the mission ended cleanly (landed).
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+
+#include <CLI/CLI.hpp>
+
+#include "app/process.hpp"
+#include "app/scenario_runner.hpp"
+#include "plan/plan_error.hpp"
+
+namespace {
+std::atomic<bool> g_stop{false};
+void onSignal(int) { g_stop.store(true); }
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace mcq::ground;
+  CLI::App app{"mcq_scenario: fly a scenario (simulator + flight stack + ground recorder) and report"};
+  app::ScenarioOptions o;
+  std::uint64_t seed = 0;
+  double wall = 0.0;
+  app.add_option("scenario", o.scenario_path, "scenario YAML")->required()->check(CLI::ExistingFile);
+  app.add_option("--world", o.world_override, "world file instead of the scenario's")->check(CLI::ExistingFile);
+  auto* seed_opt = app.add_option("--seed", seed, "seed instead of the scenario's");
+  app.add_option("--out", o.out_dir, "run directory (default runs/<name>-<UTC time>)");
+  auto* wall_opt = app.add_option("--wall-limit", wall, "wall-time limit, s")->check(CLI::PositiveNumber);
+  app.add_option("--bin-dir", o.bin_dir, "folder of mcq_sim, mcq_flight, mcq_ground (default: this one's)");
+  CLI11_PARSE(app, argc, argv);
+  if (*seed_opt) o.seed = seed;
+  if (*wall_opt) o.wall_limit_s = wall;
+
+  // Ctrl-C / SIGTERM end the wait; the runner still stops its children,
+  // fetches what it can and writes the summary.
+  std::signal(SIGINT, onSignal);
+  std::signal(SIGTERM, onSignal);
+  try {
+    return app::runScenario(o, stdout, stderr, g_stop);
+  } catch (const PlanError& e) {
+    std::fprintf(stderr, "mcq_scenario: %s is invalid:\n", e.source().c_str());
+    for (const auto& i : e.issues())
+      std::fprintf(stderr, "  %s (line %d): %s\n", i.field.c_str(), i.line, i.message.c_str());
+    return 1;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "mcq_scenario: error: %s\n", e.what());
+    return 1;
+  }
+}

@@ -1,0 +1,50 @@
+#pragma once
+// What `mcq_ground record` does with each sample, without DDS: validates it,
+// adds the derived columns, appends it to the run directory's CSV files
+// (each row flushed) and tracks the end of the mission. A sample that fails
+// validation is counted and becomes an "invalid_sample" event row instead.
+#include <cstddef>
+#include <optional>
+#include <string>
+
+#include "app/telemetry.hpp"
+#include "report/csv_recorder.hpp"
+
+namespace mcq::ground::app {
+
+inline constexpr const char* kBatteryCsv = "battery.csv";  // t_s, soc, energy_used_J, capacity_J, power_W
+
+class RecordSink {
+ public:
+  // Creates run_dir and truncates telemetry.csv, events.csv and battery.csv.
+  // Throws CsvError naming the file if one cannot be created.
+  explicit RecordSink(const std::string& run_dir);
+
+  void onStatus(const StatusSample& s);
+  void onEvent(const EventSample& e);
+  void onBattery(const BatterySample& b);
+  // A note from the ground itself (source "ground").
+  void note(const std::string& severity, const std::string& code, const std::string& text);
+
+  bool missionEnded() const { return end_.ended(); }
+  mission::Phase endPhase() const { return end_.endPhase(); }
+  std::size_t statusRows() const { return telemetry_.rows(); }
+  std::size_t eventRows() const { return events_.rows(); }
+  std::size_t batteryRows() const { return battery_.rows(); }
+  std::size_t invalidSamples() const { return invalid_; }
+  std::optional<mission::Phase> lastPhase() const { return last_phase_; }
+
+ private:
+  void invalid(const char* type, std::uint32_t seq, const std::string& field, double t_s);
+
+  CsvRecorder telemetry_;
+  CsvRecorder events_;
+  CsvRecorder battery_;
+  Derivatives derivatives_;
+  MissionEndDetector end_;
+  std::size_t invalid_ = 0;
+  double last_t_s_ = 0.0;  // stamp of the last valid sample, for ground notes
+  std::optional<mission::Phase> last_phase_;
+};
+
+}  // namespace mcq::ground::app

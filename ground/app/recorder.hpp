@@ -1,0 +1,23 @@
+#pragma once
+// `mcq_ground record`: subscribes MissionStatus, both Event topics and
+// BatteryState and hands every sample to a RecordSink as it arrives.
+#include <atomic>
+#include <string>
+
+#include "app/outcome.hpp"
+
+namespace mcq::ground::app {
+
+struct RecorderConfig {
+  int domain_id = 0;
+  std::string out_dir;
+  bool until_end = false;     // stop (exit 0) when the mission ended
+  double timeout_s = 0.0;     // > 0: stop after this wall time (exit 3 with until_end)
+  double link_lost_after_s = 3.0;  // no status this long -> a "link_lost" event row
+};
+
+// Runs until `stop` is set (exit 0), the mission ends (until_end, exit 0) or
+// the timeout passes. Throws CsvError / DdsError on set-up failures.
+Outcome runRecorder(const RecorderConfig& config, const std::atomic<bool>& stop);
+
+}  // namespace mcq::ground::app

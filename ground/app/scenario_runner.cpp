@@ -1,0 +1,299 @@
+#include "app/scenario_runner.hpp"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <thread>
+
+#include "app/process.hpp"
+#include "report/run_files.hpp"
+
+namespace fs = std::filesystem;
+
+namespace mcq::ground::app {
+
+RunLayout RunLayout::at(const std::string& root) {
+  RunLayout l;
+  const fs::path r(root);
+  auto p = [&](const fs::path& rel) { return (r / rel).string(); };
+  l.root = root;
+  l.map_bt = p("map.bt");
+  l.map_pcd = p("map.pcd");
+  l.map_xyz = p(kMapXyz);
+  l.telemetry_csv = p(kTelemetryCsv);
+  l.events_csv = p(kEventsCsv);
+  l.report_html = p(kReportHtml);
+  l.summary_txt = p("summary.txt");
+  l.logs_dir = p("logs");
+  l.sim_log = p("logs/sim.log");
+  l.sim_console_log = p("logs/sim.console.log");
+  l.flight_log = p("logs/flight.log");
+  l.ground_log = p("logs/ground.log");
+  l.sim_dir = p("sim");
+  l.flight_dir = p("flight");
+  l.inputs_dir = p("inputs");
+  return l;
+}
+
+void RunLayout::create() const {
+  for (const auto& d : {root, logs_dir, sim_dir, flight_dir, inputs_dir}) {
+    std::error_code ec;
+    fs::create_directories(d, ec);
+    if (ec) throw std::runtime_error("cannot create run folder " + d + ": " + ec.message());
+  }
+}
+
+Scenario applyOverrides(Scenario s, const ScenarioOptions& o) {
+  if (!o.world_override.empty()) {
+    if (!fs::is_regular_file(o.world_override))
+      throw std::runtime_error("--world: no such file: " + o.world_override);
+    s.world = fs::absolute(o.world_override).string();
+  }
+  if (o.seed) s.seed = *o.seed;
+  if (o.wall_limit_s) {
+    if (!std::isfinite(*o.wall_limit_s) || *o.wall_limit_s <= 0.0)
+      throw std::runtime_error("--wall-limit must be a positive number of seconds");
+    s.wall_time_limit_s = *o.wall_limit_s;
+  }
+  return s;
+}
+
+int domainForPid(pid_t pid) { return 1 + static_cast<int>(static_cast<unsigned long>(pid) % 200u); }
+
+std::string defaultRunDir(const std::string& base, const std::string& name, std::int64_t unix_time_s) {
+  std::time_t t = static_cast<std::time_t>(unix_time_s);
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  char stamp[32];
+  std::strftime(stamp, sizeof stamp, "%Y%m%dT%H%M%SZ", &tm);
+  std::string safe = name.empty() ? "scenario" : name;
+  for (auto& c : safe)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_')) c = '_';
+  return (fs::path(base) / "runs" / (safe + "-" + stamp)).string();
+}
+
+std::string selfBinDir() {
+  std::error_code ec;
+  const auto exe = fs::read_symlink("/proc/self/exe", ec);
+  if (ec) return ".";
+  return exe.parent_path().string();
+}
+
+std::string lastPhase(const std::string& telemetry_csv) {
+  std::ifstream in(telemetry_csv);
+  std::string line, last;
+  bool header = true;
+  while (std::getline(in, line)) {
+    if (header) {
+      header = false;
+      continue;
+    }
+    if (!line.empty()) last = line;
+  }
+  // Column 2 is the phase (report/run_files.hpp): a plain lower-case word.
+  const auto a = last.find(',');
+  if (a == std::string::npos) return "";
+  const auto b = last.find(',', a + 1);
+  return last.substr(a + 1, b == std::string::npos ? std::string::npos : b - a - 1);
+}
+
+std::string formatSummary(const RunSummary& s) {
+  std::ostringstream o;
+  char wall[32];
+  std::snprintf(wall, sizeof wall, "%.1f", s.wall_time_s);
+  o << "scenario: " << s.scenario_name << "\n"
+    << "scenario_file: " << s.scenario_path << "\n"
+    << "world: " << s.world << "\n"
+    << "plan: " << s.plan << "\n"
+    << "seed: " << s.seed << "\n"
+    << "mode: " << (s.lockstep ? "lockstep" : "realtime") << "\n"
+    << "dds_domain: " << s.domain << "\n"
+    << "outcome: " << s.outcome << "\n"
+    << "clean_end: " << (s.clean ? "yes" : "no") << "\n"
+    << "wall_time_s: " << wall << "\n";
+  for (const auto& step : s.steps) {
+    o << "exit_" << step.name << ": ";
+    if (step.exit_code)
+      o << *step.exit_code;
+    else
+      o << "not run";
+    o << "\n";
+  }
+  for (const auto& step : s.steps) o << "command_" << step.name << ": " << step.command << "\n";
+  const auto& l = s.layout;
+  o << "run_dir: " << l.root << "\n"
+    << "telemetry: " << l.telemetry_csv << "\n"
+    << "events: " << l.events_csv << "\n"
+    << "map_bt: " << l.map_bt << "\n"
+    << "map_pcd: " << l.map_pcd << "\n"
+    << "report: " << (s.report_path.empty() ? "(not built)" : s.report_path) << "\n"
+    << "logs: " << l.logs_dir << "\n";
+  return o.str();
+}
+
+namespace {
+
+double secondsSince(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+void copyInput(const std::string& from, const std::string& dir, std::FILE* log) {
+  std::error_code ec;
+  fs::copy_file(from, fs::path(dir) / fs::path(from).filename(), fs::copy_options::overwrite_existing, ec);
+  if (ec) std::fprintf(log, "[scenario] warning: cannot copy %s into %s: %s\n", from.c_str(), dir.c_str(),
+                       ec.message().c_str());
+}
+
+std::string fmt(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%g", v);
+  return b;
+}
+
+}  // namespace
+
+int runScenario(const ScenarioOptions& options, std::FILE* out, std::FILE* log,
+                const std::atomic<bool>& stop) {
+  const auto t0 = std::chrono::steady_clock::now();
+  Scenario sc = applyOverrides(loadScenarioYaml(options.scenario_path), options);
+
+  const std::string out_dir =
+      options.out_dir.empty()
+          ? defaultRunDir(fs::current_path().string(), sc.name,
+                          static_cast<std::int64_t>(std::time(nullptr)))
+          : options.out_dir;
+  const RunLayout L = RunLayout::at(fs::absolute(out_dir).string());
+  L.create();
+  copyInput(options.scenario_path, L.inputs_dir, log);
+  copyInput(sc.plan, L.inputs_dir, log);
+  copyInput(sc.world, L.inputs_dir, log);
+
+  const std::string bin = options.bin_dir.empty() ? selfBinDir() : options.bin_dir;
+  const std::string sim_exe = (fs::path(bin) / "mcq_sim").string();
+  const std::string flight_exe = (fs::path(bin) / "mcq_flight").string();
+  const std::string ground_exe = (fs::path(bin) / "mcq_ground").string();
+  for (const auto& exe : {sim_exe, flight_exe, ground_exe})
+    if (::access(exe.c_str(), X_OK) != 0)
+      throw ProcessError("missing executable " + exe + " (build it first: ./mcq build)");
+
+  const int domain = domainForPid(::getpid());
+  const std::vector<std::pair<std::string, std::string>> env{{"MCQ_DOMAIN", std::to_string(domain)}};
+
+  RunSummary sum;
+  sum.scenario_name = sc.name;
+  sum.scenario_path = fs::absolute(options.scenario_path).string();
+  sum.world = sc.world;
+  sum.plan = sc.plan;
+  sum.seed = sc.seed;
+  sum.lockstep = sc.lockstep;
+  sum.domain = domain;
+  sum.layout = L;
+
+  SpawnSpec sim{sim_exe,
+                {"--world", sc.world, "--seed", std::to_string(sc.seed), "--domain", std::to_string(domain),
+                 "--record", L.sim_dir, "--log-file", L.sim_log},
+                L.sim_console_log, env};
+  if (!sc.lockstep) sim.args.push_back("--realtime");
+  if (sc.sim_time_limit_s > 0) {
+    sim.args.push_back("--duration");
+    sim.args.push_back(fmt(sc.sim_time_limit_s));
+  }
+  SpawnSpec flight{flight_exe, {"--log-dir", L.flight_dir, "--domain", std::to_string(domain)}, L.flight_log, env};
+  SpawnSpec record{ground_exe, {"record", "--out", L.root, "--until-end"}, L.ground_log, env};
+  auto ground = [&](std::vector<std::string> args) { return SpawnSpec{ground_exe, std::move(args), L.ground_log, env}; };
+  SpawnSpec upload = ground({"upload", sc.plan, "--timeout", fmt(options.upload_timeout_s)});
+  SpawnSpec start = ground({"start", "--timeout", fmt(options.command_timeout_s)});
+  SpawnSpec map = ground({"map", "get", L.map_bt, "--pcd", L.map_pcd, "--xyz", L.map_xyz, "--timeout",
+                          fmt(options.map_timeout_s)});
+  SpawnSpec report = ground({"report", L.root});
+
+  enum { kSim, kFlight, kRecord, kUpload, kStart, kMap, kReport };
+  sum.steps = {{"sim", commandLine(sim), {}},       {"flight", commandLine(flight), {}},
+               {"record", commandLine(record), {}}, {"upload", commandLine(upload), {}},
+               {"start", commandLine(start), {}},   {"map", commandLine(map), {}},
+               {"report", commandLine(report), {}}};
+
+  std::fprintf(log, "[scenario] %s: run dir %s, DDS domain %d, seed %llu, %s\n", sc.name.c_str(),
+               L.root.c_str(), domain, static_cast<unsigned long long>(sc.seed),
+               sc.lockstep ? "lockstep" : "real time");
+  // The recorder first, so it sees every event from the start.
+  Child rec = Child::spawn(record);
+  Child simc = Child::spawn(sim);
+  Child flc = Child::spawn(flight);
+
+  std::string outcome;
+  const int up_rc = runToEnd(upload, options.upload_timeout_s + 10.0);
+  sum.steps[kUpload].exit_code = up_rc;
+  if (up_rc != 0) {
+    outcome = up_rc == 1 ? "plan rejected" : "plan upload unanswered";
+  } else {
+    const int st_rc = runToEnd(start, options.command_timeout_s + 10.0);
+    sum.steps[kStart].exit_code = st_rc;
+    if (st_rc != 0) outcome = st_rc == 1 ? "start rejected" : "start unanswered";
+  }
+  std::fprintf(log, "[scenario] upload exit %d%s\n", up_rc, outcome.empty() ? ", mission started" : "");
+
+  if (outcome.empty()) {
+    // Wait for the recorder (mission end), a dead process, or the wall limit.
+    for (;;) {
+      if (!rec.running()) break;
+      if (!simc.running() || !flc.running()) {
+        // Give the recorder a moment to see the last status, then stop.
+        rec.waitFor(5.0);
+        if (rec.running()) outcome = !simc.running() ? "simulator stopped" : "flight stack exited";
+        break;
+      }
+      if (stop.load()) {
+        outcome = "interrupted";
+        break;
+      }
+      if (secondsSince(t0) > sc.wall_time_limit_s) {
+        outcome = "wall time limit";
+        break;
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    }
+    if (outcome.empty()) {
+      const std::string phase = lastPhase(L.telemetry_csv);
+      if (rec.exitCode() == 0)
+        outcome = phase.empty() ? "ended" : phase;
+      else
+        outcome = "recorder exited with code " + std::to_string(rec.exitCode().value_or(-1));
+    }
+  }
+  std::fprintf(log, "[scenario] outcome: %s after %.1f s\n", outcome.c_str(), secondsSince(t0));
+
+  if (flc.running()) {
+    sum.steps[kMap].exit_code = runToEnd(map, options.map_timeout_s + 10.0);
+  }
+  sum.steps[kFlight].exit_code = flc.stop(options.stop_grace_s);
+  sum.steps[kSim].exit_code = simc.stop(options.stop_grace_s);
+  sum.steps[kRecord].exit_code = rec.stop(5.0);
+
+  const int rep_rc = runToEnd(report, 120.0);
+  sum.steps[kReport].exit_code = rep_rc;
+  if (rep_rc == 0) sum.report_path = L.report_html;
+
+  sum.outcome = outcome;
+  sum.clean = outcome == "landed" && sum.steps[kRecord].exit_code == 0;
+  sum.wall_time_s = secondsSince(t0);
+  {
+    std::ofstream s(L.summary_txt);
+    s << formatSummary(sum);
+  }
+  std::fprintf(log, "[scenario] summary: %s\n", L.summary_txt.c_str());
+  if (rep_rc == 0)
+    std::fprintf(out, "%s\n", L.report_html.c_str());
+  else
+    std::fprintf(out, "report not built (see %s); run dir %s\n", L.ground_log.c_str(), L.root.c_str());
+  std::fflush(out);
+  return sum.clean && rep_rc == 0 ? 0 : 1;
+}
+
+}  // namespace mcq::ground::app

@@ -1,0 +1,88 @@
+#pragma once
+// mcq_scenario: flies one scenario end to end with real processes.
+//   sim (mcq_sim) + flight (mcq_flight) + recorder (mcq_ground record), each
+//   on a fresh DDS domain; then upload, start, wait for the end (or the wall
+//   limit), fetch the map, stop flight and sim, build the report.
+// The run directory layout is stable (docs/ground-station.md).
+#include <sys/types.h>
+
+#include <atomic>
+#include <cstdint>
+#include <cstdio>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "plan/scenario_yaml.hpp"
+
+namespace mcq::ground::app {
+
+struct RunLayout {
+  std::string root;
+  std::string map_bt, map_pcd, map_xyz, telemetry_csv, events_csv, report_html, summary_txt;
+  std::string logs_dir, sim_log, sim_console_log, flight_log, ground_log;
+  std::string sim_dir, flight_dir, inputs_dir;
+  static RunLayout at(const std::string& root);
+  // Creates root, logs/, sim/, flight/, inputs/. Throws std::runtime_error naming the folder.
+  void create() const;
+};
+
+struct ScenarioOptions {
+  std::string scenario_path;
+  std::string world_override;              // --world
+  std::optional<std::uint64_t> seed;       // --seed
+  std::string out_dir;                     // --out (empty: runs/<name>-<UTC time>)
+  std::optional<double> wall_limit_s;      // --wall-limit
+  std::string bin_dir;                     // folder of mcq_sim, mcq_flight, mcq_ground (empty: ours)
+  double upload_timeout_s = 60.0;          // the flight may take a while to come up
+  double command_timeout_s = 15.0;
+  double map_timeout_s = 60.0;
+  double stop_grace_s = 10.0;
+};
+
+// The scenario with the command-line overrides applied. Throws
+// std::runtime_error naming the option if an override is invalid.
+Scenario applyOverrides(Scenario scenario, const ScenarioOptions& options);
+
+// A DDS domain for this run: 1..200 from the pid, so concurrent runs on one
+// machine do not cross-talk (domain 0 stays free for manual use).
+int domainForPid(pid_t pid);
+
+// "runs/<name>-YYYYmmddTHHMMSSZ" (UTC) below base.
+std::string defaultRunDir(const std::string& base, const std::string& name, std::int64_t unix_time_s);
+
+// Folder of the running executable (/proc/self/exe).
+std::string selfBinDir();
+
+// The phase of the last row of a telemetry.csv, "" if none.
+std::string lastPhase(const std::string& telemetry_csv);
+
+struct RunSummary {
+  std::string scenario_name, scenario_path, world, plan;
+  std::uint64_t seed = 0;
+  bool lockstep = true;
+  int domain = 0;
+  std::string outcome;         // "landed", "aborted", "wall time limit", ...
+  bool clean = false;          // exit 0
+  double wall_time_s = 0.0;
+  struct Step {
+    std::string name;          // "sim", "flight", "record", "upload", "start", "map", "report"
+    std::string command;
+    std::optional<int> exit_code;  // nullopt: not run
+  };
+  std::vector<Step> steps;
+  std::string report_path;     // empty if the report failed
+  RunLayout layout;
+};
+
+// The text of summary.txt ("key: value" lines).
+std::string formatSummary(const RunSummary& s);
+
+// Runs everything; progress to `log`; returns the process exit code (0 only
+// if the mission ended cleanly). The last line printed to `out` is the
+// report's path. `stop` (SIGINT/SIGTERM) ends the wait early; the children
+// are still stopped and the run dir still completed.
+int runScenario(const ScenarioOptions& options, std::FILE* out, std::FILE* log,
+                const std::atomic<bool>& stop);
+
+}  // namespace mcq::ground::app

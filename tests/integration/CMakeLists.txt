@@ -1,0 +1,6 @@
+# Integration tests: the real processes over real Fast DDS.
+foreach(dir sim ground flight)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()

@@ -1,0 +1,14 @@
+# mcq_ground over real Fast DDS: the real binary against a fake flight stack
+# inside the test process (each test case its own process and DDS domain).
+mcq_test(test_ground_cli
+  SOURCES test_ground_cli.cpp fake_flight.cpp
+  LIBS mcq_ground_app_dds mcq_ground_plan mcq_ground_report mcq::octomap
+  LABELS integration TIMEOUT 120)
+target_compile_definitions(test_ground_cli PRIVATE MCQ_GROUND_EXE="$<TARGET_FILE:mcq_ground>")
+add_dependencies(test_ground_cli mcq_ground)
+
+# The DDS-free pieces of ground/app (assembly, validation, rows, runner args).
+mcq_test(test_ground_cli_units
+  SOURCES test_ground_app_units.cpp
+  LIBS mcq_ground_app_core mcq_ground_plan
+  TIMEOUT 60)
