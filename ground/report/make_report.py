@@ -107,6 +107,8 @@ def summary(cols, rows, events):
     s.append(("Telemetry samples", str(len(rows))))
     if "phase" in cols and rows:
         s.append(("Final phase", rows[-1].get("phase", "")))
+        for tm, ph in phase_starts(cols, rows):
+            s.append((f"{ph.capitalize()} began at", f"t = {tm:.1f} s"))
     for name, label, fmt in [
         ("mission_time_s", "Mission time", "{:.1f} s"),
         ("explored_volume_m3", "Explored volume (final)", "{:.0f} m^3"),
@@ -144,10 +146,43 @@ def summary(cols, rows, events):
     return s
 
 
+def phase_starts(cols, rows):
+    """[(t_s, phase)] where the phase changes to homing or landing (figure markers)."""
+    if "phase" not in cols:
+        return []
+    out, prev = [], None
+    for r in rows:
+        ph = (r.get("phase") or "").strip()
+        t = to_float(r.get("t_s"))
+        if ph != prev and ph in ("homing", "landing", "failsafe", "aborted") and math.isfinite(t):
+            out.append((t, ph))
+        prev = ph
+    return out
+
+
+def rolling_mean(ts, vs, window_s):
+    """Trailing mean over window_s seconds (the paper's average-velocity view)."""
+    out, j, acc = [], 0, 0.0
+    for i in range(len(vs)):
+        acc += vs[i]
+        while ts[i] - ts[j] > window_s:
+            acc -= vs[j]
+            j += 1
+        out.append(acc / (i - j + 1))
+    return out
+
+
 def make_figures(plt, cols, rows, map_xy, out_dir):
     """Returns a list of (title, file name or None, note)."""
     t = column(rows, "t_s")
     figs = []
+    markers = phase_starts(cols, rows)
+
+    def mark_phases(ax):
+        for tm, ph in markers:
+            ax.axvline(tm, color="0.4", ls="--", lw=0.8)
+            ax.annotate(ph, (tm, 1.0), xycoords=("data", "axes fraction"), fontsize=7,
+                        rotation=90, va="top", ha="right", color="0.3")
 
     def missing(title, *names):
         absent = [n for n in names if n not in cols]
@@ -156,12 +191,17 @@ def make_figures(plt, cols, rows, map_xy, out_dir):
             return True
         return False
 
-    def line(fname, title, name, ylabel, scale=1.0):
+    def line(fname, title, name, ylabel, scale=1.0, mean_window_s=None):
         if missing(title, name):
             return
         xs, ys = finite_pairs(t, [v * scale for v in column(rows, name)])
         fig, ax = plt.subplots(figsize=(7, 3.5))
-        ax.plot(xs, ys, lw=1.2)
+        ax.plot(xs, ys, lw=1.0 if mean_window_s else 1.2, label=name)
+        if mean_window_s and xs:
+            ax.plot(xs, rolling_mean(xs, ys, mean_window_s), lw=1.6, color="tab:orange",
+                    label=f"{mean_window_s:.0f} s mean")
+            ax.legend(loc="best", fontsize=8)
+        mark_phases(ax)
         ax.set_xlabel("time [s]")
         ax.set_ylabel(ylabel)
         ax.set_title(title)
@@ -188,7 +228,8 @@ def make_figures(plt, cols, rows, map_xy, out_dir):
 
     line("explored_volume.png", "Explored volume", "explored_volume_m3", "volume [m^3]")
     line("distance_from_base.png", "Distance from base", "distance_from_base_m", "distance [m]")
-    line("forward_velocity.png", "Forward velocity", "forward_speed_m_s", "v_fwd [m/s]")
+    line("forward_velocity.png", "Forward velocity", "forward_speed_m_s", "v_fwd [m/s]",
+         mean_window_s=10.0)
     hist("forward_velocity_hist.png", "Forward-velocity samples", "forward_speed_m_s",
          "v_fwd [m/s]")
     hist("acceleration_hist.png", "Acceleration samples", "accel_m_s2", "acceleration [m/s^2]")
@@ -206,6 +247,7 @@ def make_figures(plt, cols, rows, map_xy, out_dir):
             ax2 = ax.twinx()
             ax2.plot(bx, by, lw=1.0, color="tab:red", label="battery")
             ax2.set_ylabel("battery [%]", color="tab:red")
+        mark_phases(ax)
         ax.set_title(title)
         fig.tight_layout()
         fig.savefig(os.path.join(out_dir, "energy.png"), dpi=100)

@@ -93,6 +93,7 @@ TEST_F(BuildReport, WritesHtmlAndAllFigures) {
   EXPECT_NE(html.find("Explored volume (final)</th><td>2000 m^3"), std::string::npos);
   EXPECT_NE(html.find("Energy used</th><td>80000 J"), std::string::npos);
   EXPECT_NE(html.find("Final phase</th><td>homing"), std::string::npos);
+  EXPECT_NE(html.find("Homing began at</th><td>t = 180.0 s"), std::string::npos);
   EXPECT_NE(html.find("time budget &lt;reached&gt;, &quot;homing&quot;"), std::string::npos);
   EXPECT_EQ(html.find("no map_points.csv"), std::string::npos);
 }
