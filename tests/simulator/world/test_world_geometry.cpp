@@ -101,7 +101,7 @@ TEST(WorldGeometry, JunctionIsOpen) {
   // and to end_b: no wall of the main tube in the way.
   const World& w = twoBranch();
   const Eigen::Vector3d j1(60, 0, -3);
-  for (const Eigen::Vector3d end : {Eigen::Vector3d(110, 30, -5), Eigen::Vector3d(100, -40, -4)}) {
+  for (const Eigen::Vector3d& end : {Eigen::Vector3d(110, 30, -5), Eigen::Vector3d(100, -40, -4)}) {
     const Eigen::Vector3d d = (end - j1).normalized();
     const Eigen::Vector3d from = j1 - 3.0 * d;  // inside the main tube
     ASSERT_TRUE(w.isFree(from));

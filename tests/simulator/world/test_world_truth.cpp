@@ -103,6 +103,21 @@ TEST(WorldTruth, WritesOctomapWithFreeWallAndUnknown) {
   EXPECT_NEAR(free_v, s.free_volume_m3, 1e-6 * s.free_volume_m3);
 }
 
+TEST(WorldTruth, MeshWorldByRayParity) {
+  // A closed 2 m cube (12 triangles) as a mesh world: free space by ray parity
+  // along voxel rows. Voxel centres at +-0.1 .. +-0.9: exactly 10^3 free voxels;
+  // rows through the faces' diagonal edges must count one crossing (ROBUST).
+  TriangleMesh cube;
+  cube.vertices = {{-1, -1, -1}, {1, -1, -1}, {1, 1, -1}, {-1, 1, -1}, {-1, -1, 1}, {1, -1, 1}, {1, 1, 1}, {-1, 1, 1}};
+  cube.triangles = {{0, 2, 1}, {0, 3, 2}, {4, 5, 6}, {4, 6, 7}, {0, 1, 5}, {0, 5, 4},
+                    {1, 2, 6}, {1, 6, 5}, {2, 3, 7}, {2, 7, 6}, {3, 0, 4}, {3, 4, 7}};
+  const World w = World::fromTriangles(cube, {0, 0, 0}, 0.0);
+  const TruthStats s = computeTruth(w, 0.2);
+  EXPECT_EQ(s.free_voxels, 1000u);
+  EXPECT_NEAR(s.free_volume_m3, 8.0, 1e-9);
+  EXPECT_EQ(s.occupied_voxels, 6u * 100u);  // one shell voxel outside each face cell
+}
+
 TEST(WorldTruth, BouldersAreNotFree) {
   WorldSpec spec = straightSpec(3.0, 40.0);
   const double plain = computeTruth(World::fromSpec(spec), 0.2).free_volume_m3;
