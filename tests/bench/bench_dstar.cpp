@@ -6,15 +6,16 @@
 // vehicle moves 0.8 m. Argument 0: a 0.4 m rock on the wall beside the path
 // (typical); 1: a 0.7 m boulder near the tube axis that closes most of the
 // flyable cross-section (the path must be rebuilt around it: worst case).
-//   BM_DStarRepair      updateCells(scan) + replan(moved start)   (timed manually)
+//   BM_DStarRepair      updateCells(scan) + replan(moved start)   (manual: thread CPU time)
 //   BM_AStarFromScratch A* with its cost layer built from the changed map
 //   BM_AStarSearchOnly  A* on an already built cost layer of the changed map
 //   BM_DStarInitialPlan D*+ first plan (cost layer + full search)
+//   BM_DStarNewGoal     D*+ plan() to a new goal on the map it already holds
 //   BM_CostLayerBuild   cost layer alone
 #include <benchmark/benchmark.h>
 
-#include <chrono>
 #include <cmath>
+#include <ctime>
 #include <stdexcept>
 
 #include <octomap/OcTree.h>
@@ -78,6 +79,14 @@ struct Scene {
   }
 };
 
+// Thread CPU time: the machine is shared, so wall time would mostly measure
+// the other processes. Compare with the "CPU" column of the A* rows.
+double cpuSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
 Scene& scene(int kind) {
   static Scene rock(0), boulder(1);
   return kind == 0 ? rock : boulder;
@@ -97,16 +106,16 @@ void BM_DStarRepair(benchmark::State& state) {
   for (auto _ : state) {
     DStarPlus ds = base;  // untimed: the planner state before the scan
     s.applyScan();
-    const auto t0 = std::chrono::steady_clock::now();
+    const double t0 = cpuSeconds();
     ds.updateCells(s.tree, s.scan_keys);
-    const auto tu = std::chrono::steady_clock::now();
-    update_ms += std::chrono::duration<double, std::milli>(tu - t0).count();
+    const double tu = cpuSeconds();
+    update_ms += 1e3 * (tu - t0);
     vertex_updates = ds.lastStats().vertex_updates;
     cells = ds.lastStats().cells_changed;
     const bool ok = ds.replan(s.moved, p);
-    const auto t1 = std::chrono::steady_clock::now();
+    const double t1 = cpuSeconds();
     if (!ok || ds.lastStats().full_search) throw std::runtime_error("repair failed");
-    state.SetIterationTime(std::chrono::duration<double>(t1 - t0).count());
+    state.SetIterationTime(t1 - t0);
     expanded = ds.lastStats().expanded;
     cost = p.cost;
     s.revertScan();
@@ -165,6 +174,23 @@ void BM_DStarInitialPlan(benchmark::State& state) {
   state.counters["waypoints"] = static_cast<double>(p.waypoints_W.size());
 }
 BENCHMARK(BM_DStarInitialPlan)->Arg(0)->Unit(benchmark::kMillisecond)->Iterations(5);
+
+// The explorer's usual call: a new goal on the map the planner already holds
+// (the cost layer is kept; only the search is new).
+void BM_DStarNewGoal(benchmark::State& state) {
+  Scene& s = scene(static_cast<int>(state.range(0)));
+  DStarPlus ds(dsConfig());
+  Path p;
+  if (!ds.plan(s.tree, s.start, s.goal, p)) throw std::runtime_error(ds.lastStats().reason);
+  const Vector3d goals[2] = {Vector3d(40.0, centreY(40.0), 0.0), s.goal};
+  int i = 0;
+  for (auto _ : state) {
+    if (!ds.plan(s.tree, s.start, goals[i++ % 2], p))
+      throw std::runtime_error(ds.lastStats().reason);
+  }
+  state.counters["expanded"] = static_cast<double>(ds.lastStats().expanded);
+}
+BENCHMARK(BM_DStarNewGoal)->Arg(0)->Unit(benchmark::kMillisecond)->Iterations(10);
 
 void BM_CostLayerBuild(benchmark::State& state) {
   Scene& s = scene(static_cast<int>(state.range(0)));
