@@ -12,6 +12,7 @@
 //   BM_DStarInitialPlan D*+ first plan (cost layer + full search)
 //   BM_DStarNewGoal     D*+ plan() to a new goal on the map it already holds
 //   BM_CostLayerBuild   cost layer alone
+//   BM_Resolution       build + A* search at 0.2 / 0.4 / 0.8 m (resolution choice)
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -200,6 +201,35 @@ void BM_CostLayerBuild(benchmark::State& state) {
   state.counters["layer_cells"] = static_cast<double>(costs.layerCells());
 }
 BENCHMARK(BM_CostLayerBuild)->Arg(0)->Unit(benchmark::kMillisecond)->Iterations(5);
+
+// Planning-resolution choice: cost-layer build and A* search (x = 10 -> 55 m)
+// at 0.2 / 0.4 / 0.8 m with a ~2 m risk range. Argument: resolution in mm.
+void BM_Resolution(benchmark::State& state) {
+  Scene& s = scene(0);
+  AStarPlanner::Config c;
+  c.cost.resolution_m = static_cast<double>(state.range(0)) * 1e-3;
+  c.cost.risk_radius_vox = state.range(0) == 200 ? 10 : state.range(0) == 400 ? 5 : 3;
+  double build_ms = 0.0, search_ms = 0.0;
+  Path p;
+  AStarPlanner as(c);
+  for (auto _ : state) {
+    CostMap m(c.cost);
+    const double t0 = cpuSeconds();
+    m.build(s.tree);
+    const double t1 = cpuSeconds();
+    if (!as.plan(m, s.start, s.goal, p)) throw std::runtime_error(as.lastStats().reason);
+    const double t2 = cpuSeconds();
+    build_ms += 1e3 * (t1 - t0);
+    search_ms += 1e3 * (t2 - t1);
+  }
+  const double n = static_cast<double>(state.iterations());
+  state.counters["build_ms"] = build_ms / n;
+  state.counters["search_ms"] = search_ms / n;
+  state.counters["expanded"] = static_cast<double>(as.lastStats().expanded);
+  state.counters["path_cost"] = p.cost;
+}
+BENCHMARK(BM_Resolution)->Arg(200)->Arg(400)->Arg(800)->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
 
 }  // namespace
 
