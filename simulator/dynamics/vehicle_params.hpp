@@ -88,7 +88,7 @@ struct VehicleParams {
   // Omega_h = sqrt(m g / (8 K_T))  (paper Eq. 1 row 1 with all Omega_i equal).
   double hoverOmega_rad_s() const;
   // Ideal (momentum theory) induced power of one isolated rotor at hover,
-  // P = T^1.5 / sqrt(2 rho A)  (Leishman, Eq. 2.23).
+  // P = T^1.5 / sqrt(2 rho A)  (momentum theory, Leishman ch. 2).
   double idealHoverPowerPerRotor_W() const;
 };
 

@@ -1,6 +1,7 @@
 // VehicleSimulator: analytic hover, free fall, yaw sign, gyroscopic reaction,
 // energy, command checks and ground support.
 #include <cmath>
+#include <cstdio>
 
 #include <gtest/gtest.h>
 
@@ -218,6 +219,9 @@ TEST(DynamicsSimulator, YawTurnCostsMoreEnergyThanStraightFlight) {
   const double e_straight = straight.energy().energy_used_J;
   const double e_turn = turn.energy().energy_used_J;
   EXPECT_GT(e_turn, e_straight * 1.002) << "straight " << e_straight << " J, turn " << e_turn << " J";
+  std::printf("[ energy   ] 4 s straight %.1f J, 4 s with yaw turn of %.1f deg %.1f J (+%.2f %%)\n",
+              e_straight, std::abs(yawOf(turn.state().q_WB)) * 180.0 / M_PI, e_turn,
+              100.0 * (e_turn / e_straight - 1.0));
   EXPECT_LT(turn.energy().soc, straight.energy().soc);
 }
 
