@@ -193,6 +193,31 @@ TEST(DynamicsSimulator, RotorAccelerationReactionConservesAngularMomentum) {
   EXPECT_GT(sim.state().w_B.z(), 0.0);
 }
 
+// Gyroscopic coupling: with a net rotor angular momentum h_r = J sum s_i Omega_i
+// along z_B, a roll rate w_x precesses into pitch: I_yy dw_y/dt = w_x h_r
+// (from I dw/dt = tau - w x (I w + h_r)).
+TEST(DynamicsSimulator, SpinningRotorsCoupleRollIntoPitch) {
+  VehicleSimulator::Config c = tight(VehicleSimulator::Config{});
+  c.vehicle.K_D_Nm_s2 = 1e-15;  // no drag torque: rotor speeds differ without yawing
+  VehicleSimulator sim(c);
+  const VehicleParams& p = sim.config().vehicle;
+  RigidBodyState s;
+  s.p_W.z() = 10.0;
+  s.w_B = {0.5, 0.0, 0.0};
+  s.omega_rad_s = yawCommand(p, 0.2 * p.hoverOmega_rad_s() * p.hoverOmega_rad_s());
+  double h_r = 0.0;
+  for (int i = 0; i < 8; ++i) {
+    h_r += spinDirection(i) * p.rotor_inertia_kg_m2 * s.omega_rad_s[static_cast<std::size_t>(i)];
+  }
+  ASSERT_LT(h_r, -1e-3);  // the clockwise (even) rotors are faster
+  sim.reset(s);
+  const double t = 0.01;
+  sim.step(t);
+  const double expected = 0.5 * h_r / p.inertia_kg_m2(1, 1) * t;
+  EXPECT_LT(sim.state().w_B.y(), 0.0);
+  EXPECT_NEAR(sim.state().w_B.y(), expected, 0.01 * std::abs(expected));
+}
+
 TEST(DynamicsSimulator, YawTurnCostsMoreEnergyThanStraightFlight) {
   const VehicleParams p = VehicleParams::marsBaseline();
   RigidBodyState s;
