@@ -136,35 +136,62 @@ Piece icosphere(int subdivisions) {
   return p;
 }
 
-// Appends the triangles of 'piece' that are not covered; a triangle is covered
-// (dropped) when all three of its vertices are covered.
-void appendUncovered(const Piece& piece, const std::vector<char>& covered, TriangleMesh& out) {
+// Appends the part of 'piece' that is not covered. coveredField(p) < 0 means
+// p is covered (inside another piece's air, or in the rock for a boulder).
+// Triangles with all vertices covered are dropped, with none kept, and the
+// straddling ones are clipped at the field's zero (bisection along their
+// edges), so the pieces meet along their intersection curve without gaps or
+// protruding fragments. The crossing on an edge is computed from its endpoints
+// in a canonical order, so neighbouring triangles share it bit for bit.
+template <typename Field>
+void appendUncovered(const Piece& piece, const Field& coveredField, TriangleMesh& out) {
+  std::vector<double> f(piece.v.size());
+  for (std::size_t k = 0; k < piece.v.size(); ++k) f[k] = coveredField(piece.v[k]);
   std::vector<int> remap(piece.v.size(), -1);
-  for (const auto& t : piece.t) {
-    if (covered[static_cast<std::size_t>(t[0])] && covered[static_cast<std::size_t>(t[1])] &&
-        covered[static_cast<std::size_t>(t[2])])
-      continue;
-    Eigen::Vector3i tri;
-    for (int k = 0; k < 3; ++k) {
-      int& r = remap[static_cast<std::size_t>(t[k])];
-      if (r < 0) {
-        r = static_cast<int>(out.vertices.size());
-        out.vertices.push_back(piece.v[static_cast<std::size_t>(t[k])].cast<float>());
-      }
-      tri[k] = r;
+  auto vertexIndex = [&](int i) {
+    int& r = remap[static_cast<std::size_t>(i)];
+    if (r < 0) {
+      r = static_cast<int>(out.vertices.size());
+      out.vertices.push_back(piece.v[static_cast<std::size_t>(i)].cast<float>());
     }
-    out.triangles.push_back(tri);
+    return r;
+  };
+  std::map<std::pair<int, int>, int> crossing_index;  // edge -> output vertex
+  auto crossing = [&](int i, int j) {
+    const auto key = std::minmax(i, j);
+    const auto it = crossing_index.find(key);
+    if (it != crossing_index.end()) return it->second;
+    // key.first/second in canonical order; bisection keeps 'lo' uncovered.
+    Eigen::Vector3d lo = piece.v[static_cast<std::size_t>(key.first)];
+    Eigen::Vector3d hi = piece.v[static_cast<std::size_t>(key.second)];
+    if (f[static_cast<std::size_t>(key.first)] < 0.0) std::swap(lo, hi);
+    for (int it2 = 0; it2 < 20; ++it2) {
+      const Eigen::Vector3d mid = 0.5 * (lo + hi);
+      (coveredField(mid) < 0.0 ? hi : lo) = mid;
+    }
+    const int idx = static_cast<int>(out.vertices.size());
+    out.vertices.push_back((0.5 * (lo + hi)).cast<float>());
+    crossing_index.emplace(key, idx);
+    return idx;
+  };
+  for (const auto& t : piece.t) {
+    const bool c[3] = {f[static_cast<std::size_t>(t[0])] < 0.0, f[static_cast<std::size_t>(t[1])] < 0.0,
+                       f[static_cast<std::size_t>(t[2])] < 0.0};
+    if (c[0] && c[1] && c[2]) continue;
+    if (!c[0] && !c[1] && !c[2]) {
+      out.triangles.emplace_back(vertexIndex(t[0]), vertexIndex(t[1]), vertexIndex(t[2]));
+      continue;
+    }
+    // Sutherland-Hodgman against the implicit surface: 3 or 4 vertices.
+    int poly[4];
+    int n = 0;
+    for (int k = 0; k < 3; ++k) {
+      const int k1 = (k + 1) % 3;
+      if (!c[k]) poly[n++] = vertexIndex(t[k]);
+      if (c[k] != c[k1]) poly[n++] = crossing(t[k], t[k1]);
+    }
+    for (int k = 1; k + 1 < n; ++k) out.triangles.emplace_back(poly[0], poly[k], poly[k + 1]);
   }
-}
-
-bool clearlyInBoulder(const CaveModel& m, const Eigen::Vector3d& p, int except) {
-  const auto& bs = m.boulders();
-  for (int i = 0; i < static_cast<int>(bs.size()); ++i) {
-    if (i == except) continue;
-    const double r = bs[static_cast<std::size_t>(i)].radius_m - kInsideEps;
-    if ((p - bs[static_cast<std::size_t>(i)].centre_W).squaredNorm() < r * r) return true;
-  }
-  return false;
 }
 
 }  // namespace
@@ -178,43 +205,48 @@ TriangleMesh buildWorldMesh(const CaveModel& m, const MeshConfig& config) {
   TriangleMesh out;
   const auto& tubes = m.tubes();
   const int n_tubes = static_cast<int>(tubes.size());
-  auto clearlyInOtherTube = [&](const Eigen::Vector3d& p, int self) {
-    for (int j = 0; j < n_tubes; ++j) {
-      if (j == self || !tubes[static_cast<std::size_t>(j)].box_W.contains(p)) continue;
-      if (m.tubeField(j, p) < -kInsideEps) return true;
+  // Signed "covering" fields, < 0 when covered (kInsideEps inside the other
+  // piece, so shared surfaces are kept by both pieces).
+  auto boulderField = [&](const Eigen::Vector3d& p, int except) {
+    double g = 1e300;
+    const auto& bs = m.boulders();
+    for (int k = 0; k < static_cast<int>(bs.size()); ++k) {
+      if (k == except) continue;
+      const Boulder& b = bs[static_cast<std::size_t>(k)];
+      const double d_sq = (p - b.centre_W).squaredNorm();
+      const double reach = b.radius_m + 1.0;
+      if (d_sq > reach * reach) continue;  // far: the sign is all that matters
+      g = std::min(g, std::sqrt(d_sq) - b.radius_m + kInsideEps);
     }
-    return false;
+    return g;
   };
-
+  auto airField = [&](const Eigen::Vector3d& p, int except_tube, bool with_shaft) {
+    double g = with_shaft ? m.shaftField(p) : 1e300;
+    for (int j = 0; j < n_tubes; ++j) {
+      if (j == except_tube || !tubes[static_cast<std::size_t>(j)].box_W.contains(p)) continue;
+      g = std::min(g, m.tubeField(j, p));
+    }
+    return g;
+  };
   for (int i = 0; i < n_tubes; ++i) {
     const Piece p = tubePiece(m, tubes[static_cast<std::size_t>(i)], config.edge_length_m);
-    std::vector<char> covered(p.v.size());
-    for (std::size_t k = 0; k < p.v.size(); ++k)
-      covered[k] = clearlyInOtherTube(p.v[k], i) || m.shaftField(p.v[k]) < -kInsideEps ||
-                   clearlyInBoulder(m, p.v[k], -1);
-    appendUncovered(p, covered, out);
+    appendUncovered(
+        p, [&](const Eigen::Vector3d& q) { return std::min(airField(q, i, true) + kInsideEps, boulderField(q, -1)); },
+        out);
   }
-  {
-    const Piece p = shaftPiece(m, config.edge_length_m);
-    std::vector<char> covered(p.v.size());
-    for (std::size_t k = 0; k < p.v.size(); ++k)
-      covered[k] = clearlyInOtherTube(p.v[k], -1) || clearlyInBoulder(m, p.v[k], -1);
-    appendUncovered(p, covered, out);
-  }
+  appendUncovered(
+      shaftPiece(m, config.edge_length_m),
+      [&](const Eigen::Vector3d& q) { return std::min(airField(q, -1, false) + kInsideEps, boulderField(q, -1)); },
+      out);
   const Piece unit = icosphere(config.boulder_subdivisions);
   for (int b = 0; b < static_cast<int>(m.boulders().size()); ++b) {
     const Boulder& bd = m.boulders()[static_cast<std::size_t>(b)];
     Piece p = unit;
-    std::vector<char> covered(p.v.size());
-    for (std::size_t k = 0; k < p.v.size(); ++k) {
-      p.v[k] = bd.centre_W + bd.radius_m * p.v[k];
-      // Buried in the rock (outside all air) or inside another boulder.
-      bool in_air = m.shaftField(p.v[k]) < kInsideEps;
-      for (int j = 0; j < n_tubes && !in_air; ++j)
-        in_air = tubes[static_cast<std::size_t>(j)].box_W.contains(p.v[k]) && m.tubeField(j, p.v[k]) < kInsideEps;
-      covered[k] = !in_air || clearlyInBoulder(m, p.v[k], b);
-    }
-    appendUncovered(p, covered, out);
+    for (auto& v : p.v) v = bd.centre_W + bd.radius_m * v;
+    // Covered when buried in the rock (outside all air) or inside another boulder.
+    appendUncovered(
+        p, [&](const Eigen::Vector3d& q) { return std::min(kInsideEps - airField(q, -1, true), boulderField(q, b)); },
+        out);
   }
   return out;
 }

@@ -118,6 +118,18 @@ TEST(WorldTruth, MeshWorldByRayParity) {
   EXPECT_EQ(s.occupied_voxels, 6u * 100u);  // one shell voxel outside each face cell
 }
 
+TEST(WorldTruth, GeneratedMeshIsClosedForRayParity) {
+  // The generated tube + shaft mesh, read as a mesh world, classified by ray
+  // parity along voxel rows: only a closed surface (junction seams clipped,
+  // no holes or fragments) reproduces the analytic volume.
+  const World analytic = World::fromSpec(straightSpec(3.0, 40.0));
+  const World mesh = World::fromTriangles(analytic.mesh(), analytic.startPosition(), 0.0);
+  const TruthStats a = computeTruth(analytic, 0.2);
+  const TruthStats m = computeTruth(mesh, 0.2);
+  // The mesh polygon lies inside the circle: slightly less air (~0.3 %).
+  EXPECT_NEAR(m.free_volume_m3, a.free_volume_m3, 0.01 * a.free_volume_m3);
+}
+
 TEST(WorldTruth, BouldersAreNotFree) {
   WorldSpec spec = straightSpec(3.0, 40.0);
   const double plain = computeTruth(World::fromSpec(spec), 0.2).free_volume_m3;
