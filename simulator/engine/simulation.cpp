@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <sstream>
+#include <cstdlib>
 
 namespace mcq::sim {
 
@@ -29,7 +30,7 @@ Simulation::Simulation(const SimulationConfig& config, std::shared_ptr<const wor
   s0.w_B.setZero();
   s0.q_WB = Eigen::Quaterniond(Eigen::AngleAxisd(world_->startYaw(), Eigen::Vector3d::UnitZ()));
   s0.omega_rad_s.fill(0.0);
-  const double gear_m = config_.vehicle.vehicle.landing_gear_height_m;
+  const double gear_m = config_.landing_gear_height_m;
   if (auto floor = world_->floorHeightBelow(s0.p_W)) {
     s0.p_W.z() = *floor + gear_m;
     vehicle_.setSupportHeight(*floor + gear_m);
@@ -56,6 +57,7 @@ bool Simulation::applyCommand(const std::array<double, 8>& omega_rad_s) {
 }
 
 void Simulation::advance() {
+  updateSupport();
   vehicle_.step(config_.dt_s);
   ++step_;
   checkContact();
@@ -79,13 +81,23 @@ void Simulation::produceOutputs() {
 void Simulation::checkContact() {
   const auto& s = vehicle_.state();
   // Resting on the landing gear is landing, not a collision.
-  if (vehicle_.onSupport()) {
+  if (vehicle_.landed()) {
     in_contact_ = false;
     return;
   }
-  const double d = world_->distanceToSurface(s.p_W);
   const double r = config_.vehicle.vehicle.bounding_radius_m + config_.collision_margin_m;
-  const bool contact = d < r || !world_->isFree(s.p_W);
+  const double d = world_->distanceToSurface(s.p_W, 2.0 * r + 1.0);
+  bool contact = d < r || !world_->isFree(s.p_W);
+  if (contact && world_->isFree(s.p_W)) {
+    // The nearest surface is the floor right below (take-off or landing at
+    // gentle speeds): the legs touch it by design.
+    const auto floor = world_->floorHeightBelow(s.p_W);
+    const bool floor_is_nearest = floor && (s.p_W.z() - *floor) <= d + 0.05;
+    const bool gentle = std::abs(s.v_W.z()) < config_.touchdown_max_vz_m_s &&
+                        s.v_W.head<2>().norm() < config_.touchdown_max_vxy_m_s;
+    if (floor_is_nearest && gentle && s.p_W.z() - *floor >= config_.landing_gear_height_m - 0.05)
+      contact = false;
+  }
   if (contact && !in_contact_) {
     ++collisions_;
     std::ostringstream os;
@@ -99,6 +111,12 @@ void Simulation::checkContact() {
     events_.push_back({time_s(), "collision_end", "clear of the surface again", false});
   }
   in_contact_ = contact;
+}
+
+void Simulation::updateSupport() {
+  // The floor under the vehicle carries it when it lands, wherever that is.
+  if (auto floor = world_->floorHeightBelow(vehicle_.state().p_W))
+    vehicle_.setSupportHeight(*floor + config_.landing_gear_height_m);
 }
 
 std::vector<SimEvent> Simulation::takeEvents() {

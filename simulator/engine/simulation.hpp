@@ -26,6 +26,10 @@ struct SimulationConfig {
   double scan_period_s = 0.1;      // lidar at 10 Hz
   double battery_period_s = 0.1;   // battery telemetry at 10 Hz
   double collision_margin_m = 0.0; // added to the vehicle's bounding radius
+  double landing_gear_height_m = 0.3;  // body origin above the floor when landed
+  // Touching the floor right below at take-off/landing speeds is not a collision.
+  double touchdown_max_vz_m_s = 1.0;
+  double touchdown_max_vxy_m_s = 0.5;
   dynamics::VehicleSimulator::Config vehicle;
   sensors::LidarConfig lidar;
   sensors::StateEstimator::Config estimator;
@@ -47,7 +51,7 @@ class Simulation {
   std::uint64_t step() const { return step_; }
   double time_s() const { return static_cast<double>(step_) * config_.dt_s; }
   std::int64_t time_ns() const;
-  const sensors::StateEstimate& estimate() const { return estimate_; }
+  const sensors::Estimate& estimate() const { return estimate_; }
   // True on the step at which a new scan was taken (scan() and scanSeq() updated).
   bool scanDue() const { return scan_due_; }
   const std::vector<sensors::LidarPoint>& scan() const { return scan_; }
@@ -76,6 +80,7 @@ class Simulation {
  private:
   void produceOutputs();
   void checkContact();
+  void updateSupport();
 
   SimulationConfig config_;
   std::shared_ptr<const world::World> world_;
@@ -86,7 +91,7 @@ class Simulation {
   std::uint64_t step_ = 0;
   std::uint64_t steps_per_scan_ = 20;
   std::uint64_t steps_per_battery_ = 20;
-  sensors::StateEstimate estimate_;
+  sensors::Estimate estimate_;
   std::vector<sensors::LidarPoint> scan_;
   std::uint32_t scan_seq_ = 0;
   bool scan_due_ = false;

@@ -7,6 +7,7 @@
 #include "app/convert.hpp"
 #include "dds/node.hpp"
 #include "dds/topics.hpp"
+#include "mission/supervisor.hpp"
 
 namespace mcq::testing {
 
@@ -37,6 +38,7 @@ struct FakeFlight::Impl {
   Writer<msg::Event> sim_events;
   Writer<msg::BatteryState> battery;
   std::mutex write_mutex;  // the test thread and the loop both write
+  mission::MissionSupervisor supervisor;
 };
 
 FakeFlight::FakeFlight(int domain_id, FakeFlightConfig config)
@@ -64,8 +66,14 @@ void FakeFlight::loop() {
       msg::PlanAck ack;
       ack.plan_id(plan.plan_id());
       ack.version(plan.version());
-      ack.accepted(config_.accept_plans);
-      ack.reason(config_.accept_plans ? "accepted" : config_.plan_reject_reason);
+      if (config_.use_supervisor) {
+        const auto d = impl_->supervisor.offerPlan(ground::app::fromMsg(plan), 0.0);
+        ack.accepted(d.accepted);
+        ack.reason(d.reason);
+      } else {
+        ack.accepted(config_.accept_plans);
+        ack.reason(config_.accept_plans ? "accepted" : config_.plan_reject_reason);
+      }
       std::lock_guard<std::mutex> lock(impl_->write_mutex);
       impl_->plan_acks.write(ack);
     }

@@ -24,6 +24,7 @@ class Node;
 namespace mcq::testing {
 
 struct FakeFlightConfig {
+  bool use_supervisor = false;   // true: plans answered by a real mission::MissionSupervisor
   bool accept_plans = true;
   std::string plan_reject_reason = "rejected";
   bool answer_commands = true;                     // false: receive, never ack

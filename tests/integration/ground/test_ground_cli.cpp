@@ -76,9 +76,30 @@ TEST_F(GroundCli, UploadAcceptedDeliversTheSamePlan) {
 TEST_F(GroundCli, UploadTwiceIsHarmless) {
   FakeFlight flight(testDomain(), {});
   const std::string file = writePlan(testPlan());
-  EXPECT_EQ(run({"upload", file, "--timeout", "15"}).code, 0);
-  EXPECT_EQ(run({"upload", file, "--timeout", "15"}).code, 0);
+  auto t0 = std::chrono::steady_clock::now();
+  auto r1 = run({"upload", file, "--timeout", "15"});
+  auto t1 = std::chrono::steady_clock::now();
+  auto r2 = run({"upload", file, "--timeout", "15"});
+  auto t2 = std::chrono::steady_clock::now();
+  std::printf("TIMING %f %f\n%s\n%s\n", std::chrono::duration<double>(t1-t0).count(), std::chrono::duration<double>(t2-t1).count(), r1.output.c_str(), r2.output.c_str());
+  EXPECT_EQ(r1.code, 0);
+  EXPECT_EQ(r2.code, 0);
   EXPECT_GE(flight.plans().size(), 2u);
+}
+
+TEST_F(GroundCli, UploadAnswerIsTheFreshOneNotTheLatchedOldOne) {
+  // The ack topic is latched: the second upload first sees the ack of the
+  // first, which said "accepted"; the flight rejects the changed content.
+  FakeFlightConfig cfg;
+  cfg.use_supervisor = true;
+  FakeFlight flight(testDomain(), cfg);
+  auto plan = testPlan();
+  const auto first = run({"upload", writePlan(plan, "a.yaml"), "--timeout", "15"});
+  EXPECT_EQ(first.code, 0) << first.output;
+  plan.max_speed_m_s = 0.8;  // same id and version, other content
+  const auto second = run({"upload", writePlan(plan, "b.yaml"), "--timeout", "15"});
+  EXPECT_EQ(second.code, 1) << second.output;
+  EXPECT_NE(second.output.find("bump the version"), std::string::npos) << second.output;
 }
 
 TEST_F(GroundCli, UploadRejectedPrintsTheFlightsReason) {
