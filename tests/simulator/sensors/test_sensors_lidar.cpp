@@ -187,3 +187,28 @@ TEST(Lidar, MountOffset) {
   EXPECT_TRUE(T_W_L.translation().isApprox(Eigen::Vector3d(10, 2, 3.15)));
   EXPECT_TRUE(T_W_L.linear().isApprox(T_W_B.linear()));
 }
+
+TEST(Lidar, ScanInTheDefaultWorld) {
+  // Smoke test in lava-tube.yaml from the start pose: ranges are physical, the
+  // points lie on the mesh (re-cast with the world's own ray query), and only
+  // a few rays (up the skylight shaft, far along the tube) miss.
+  const world::World w = world::World::fromYaml(std::string(MCQ_SOURCE_DIR) + "/simulator/worlds/lava-tube.yaml");
+  sensors::LidarConfig c;
+  c.range_noise_std_m = 0.0;
+  sensors::Lidar lidar(c, w.mesh());
+  Eigen::Isometry3d T_W_B = Eigen::Isometry3d::Identity();
+  T_W_B.translation() = w.startPosition();
+  const Eigen::Isometry3d T_W_L = sensors::lidarPose(T_W_B);
+  std::vector<sensors::LidarPoint> pts;
+  lidar.scan(T_W_L, pts);
+  EXPECT_GT(static_cast<int>(pts.size()), lidar.rayCount() * 9 / 10);
+  for (std::size_t i = 0; i < pts.size(); i += 37) {
+    const Eigen::Vector3d p_L(pts[i].x, pts[i].y, pts[i].z);
+    const double range = p_L.norm();
+    EXPECT_GE(range, c.min_range_m);
+    EXPECT_LE(range, c.max_range_m);
+    const auto t = w.castRay(T_W_L.translation(), T_W_L.linear() * (p_L / range), 200.0);
+    ASSERT_TRUE(t.has_value());
+    EXPECT_NEAR(*t, range, 1e-3 * range + 1e-3);
+  }
+}
