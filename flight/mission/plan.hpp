@@ -8,17 +8,19 @@
 
 namespace mcq::mission {
 
-// Parameters of the incremental frontier exploration (paper Sec. 4,
-// Algorithms 1 and 2, Eq. 3). The paper gives no numbers; these defaults
-// suit a 5-15 m wide lava tube with a 0.2 m map.
+// Parameters of the incremental frontier exploration (paper Sec. "Incremental
+// Frontiers Based Exploration", Algorithms 1 and 2, Eq. 3). The paper gives no
+// numbers; the defaults are those of mcq::explorer::ExplorerConfig (tuned for a
+// 5-15 m wide tube mapped at 0.2 m) so a plan that omits them changes nothing.
 struct ExplorationParams {
-  int n_neighbours = 8;           // n: unknown-or-free neighbours a frontier needs (1..26)
+  int n_neighbours = 3;           // n: neighbours a frontier needs (1..26); the explorer
+                                  // counts unknown ones (occupied ones are excluded anyway)
   double known_radius_m = 2.0;    // r: sphere around the vehicle counted as known, m (r < sensor range)
-  double fov_h_rad = 2.0943951;   // theta: horizontal FOV of the direct set D, rad (120 deg)
+  double fov_h_rad = 1.5707963267948966;  // theta: horizontal FOV of the direct set D, rad (90 deg)
   double height_band_m = 1.5;     // h_r: max height difference of a direct frontier, m
   double w_angle = 1.0;           // W_alpha of Eq. 3, 1/rad
-  double w_height = 2.0;          // W_h of Eq. 3, 1/m
-  double w_distance = 0.2;        // W_d of Eq. 3, 1/m
+  double w_height = 1.0;          // W_h of Eq. 3, 1/m
+  double w_distance = 0.1;        // W_d of Eq. 3, 1/m
 };
 
 struct Geofence {

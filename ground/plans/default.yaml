@@ -20,10 +20,10 @@ geofence:
   max_W: [1000.0, 1000.0, 100.0]
 
 exploration:                # paper Algorithms 1-2 and Eq. 3
-  n_neighbours: 8           # n: unknown-or-free neighbours a frontier needs (1..26)
+  n_neighbours: 3           # n: unknown neighbours a frontier needs (1..26)
   known_radius_m: 2.0       # r: sphere around the vehicle counted as known, m
-  fov_h_deg: 120            # theta (or fov_h_rad), horizontal FOV of the direct set D
+  fov_h_deg: 90             # theta (or fov_h_rad), horizontal FOV of the direct set D
   height_band_m: 1.5        # h_r, m
   w_angle: 1.0              # W_alpha, 1/rad
-  w_height: 2.0             # W_h, 1/m
-  w_distance: 0.2           # W_d, 1/m
+  w_height: 1.0             # W_h, 1/m
+  w_distance: 0.1           # W_d, 1/m

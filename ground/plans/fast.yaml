@@ -9,10 +9,10 @@ takeoff_height_m: 1.5
 battery_reserve_frac: 0.2
 home_at_start: true
 exploration:
-  n_neighbours: 8
+  n_neighbours: 3
   known_radius_m: 2.5        # look a little further ahead at the higher speed
-  fov_h_deg: 120
+  fov_h_deg: 90
   height_band_m: 1.5
   w_angle: 1.0
-  w_height: 2.0
-  w_distance: 0.2
+  w_height: 1.0
+  w_distance: 0.1

@@ -192,8 +192,8 @@ TEST(PlanYaml, ExamplePlansLoad) {
   EXPECT_EQ(d.plan_id, "default");
   EXPECT_DOUBLE_EQ(d.time_budget_s, 900.0);
   EXPECT_DOUBLE_EQ(d.max_speed_m_s, 0.8);
-  EXPECT_NEAR(d.exploration.fov_h_rad, 120.0 * M_PI / 180.0, 1e-12);  // from fov_h_deg
-  EXPECT_EQ(d.exploration.n_neighbours, 8);
+  EXPECT_NEAR(d.exploration.fov_h_rad, 90.0 * M_PI / 180.0, 1e-12);  // from fov_h_deg
+  EXPECT_EQ(d.exploration.n_neighbours, 3);
   EXPECT_FALSE(d.geofence.enabled);
   const auto f = loadPlanYaml(kRepo + "/ground/plans/fast.yaml");
   EXPECT_DOUBLE_EQ(f.max_speed_m_s, 1.5);
