@@ -1,5 +1,6 @@
 #include "control/flight_controller.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace mcq::control {
@@ -25,7 +26,8 @@ FlightController::FlightController(FlightControllerConfig config)
       nmpc_(config_.nmpc),
       attitude_(config_.attitude),
       mixer_(MixerConfig{config_.vehicle}),
-      yaw_(config_.yaw) {
+      yaw_(config_.yaw),
+      refs_(static_cast<size_t>(config_.nmpc.model.horizon) + 1, NmpcState::Zero()) {
   reset();
 }
 
@@ -44,27 +46,47 @@ void FlightController::runNmpc(const Input& in) {
   // Yaw-compensated frame C: world axes rotated by the current yaw.
   const Eigen::Matrix3d r_wc =
       Eigen::AngleAxisd(euler(2), Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  // Speed limit on the reference: carrot within max_speed * lookahead, and a reference
-  // velocity no faster than max_speed.
-  Eigen::Vector3d dp = in.p_ref_W - in.p_W;
-  Eigen::Vector3d v_ref = in.v_ref_W;
+  const Eigen::Vector3d dp = in.p_ref_W - in.p_W;
   const double vmax = config_.max_speed_m_s;
-  const double dmax = vmax * config_.carrot_lookahead_s;
-  if (dp.norm() > dmax) {
-    dp *= dmax / dp.norm();
-    v_ref = dp.normalized() * vmax;  // move the carrot on at the allowed speed
-  }
-  if (v_ref.norm() > vmax) v_ref *= vmax / v_ref.norm();
-
+  const double dist = dp.norm();
+  const bool moving_ref = in.v_ref_W.norm() > 1e-6;
+  const bool profile = dist > 1e-3 && (!moving_ref || dist > vmax * config_.carrot_lookahead_s);
   NmpcState x0;
   x0.segment<3>(0).setZero();  // positions relative to the vehicle (well-conditioned)
   x0.segment<3>(3) = r_wc.transpose() * in.v_W;
   x0(6) = euler(0);
   x0(7) = euler(1);
-  NmpcReference ref;
-  ref.p_C = r_wc.transpose() * dp;
-  ref.v_C = r_wc.transpose() * v_ref;
-  last_result_ = nmpc_.solve(x0, ref, u_applied_);
+  if (profile) {
+    // Speed profile along the straight line to the target, from the current speed along
+    // it: dv limited by max_accel dt, v <= min(max_speed, sqrt(2 a (dist - s))).
+    const Eigen::Vector3d dir_C = r_wc.transpose() * (dp / dist);
+    const double dt = config_.nmpc.model.dt_s;
+    const double a = config_.max_accel_m_s2;
+    double s = 0.0;
+    double v = std::clamp(x0.segment<3>(3).dot(dir_C), 0.0, vmax);
+    for (size_t k = 0; k < refs_.size(); ++k) {
+      NmpcState& r = refs_[k];
+      r.setZero();
+      r.segment<3>(0) = dir_C * s;
+      r.segment<3>(3) = dir_C * v;
+      const double v_goal = std::min(vmax, std::sqrt(2.0 * a * std::max(0.0, dist - s)));
+      v = std::clamp(v_goal, v - a * dt, v + a * dt);
+      v = std::max(0.0, v);
+      s = s + v * dt;
+      if (s >= dist) {
+        s = dist;
+        v = 0.0;
+      }
+    }
+    last_result_ = nmpc_.solve(x0, refs_, u_applied_);
+  } else {
+    Eigen::Vector3d v_ref = in.v_ref_W;
+    if (v_ref.norm() > vmax) v_ref *= vmax / v_ref.norm();  // speed limit
+    NmpcReference ref;
+    ref.p_C = r_wc.transpose() * dp;
+    ref.v_C = r_wc.transpose() * v_ref;
+    last_result_ = nmpc_.solve(x0, ref, u_applied_);
+  }
   u_applied_ = last_result_.u0;
   setpoint_.thrust_m_s2 = u_applied_(0);
   setpoint_.roll_rad = u_applied_(1);

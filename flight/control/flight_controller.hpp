@@ -4,6 +4,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <array>
+#include <vector>
 
 #include "control/attitude_controller.hpp"
 #include "control/mixer.hpp"
@@ -20,7 +21,11 @@ struct FlightControllerConfig {
   YawReferenceConfig yaw;
   double nmpc_period_s = 0.05;     // NMPC runs when t_s has advanced this much (20 Hz)
   double max_speed_m_s = 1.0;      // mission-plan speed limit applied to the reference
-  double carrot_lookahead_s = 2.0; // |p_ref - p| <= max_speed * lookahead
+  // A static target (v_ref = 0), or any target farther than max_speed * lookahead, is
+  // reached along a straight speed profile: accelerate at max_accel up to max_speed,
+  // brake at max_accel to stop on it (the NMPC gets this profile per prediction step).
+  double max_accel_m_s2 = 0.6;     // Mars: g tan(0.3 rad) = 1.15 m/s^2 at full tilt
+  double carrot_lookahead_s = 2.0;
 };
 
 class FlightController {
@@ -63,6 +68,7 @@ class FlightController {
   Wrench wrench_;
   MixerOutput mix_;
   NmpcInput u_applied_;
+  std::vector<NmpcState> refs_;  // per-step NMPC reference (preallocated)
   double t_last_s_ = 0.0, t_next_nmpc_s_ = 0.0;
   bool started_ = false;
 };

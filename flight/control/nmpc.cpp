@@ -35,6 +35,17 @@ std::vector<NmpcState> Nmpc::predictedStates() const {
 
 NmpcResult Nmpc::solve(const NmpcState& x0, const NmpcReference& ref,
                        const NmpcInput& u_prev) {
+  problem_.setData(x0, ref, u_prev);
+  return solveLoaded(u_prev);
+}
+
+NmpcResult Nmpc::solve(const NmpcState& x0, const std::vector<NmpcState>& refs,
+                       const NmpcInput& u_prev) {
+  problem_.setData(x0, refs, u_prev);
+  return solveLoaded(u_prev);
+}
+
+NmpcResult Nmpc::solveLoaded(const NmpcInput& u_prev) {
   const int n = config_.model.horizon;
   const NmpcBounds& b = config_.bounds;
   if (warm_) {
@@ -44,8 +55,6 @@ NmpcResult Nmpc::solve(const NmpcState& x0, const NmpcReference& ref,
       y_.segment<2>(2 * k) = y_.segment<2>(2 * (k + 1));
     }
   }
-  problem_.setData(x0, ref, u_prev);
-
   double deadline = std::numeric_limits<double>::infinity();
   if (config_.now_s && config_.max_solve_time_s > 0.0) {
     deadline = config_.now_s() + config_.max_solve_time_s;

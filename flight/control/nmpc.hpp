@@ -61,6 +61,9 @@ class Nmpc {
   // x0 and ref in the yaw-compensated frame; u_prev is the input applied last period.
   // Warm-started from the previous solution shifted by one step.
   NmpcResult solve(const NmpcState& x0, const NmpcReference& ref, const NmpcInput& u_prev);
+  // With a reference state per step (size N + 1, index 0 unused).
+  NmpcResult solve(const NmpcState& x0, const std::vector<NmpcState>& refs,
+                   const NmpcInput& u_prev);
 
   void resetWarmStart();  // next solve starts from hover inputs
   const Eigen::VectorXd& inputs() const { return z_; }  // [u_0 ... u_{N-1}] of last solve
@@ -68,8 +71,11 @@ class Nmpc {
   const NmpcStatistics& statistics() const { return stats_; }
   const NmpcConfig& config() const { return config_; }
   NmpcProblem& problem() { return problem_; }
+  const NmpcProblem& problem() const { return problem_; }  // data of the last solve
 
  private:
+  NmpcResult solveLoaded(const NmpcInput& u_prev);  // problem data already set
+
   NmpcConfig config_;
   NmpcProblem problem_;
   Panoc panoc_;

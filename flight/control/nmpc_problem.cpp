@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 namespace mcq::control {
 
@@ -19,6 +21,7 @@ NmpcProblem::NmpcProblem(const NmpcModelConfig& model, const NmpcWeights& weight
   }
   y_.setZero(2 * n);
   xs_.resize(static_cast<size_t>(n) + 1);
+  refs_.assign(static_cast<size_t>(n) + 1, NmpcState::Zero());
 }
 
 void NmpcProblem::setData(const NmpcState& x0, const NmpcReference& ref,
@@ -26,18 +29,31 @@ void NmpcProblem::setData(const NmpcState& x0, const NmpcReference& ref,
   x0_ = x0;
   ref_ = ref;
   u_prev_ = u_prev;
+  for (int k = 0; k <= model_.horizon; ++k) {
+    NmpcState& r = refs_[static_cast<size_t>(k)];
+    r.setZero();
+    const double t = k * model_.dt_s;
+    r.segment<3>(0) = ref_.p_C + ref_.v_C * std::min(t, ref_.v_duration_s);
+    if (t < ref_.v_duration_s) r.segment<3>(3) = ref_.v_C;
+  }
+}
+
+void NmpcProblem::setData(const NmpcState& x0, const std::vector<NmpcState>& refs,
+                          const NmpcInput& u_prev) {
+  if (refs.size() != refs_.size()) {
+    throw std::invalid_argument("NmpcProblem::setData: reference trajectory has " +
+                                std::to_string(refs.size()) + " states, expected horizon + 1 = " +
+                                std::to_string(refs_.size()));
+  }
+  x0_ = x0;
+  ref_ = NmpcReference{refs.back().head<3>(), Eigen::Vector3d::Zero(), 1e9};
+  u_prev_ = u_prev;
+  refs_ = refs;
 }
 
 void NmpcProblem::setLagrangian(const Eigen::VectorXd& y, double penalty) {
   y_ = y;
   penalty_ = penalty;
-}
-
-NmpcState NmpcProblem::referenceState(int k) const {
-  NmpcState r = NmpcState::Zero();
-  r.segment<3>(0) = ref_.p_C + ref_.v_C * (k * model_.dt_s);
-  r.segment<3>(3) = ref_.v_C;
-  return r;
 }
 
 void NmpcProblem::rateDeltas(const Eigen::VectorXd& z, Eigen::VectorXd& delta) const {

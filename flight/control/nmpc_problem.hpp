@@ -12,10 +12,10 @@ namespace mcq::control {
 
 struct NmpcWeights {
   // Diagonal weights in the style of Lindqvist et al. 2020 (values in docs/control.md).
-  NmpcState state = (NmpcState() << 4.0, 4.0, 6.0, 2.0, 2.0, 3.0, 1.0, 1.0).finished();
+  NmpcState state = (NmpcState() << 10.0, 10.0, 12.0, 4.0, 4.0, 4.0, 1.0, 1.0).finished();
   double terminal_factor = 5.0;  // W_x,N = terminal_factor * W_x
-  NmpcInput input = NmpcInput(1.0, 10.0, 10.0);       // W_u on (u - u_ref), u_ref = [g,0,0]
-  NmpcInput input_rate = NmpcInput(2.0, 40.0, 40.0);  // W_du on (u_k - u_{k-1})
+  NmpcInput input = NmpcInput(1.0, 2.0, 2.0);         // W_u on (u - u_ref), u_ref = [g,0,0]
+  NmpcInput input_rate = NmpcInput(2.0, 10.0, 10.0);  // W_du on (u_k - u_{k-1})
 };
 
 struct NmpcBounds {
@@ -28,9 +28,12 @@ struct NmpcBounds {
 };
 
 // Per-solve data: initial state, reference and the previously applied input.
+// Reference of prediction step k (time t_k = k dt): p_C + v_C min(t_k, v_duration_s),
+// velocity v_C while t_k < v_duration_s and zero after (a ramp that stops).
 struct NmpcReference {
   Eigen::Vector3d p_C = Eigen::Vector3d::Zero();  // position reference (frame C)
   Eigen::Vector3d v_C = Eigen::Vector3d::Zero();  // velocity reference; p_ref moves with it
+  double v_duration_s = 1e9;                      // how long the reference moves
 };
 
 class NmpcProblem : public PanocProblem {
@@ -39,6 +42,9 @@ class NmpcProblem : public PanocProblem {
               const NmpcBounds& bounds);
 
   void setData(const NmpcState& x0, const NmpcReference& ref, const NmpcInput& u_prev);
+  // Same with a reference state per prediction step: refs[k], k = 0..N (refs[0] unused).
+  // Throws std::invalid_argument if refs.size() != N + 1.
+  void setData(const NmpcState& x0, const std::vector<NmpcState>& refs, const NmpcInput& u_prev);
   // Augmented-Lagrangian data for the rate constraints: multipliers y (2N) and penalty c.
   void setLagrangian(const Eigen::VectorXd& y, double penalty);
 
@@ -63,7 +69,8 @@ class NmpcProblem : public PanocProblem {
   const NmpcReference& reference() const { return ref_; }
   const NmpcInput& uPrev() const { return u_prev_; }
   // Reference state of prediction step k (1..N).
-  NmpcState referenceState(int k) const;
+  const NmpcState& referenceState(int k) const { return refs_[static_cast<size_t>(k)]; }
+  const std::vector<NmpcState>& referenceTrajectory() const { return refs_; }
 
  private:
   double evaluate(const Eigen::VectorXd& z, Eigen::VectorXd* grad, bool with_constraint);
@@ -77,6 +84,7 @@ class NmpcProblem : public PanocProblem {
   NmpcInput u_prev_ = NmpcInput::Zero();
   Eigen::VectorXd y_;
   double penalty_ = 0.0;
+  std::vector<NmpcState> refs_;  // reference of steps 0 ... N
   std::vector<NmpcState> xs_;  // x_0 ... x_N of the last evaluation (no allocation per call)
 };
 

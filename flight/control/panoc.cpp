@@ -140,10 +140,14 @@ PanocStatus Panoc::solve(PanocProblem& p, Eigen::VectorXd& u, double deadline_s)
       if (ls == config_.max_line_search) tau = 0.0;
       u_new_ = u - (1.0 - tau) * fpr_ - tau * d_;
       f_new = p.costAndGradient(u_new_, grad_new_);
+      ++st.gradient_evaluations;
       halfStep(p, u_new_, grad_new_, gamma, u_half_new_, fpr_new_);
       const double fbe_new =
           f_new - grad_new_.dot(fpr_new_) + fpr_new_.squaredNorm() / (2.0 * gamma);
-      if (fbe_new <= threshold || tau == 0.0) break;
+      if (fbe_new <= threshold || tau == 0.0) {
+        if (ls == 0) ++st.lbfgs_accepted;
+        break;
+      }
       tau *= 0.5;
     }
     u_prev_ = u;

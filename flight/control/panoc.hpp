@@ -43,6 +43,8 @@ struct PanocStatus {
   double residual = std::numeric_limits<double>::infinity();  // ||u - u_half||_inf / gamma
   double cost = 0.0;
   double lipschitz = 0.0;
+  int gradient_evaluations = 0;  // cost+gradient passes (line-search trials included)
+  int lbfgs_accepted = 0;        // iterations whose full L-BFGS step (tau = 1) was accepted
   bool converged = false;
   bool time_capped = false;
   bool iteration_capped = false;

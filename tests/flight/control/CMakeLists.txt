@@ -14,3 +14,12 @@ if(TARGET mcq_dynamics)
   mcq_test(test_control_identification SOURCES test_identification.cpp
            LIBS mcq_control mcq_dynamics LABELS control)
 endif()
+if(TARGET mcq_dynamics)
+  mcq_test(test_control_closed_loop SOURCES test_closed_loop.cpp
+           LIBS mcq_control mcq_dynamics LABELS control)
+endif()
+if(TARGET mcq_dynamics)
+  mcq_bench(bench_nmpc SOURCES ../../bench/bench_nmpc.cpp
+            LIBS mcq_control_ipopt_reference mcq_dynamics)
+  target_include_directories(bench_nmpc PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+endif()
