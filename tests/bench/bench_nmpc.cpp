@@ -110,12 +110,14 @@ void BM_PanocFlightSequence(benchmark::State& state) {
   cfg.model.horizon = static_cast<int>(state.range(0));
   Nmpc nmpc(cfg);
   std::vector<double> us, cpu, its;
+  std::vector<NmpcState> refs(static_cast<size_t>(cfg.model.horizon) + 1);
   size_t i = 0;
   for (auto _ : state) {
     const Recorded& r = probs[i];
+    std::copy_n(r.refs.begin(), refs.size(), refs.begin());  // first N + 1 steps
     const double c0 = threadCpuUs();
     const auto t0 = std::chrono::steady_clock::now();
-    const NmpcResult res = nmpc.solve(r.x0, r.refs, r.u_prev);
+    const NmpcResult res = nmpc.solve(r.x0, refs, r.u_prev);
     const auto t1 = std::chrono::steady_clock::now();
     cpu.push_back(threadCpuUs() - c0);
     benchmark::DoNotOptimize(res.u0);

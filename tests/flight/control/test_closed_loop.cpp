@@ -31,7 +31,9 @@ struct Stats {
 
 class Flight {
  public:
-  explicit Flight(const Eigen::Vector3d& p0, double max_speed = 1.0, bool ground = false) {
+  explicit Flight(const Eigen::Vector3d& p0, double max_speed = 1.0, bool ground = false,
+                  double sim_mass_factor = 1.0)
+      : sc_(makeSimConfig(sim_mass_factor)), sim_(sc_) {
     sim_.reset(hoverState(p0, sc_.vehicle));
     if (ground) {
       sim_.setSupportHeight(0.0);
@@ -40,7 +42,9 @@ class Flight {
       sim_.reset(s);
       sim_.setSupportHeight(0.0);
     }
-    FlightControllerConfig cfg = makeFlightControllerConfig(vehicleFromSim(sc_.vehicle));
+    // The controller keeps the nominal numbers even when the simulated vehicle differs.
+    FlightControllerConfig cfg = makeFlightControllerConfig(
+        vehicleFromSim(mcq::dynamics::VehicleParams::marsBaseline()));
     cfg.max_speed_m_s = max_speed;
     fc_ = std::make_unique<FlightController>(cfg);
     prev_u_ = NmpcInput(cfg.vehicle.gravity_m_s2, 0, 0);
@@ -104,8 +108,13 @@ class Flight {
   Stats stats;
 
  private:
+  static VehicleSimulator::Config makeSimConfig(double mass_factor) {
+    VehicleSimulator::Config c;
+    c.vehicle.mass_kg *= mass_factor;
+    return c;
+  }
   VehicleSimulator::Config sc_;
-  VehicleSimulator sim_{sc_};
+  VehicleSimulator sim_;
   std::unique_ptr<FlightController> fc_;
   NmpcInput prev_u_;
   double t_ = 0.0;
@@ -140,6 +149,7 @@ TEST(ControlClosedLoop, TakeOffToTwoMetresAndHover) {
   });
   std::printf("hover max error %.4f m, max speed %.3f m/s\n", max_err, f.stats.max_speed_m_s);
   EXPECT_LT(max_err, 0.05);
+  EXPECT_LT(f.stats.max_speed_m_s, 1.05);  // speed limit 1 m/s (speed profile)
   EXPECT_FALSE(f.sim().landed());
   f.expectConstraintsHeld();
   EXPECT_EQ(f.controller().nmpcStatistics().solves, 300);  // 20 Hz over 15 s
@@ -169,7 +179,7 @@ TEST(ControlClosedLoop, FiveMetreStep) {
 TEST(ControlClosedLoop, FigureEightTracked) {
   // Lemniscate x = 3 sin(wt), y = 1.5 sin(2wt) at 2 m, period 30 s (peak speed ~0.9 m/s),
   // reference velocity fed forward, yaw following the path direction.
-  // Stated errors after a 5 s lead-in: RMS position error < 0.15 m, max < 0.30 m.
+  // Stated errors after a 5 s lead-in: RMS position error < 0.12 m, max < 0.20 m.
   Flight f(Eigen::Vector3d(0, 0, 2), 1.5);
   const double w = 2.0 * M_PI / 30.0;
   auto ref = [&](double t) {
@@ -192,8 +202,8 @@ TEST(ControlClosedLoop, FigureEightTracked) {
   std::printf("figure eight: RMS %.3f m, max %.3f m, time-capped %ld, not converged %ld of %ld\n",
               rms, max_err, f.controller().nmpcStatistics().time_capped,
               f.controller().nmpcStatistics().not_converged, f.stats.solves);
-  EXPECT_LT(rms, 0.15);
-  EXPECT_LT(max_err, 0.30);
+  EXPECT_LT(rms, 0.12);
+  EXPECT_LT(max_err, 0.20);
   f.expectConstraintsHeld();
 }
 
@@ -224,5 +234,20 @@ TEST(ControlClosedLoop, Landing) {
   EXPECT_TRUE(f.sim().landed());
   EXPECT_GT(vz_at_contact, -0.5);
   EXPECT_LT(f.state().p_W.head<2>().norm(), 0.15);
+  f.expectConstraintsHeld();
+}
+
+TEST(ControlClosedLoop, HeavierVehicleSagsBoundedWithoutIntegralAction) {
+  // Model mismatch: the simulated vehicle is 10 % heavier than the controller thinks.
+  // The NMPC has no integral action, so it settles below the reference; stated bound:
+  // steady sag < 0.25 m, no horizontal drift > 0.05 m, no constraint violation.
+  Flight f(Eigen::Vector3d(0, 0, 2), 1.0, false, 1.10);
+  const Reference hover{Eigen::Vector3d(0, 0, 2)};
+  f.fly(15.0, [&](double) { return hover; });
+  const Eigen::Vector3d e = f.state().p_W - hover.p;
+  std::printf("10 %% heavier: steady error (%.3f, %.3f, %.3f) m\n", e.x(), e.y(), e.z());
+  EXPECT_LT(e.z(), 0.0);  // it does sag (the test would notice integral action)
+  EXPECT_GT(e.z(), -0.25);
+  EXPECT_LT(e.head<2>().norm(), 0.05);
   f.expectConstraintsHeld();
 }
