@@ -53,15 +53,22 @@ void DStarPlus::updateVertex(const CellIndex& s) {
   }
 }
 
+DStarPlus::Node* DStarPlus::nodeAt(const CellIndex& c) {
+  auto [n, inserted] = nodes_.insert(packCell(c), Node{});
+  if (inserted) n->cost = static_cast<float>(costs_.cost(c));
+  return n;
+}
+
 double DStarPlus::minSuccessor(const CellIndex& s) {
-  const double cs = costs_.cost(s);
+  const Node* self = nodes_.find(packCell(s));
+  const double cs = self ? self->cost : costs_.cost(s);
   if (cs == CostMap::kInf) return CostMap::kInf;
   double best = CostMap::kInf;
   for (const Neighbour& nb : neighbours26()) {
     const CellIndex v = s + nb.d;
     const Node* n = nodes_.find(packCell(v));
     if (n == nullptr || n->g == CostMap::kInf) continue;
-    const double c = costs_.edgeCost(s, cs, v, costs_.cost(v));
+    const double c = costs_.edgeCost(s, cs, v, n->cost);
     best = std::min(best, c + n->g);
   }
   return best;
@@ -85,17 +92,17 @@ void DStarPlus::startSearch() {
   open_ = decltype(open_)();
   km_ = 0.0;
   last_ = start_;
-  Node* g = nodes_.insert(packCell(goal_), Node{}).first;
+  Node* g = nodeAt(goal_);
   g->rhs = 0.0;
   updateVertex(goal_);
-  nodes_.insert(packCell(start_), Node{});
+  nodeAt(start_);
   restart_ = false;
   stats_.full_search = true;
 }
 
 bool DStarPlus::computeShortestPath() {
   const std::uint64_t start_key = packCell(start_);
-  nodes_.insert(start_key, Node{});
+  nodeAt(start_);
   const std::uint64_t goal_key = packCell(goal_);
   while (true) {
     Key top;
@@ -124,7 +131,7 @@ bool DStarPlus::computeShortestPath() {
     }
     ++stats_.expanded;
     nu->open = false;
-    const double cu = costs_.cost(u);
+    const double cu = nu->cost;
     if (nu->g > nu->rhs) {  // overconsistent: settle and relax predecessors
       nu->g = nu->rhs;
       const double gu = nu->g;
@@ -132,10 +139,14 @@ bool DStarPlus::computeShortestPath() {
         const CellIndex s = u + nb.d;
         const std::uint64_t sk = packCell(s);
         if (sk == goal_key) continue;
-        const double cs = costs_.cost(s);
+        Node* n = nodes_.find(sk);
+        const double cs = n ? n->cost : costs_.cost(s);
         if (cs == CostMap::kInf) continue;  // blocked: rhs stays inf, keep the map small
         const double c = costs_.edgeCost(s, cs, u, cu) + gu;
-        Node* n = nodes_.insert(sk, Node{}).first;
+        if (n == nullptr) {
+          n = nodes_.insert(sk, Node{}).first;
+          n->cost = static_cast<float>(cs);
+        }
         if (c < n->rhs) {
           n->rhs = c;
           updateVertex(s);
@@ -150,7 +161,7 @@ bool DStarPlus::computeShortestPath() {
         if (sk == goal_key) continue;
         Node* n = nodes_.find(sk);
         if (n == nullptr) continue;
-        const double c = costs_.edgeCost(s, costs_.cost(s), u, cu);
+        const double c = costs_.edgeCost(s, n->cost, u, cu);
         if (n->rhs == c + g_old) {
           n->rhs = minSuccessor(s);
           updateVertex(s);
@@ -203,7 +214,7 @@ void DStarPlus::updateCells(const octomap::OcTree& map,
     auto [t, ins] = touched_.insert(sk, 0);
     if (!ins && *t == touch_stamp_) return;
     *t = touch_stamp_;
-    Node* n = create ? nodes_.insert(sk, Node{}).first : nodes_.find(sk);
+    Node* n = create ? nodeAt(s) : nodes_.find(sk);
     if (n == nullptr) return;
     const double rhs = minSuccessor(s);
     n = nodes_.find(sk);
@@ -211,6 +222,10 @@ void DStarPlus::updateCells(const octomap::OcTree& map,
     updateVertex(s);
     ++stats_.vertex_updates;
   };
+  // First refresh the cost copies of every changed cell that has a node, so
+  // that rhs evaluations below see new costs on every edge.
+  for (const CellIndex& c : changed_cells_)
+    if (Node* n = nodes_.find(packCell(c))) n->cost = static_cast<float>(costs_.cost(c));
   for (const CellIndex& c : changed_cells_) {
     visit(c, true);
     for (const Neighbour& nb : neighbours26()) visit(c + nb.d, false);

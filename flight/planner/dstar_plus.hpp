@@ -65,6 +65,7 @@ class DStarPlus {
     double g = CostMap::kInf;
     double rhs = CostMap::kInf;
     Key key;          // key of the live queue entry when open
+    float cost = 0;   // cell cost copy (refreshed by updateCells): saves a lookup per edge
     bool open = false;
   };
   struct Entry {
@@ -74,6 +75,7 @@ class DStarPlus {
   };
 
   void ensureCostLayer(const octomap::OcTree& map);
+  Node* nodeAt(const CellIndex& c);  // inserts with the current cell cost
   void startSearch();
   double h(const CellIndex& a, const CellIndex& b) const;
   Key calculateKey(const CellIndex& s, const Node& n) const;

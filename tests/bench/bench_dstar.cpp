@@ -9,6 +9,7 @@
 //   BM_DStarRepair      updateCells(scan) + replan(moved start)   (manual: thread CPU time)
 //   BM_AStarFromScratch A* with its cost layer built from the changed map
 //   BM_AStarSearchOnly  A* on an already built cost layer of the changed map
+//   BM_DStarFreshSearch D*+ new search on the changed map (layer held)
 //   BM_DStarInitialPlan D*+ first plan (cost layer + full search)
 //   BM_DStarNewGoal     D*+ plan() to a new goal on the map it already holds
 //   BM_CostLayerBuild   cost layer alone
@@ -115,7 +116,8 @@ void BM_DStarRepair(benchmark::State& state) {
     cells = ds.lastStats().cells_changed;
     const bool ok = ds.replan(s.moved, p);
     const double t1 = cpuSeconds();
-    if (!ok || ds.lastStats().full_search) throw std::runtime_error("repair failed");
+    if (!ok || ds.lastStats().full_search)
+      throw std::runtime_error("repair failed: " + ds.lastStats().reason);
     state.SetIterationTime(t1 - t0);
     expanded = ds.lastStats().expanded;
     cost = p.cost;
@@ -175,6 +177,23 @@ void BM_DStarInitialPlan(benchmark::State& state) {
   state.counters["waypoints"] = static_cast<double>(p.waypoints_W.size());
 }
 BENCHMARK(BM_DStarInitialPlan)->Arg(0)->Unit(benchmark::kMillisecond)->Iterations(5);
+
+// A fresh D*+ search on the changed map (cost layer already held): what the
+// repair replaces when the same backward search is redone from scratch.
+void BM_DStarFreshSearch(benchmark::State& state) {
+  Scene& s = scene(static_cast<int>(state.range(0)));
+  s.applyScan();
+  DStarPlus ds(dsConfig());
+  Path p;
+  if (!ds.plan(s.tree, s.moved, s.goal, p)) throw std::runtime_error(ds.lastStats().reason);
+  for (auto _ : state) {
+    if (!ds.plan(s.tree, s.moved, s.goal, p)) throw std::runtime_error(ds.lastStats().reason);
+  }
+  state.counters["expanded"] = static_cast<double>(ds.lastStats().expanded);
+  state.counters["path_cost"] = p.cost;
+  s.revertScan();
+}
+BENCHMARK(BM_DStarFreshSearch)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(10);
 
 // The explorer's usual call: a new goal on the map the planner already holds
 // (the cost layer is kept; only the search is new).
