@@ -13,7 +13,7 @@ namespace {
 // at a junction) both copies are kept rather than both dropped.
 constexpr double kInsideEps = 1e-3;
 
-// One piece of surface under construction, with per-vertex "covered" flags.
+// One piece of surface (a tube, the shaft, a boulder) before clipping.
 struct Piece {
   std::vector<Eigen::Vector3d> v;
   std::vector<Eigen::Vector3i> t;

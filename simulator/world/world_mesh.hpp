@@ -1,7 +1,9 @@
 #pragma once
 // Builds the triangle surface of a YAML world: each tube's wall (cylinder rows
-// plus dome caps), the skylight shaft (open at the top) and the boulders, with
-// the pieces that lie inside another piece's air removed so junctions open up.
+// plus dome caps), the skylight shaft (open at the top) and the boulders. The
+// parts of a piece inside another piece's air (or, for boulders, in the rock)
+// are removed and triangles crossing the seam are clipped at it, so junctions
+// are open and the union surface is closed (docs/world.md).
 #include "world/cave_model.hpp"
 #include "world/triangle_mesh.hpp"
 #include "world/world_spec.hpp"
