@@ -130,6 +130,16 @@ TEST(WorldTruth, GeneratedMeshIsClosedForRayParity) {
   EXPECT_NEAR(m.free_volume_m3, a.free_volume_m3, 0.01 * a.free_volume_m3);
 }
 
+TEST(WorldTruth, RoughJunctionMeshIsClosedForRayParity) {
+  // two-branch: rough walls, a three-way junction, 40 boulders, the shaft.
+  // Any hole or stray fragment at a seam would flip whole voxel rows.
+  const World analytic = World::fromYaml(std::string(MCQ_SOURCE_DIR) + "/simulator/worlds/two-branch.yaml");
+  const World mesh = World::fromTriangles(analytic.mesh(), analytic.startPosition(), 0.0);
+  const double a = computeTruth(analytic, 0.2).free_volume_m3;
+  const double m = computeTruth(mesh, 0.2).free_volume_m3;
+  EXPECT_NEAR(m, a, 0.005 * a);
+}
+
 TEST(WorldTruth, BouldersAreNotFree) {
   WorldSpec spec = straightSpec(3.0, 40.0);
   const double plain = computeTruth(World::fromSpec(spec), 0.2).free_volume_m3;
