@@ -2,11 +2,16 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 namespace mcq::control {
 
 namespace {
 FlightControllerConfig propagate(FlightControllerConfig c) {
+  if (!(c.nmpc_period_s > 0.0)) throw ControlConfigError("FlightControllerConfig.nmpc_period_s: must be > 0");
+  if (!(c.max_speed_m_s > 0.0)) throw ControlConfigError("FlightControllerConfig.max_speed_m_s: must be > 0");
+  if (!(c.max_accel_m_s2 > 0.0)) throw ControlConfigError("FlightControllerConfig.max_accel_m_s2: must be > 0");
+  if (!(c.vehicle.mass_kg > 0.0)) throw ControlConfigError("FlightControllerConfig.vehicle.mass_kg: must be > 0");
   c.attitude.vehicle = c.vehicle;
   c.nmpc.model.gravity_m_s2 = c.vehicle.gravity_m_s2;
   return c;
@@ -29,6 +34,14 @@ FlightController::FlightController(FlightControllerConfig config)
       yaw_(config_.yaw),
       refs_(static_cast<size_t>(config_.nmpc.model.horizon) + 1, NmpcState::Zero()) {
   reset();
+}
+
+void FlightController::setMaxSpeed(double max_speed_m_s) {
+  if (!(max_speed_m_s > 0.0) || !std::isfinite(max_speed_m_s)) {
+    throw ControlConfigError("FlightController::setMaxSpeed: max_speed_m_s must be > 0, got " +
+                             std::to_string(max_speed_m_s));
+  }
+  config_.max_speed_m_s = max_speed_m_s;
 }
 
 void FlightController::reset() {
@@ -93,7 +106,25 @@ void FlightController::runNmpc(const Input& in) {
   setpoint_.pitch_rad = u_applied_(2);
 }
 
+namespace {
+void check(bool ok, const char* field) {
+  if (!ok) throw ControlInputError(std::string("FlightController::Input.") + field + " is not finite");
+}
+}  // namespace
+
 std::array<double, 8> FlightController::update(const Input& in) {
+  check(std::isfinite(in.t_s), "t_s");
+  check(in.p_W.allFinite(), "p_W");
+  check(in.v_W.allFinite(), "v_W");
+  check(in.q_WB.coeffs().allFinite() && in.q_WB.norm() > 0.5, "q_WB");
+  check(in.w_B.allFinite(), "w_B");
+  check(in.p_ref_W.allFinite(), "p_ref_W");
+  check(in.v_ref_W.allFinite(), "v_ref_W");
+  check(std::isfinite(in.yaw_ref_rad), "yaw_ref_rad");
+  if (started_ && in.t_s < t_last_s_) {
+    throw ControlInputError("FlightController::Input.t_s went backwards (" +
+                            std::to_string(in.t_s) + " < " + std::to_string(t_last_s_) + ")");
+  }
   double dt = 0.0;
   if (!started_) {
     yaw_.reset(eulerFromQuaternion(in.q_WB)(2));

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "control/attitude_controller.hpp"
+#include "control/errors.hpp"
 #include "control/mixer.hpp"
 #include "control/nmpc.hpp"
 #include "control/vehicle_config.hpp"
@@ -44,9 +45,12 @@ class FlightController {
   explicit FlightController(FlightControllerConfig config = {});
   void reset();
   // Eight rotor speeds (rad/s), rotor i at index i-1 (paper Eq. 1 numbering).
+  // Throws ControlInputError naming the field if an input is not finite (or t_s goes
+  // backwards); the previous command should then be kept by the caller.
   std::array<double, 8> update(const Input& in);
 
-  void setMaxSpeed(double max_speed_m_s) { config_.max_speed_m_s = max_speed_m_s; }
+  // Mission-plan speed limit; throws ControlConfigError unless > 0 and finite.
+  void setMaxSpeed(double max_speed_m_s);
   const NmpcResult& lastNmpcResult() const { return last_result_; }
   const NmpcStatistics& nmpcStatistics() const { return nmpc_.statistics(); }
   const AttitudeSetpoint& attitudeSetpoint() const { return setpoint_; }

@@ -3,11 +3,45 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
 
 namespace mcq::control {
 
+namespace {
+void require(bool ok, const char* field, const char* what) {
+  if (!ok) throw ControlConfigError(std::string("NmpcConfig.") + field + ": " + what);
+}
+}  // namespace
+
+void validate(const NmpcConfig& c) {
+  const NmpcModelConfig& m = c.model;
+  require(m.horizon >= 1 && m.horizon <= 1000, "model.horizon", "must be in [1, 1000]");
+  require(m.dt_s > 0.0 && std::isfinite(m.dt_s), "model.dt_s", "must be > 0");
+  require(m.gravity_m_s2 > 0.0, "model.gravity_m_s2", "must be > 0");
+  require(m.tau_roll_s > 0.0, "model.tau_roll_s", "must be > 0");
+  require(m.tau_pitch_s > 0.0, "model.tau_pitch_s", "must be > 0");
+  require(m.drag_1_s.allFinite() && (m.drag_1_s.array() >= 0.0).all(), "model.drag_1_s",
+          "must be finite and >= 0");
+  const NmpcBounds& b = c.bounds;
+  require(b.thrust_min_m_s2 < b.thrust_max_m_s2, "bounds.thrust_min_m_s2",
+          "must be below thrust_max_m_s2");
+  require(b.roll_max_rad > 0.0 && b.pitch_max_rad > 0.0, "bounds.roll_max_rad/pitch_max_rad",
+          "must be > 0");
+  require(b.droll_max_rad > 0.0 && b.dpitch_max_rad > 0.0,
+          "bounds.droll_max_rad/dpitch_max_rad", "must be > 0");
+  require((c.weights.state.array() >= 0.0).all() && (c.weights.input.array() >= 0.0).all() &&
+              (c.weights.input_rate.array() >= 0.0).all() && c.weights.terminal_factor >= 0.0,
+          "weights", "must be >= 0");
+  require(c.panoc.lbfgs_memory >= 1, "panoc.lbfgs_memory", "must be >= 1");
+  require(c.panoc.tolerance > 0.0, "panoc.tolerance", "must be > 0");
+  require(c.initial_penalty > 0.0, "initial_penalty", "must be > 0");
+  require(c.penalty_factor > 1.0, "penalty_factor", "must be > 1");
+  require(c.max_outer_iterations >= 1, "max_outer_iterations", "must be >= 1");
+  require(c.max_inner_iterations_total >= 1, "max_inner_iterations_total", "must be >= 1");
+}
+
 Nmpc::Nmpc(NmpcConfig config)
-    : config_(std::move(config)),
+    : config_((validate(config), std::move(config))),
       problem_(config_.model, config_.weights, config_.bounds),
       panoc_(config_.panoc) {
   panoc_.mutableConfig().now_s = config_.now_s;

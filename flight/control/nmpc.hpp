@@ -6,6 +6,7 @@
 #include <functional>
 #include <vector>
 
+#include "control/errors.hpp"
 #include "control/nmpc_model.hpp"
 #include "control/nmpc_problem.hpp"
 #include "control/panoc.hpp"
@@ -33,6 +34,9 @@ struct NmpcConfig {
   std::function<double()> now_s;
   double max_solve_time_s = 0.0;        // <= 0: no time cap
 };
+
+// Throws ControlConfigError naming the first bad field.
+void validate(const NmpcConfig& config);
 
 struct NmpcResult {
   NmpcInput u0 = NmpcInput::Zero();  // [T m/s^2, phi_ref rad, theta_ref rad] to apply now
