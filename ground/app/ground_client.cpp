@@ -5,6 +5,7 @@
 #include <atomic>
 #include <chrono>
 #include <cstdio>
+#include <optional>
 
 #include "mcq_missionPubSubTypes.h"
 
@@ -56,31 +57,45 @@ Outcome GroundClient::upload(const mission::MissionPlan& plan, double timeout_s)
 
   // Transient-local: written once, delivered to every flight stack that
   // matches while this writer lives -- so it lives until the ack arrives.
-  msg::MissionPlan m = toMsg(plan, wallNs());
+  const std::int64_t written_ns = wallNs();
+  msg::MissionPlan m = toMsg(plan, written_ns);
   if (!writer.write(m)) return {kExitRejected, "could not publish the plan (DDS write failed)"};
 
+  // The ack topic is latched too: an ack of an earlier upload of the same
+  // (plan_id, version) may arrive first, and may not fit this upload (same
+  // id and version, other content: the flight rejects it). Prefer an ack
+  // written after this upload (source timestamp, same-host clocks); fall
+  // back to an older one only at the deadline (clocks may disagree).
   msg::PlanAck ack;
-  bool got = false;
+  eprosima::fastdds::dds::SampleInfo info;
+  std::optional<msg::PlanAck> fresh, stale;
   waitUntil(*node_, deadline, [&] {
-    while (acks.take(ack)) {
-      if (ack.plan_id() == plan.plan_id && ack.version() == plan.version) {
-        got = true;
-        return true;
-      }
+    while (acks.take(ack, info)) {
+      if (ack.plan_id() != plan.plan_id || ack.version() != plan.version) continue;
+      const auto& ts = info.source_timestamp;
+      const std::int64_t ack_ns = static_cast<std::int64_t>(ts.seconds()) * 1000000000LL + ts.nanosec();
+      if (ack_ns >= written_ns)
+        fresh = ack;
+      else
+        stale = ack;
     }
-    return false;
+    return fresh.has_value();
   });
   const std::string what = "plan '" + plan.plan_id + "' version " + std::to_string(plan.version);
-  if (!got) {
+  if (!fresh && !stale) {
     const bool seen = writer.matched() > 0;
     return {kExitNoAnswer, "no flight stack answered within " + secondsText(timeout_s) + " s" +
                                (seen ? " (a flight stack was discovered but sent no plan ack)"
                                      : " (none discovered)")};
   }
+  const msg::PlanAck& a = fresh ? *fresh : *stale;
+  const std::string note = fresh ? "" : " (the flight's answer to an earlier upload of this plan)";
   // Let the reliable protocol finish acknowledging before the writer goes.
   writer.raw()->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(1, 0));
-  if (ack.accepted()) return {kExitOk, what + " accepted" + (ack.reason().empty() || ack.reason() == "accepted" ? "" : ": " + ack.reason())};
-  return {kExitRejected, what + " rejected: " + ack.reason()};
+  if (a.accepted())
+    return {kExitOk, what + " accepted" +
+                         (a.reason().empty() || a.reason() == "accepted" ? "" : ": " + a.reason()) + note};
+  return {kExitRejected, what + " rejected: " + a.reason() + note};
 }
 
 Outcome GroundClient::command(mission::CommandKind kind, double timeout_s) {

@@ -3,6 +3,7 @@
 #include <sys/ioctl.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <string>
 
 #include "mcq_missionPubSubTypes.h"
@@ -62,12 +63,19 @@ Outcome runWatch(const WatchConfig& config, const std::atomic<bool>& stop, std::
       }
     }
     const double silent_s = std::chrono::duration<double>(now - last_rx).count();
-    if (silent_s > config.link_lost_after_s && (any || !config.once)) {
+    if (silent_s > config.link_lost_after_s && !config.once) {
       // Refresh the "for X s" count about once a second in place; once per
       // loss otherwise (so a log is not flooded).
       if (config.in_place || !shown_lost) {
-        StatusSample shown = last;
-        show(renderStatusLine(toView(shown, silent_s, true), width));
+        if (any) {
+          show(renderStatusLine(toView(last, silent_s, true), width));
+        } else {
+          char buf[96];
+          std::snprintf(buf, sizeof buf, "waiting for mission status (none for %.0f s)", silent_s);
+          std::string line = buf;
+          line.resize(static_cast<std::size_t>(std::max(1, width)), ' ');
+          show(line);
+        }
       }
       shown_lost = true;
     }

@@ -76,14 +76,12 @@ TEST_F(GroundCli, UploadAcceptedDeliversTheSamePlan) {
 TEST_F(GroundCli, UploadTwiceIsHarmless) {
   FakeFlight flight(testDomain(), {});
   const std::string file = writePlan(testPlan());
-  auto t0 = std::chrono::steady_clock::now();
-  auto r1 = run({"upload", file, "--timeout", "15"});
-  auto t1 = std::chrono::steady_clock::now();
-  auto r2 = run({"upload", file, "--timeout", "15"});
-  auto t2 = std::chrono::steady_clock::now();
-  std::printf("TIMING %f %f\n%s\n%s\n", std::chrono::duration<double>(t1-t0).count(), std::chrono::duration<double>(t2-t1).count(), r1.output.c_str(), r2.output.c_str());
-  EXPECT_EQ(r1.code, 0);
-  EXPECT_EQ(r2.code, 0);
+  // The second upload first sees the latched ack of the first, then the fresh one.
+  const auto r1 = run({"upload", file, "--timeout", "15"});
+  const auto r2 = run({"upload", file, "--timeout", "15"});
+  EXPECT_EQ(r1.code, 0) << r1.output;
+  EXPECT_EQ(r2.code, 0) << r2.output;
+  EXPECT_EQ(r2.output.find("earlier upload"), std::string::npos) << r2.output;
   EXPECT_GE(flight.plans().size(), 2u);
 }
 
@@ -162,9 +160,11 @@ TEST_F(GroundCli, CommandNotAcknowledgedExits2AndIsNeverAssumed) {
   FakeFlightConfig cfg;
   cfg.answer_commands = false;
   FakeFlight flight(testDomain(), cfg);
-  const auto r = run({"start", "--timeout", "2"});
+  // 5 s: a reliable sample that races the match is repaired at the next
+  // heartbeat (3 s by default), so the command does arrive within it.
+  const auto r = run({"start", "--timeout", "5"});
   EXPECT_EQ(r.code, 2) << r.output;
-  EXPECT_NE(r.output.find("command 'start' not acknowledged within 2 s"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("command 'start' not acknowledged within 5 s"), std::string::npos) << r.output;
   EXPECT_EQ(flight.commands().size(), 1u);  // it was sent, just not answered
 }
 
@@ -290,8 +290,9 @@ TEST_F(GroundCli, WatchOnceWithoutStatusExits2) {
 TEST_F(GroundCli, WatchShowsLinkLostAfterThreeSeconds) {
   FakeFlight flight(testDomain(), {});
   flight.publishStatus(status(12.0, Phase::Explore, 5.0, 0.8, 0.78));
-  // No further status: after 3 s the display must say so.
-  const auto r = run({"watch", "--lines", "--timeout", "5", "--width", "100"});
+  // No further status: 3 s after it the display must say so. (The latched
+  // sample itself may take up to a heartbeat period, 3 s, to arrive.)
+  const auto r = run({"watch", "--lines", "--timeout", "10", "--width", "100"});
   EXPECT_EQ(r.code, 0) << r.output;
   const auto first = r.output.find("EXPLORE");
   const auto lost = r.output.find("LINK LOST");
