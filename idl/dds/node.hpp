@@ -72,6 +72,14 @@ class Reader {
     }
     return false;
   }
+  // Same, with the sample's info (e.g. source_timestamp: when the peer wrote
+  // it, to tell a latched old answer from a fresh one).
+  bool take(T& out, fdds::SampleInfo& info) {
+    while (reader_->take_next_sample(&out, &info) == ReturnCode_t::RETCODE_OK) {
+      if (info.valid_data) return true;
+    }
+    return false;
+  }
   int matched() const {
     fdds::SubscriptionMatchedStatus s;
     reader_->get_subscription_matched_status(s);
