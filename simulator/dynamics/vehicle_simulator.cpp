@@ -281,13 +281,13 @@ struct VehicleSimulator::Impl {
     const double n = std::sqrt(x[kQ] * x[kQ] + x[kQ + 1] * x[kQ + 1] + x[kQ + 2] * x[kQ + 2] +
                                x[kQ + 3] * x[kQ + 3]);
     for (int k = 0; k < 4; ++k) x[kQ + k] /= n;
-    // CVODE restarts at order 1; starting from the last step size that
-    // worked (instead of CVODE's conservative estimate) saves most of the
-    // restart cost. The error test still rejects it if it is too long.
+    // CVODE restarts at order 1; starting from the step size it was about to
+    // use (instead of its conservative estimate) saves most of the restart
+    // cost. The error test still rejects the step if it is too long.
     double h0 = cfg.restart_initial_step_s;
     if (h0 < 0.0) {
       h0 = 0.0;
-      CVodeGetLastStep(mem, &h0);
+      CVodeGetCurrentStep(mem, &h0);
     }
     check(CVodeReInit(mem, t_s, y), "CVodeReInit");
     check(CVodeSetInitStep(mem, h0), "CVodeSetInitStep");  // 0: CVODE estimates

@@ -60,8 +60,9 @@ class VehicleSimulator {
     // docs/dynamics.md). 0 (default) = exact; +inf = never restart.
     double restart_threshold_rad_s = 0.0;
     // First internal step after a restart: > 0 this value (s), 0 CVODE's own
-    // estimate, < 0 the last successful internal step (saves most of the
-    // restart cost; the error test still rejects a step that is too long).
+    // (conservative) estimate, < 0 the step CVODE would have tried next before
+    // the restart (default: ~2.4x fewer internal steps with a 200 Hz
+    // controller; the error test still rejects a step that is too long).
     double restart_initial_step_s = -1.0;
     BatteryConfig battery;
   };
