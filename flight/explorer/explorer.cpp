@@ -41,8 +41,7 @@ void ExplorerConfig::validate() const {
 Explorer::Explorer(const Config& config)
     : config_((config.validate(), config)),
       store_(config.cluster_size_m, config.unmark_after_changes),
-      offsets_(neighbourOffsets(config.detector.use_26_neighbourhood)),
-      all26_(neighbourOffsets(true)) {}
+      offsets_(neighbourOffsets(config.detector.use_26_neighbourhood)) {}
 
 void Explorer::processChanges(const mapping::Mapper& mapper, const Eigen::Vector3d& p_W,
                               ExplorationResult& r) {
@@ -50,25 +49,44 @@ void Explorer::processChanges(const mapping::Mapper& mapper, const Eigen::Vector
   CellStateReader& reader = *reader_;
   const auto& changes = mapper.changedCells();
   r.changed_cells = changes.size();
-  // Alg. 1 examines the changed cells; a change can also end (or, for an occupied
-  // cell turned free, start) the frontier status of a neighbour, so those are
-  // re-examined too: stored neighbours always, all neighbours after such a flip.
+  const int n = config_.detector.min_unknown_neighbours;
+  // Alg. 1 examines only the changed cells. A change also affects the frontier
+  // status of its neighbours; for stored frontiers that is bookkept without
+  // reading the map: each stored cell keeps its count of unknown neighbours.
+  // Pass 1 -- effects on cells stored before this update:
+  //   newly known free neighbour     -> count - 1, removed when below n;
+  //   newly known / flipped occupied -> removed (Alg. 1: an occupied neighbour);
+  //   a stored cell that changed     -> removed here, re-examined in pass 2.
+  // An occupied cell turned free can make its neighbours frontiers: those are
+  // re-examined in pass 2 in full (rare: flips are few).
   candidates_.clear();
   octomap::OcTreeKey nk;
   for (const mapping::ChangedCell& c : changes) {
-    candidates_.insert(packKey(c.key));
     store_.noteMapChange(centre(tree, c.key));
-    const bool freed = !c.newly_known && reader.state(c.key) == CellState::Free;
-    for (const auto& d : all26_) {
+    const CellState s = reader.state(c.key);
+    if (!c.newly_known) r.frontiers_removed += store_.remove(c.key) ? 1 : 0;
+    if (s == CellState::Free) candidates_.insert(packKey(c.key));
+    const bool freed = !c.newly_known && s == CellState::Free;
+    for (const auto& d : offsets_) {
       if (!neighbourKey(c.key, d, nk)) continue;
-      if (freed || store_.contains(nk)) candidates_.insert(packKey(nk));
+      if (freed) {
+        candidates_.insert(packKey(nk));
+        continue;
+      }
+      int* count = store_.unknownNeighbours(nk);
+      if (count == nullptr) continue;
+      if (s == CellState::Occupied || --*count < n) {
+        r.frontiers_removed += store_.remove(nk) ? 1 : 0;
+      }
     }
   }
+  // Pass 2 -- full Alg. 1 test of the changed free cells (and freed neighbourhoods).
   r.cells_examined = candidates_.size();
+  int unknown = 0;
   for (std::uint64_t pk : candidates_.keys()) {
     const octomap::OcTreeKey k = unpackKey(pk);
-    if (isFrontierCell(reader, k, p_W, config_.detector, offsets_)) {
-      r.frontiers_added += store_.add(k, centre(tree, k)) ? 1 : 0;
+    if (isFrontierCell(reader, k, p_W, config_.detector, offsets_, &unknown)) {
+      r.frontiers_added += store_.add(k, centre(tree, k), unknown) ? 1 : 0;
     } else {
       r.frontiers_removed += store_.remove(k) ? 1 : 0;
     }
@@ -79,6 +97,13 @@ ExplorationResult Explorer::update(const mapping::Mapper& mapper, const Eigen::V
                                    const Eigen::Vector3d& v_fwd_W, double t_s) {
   ExplorationResult r;
   r.t_s = t_s;
+  updateFrontiers(mapper, p_W, r);
+  classifyAndSelect(mapper, p_W, v_fwd_W, r);
+  return r;
+}
+
+void Explorer::updateFrontiers(const mapping::Mapper& mapper, const Eigen::Vector3d& p_W,
+                               ExplorationResult& r) {
   const octomap::OcTree& tree = mapper.tree();
   if (!reader_ || reader_tree_ != &tree) {
     reader_ = std::make_unique<CellStateReader>(tree);
@@ -95,7 +120,16 @@ ExplorationResult Explorer::update(const mapping::Mapper& mapper, const Eigen::V
   // Alg. 1: the sphere of radius r around the vehicle is known space.
   r.frontiers_removed += store_.removeWithin(p_W, config_.detector.known_radius_m);
   store_.refresh(*reader_);
+  r.num_clusters = store_.numClusters();
+  r.num_frontier_cells = store_.numCells();
+}
 
+void Explorer::classifyAndSelect(const mapping::Mapper& mapper, const Eigen::Vector3d& p_W,
+                                 const Eigen::Vector3d& v_fwd_W, ExplorationResult& r) {
+  if (!reader_ || reader_tree_ != &mapper.tree()) {
+    reader_ = std::make_unique<CellStateReader>(mapper.tree());
+    reader_tree_ = &mapper.tree();
+  }
   // Alg. 2: classify the clusters into D and I.
   classified_.clear();
   const double v_norm = v_fwd_W.norm();
@@ -139,8 +173,6 @@ ExplorationResult Explorer::update(const mapping::Mapper& mapper, const Eigen::V
       if (!best_i || cc.cost < best_i->cost) best_i = &cc;
     }
   }
-  r.num_clusters = store_.numClusters();
-  r.num_frontier_cells = store_.numCells();
   const ClassifiedCluster* goal = best_d ? best_d : best_i;
   if (goal) {
     r.kind = best_d ? GoalKind::Direct : GoalKind::Reposition;
@@ -149,7 +181,6 @@ ExplorationResult Explorer::update(const mapping::Mapper& mapper, const Eigen::V
     r.alpha_rad = goal->alpha_rad;
     r.cost = goal->cost;
   }
-  return r;
 }
 
 bool Explorer::markInaccessible(ClusterId id) { return store_.markInaccessible(id); }

@@ -79,6 +79,16 @@ class Explorer {
   ExplorationResult update(const mapping::Mapper& mapper, const Eigen::Vector3d& p_W,
                            const Eigen::Vector3d& v_fwd_W, double t_s);
 
+  /// The two halves of update(), for callers (and benchmarks) that need them apart.
+  /// updateFrontiers: Alg. 1 on the mapper's changed cells, the store, the known
+  /// sphere and the clusters' view points; cost follows the changed cells.
+  void updateFrontiers(const mapping::Mapper& mapper, const Eigen::Vector3d& p_W,
+                       ExplorationResult& r);
+  /// classifyAndSelect: Alg. 2 and the selection over the stored clusters; cost
+  /// follows the number of clusters (and the segment checks of those in view).
+  void classifyAndSelect(const mapping::Mapper& mapper, const Eigen::Vector3d& p_W,
+                         const Eigen::Vector3d& v_fwd_W, ExplorationResult& r);
+
   /// The planner cannot reach this cluster: it is not chosen again until the map
   /// in its cube changes (Config::unmark_after_changes cells). False if unknown id.
   bool markInaccessible(ClusterId id);
@@ -97,7 +107,6 @@ class Explorer {
   Config config_;
   FrontierStore store_;
   std::vector<std::array<int, 3>> offsets_;
-  std::vector<std::array<int, 3>> all26_;
   std::unique_ptr<CellStateReader> reader_;
   const octomap::OcTree* reader_tree_ = nullptr;
   const mapping::Mapper* last_mapper_ = nullptr;

@@ -41,20 +41,21 @@ bool neighbourKey(const octomap::OcTreeKey& k, const std::array<int, 3>& d,
 
 bool isFrontierCell(CellStateReader& reader, const octomap::OcTreeKey& key,
                     const Eigen::Vector3d& p_vehicle_W, const FrontierDetectorConfig& cfg,
-                    const std::vector<std::array<int, 3>>& offsets) {
+                    const std::vector<std::array<int, 3>>& offsets, int* unknown_out) {
   if (reader.state(key) != CellState::Free) return false;
   const octomap::point3d c = reader.tree().keyToCoord(key);
   const Eigen::Vector3d p(c.x(), c.y(), c.z());
   // Alg. 1: the sphere of radius r around the vehicle is treated as known.
   if ((p - p_vehicle_W).squaredNorm() < cfg.known_radius_m * cfg.known_radius_m) return false;
+  CellState nb[27];
+  reader.neighbourhood(key, nb);
   int unknown = 0;
-  octomap::OcTreeKey nk;
   for (const auto& d : offsets) {
-    if (!neighbourKey(key, d, nk)) continue;
-    const CellState s = reader.state(nk);
+    const CellState s = nb[(d[0] + 1) * 9 + (d[1] + 1) * 3 + (d[2] + 1)];
     if (s == CellState::Occupied) return false;  // Alg. 1: any occupied neighbour rejects
     if (s == CellState::Unknown) ++unknown;
   }
+  if (unknown_out) *unknown_out = unknown;
   return unknown >= cfg.min_unknown_neighbours;
 }
 

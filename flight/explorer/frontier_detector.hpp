@@ -31,9 +31,10 @@ bool neighbourKey(const octomap::OcTreeKey& k, const std::array<int, 3>& d,
                   octomap::OcTreeKey& out);
 
 /// Alg. 1 for one cell: free, at least r from p_vehicle_W, no occupied neighbour,
-/// at least n unknown neighbours.
+/// at least n unknown neighbours. unknown_out (optional) receives the number of
+/// unknown neighbours when the cell is a frontier.
 bool isFrontierCell(CellStateReader& reader, const octomap::OcTreeKey& key,
                     const Eigen::Vector3d& p_vehicle_W, const FrontierDetectorConfig& cfg,
-                    const std::vector<std::array<int, 3>>& offsets);
+                    const std::vector<std::array<int, 3>>& offsets, int* unknown_out = nullptr);
 
 }  // namespace mcq::explorer

@@ -36,11 +36,16 @@ ClusterId FrontierStore::bucketOf(const Eigen::Vector3d& p_W) const {
 
 ClusterId FrontierStore::clusterIdOf(const Eigen::Vector3d& p_W) const { return bucketOf(p_W); }
 
-bool FrontierStore::add(const octomap::OcTreeKey& key, const Eigen::Vector3d& p_W) {
+bool FrontierStore::add(const octomap::OcTreeKey& key, const Eigen::Vector3d& p_W,
+                        int unknown_neighbours) {
   const std::uint64_t pk = packKey(key);
-  if (cells_.count(pk)) return false;
   const ClusterId id = bucketOf(p_W);
-  cells_.emplace(pk, CellEntry{id, p_W});
+  bool inserted = false;
+  CellEntry& e = cells_.emplace(pk, CellEntry{id, p_W, unknown_neighbours}, inserted);
+  if (!inserted) {
+    e.unknown = unknown_neighbours;
+    return false;
+  }
   auto [it, created] = buckets_.try_emplace(id);
   Bucket& b = it->second;
   if (created) {
@@ -54,20 +59,26 @@ bool FrontierStore::add(const octomap::OcTreeKey& key, const Eigen::Vector3d& p_
 }
 
 bool FrontierStore::remove(const octomap::OcTreeKey& key) {
-  const auto it = cells_.find(packKey(key));
-  if (it == cells_.end()) return false;
-  const auto bit = buckets_.find(it->second.cluster);
+  const std::uint64_t pk = packKey(key);
+  const CellEntry* e = cells_.find(pk);
+  if (e == nullptr) return false;
+  const auto bit = buckets_.find(e->cluster);
   Bucket& b = bit->second;
-  b.cells.erase(it->first);
-  b.sum_W -= it->second.p_W;
+  b.cells.erase(pk);
+  b.sum_W -= e->p_W;
   b.dirty = true;
   if (b.cells.empty()) buckets_.erase(bit);
-  cells_.erase(it);
+  cells_.erase(pk);
   return true;
 }
 
 bool FrontierStore::contains(const octomap::OcTreeKey& key) const {
-  return cells_.count(packKey(key)) > 0;
+  return cells_.find(packKey(key)) != nullptr;
+}
+
+int* FrontierStore::unknownNeighbours(const octomap::OcTreeKey& key) {
+  CellEntry* e = cells_.find(packKey(key));
+  return e ? &e->unknown : nullptr;
 }
 
 std::size_t FrontierStore::removeWithin(const Eigen::Vector3d& p_W, double radius_m) {
@@ -84,7 +95,7 @@ std::size_t FrontierStore::removeWithin(const Eigen::Vector3d& p_W, double radiu
         if (bit == buckets_.end()) continue;
         doomed.clear();
         for (std::uint64_t pk : bit->second.cells)
-          if ((cells_.at(pk).p_W - p_W).squaredNorm() < r2) doomed.push_back(pk);
+          if ((cells_.find(pk)->p_W - p_W).squaredNorm() < r2) doomed.push_back(pk);
         for (std::uint64_t pk : doomed) removed += remove(unpackKey(pk)) ? 1 : 0;
       }
   return removed;
@@ -135,7 +146,7 @@ void FrontierStore::refresh(CellStateReader& reader) {
     }
     double best = std::numeric_limits<double>::infinity();
     for (std::uint64_t pk : b.cells) {
-      const Eigen::Vector3d& p = cells_.at(pk).p_W;
+      const Eigen::Vector3d& p = cells_.find(pk)->p_W;
       const double d2 = (p - c).squaredNorm();
       if (d2 < best) {
         best = d2;

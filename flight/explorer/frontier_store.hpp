@@ -13,6 +13,7 @@
 #include <octomap/OcTree.h>
 
 #include "explorer/cell_state.hpp"
+#include "explorer/flat_key_map.hpp"
 
 namespace mcq::explorer {
 
@@ -33,9 +34,12 @@ class FrontierStore {
   /// inaccessible mark.
   FrontierStore(double cluster_size_m, int unmark_after_changes);
 
-  /// Adds a frontier cell (no-op if present: a re-detected leftover merges back).
+  /// Adds a frontier cell with its number of unknown neighbours; a re-detected
+  /// cell (a leftover seen again) merges back: only its count is refreshed.
   /// Returns true when it was new.
-  bool add(const octomap::OcTreeKey& key, const Eigen::Vector3d& p_W);
+  bool add(const octomap::OcTreeKey& key, const Eigen::Vector3d& p_W, int unknown_neighbours);
+  /// The stored unknown-neighbour count of a cell, nullptr if not stored.
+  int* unknownNeighbours(const octomap::OcTreeKey& key);
   /// Removes a cell that is no longer a frontier; true if it was stored.
   bool remove(const octomap::OcTreeKey& key);
   bool contains(const octomap::OcTreeKey& key) const;
@@ -69,12 +73,13 @@ class FrontierStore {
   ClusterId bucketOf(const Eigen::Vector3d& p_W) const;
   ClusterId bucketOf(long ix, long iy, long iz) const;
   struct CellEntry {
-    ClusterId cluster;
-    Eigen::Vector3d p_W;
+    ClusterId cluster = 0;
+    Eigen::Vector3d p_W = Eigen::Vector3d::Zero();
+    int unknown = 0;
   };
   double cluster_size_m_;
   int unmark_after_changes_;
-  std::unordered_map<std::uint64_t, CellEntry> cells_;  // packed key -> entry
+  FlatKeyMap<CellEntry> cells_;  // packed key -> entry
   std::unordered_map<ClusterId, Bucket> buckets_;
   // Inaccessible marks -> changes still needed to lift them; kept while a cluster
   // is empty too, so a cluster that reappears in the same cube stays marked.

@@ -1,0 +1,144 @@
+// Frontier update (Explorer::update: Alg. 1 on the changed cells, store, clusters,
+// D/I classification and selection) after one scan, in maps of 1e5, 1e6 and 1e7
+// known cells. The map is a straight 5 m radius tube along x, prebuilt for
+// x in [-L, 0] (walls occupied, inside free); the vehicle flies along it at 0.1 m a
+// scan with a synthetic VLP-16 scan (30 m range), so each update sees the cells one
+// scan changes. The update cost should depend on those, not on L.
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <map>
+#include <memory>
+
+#include "../flight/mapping/synthetic_tube_scan.hpp"
+#include "explorer/explorer.hpp"
+#include "mapping/mapper.hpp"
+
+namespace {
+
+using mcq::explorer::Explorer;
+using mcq::mapping::Mapper;
+namespace mt = mcq::mapping::testing;
+
+constexpr double kRes = 0.2;
+constexpr double kTubeRadius = 5.0;
+
+// Free interior and occupied wall ring of the tube, slice by slice.
+void buildTube(Mapper& m, std::size_t target_cells) {
+  const int r_cells = static_cast<int>(std::ceil(kTubeRadius / kRes));
+  std::vector<octomap::OcTreeKey> free, occ;
+  std::size_t known = 0;
+  for (int ix = -1; known < target_cells; --ix) {
+    for (int iy = -r_cells - 1; iy <= r_cells; ++iy)
+      for (int iz = -r_cells - 1; iz <= r_cells; ++iz) {
+        const double y = (iy + 0.5) * kRes, z = (iz + 0.5) * kRes;
+        const double rho = std::hypot(y, z);
+        const octomap::OcTreeKey k(static_cast<octomap::key_type>(32768 + ix),
+                                   static_cast<octomap::key_type>(32768 + iy),
+                                   static_cast<octomap::key_type>(32768 + iz));
+        if (rho < kTubeRadius - kRes) {
+          free.push_back(k);
+        } else if (rho < kTubeRadius + kRes) {
+          occ.push_back(k);
+        }
+      }
+    if (free.size() + occ.size() > 200000) {
+      known += m.insertCells(free, occ).cells_created;
+      free.clear();
+      occ.clear();
+    }
+  }
+  if (!free.empty() || !occ.empty()) m.insertCells(free, occ);
+  m.resetChangeDetection();
+}
+
+struct Fixture {
+  std::unique_ptr<Mapper> mapper;
+  std::unique_ptr<Explorer> explorer;
+  double x = -3.0;
+};
+
+Fixture& fixture(std::size_t cells) {
+  static std::map<std::size_t, Fixture> cache;
+  Fixture& f = cache[cells];
+  if (!f.mapper) {
+    Mapper::Config mc;
+    mc.max_range_m = 30.0;
+    f.mapper = std::make_unique<Mapper>(mc);
+    buildTube(*f.mapper, cells);
+    f.explorer = std::make_unique<Explorer>();
+    // First scan at the open end: its many new cells are processed once, untimed.
+    const Eigen::Vector3d o(f.x, 0.0, 0.15);
+    f.mapper->insertScan(mt::tubeScan(o), o);
+    f.explorer->update(*f.mapper, o, Eigen::Vector3d::UnitX(), 0.0);
+    f.mapper->resetChangeDetection();
+  }
+  return f;
+}
+
+// Alg. 1 + store + clusters only (Explorer::updateFrontiers).
+void BM_FrontierUpdateAfterScan(benchmark::State& state) {
+  Fixture& f = fixture(static_cast<std::size_t>(state.range(0)));
+  std::size_t changed = 0, examined = 0, clusters = 0, n = 0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    f.x += 0.1;
+    const Eigen::Vector3d o(f.x, 0.0, 0.15);
+    f.mapper->insertScan(mt::tubeScan(o), o);
+    state.ResumeTiming();
+    mcq::explorer::ExplorationResult r;
+    f.explorer->updateFrontiers(*f.mapper, o, r);
+    benchmark::DoNotOptimize(r);
+    state.PauseTiming();
+    f.explorer->classifyAndSelect(*f.mapper, o, Eigen::Vector3d::UnitX(), r);
+    f.mapper->resetChangeDetection();
+    changed += r.changed_cells;
+    examined += r.cells_examined;
+    clusters += r.num_clusters;
+    ++n;
+    state.ResumeTiming();
+  }
+  state.counters["known_cells"] = static_cast<double>(f.mapper->knownCellCount());
+  state.counters["changed_per_scan"] = static_cast<double>(changed) / static_cast<double>(n);
+  state.counters["examined_per_scan"] = static_cast<double>(examined) / static_cast<double>(n);
+  state.counters["clusters"] = static_cast<double>(clusters) / static_cast<double>(n);
+}
+
+// Alg. 2 + selection (Explorer::classifyAndSelect) on the same maps.
+void BM_ClassifyAndSelect(benchmark::State& state) {
+  Fixture& f = fixture(static_cast<std::size_t>(state.range(0)));
+  std::size_t direct = 0, indirect = 0, n = 0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    f.x += 0.1;
+    const Eigen::Vector3d o(f.x, 0.0, 0.15);
+    f.mapper->insertScan(mt::tubeScan(o), o);
+    mcq::explorer::ExplorationResult r;
+    f.explorer->updateFrontiers(*f.mapper, o, r);
+    f.mapper->resetChangeDetection();
+    state.ResumeTiming();
+    f.explorer->classifyAndSelect(*f.mapper, o, Eigen::Vector3d::UnitX(), r);
+    benchmark::DoNotOptimize(r);
+    direct += r.num_direct;
+    indirect += r.num_indirect;
+    ++n;
+  }
+  state.counters["D"] = static_cast<double>(direct) / static_cast<double>(n);
+  state.counters["I"] = static_cast<double>(indirect) / static_cast<double>(n);
+}
+
+}  // namespace
+
+BENCHMARK(BM_ClassifyAndSelect)
+    ->Arg(100000)
+    ->Arg(1000000)
+    ->Arg(10000000)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(30);
+BENCHMARK(BM_FrontierUpdateAfterScan)
+    ->Arg(100000)
+    ->Arg(1000000)
+    ->Arg(10000000)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(30);
+BENCHMARK_MAIN();
