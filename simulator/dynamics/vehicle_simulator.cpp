@@ -82,6 +82,12 @@ struct VehicleSimulator::Impl {
     if (!(cfg.max_internal_step_s >= 0.0)) {
       throw DynamicsError("VehicleSimulator::Config: max_internal_step_s must be >= 0");
     }
+    if (!(cfg.restart_threshold_rad_s >= 0.0)) {
+      throw DynamicsError("VehicleSimulator::Config: restart_threshold_rad_s must be >= 0");
+    }
+    if (!std::isfinite(cfg.restart_initial_step_s)) {
+      throw DynamicsError("VehicleSimulator::Config: restart_initial_step_s must be finite");
+    }
     if (!(cfg.battery.initial_soc >= 0.0 && cfg.battery.initial_soc <= 1.0)) {
       throw DynamicsError("VehicleSimulator::Config: battery.initial_soc must be in [0, 1]");
     }

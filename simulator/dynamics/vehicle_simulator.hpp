@@ -54,7 +54,7 @@ class VehicleSimulator {
     // If any rotor command changes by more than this (rad/s), CVODE is
     // restarted there (CVodeReInit: clean history, order 1), which applies the
     // command exactly as a zero-order hold. Changes up to the threshold keep
-    // the history: ~2x fewer internal steps, but the multistep formula then
+    // the history: slightly fewer internal steps, but the multistep formula then
     // blends old and new right-hand sides, i.e. the change acts up to about
     // half a step early, an error the tolerances do not control (measured in
     // docs/dynamics.md). 0 (default) = exact; +inf = never restart.
