@@ -18,10 +18,13 @@ bool DStarPlus::fail(PlanResult r, const std::string& reason) {
   return false;
 }
 
+bool DStarPlus::mapLooksStale() const { return map_ != nullptr && map_->size() != seen_map_size_; }
+
 void DStarPlus::ensureCostLayer(const octomap::OcTree& map) {
-  if (&map == map_ && !map_dirty_ && costs_.built()) return;
+  if (&map == map_ && !map_dirty_ && costs_.built() && !mapLooksStale()) return;
   costs_.build(map);
   map_ = &map;
+  seen_map_size_ = map.size();
   map_dirty_ = false;
   restart_ = true;
 }
@@ -201,6 +204,7 @@ void DStarPlus::updateCells(const octomap::OcTree& map,
   }
   changed_cells_.clear();
   if (costs_.update(changed, changed_cells_)) restart_ = true;
+  seen_map_size_ = map.size();
   stats_.cells_changed = changed_cells_.size();
   if (!has_goal_ || restart_) return;
   // Edge costs changed around each changed cell: re-evaluate rhs of the cell
@@ -241,6 +245,7 @@ bool DStarPlus::replan(const Eigen::Vector3d& start_W, Path& out) {
   stats_.reason.clear();
   stats_.goal_snapped = goal_snapped_;
   if (!has_goal_) return fail(PlanResult::kNoGoal, "replan() called before plan()");
+  if (mapLooksStale()) ensureCostLayer(*map_);  // unreported map changes
   CellIndex s;
   if (!costs_.snap(costs_.cellOf(start_W), config_.snap_radius_m, s))
     return fail(PlanResult::kStartInvalid,

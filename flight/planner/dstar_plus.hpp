@@ -10,6 +10,10 @@
 // whenever plan()/updateCells() is given a different map object; after that
 // the caller reports every map change through updateCells() (the explorer
 // already knows the keys each scan changed). resetMap() forces a rebuild.
+// Safety net: if the map's node count differs from the one seen at the last
+// build/updateCells() (changes were not reported, e.g. updateCells() skipped
+// while no goal was set), plan() and replan() rebuild the layer and search
+// afresh. It cannot see value-only changes: keep reporting every scan.
 #include <Eigen/Core>
 #include <cstddef>
 #include <queue>
@@ -75,6 +79,7 @@ class DStarPlus {
   };
 
   void ensureCostLayer(const octomap::OcTree& map);
+  bool mapLooksStale() const;
   Node* nodeAt(const CellIndex& c);  // inserts with the current cell cost
   void startSearch();
   double h(const CellIndex& a, const CellIndex& b) const;
@@ -90,6 +95,7 @@ class DStarPlus {
   CostMap costs_;
   const octomap::OcTree* map_ = nullptr;
   bool map_dirty_ = true;
+  std::size_t seen_map_size_ = 0;  // map_->size() at the last build / updateCells()
   bool restart_ = false;  // bound grew or map replaced: next replan searches afresh
   bool has_goal_ = false;
   CellIndex start_, last_, goal_;

@@ -200,3 +200,33 @@ TEST(PlannerDStar, GrowingMapRestartsTheSearchAndStaysOptimal) {
 
 }  // namespace
 }  // namespace mcq::planner
+
+namespace mcq::planner {
+namespace {
+// Map changes that were never reported (updateCells() skipped) but grew the
+// tree are detected from the node count: the layer is rebuilt, not reused stale.
+TEST(PlannerDStar, UnreportedMapGrowthTriggersARebuild) {
+  octomap::OcTree tree(0.2);
+  test::makeRoom(tree, Eigen::Vector3d(-4, -3, 0), Eigen::Vector3d(4, 3, 2.4));
+  DStarPlus::Config dc;
+  dc.cost = cost();
+  DStarPlus ds(dc);
+  AStarPlanner::Config ac;
+  ac.cost = cost();
+  AStarPlanner as(ac);
+  Path p, pa;
+  const Eigen::Vector3d s(-3, 0, 1.2), g(3, 0, 1.2);
+  ASSERT_TRUE(ds.plan(tree, s, g, p));
+  // A wall across the room (a gap at y in [1.2, 2.8) is left), not reported.
+  // (The 0.4 m cell holding y = 2.8..3.2 reads occupied: it contains shell voxels.)
+  const std::size_t size_before = tree.size();
+  test::fillBox(tree, Eigen::Vector3d(0, -3, 0), Eigen::Vector3d(0.4, 1.2, 2.4), true);
+  ASSERT_NE(tree.size(), size_before);  // the edit expanded pruned nodes
+  ASSERT_TRUE(ds.replan(s, p)) << ds.lastStats().reason;
+  EXPECT_TRUE(ds.lastStats().full_search);
+  ASSERT_TRUE(as.plan(tree, s, g, pa)) << as.lastStats().reason;
+  EXPECT_NEAR(p.cost, pa.cost, 1e-9 * pa.cost);
+  EXPECT_GT(p.cost, 6.0 + 0.5);
+}
+}  // namespace
+}  // namespace mcq::planner
