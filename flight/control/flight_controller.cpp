@@ -50,6 +50,7 @@ void FlightController::reset() {
   u_applied_ = NmpcInput(config_.vehicle.gravity_m_s2, 0.0, 0.0);
   setpoint_ = AttitudeSetpoint{};
   setpoint_.thrust_m_s2 = u_applied_(0);
+  integral_offset_W_.setZero();
   last_result_ = NmpcResult{};
   started_ = false;
 }
@@ -59,7 +60,18 @@ void FlightController::runNmpc(const Input& in) {
   // Yaw-compensated frame C: world axes rotated by the current yaw.
   const Eigen::Matrix3d r_wc =
       Eigen::AngleAxisd(euler(2), Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  const Eigen::Vector3d dp = in.p_ref_W - in.p_W;
+  // Integral of the position error (offset-free tracking under model mismatch).
+  const Eigen::Vector3d err = in.p_ref_W - in.p_W;
+  // Gated to near-hover at a static reference, so steps and trajectories do not wind it up.
+  if (err.norm() < config_.integral_zone_m && in.v_W.norm() < config_.integral_max_speed_m_s &&
+      in.v_ref_W.norm() < 1e-6) {
+    const double lim = config_.integral_limit_m;
+    integral_offset_W_ = (integral_offset_W_ + config_.position_integral_gain_1_s *
+                                                   config_.nmpc_period_s * err)
+                             .cwiseMax(-Eigen::Vector3d::Constant(lim))
+                             .cwiseMin(Eigen::Vector3d::Constant(lim));
+  }
+  const Eigen::Vector3d dp = err + integral_offset_W_;
   const double vmax = config_.max_speed_m_s;
   const double dist = dp.norm();
   const bool moving_ref = in.v_ref_W.norm() > 1e-6;

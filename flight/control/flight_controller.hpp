@@ -27,6 +27,12 @@ struct FlightControllerConfig {
   // brake at max_accel to stop on it (the NMPC gets this profile per prediction step).
   double max_accel_m_s2 = 0.6;     // Mars: g tan(0.3 rad) = 1.15 m/s^2 at full tilt
   double carrot_lookahead_s = 2.0;
+  // Offset-free tracking: the NMPC has no integral action, so a slow integrator of the
+  // position error (only near hover at a static reference) shifts the target it is given.
+  double position_integral_gain_1_s = 0.3;  // offset' = gain * (p_ref - p); 0 disables
+  double integral_zone_m = 0.5;
+  double integral_max_speed_m_s = 0.2;  // integrate only when slower than this
+  double integral_limit_m = 0.5;            // per axis
 };
 
 class FlightController {
@@ -52,6 +58,7 @@ class FlightController {
   // Mission-plan speed limit; throws ControlConfigError unless > 0 and finite.
   void setMaxSpeed(double max_speed_m_s);
   const NmpcResult& lastNmpcResult() const { return last_result_; }
+  const Eigen::Vector3d& integralOffset() const { return integral_offset_W_; }
   const NmpcStatistics& nmpcStatistics() const { return nmpc_.statistics(); }
   const AttitudeSetpoint& attitudeSetpoint() const { return setpoint_; }
   const Wrench& lastWrench() const { return wrench_; }
@@ -72,6 +79,7 @@ class FlightController {
   Wrench wrench_;
   MixerOutput mix_;
   NmpcInput u_applied_;
+  Eigen::Vector3d integral_offset_W_ = Eigen::Vector3d::Zero();
   std::vector<NmpcState> refs_;  // per-step NMPC reference (preallocated)
   double t_last_s_ = 0.0, t_next_nmpc_s_ = 0.0;
   bool started_ = false;

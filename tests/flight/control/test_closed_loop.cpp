@@ -32,7 +32,8 @@ struct Stats {
 class Flight {
  public:
   explicit Flight(const Eigen::Vector3d& p0, double max_speed = 1.0, bool ground = false,
-                  double sim_mass_factor = 1.0)
+                  double sim_mass_factor = 1.0,
+                  const std::function<void(FlightControllerConfig&)>& tweak = {})
       : sc_(makeSimConfig(sim_mass_factor)), sim_(sc_) {
     sim_.reset(hoverState(p0, sc_.vehicle));
     if (ground) {
@@ -46,6 +47,7 @@ class Flight {
     FlightControllerConfig cfg = makeFlightControllerConfig(
         vehicleFromSim(mcq::dynamics::VehicleParams::marsBaseline()));
     cfg.max_speed_m_s = max_speed;
+    if (tweak) tweak(cfg);
     fc_ = std::make_unique<FlightController>(cfg);
     prev_u_ = NmpcInput(cfg.vehicle.gravity_m_s2, 0, 0);
   }
@@ -237,17 +239,25 @@ TEST(ControlClosedLoop, Landing) {
   f.expectConstraintsHeld();
 }
 
-TEST(ControlClosedLoop, HeavierVehicleSagsBoundedWithoutIntegralAction) {
+TEST(ControlClosedLoop, HeavierVehicleOffsetRemovedByPositionIntegral) {
   // Model mismatch: the simulated vehicle is 10 % heavier than the controller thinks.
-  // The NMPC has no integral action, so it settles below the reference; stated bound:
-  // steady sag < 0.25 m, no horizontal drift > 0.05 m, no constraint violation.
-  Flight f(Eigen::Vector3d(0, 0, 2), 1.0, false, 1.10);
+  // The NMPC alone has no integral action and settles below the reference (stated:
+  // 0.05..0.25 m); with the flight controller's gated position integral (default) the
+  // offset after 15 s is < 0.02 m. No constraint violation either way.
   const Reference hover{Eigen::Vector3d(0, 0, 2)};
-  f.fly(15.0, [&](double) { return hover; });
-  const Eigen::Vector3d e = f.state().p_W - hover.p;
-  std::printf("10 %% heavier: steady error (%.3f, %.3f, %.3f) m\n", e.x(), e.y(), e.z());
-  EXPECT_LT(e.z(), 0.0);  // it does sag (the test would notice integral action)
-  EXPECT_GT(e.z(), -0.25);
-  EXPECT_LT(e.head<2>().norm(), 0.05);
-  f.expectConstraintsHeld();
+  Flight plain(Eigen::Vector3d(0, 0, 2), 1.0, false, 1.10,
+               [](FlightControllerConfig& c) { c.position_integral_gain_1_s = 0.0; });
+  plain.fly(15.0, [&](double) { return hover; });
+  const Eigen::Vector3d e0 = plain.state().p_W - hover.p;
+  Flight integ(Eigen::Vector3d(0, 0, 2), 1.0, false, 1.10);
+  integ.fly(15.0, [&](double) { return hover; });
+  const Eigen::Vector3d e1 = integ.state().p_W - hover.p;
+  std::printf("10 %% heavier: z error without integral %.3f m, with %.4f m (offset %.3f m)\n",
+              e0.z(), e1.z(), integ.controller().integralOffset().z());
+  EXPECT_LT(e0.z(), -0.05);
+  EXPECT_GT(e0.z(), -0.25);
+  EXPECT_LT(e1.norm(), 0.02);
+  EXPECT_LT(e0.head<2>().norm(), 0.05);
+  plain.expectConstraintsHeld();
+  integ.expectConstraintsHeld();
 }
