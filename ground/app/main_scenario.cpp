@@ -31,6 +31,11 @@ int main(int argc, char** argv) {
   app.add_option("--out", o.out_dir, "run directory (default runs/<name>-<UTC time>)");
   auto* wall_opt = app.add_option("--wall-limit", wall, "wall-time limit, s")->check(CLI::PositiveNumber);
   app.add_option("--bin-dir", o.bin_dir, "folder of mcq_sim, mcq_flight, mcq_ground (default: this one's)");
+  app.add_option("--upload-timeout", o.upload_timeout_s, "s to wait for the plan ack")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--command-timeout", o.command_timeout_s, "s to wait for the start ack")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--map-timeout", o.map_timeout_s, "s to wait for the map")->check(CLI::PositiveNumber);
   CLI11_PARSE(app, argc, argv);
   if (*seed_opt) o.seed = seed;
   if (*wall_opt) o.wall_limit_s = wall;

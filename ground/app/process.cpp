@@ -64,6 +64,9 @@ Child Child::spawn(const SpawnSpec& spec) {
       posix_spawn_file_actions_destroy(&actions);
       throw ProcessError("cannot open log file " + spec.log_path + ": " + std::strerror(errno));
     }
+    // Several processes may share one log (logs/ground.log): say who speaks.
+    const std::string header = "==> " + commandLine(spec) + "\n";
+    if (::write(log_fd, header.data(), header.size()) < 0) { /* a log header is best effort */ }
     posix_spawn_file_actions_adddup2(&actions, log_fd, STDOUT_FILENO);
     posix_spawn_file_actions_adddup2(&actions, log_fd, STDERR_FILENO);
   }

@@ -143,9 +143,12 @@ double secondsSince(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-void copyInput(const std::string& from, const std::string& dir, std::FILE* log) {
+// inputs/<role>-<file name>: the scenario and the plan are often both
+// "default.yaml".
+void copyInput(const std::string& from, const std::string& dir, const char* role, std::FILE* log) {
   std::error_code ec;
-  fs::copy_file(from, fs::path(dir) / fs::path(from).filename(), fs::copy_options::overwrite_existing, ec);
+  fs::copy_file(from, fs::path(dir) / (std::string(role) + "-" + fs::path(from).filename().string()),
+                fs::copy_options::overwrite_existing, ec);
   if (ec) std::fprintf(log, "[scenario] warning: cannot copy %s into %s: %s\n", from.c_str(), dir.c_str(),
                        ec.message().c_str());
 }
@@ -170,9 +173,9 @@ int runScenario(const ScenarioOptions& options, std::FILE* out, std::FILE* log,
           : options.out_dir;
   const RunLayout L = RunLayout::at(fs::absolute(out_dir).string());
   L.create();
-  copyInput(options.scenario_path, L.inputs_dir, log);
-  copyInput(sc.plan, L.inputs_dir, log);
-  copyInput(sc.world, L.inputs_dir, log);
+  copyInput(options.scenario_path, L.inputs_dir, "scenario", log);
+  copyInput(sc.plan, L.inputs_dir, "plan", log);
+  copyInput(sc.world, L.inputs_dir, "world", log);
 
   const std::string bin = options.bin_dir.empty() ? selfBinDir() : options.bin_dir;
   const std::string sim_exe = (fs::path(bin) / "mcq_sim").string();

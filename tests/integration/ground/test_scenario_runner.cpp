@@ -1,0 +1,82 @@
+// mcq_scenario's orchestration with stand-ins for mcq_sim and mcq_flight
+// (shell scripts that record their arguments and wait for SIGTERM) and the
+// real mcq_ground: no flight answers, so the run must end as "plan upload
+// unanswered", stop its children, and still leave a complete run directory.
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "app/process.hpp"
+#include "test_files.hpp"
+
+namespace mcq::testing {
+namespace {
+
+namespace fs = std::filesystem;
+
+void writeScript(const fs::path& p, const std::string& name) {
+  std::ofstream(p) << "#!/bin/sh\n"
+                      "echo \"$@\" > \"$(dirname \"$0\")/" << name << ".args\"\n"
+                      "trap 'echo stopped >> \"$(dirname \"$0\")/" << name << ".args\"; exit 0' TERM\n"
+                      "while :; do sleep 0.05; done\n";
+  fs::permissions(p, fs::perms::owner_all | fs::perms::group_read | fs::perms::others_read);
+}
+
+TEST(ScenarioRunner, UnansweredUploadStillLeavesACompleteRunDir) {
+  const fs::path dir = fs::temp_directory_path() / ("mcq_scenario_runner_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  const fs::path bin = dir / "bin";
+  fs::create_directories(bin);
+  writeScript(bin / "mcq_sim", "sim");
+  writeScript(bin / "mcq_flight", "flight");
+  fs::create_symlink(MCQ_GROUND_EXE, bin / "mcq_ground");
+
+  std::ofstream(dir / "world.yaml") << "name: stand-in\n";
+  std::ofstream(dir / "plan.yaml") << "plan_id: runner-test\nversion: 1\n";
+  std::ofstream(dir / "scenario.yaml") << "name: runner-test\nworld: world.yaml\nplan: plan.yaml\n"
+                                          "seed: 7\nlockstep: false\nsim_time_limit_s: 50\n"
+                                          "wall_time_limit_s: 60\n";
+  const fs::path run = dir / "run";
+  const std::string log = (dir / "scenario.log").string();
+  ground::app::SpawnSpec spec{MCQ_SCENARIO_EXE,
+                              {(dir / "scenario.yaml").string(), "--out", run.string(), "--bin-dir",
+                               bin.string(), "--seed", "9", "--upload-timeout", "1", "--map-timeout", "1"},
+                              log,
+                              {}};
+  const int code = ground::app::runToEnd(spec, 60.0);
+  const std::string out = readAll(log);
+  EXPECT_EQ(code, 1) << out;
+
+  const std::string summary = readAll((run / "summary.txt").string());
+  EXPECT_NE(summary.find("outcome: plan upload unanswered\n"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("seed: 9\n"), std::string::npos) << summary;  // --seed overrides 7
+  EXPECT_NE(summary.find("mode: realtime\n"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("exit_upload: 2\n"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("exit_start: not run\n"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("exit_map: 2\n"), std::string::npos) << summary;  // nobody sent a map
+  EXPECT_NE(summary.find("exit_sim: 0\n"), std::string::npos) << summary;  // stopped by SIGTERM
+  EXPECT_NE(summary.find("clean_end: no\n"), std::string::npos) << summary;
+
+  for (const char* f : {"inputs/scenario-scenario.yaml", "inputs/plan-plan.yaml", "inputs/world-world.yaml", "telemetry.csv",
+                        "events.csv", "logs/ground.log", "logs/flight.log", "sim", "flight"})
+    EXPECT_TRUE(fs::exists(run / f)) << f;
+
+  const std::string sim_args = readAll((bin / "sim.args").string());
+  EXPECT_NE(sim_args.find("--world " + fs::absolute(dir / "world.yaml").string()), std::string::npos)
+      << sim_args;
+  EXPECT_NE(sim_args.find("--seed 9"), std::string::npos) << sim_args;
+  EXPECT_NE(sim_args.find("--realtime"), std::string::npos) << sim_args;
+  EXPECT_NE(sim_args.find("--duration 50"), std::string::npos) << sim_args;
+  EXPECT_NE(sim_args.find("--record " + (run / "sim").string()), std::string::npos) << sim_args;
+  EXPECT_NE(sim_args.find("stopped"), std::string::npos) << sim_args;
+  const std::string flight_args = readAll((bin / "flight.args").string());
+  EXPECT_NE(flight_args.find("--log-dir " + (run / "flight").string()), std::string::npos) << flight_args;
+  EXPECT_NE(flight_args.find("stopped"), std::string::npos) << flight_args;
+  if (!HasFailure()) fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace mcq::testing
