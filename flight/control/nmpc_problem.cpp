@@ -67,12 +67,13 @@ void NmpcProblem::rateDeltas(const Eigen::VectorXd& z, Eigen::VectorXd& delta) c
 }
 
 double NmpcProblem::rateViolation(const Eigen::VectorXd& z) const {
-  Eigen::VectorXd d;
-  rateDeltas(z, d);
-  double worst = 0.0;
-  for (int j = 0; j < d.size(); ++j) {
-    const double m = (j % 2 == 0) ? bounds_.droll_max_rad : bounds_.dpitch_max_rad;
-    worst = std::max(worst, std::abs(d(j)) - m);
+  double worst = 0.0;  // no temporary: called once per outer iteration of every solve
+  for (int k = 0; k < model_.horizon; ++k) {
+    for (int a = 0; a < 2; ++a) {
+      const double prev = k == 0 ? u_prev_(1 + a) : z(3 * (k - 1) + 1 + a);
+      const double m = a == 0 ? bounds_.droll_max_rad : bounds_.dpitch_max_rad;
+      worst = std::max(worst, std::abs(z(3 * k + 1 + a) - prev) - m);
+    }
   }
   return worst;
 }
