@@ -36,6 +36,16 @@ bool AStarPlanner::plan(CostMap& costs, const Eigen::Vector3d& start_W,
   stats_ = PlanStats{};
   out = Path{};
   CellIndex start, goal;
+  if (!costs.validPoint(start_W)) {
+    stats_.result = PlanResult::kStartInvalid;
+    stats_.reason = "start_W is not finite or outside the map extent";
+    return false;
+  }
+  if (!costs.validPoint(goal_W)) {
+    stats_.result = PlanResult::kGoalInvalid;
+    stats_.reason = "goal_W is not finite or outside the map extent";
+    return false;
+  }
   if (!costs.snap(costs.cellOf(start_W), config_.snap_radius_m, start)) {
     stats_.result = PlanResult::kStartInvalid;
     stats_.reason = "no free traversable cell within snap radius of the start";

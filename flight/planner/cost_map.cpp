@@ -76,6 +76,12 @@ std::uint16_t* CostMap::distSlot(const CellIndex& c, bool create) {
   return &blocks_[*bi][localIndex(c)];
 }
 
+bool CostMap::validPoint(const Eigen::Vector3d& p_W) const {
+  // OctoMap keys are 16 bits: the tree spans +-32768 voxels around the origin.
+  const double extent = map_ ? 32768.0 * map_->getResolution() : 1e4;
+  return p_W.allFinite() && p_W.cwiseAbs().maxCoeff() < extent;
+}
+
 CellIndex CostMap::cellOf(const Eigen::Vector3d& p_W) const {
   const double r = config_.resolution_m;
   return {static_cast<std::int32_t>(std::floor(p_W.x() / r)),

@@ -80,6 +80,9 @@ class CostMap {
   // Edge cost between 26-neighbours: length * mean cell cost (brief).
   double edgeCost(const CellIndex& a, double cost_a, const CellIndex& b, double cost_b) const;
 
+  // True if p_W is finite and inside the octree's addressable extent (bad
+  // external input must not reach the integer cell conversion).
+  bool validPoint(const Eigen::Vector3d& p_W) const;
   CellIndex cellOf(const Eigen::Vector3d& p_W) const;
   Eigen::Vector3d centreOf(const CellIndex& c) const;
   double resolution() const { return config_.resolution_m; }

@@ -183,6 +183,8 @@ bool DStarPlus::plan(const octomap::OcTree& map, const Eigen::Vector3d& start_W,
   ensureCostLayer(map);
   has_goal_ = false;
   CellIndex goal, start;
+  if (!costs_.validPoint(goal_W))
+    return fail(PlanResult::kGoalInvalid, "goal_W is not finite or outside the map extent");
   if (!costs_.snap(costs_.cellOf(goal_W), config_.snap_radius_m, goal))
     return fail(PlanResult::kGoalInvalid,
                 "no free traversable cell within snap radius of the goal");
@@ -247,6 +249,8 @@ bool DStarPlus::replan(const Eigen::Vector3d& start_W, Path& out) {
   if (!has_goal_) return fail(PlanResult::kNoGoal, "replan() called before plan()");
   if (mapLooksStale()) ensureCostLayer(*map_);  // unreported map changes
   CellIndex s;
+  if (!costs_.validPoint(start_W))
+    return fail(PlanResult::kStartInvalid, "start_W is not finite or outside the map extent");
   if (!costs_.snap(costs_.cellOf(start_W), config_.snap_radius_m, s))
     return fail(PlanResult::kStartInvalid,
                 "no free traversable cell within snap radius of the start");

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 #include "planner/astar.hpp"
 #include "planner/dstar_plus.hpp"
@@ -222,6 +223,15 @@ TEST(PlannerPaths, SnapsOrFailsWithAReason) {
   EXPECT_FALSE(ds.hasGoal());
   EXPECT_FALSE(ds.replan(Vector3d(-4, -2, 1.2), p));
   EXPECT_EQ(ds.lastStats().result, PlanResult::kNoGoal);
+  // Non-finite or absurd inputs are refused with a reason, not converted.
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_FALSE(ds.plan(tree, Vector3d(-4, -2, 1.2), Vector3d(nan, 0, 1), p));
+  EXPECT_EQ(ds.lastStats().result, PlanResult::kGoalInvalid);
+  EXPECT_FALSE(ds.plan(tree, Vector3d(1e12, -2, 1.2), Vector3d(4, -2, 1.2), p));
+  EXPECT_EQ(ds.lastStats().result, PlanResult::kStartInvalid);
+  AStarPlanner as0(asConfig(c));
+  EXPECT_FALSE(as0.plan(tree, Vector3d(-4, nan, 1.2), Vector3d(4, -2, 1.2), p));
+  EXPECT_EQ(as0.lastStats().result, PlanResult::kStartInvalid);
   // Goal outside the closed room but inside the bound: known-free pocket
   // sealed off by the shell.
   fillBox(tree, Vector3d(6.4, -4, 0), Vector3d(7.2, -3.2, 0.8), false);
