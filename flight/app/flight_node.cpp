@@ -1,5 +1,7 @@
 #include "app/flight_node.hpp"
 
+#include <unistd.h>
+
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -134,7 +136,7 @@ struct FlightNode::Impl {
       ack.plan_id(plan_in.plan_id());
       ack.version(plan_in.version());
       ack.accepted(d.accepted);
-      ack.reason(d.issues.empty() ? d.reason : d.reason + ": " + mission::formatIssues(d.issues));
+      ack.reason(d.reason);
       plan_ack_w.write(ack);
       event(d.accepted ? "plan_accepted" : "plan_rejected",
             "plan '" + plan.plan_id + "' v" + std::to_string(plan.version) + ": " + ack.reason(), !d.accepted);
@@ -239,6 +241,7 @@ struct FlightNode::Impl {
         last_scan_seq = state_scan_scratch.seq();
         std::swap(scan_msg, state_scan_scratch);
         scan_pending = true;
+        stack.noteScan(toSeconds(scan_msg.stamp()));
       }
     }
   }

@@ -10,12 +10,14 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <Eigen/Core>
 
 #include "explorer/explorer.hpp"
+#include "mission/plan.hpp"
 #include "mapping/mapper.hpp"
 #include "planner/dstar_plus.hpp"
 
@@ -41,6 +43,10 @@ struct ExplorationInput {
   bool explore = true;                         // false: map only (take-off, homing, landing)
   bool plan_home = false;                      // homing: the goal is home
   Eigen::Vector3d home_W = Eigen::Vector3d::Zero();
+  // The mission plan's exploration parameters (n, r, theta, h_r, weights);
+  // when they differ from the pipeline's, it starts afresh with them (this
+  // happens before take-off, when a plan is accepted).
+  std::optional<mission::ExplorationParams> params;
 };
 
 struct ExplorationOutput {
@@ -62,18 +68,18 @@ class ExplorationPipeline {
   explicit ExplorationPipeline(const ExplorationPipelineConfig& config);
   ExplorationOutput run(const ExplorationInput& in);
 
-  const mapping::Mapper& mapper() const { return mapper_; }
-  bool writeMap(const std::string& path_bt) const { return mapper_.writeBinary(path_bt); }
+  const mapping::Mapper& mapper() const { return *mapper_; }
+  bool writeMap(const std::string& path_bt) const { return mapper_->writeBinary(path_bt); }
 
  private:
-  bool planTo(const Eigen::Vector3d& p_W, const Eigen::Vector3d& goal_W, bool same_goal,
-              ExplorationOutput& out);
+  void applyParams(const mission::ExplorationParams& params);
+  void updateHomePath(const ExplorationInput& in, bool force);
+  void explore(const ExplorationInput& in, explorer::ExplorationResult& r, ExplorationOutput& out);
 
   ExplorationPipelineConfig config_;
-  mapping::Mapper mapper_;
-  explorer::Explorer explorer_;
-  planner::DStarPlus goal_planner_;
-  planner::DStarPlus home_planner_;
+  std::unique_ptr<mapping::Mapper> mapper_;
+  std::unique_ptr<planner::DStarPlus> goal_planner_;   // rooted at the current goal
+  std::unique_ptr<planner::DStarPlus> home_planner_;   // rooted at home
   bool has_goal_ = false;
   Eigen::Vector3d goal_W_ = Eigen::Vector3d::Zero();
   GoalKind goal_kind_ = GoalKind::None;
@@ -82,6 +88,12 @@ class ExplorationPipeline {
   double home_path_length_m_ = -1.0;
   std::uint64_t scans_ = 0;
   std::vector<octomap::OcTreeKey> changed_;
+  std::vector<Eigen::Vector3d> home_path_W_;
+  std::optional<mission::ExplorationParams> params_;
+  std::unique_ptr<explorer::Explorer> explorer_ptr_;
 };
+
+// Length of a polyline, m.
+double pathLength_m(const std::vector<Eigen::Vector3d>& waypoints_W);
 
 }  // namespace mcq::autonomy

@@ -55,6 +55,7 @@ void FlightStack::fillExplorationRequest(ExplorationInput& in) {
   in.plan_home = ph == Phase::Homing;
   // Fly home at take-off height; the landing happens below it.
   in.home_W = supervisor_.home_W() + Eigen::Vector3d(0, 0, supervisor_.hasPlan() ? supervisor_.plan().takeoff_height_m : 0.0);
+  if (supervisor_.hasPlan()) in.params = supervisor_.plan().exploration;
   in.p_W = last_est_.p_W;
   // Direction of travel (paper Eq. 2): the normalised displacement since the
   // last scan; at (near) hover, the heading.
@@ -174,6 +175,7 @@ std::array<double, 8> FlightStack::step(const VehicleEstimate& est) {
   in.reposition_active = following_ == GoalKind::Reposition;
   const double capacity = battery_.capacity_J > 0 ? battery_.capacity_J : config_.supervisor.battery_capacity_J;
   in.energy_remaining_J = capacity - battery_.energy_used_J;
+  in.energy_capacity_J = battery_.capacity_J;
   const double home_len = has_exploration_ && last_exploration_.home_path_length_m >= 0
                               ? last_exploration_.home_path_length_m
                               : 1.5 * (est.p_W - supervisor_.home_W()).norm();

@@ -5,6 +5,7 @@
 // time, runs the ExplorationPipeline on a worker thread when it asks for it,
 // and sends the rotor speeds step() returns. Nothing here reads a clock.
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <optional>
@@ -18,6 +19,7 @@
 #include "autonomy/path_follower.hpp"
 #include "control/flight_controller.hpp"
 #include "control/potential_field.hpp"
+#include "mission/energy.hpp"
 #include "mission/supervisor.hpp"
 
 namespace mcq::autonomy {
@@ -97,6 +99,8 @@ class FlightStack {
   void onScan(double t_s, const std::vector<Eigen::Vector3f>& points_W, const Eigen::Vector3d& origin_W);
   // The process layer counts samples it refused.
   void countRejectedSample() { ++rejected_samples_; }
+  // A valid scan arrived (for the scans-lost failsafe), whether or not it is mapped.
+  void noteScan(double t_s) { last_scan_t_s_ = std::max(last_scan_t_s_, t_s); }
 
   // What the next exploration job should do (mode, home), and its result.
   void fillExplorationRequest(ExplorationInput& in);

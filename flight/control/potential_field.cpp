@@ -55,10 +55,12 @@ PotentialFieldOutput PotentialField::update(const Eigen::Vector3d& p_W,
   }
   force_prev_ = f;
   has_prev_ = true;
-  // Normalisation: constant step length, shortened only to stop at the waypoint.
+  // Normalisation to a constant step length step_m whenever |F| >= step_m (the usual
+  // case: F_a alone saturates at max_attractive_m > step_m). A smaller F is kept as is:
+  // scaling it up too would make the reference chatter by +-step_m around the point
+  // where attraction and repulsion balance (seen in closed loop in front of a wall).
   const double n = f.norm();
-  const double step = std::min(config_.step_m, to_wp.norm() + out.repulsive_W.norm());
-  out.force_W = n > 1e-9 ? Eigen::Vector3d(f * (step / n)) : Eigen::Vector3d::Zero();
+  out.force_W = n > config_.step_m ? Eigen::Vector3d(f * (config_.step_m / n)) : f;
   out.p_ref_W = p_W + out.force_W;  // p_ref = F + p (paper)
   return out;
 }

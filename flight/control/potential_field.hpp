@@ -7,7 +7,7 @@
 namespace mcq::control {
 
 struct PotentialFieldConfig {
-  double influence_radius_m = 2.0;    // r_F: points farther away are ignored
+  double influence_radius_m = 3.0;    // r_F: points farther away are ignored
   double repulsive_gain = 1.0;        // L
   double max_repulsive_m = 3.0;       // saturation of |F_r|
   double max_attractive_m = 2.0;      // saturation of |F_a|

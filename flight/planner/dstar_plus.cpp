@@ -200,6 +200,7 @@ void DStarPlus::updateCells(const octomap::OcTree& map,
                             const std::vector<octomap::OcTreeKey>& changed) {
   stats_.cells_changed = 0;
   stats_.vertex_updates = 0;
+  stats_.change_near_goal = false;
   if (&map != map_ || map_dirty_ || !costs_.built()) {
     ensureCostLayer(map);  // different map object: rebuild, search afresh
     return;
@@ -214,6 +215,10 @@ void DStarPlus::updateCells(const octomap::OcTree& map,
   // has only inf-g neighbours, so its rhs stays inf). D* Lite main loop.
   ++touch_stamp_;
   const std::uint64_t goal_key = packCell(goal_);
+  const Node* start_node = nodes_.find(packCell(start_));
+  const double near_goal_g = (start_node && start_node->g < CostMap::kInf)
+                                 ? config_.near_goal_fraction * start_node->g
+                                 : -1.0;
   auto visit = [&](const CellIndex& s, bool create) {
     const std::uint64_t sk = packCell(s);
     if (sk == goal_key) return;
@@ -224,6 +229,10 @@ void DStarPlus::updateCells(const octomap::OcTree& map,
     if (n == nullptr) return;
     const double rhs = minSuccessor(s);
     n = nodes_.find(sk);
+    if (rhs > n->rhs && n->g < near_goal_g) {
+      stats_.change_near_goal = true;  // raised close to the goal: search afresh
+      restart_ = true;
+    }
     n->rhs = rhs;
     updateVertex(s);
     ++stats_.vertex_updates;
@@ -233,6 +242,7 @@ void DStarPlus::updateCells(const octomap::OcTree& map,
   for (const CellIndex& c : changed_cells_)
     if (Node* n = nodes_.find(packCell(c))) n->cost = static_cast<float>(costs_.cost(c));
   for (const CellIndex& c : changed_cells_) {
+    if (restart_) return;  // the tree is dropped anyway
     visit(c, true);
     for (const Neighbour& nb : neighbours26()) visit(c + nb.d, false);
   }

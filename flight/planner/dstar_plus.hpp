@@ -37,6 +37,12 @@ class DStarPlus {
     std::size_t max_expansions = 2'000'000;  // per call; reported as kExpansionCap
     double snap_radius_m = 1.0;              // start/goal snapping to a free cell
     bool simplify = true;                    // line-of-sight shortcut of the output
+    // A map change that raises the cost-to-goal of a vertex with
+    // g < near_goal_fraction * g(start) makes the next replan() a fresh
+    // search: a change near the goal invalidates most of the backward search
+    // tree, and repairing it costs several fresh searches (bench_dstar case 2).
+    // 0 disables (always repair).
+    double near_goal_fraction = 0.5;
   };
 
   explicit DStarPlus(const Config& config);

@@ -32,6 +32,7 @@ struct PlanStats {
   bool start_snapped = false;
   bool goal_snapped = false;
   bool full_search = false;        // D*+: the last call searched from scratch
+  bool change_near_goal = false;   // D*+: last updateCells() chose a fresh search
 };
 
 }  // namespace mcq::planner

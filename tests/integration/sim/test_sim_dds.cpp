@@ -11,7 +11,7 @@
 
 #include <Eigen/Core>
 
-#include "child_process.hpp"
+#include "../child_process.hpp"
 #include "dds/node.hpp"
 #include "mcq_commonPubSubTypes.h"
 #include "mcq_lidarPubSubTypes.h"

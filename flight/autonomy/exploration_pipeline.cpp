@@ -1,0 +1,157 @@
+#include "autonomy/exploration_pipeline.hpp"
+
+namespace mcq::autonomy {
+
+const char* toString(GoalKind kind) {
+  switch (kind) {
+    case GoalKind::None: return "none";
+    case GoalKind::Direct: return "direct";
+    case GoalKind::Reposition: return "reposition";
+    case GoalKind::Home: return "home";
+  }
+  return "?";
+}
+
+double pathLength_m(const std::vector<Eigen::Vector3d>& waypoints_W) {
+  double len = 0.0;
+  for (std::size_t i = 1; i < waypoints_W.size(); ++i) len += (waypoints_W[i] - waypoints_W[i - 1]).norm();
+  return len;
+}
+
+ExplorationPipeline::ExplorationPipeline(const ExplorationPipelineConfig& config)
+    : config_(config),
+      mapper_(std::make_unique<mapping::Mapper>(config.mapper)),
+      goal_planner_(std::make_unique<planner::DStarPlus>(config.planner)),
+      home_planner_(std::make_unique<planner::DStarPlus>(config.planner)),
+      explorer_ptr_(std::make_unique<explorer::Explorer>(config.explorer)) {}
+
+void ExplorationPipeline::applyParams(const mission::ExplorationParams& p) {
+  // The plan's parameters of Algorithms 1, 2 and Eq. 3.
+  auto& e = config_.explorer;
+  e.detector.min_unknown_neighbours = p.n_neighbours;
+  e.detector.known_radius_m = p.known_radius_m;
+  e.fov_theta_rad = p.fov_h_rad;
+  e.max_height_diff_m = p.height_band_m;
+  e.w_alpha = p.w_angle;
+  e.w_height = p.w_height;
+  e.w_distance = p.w_distance;
+  explorer_ptr_ = std::make_unique<explorer::Explorer>(e);
+  // A fresh explorer has not seen the cells mapped so far: start the map
+  // afresh too, so every cell goes through Algorithm 1 (before take-off this
+  // loses a few scans of the pad).
+  mapper_ = std::make_unique<mapping::Mapper>(config_.mapper);
+  goal_planner_ = std::make_unique<planner::DStarPlus>(config_.planner);
+  home_planner_ = std::make_unique<planner::DStarPlus>(config_.planner);
+  has_goal_ = false;
+  home_planned_ = false;
+  home_path_length_m_ = -1.0;
+  params_ = p;
+}
+
+void ExplorationPipeline::updateHomePath(const ExplorationInput& in, bool force) {
+  if (!force && config_.home_path_every_scans > 1 && scans_ % static_cast<std::uint64_t>(config_.home_path_every_scans) != 0)
+    return;
+  planner::Path path;
+  bool ok;
+  if (!home_planned_ || (in.home_W - home_W_).norm() > 1e-6) {
+    // D* Lite searches from the goal: rooted at home, each later call only
+    // repairs what the vehicle's motion and the new cells changed.
+    ok = home_planner_->plan(mapper_->tree(), in.p_W, in.home_W, path);
+    home_planned_ = ok;
+    home_W_ = in.home_W;
+  } else {
+    ok = home_planner_->replan(in.p_W, path);
+  }
+  if (ok) {
+    home_path_W_ = path.waypoints_W;
+    home_path_length_m_ = pathLength_m(home_path_W_);
+  }
+}
+
+void ExplorationPipeline::explore(const ExplorationInput& in, explorer::ExplorationResult& r,
+                                  ExplorationOutput& out) {
+  // A goal the planner cannot reach is marked inaccessible and the next best
+  // one is tried, a few times per scan at most (bounded work).
+  for (int attempt = 0; attempt < 4; ++attempt) {
+    if (r.kind == explorer::GoalKind::None) {
+      out.kind = GoalKind::None;
+      out.no_reachable_frontier = true;
+      out.note = r.num_clusters == 0 ? "no frontier left" : "no reachable frontier left";
+      has_goal_ = false;
+      return;
+    }
+    const bool same_goal = has_goal_ && (r.goal_W - goal_W_).norm() < config_.goal_change_m;
+    planner::Path path;
+    const bool ok = same_goal ? goal_planner_->replan(in.p_W, path)
+                              : goal_planner_->plan(mapper_->tree(), in.p_W, r.goal_W, path);
+    if (ok && !path.waypoints_W.empty()) {
+      out.kind = r.kind == explorer::GoalKind::Direct ? GoalKind::Direct : GoalKind::Reposition;
+      out.goal_W = r.goal_W;
+      out.path_W = std::move(path.waypoints_W);
+      out.new_goal = !same_goal;
+      if (!same_goal) goal_W_ = r.goal_W;
+      has_goal_ = true;
+      return;
+    }
+    out.note = std::string("frontier at planner refused: ") + goal_planner_->lastStats().reason;
+    explorer_ptr_->markInaccessible(r.cluster_id);
+    has_goal_ = false;
+    explorer_ptr_->classifyAndSelect(*mapper_, in.p_W, in.v_fwd_W, r);
+    out.frontiers_direct = r.num_direct;
+    out.frontiers_indirect = r.num_indirect;
+  }
+  out.kind = GoalKind::None;  // tried enough for this scan; the next scan goes on
+}
+
+ExplorationOutput ExplorationPipeline::run(const ExplorationInput& in) {
+  if (in.params && (!params_ || !(in.params->n_neighbours == params_->n_neighbours &&
+                                  in.params->known_radius_m == params_->known_radius_m &&
+                                  in.params->fov_h_rad == params_->fov_h_rad &&
+                                  in.params->height_band_m == params_->height_band_m &&
+                                  in.params->w_angle == params_->w_angle &&
+                                  in.params->w_height == params_->w_height &&
+                                  in.params->w_distance == params_->w_distance)))
+    applyParams(*in.params);
+
+  ExplorationOutput out;
+  out.t_s = in.t_s;
+  ++scans_;
+
+  mapper_->insertScan(in.points_W, in.origin_W);
+  // Algorithm 1 runs on the changed cells only; the planners repair the same cells.
+  changed_.clear();
+  for (const auto& kv : mapper_->changedKeys()) changed_.push_back(kv.first);
+  if (has_goal_) goal_planner_->updateCells(mapper_->tree(), changed_);
+  if (home_planned_) home_planner_->updateCells(mapper_->tree(), changed_);
+  explorer::ExplorationResult r = explorer_ptr_->update(*mapper_, in.p_W, in.v_fwd_W, in.t_s);
+  mapper_->resetChangeDetection();
+
+  out.frontiers_direct = r.num_direct;
+  out.frontiers_indirect = r.num_indirect;
+  out.explored_volume_m3 = mapper_->knownVolume_m3();
+
+  updateHomePath(in, in.plan_home);
+  out.home_path_length_m = home_path_length_m_;
+
+  if (in.plan_home) {
+    out.kind = GoalKind::Home;
+    out.goal_W = in.home_W;
+    out.path_W = home_path_W_;
+    out.new_goal = goal_kind_ != GoalKind::Home;
+    if (home_path_W_.empty()) out.note = "no path home yet: " + home_planner_->lastStats().reason;
+    goal_kind_ = GoalKind::Home;
+    has_goal_ = false;
+    return out;
+  }
+  if (!in.explore) {
+    out.kind = GoalKind::None;
+    goal_kind_ = GoalKind::None;
+    has_goal_ = false;
+    return out;
+  }
+  explore(in, r, out);
+  goal_kind_ = out.kind;
+  return out;
+}
+
+}  // namespace mcq::autonomy

@@ -1,0 +1,10 @@
+# Whole missions over real Fast DDS: mcq_sim and mcq_flight as processes,
+# the test as the ground station.
+add_library(mcq_mission_harness STATIC mission_harness.cpp)
+target_link_libraries(mcq_mission_harness PUBLIC mcq_dds mcq_mission Eigen3::Eigen)
+target_compile_definitions(mcq_mission_harness PRIVATE
+  MCQ_SIM_BIN="$<TARGET_FILE:mcq_sim>" MCQ_FLIGHT_BIN="$<TARGET_FILE:mcq_flight>")
+add_dependencies(mcq_mission_harness mcq_sim mcq_flight)
+
+mcq_test(test_integration_flight SOURCES test_flight_waypoints.cpp LIBS mcq_mission_harness
+  LABELS integration TIMEOUT 900)
