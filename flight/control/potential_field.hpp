@@ -8,7 +8,10 @@ namespace mcq::control {
 
 struct PotentialFieldConfig {
   double influence_radius_m = 3.0;    // r_F: points farther away are ignored
-  double repulsive_gain = 1.0;        // L
+  // L. F_r is a sum over points, so its stiffness scales with the scan's point density:
+  // 0.08 is tuned in closed loop for ~25 points/m^2 on a wall (stops 1.6 m short of it;
+  // 0.03 lets the vehicle through, >= 0.2 oscillates). Scale L ~ 1/density.
+  double repulsive_gain = 0.08;
   double max_repulsive_m = 3.0;       // saturation of |F_r|
   double max_attractive_m = 2.0;      // saturation of |F_a|
   double max_rate_m_s = 4.0;          // saturation of |dF/dt|

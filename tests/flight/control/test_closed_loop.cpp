@@ -7,6 +7,7 @@
 #include <functional>
 
 #include "control/flight_controller.hpp"
+#include "control/potential_field.hpp"
 #include "sim_harness.hpp"
 
 using namespace mcq::control;
@@ -260,4 +261,39 @@ TEST(ControlClosedLoop, HeavierVehicleOffsetRemovedByPositionIntegral) {
   EXPECT_LT(e0.head<2>().norm(), 0.05);
   plain.expectConstraintsHeld();
   integ.expectConstraintsHeld();
+}
+
+TEST(ControlClosedLoop, PotentialFieldKeepsVehicleOffAWall) {
+  // Goal 4 m behind a wall (plane x = 4 m, 8 m x 8 m, 0.2 m point pitch): the APF in front
+  // of the controller (as the process layer wires it, 20 Hz) must stop the vehicle short of
+  // the wall. Stated: the centre stays >= 1.0 m (the bounding-sphere radius) from the
+  // wall, and the vehicle comes to rest (speed < 0.1 m/s) within 20 s.
+  Flight f(Eigen::Vector3d(0, 0, 2), 1.0);
+  std::vector<Eigen::Vector3d> wall;
+  for (int i = -20; i <= 20; ++i)
+    for (int j = -20; j <= 20; ++j) wall.emplace_back(4.0, 0.2 * i, 2.0 + 0.2 * j);
+  PotentialField apf;
+  const Eigen::Vector3d goal(8, 0, 2);
+  Reference ref{Eigen::Vector3d(0, 0, 2)};
+  std::vector<Eigen::Vector3f> rel;
+  double next_apf = 0.0, max_x = 0.0;
+  f.fly(20.0, [&](double t) {
+    if (t + 1e-9 >= next_apf) {
+      next_apf += 0.05;
+      rel.clear();
+      const Eigen::Vector3d p = f.state().p_W;
+      for (const auto& w : wall) {
+        if ((w - p).norm() < 10.0) rel.push_back((w - p).cast<float>());  // lidar range
+      }
+      ref.p = apf.update(p, goal, rel, 0.05).p_ref_W;
+    }
+    return ref;
+  }, [&](double, const auto& s) { max_x = std::max(max_x, s.p_W.x()); });
+  std::printf("APF wall: closest approach %.3f m, final speed %.3f m/s at (%.2f %.2f %.2f)\n",
+              4.0 - max_x, f.state().v_W.norm(), f.state().p_W.x(), f.state().p_W.y(),
+              f.state().p_W.z());
+  EXPECT_GE(4.0 - max_x, 1.0);
+  EXPECT_LT(f.state().v_W.norm(), 0.1);
+  EXPECT_GT(max_x, 1.0);  // it did move toward the goal
+  f.expectConstraintsHeld();
 }
