@@ -5,7 +5,9 @@
 // vehicle (3375 keys, all re-observed), in which an obstacle appears, and the
 // vehicle moves 0.8 m. Argument 0: a 0.4 m rock on the wall beside the path
 // (typical); 1: a 0.7 m boulder near the tube axis that closes most of the
-// flyable cross-section (the path must be rebuilt around it: worst case).
+// flyable cross-section (the path must be rebuilt around it: worst case);
+// 2: the same boulder 5 m before the goal (changes near the goal invalidate
+// most of a backward search tree: D* Lite's other bad case).
 //   BM_DStarRepair      updateCells(scan) + replan(moved start)   (manual: thread CPU time)
 //   BM_AStarFromScratch A* with its cost layer built from the changed map
 //   BM_AStarSearchOnly  A* on an already built cost layer of the changed map
@@ -58,8 +60,9 @@ struct Scene {
         }
     // The scan: a 3 m cube ahead of the vehicle; a boulder of radius 0.7 m
     // at its centre becomes occupied, the rest is re-observed free.
-    const Vector3d b = kind == 0 ? Vector3d(13.0, centreY(13.0) + 3.4, -1.4)
-                                 : Vector3d(13.0, centreY(13.0) + 0.8, -0.6);
+    const Vector3d b = kind == 0   ? Vector3d(13.0, centreY(13.0) + 3.4, -1.4)
+                       : kind == 1 ? Vector3d(13.0, centreY(13.0) + 0.8, -0.6)
+                                   : Vector3d(50.0, centreY(50.0) + 0.8, -0.6);
     const double rb = kind == 0 ? 0.4 : 0.7;
     for (double x = b.x() - 1.5 + 0.1; x < b.x() + 1.5; x += r)
       for (double y = b.y() - 1.5 + 0.1; y < b.y() + 1.5; y += r)
@@ -90,8 +93,8 @@ double cpuSeconds() {
 }
 
 Scene& scene(int kind) {
-  static Scene rock(0), boulder(1);
-  return kind == 0 ? rock : boulder;
+  static Scene rock(0), boulder(1), near_goal(2);
+  return kind == 0 ? rock : kind == 1 ? boulder : near_goal;
 }
 
 DStarPlus::Config dsConfig() { return DStarPlus::Config{}; }
@@ -105,6 +108,7 @@ void BM_DStarRepair(benchmark::State& state) {
   double cost = 0.0;
   std::size_t expanded = 0, vertex_updates = 0, cells = 0;
   double update_ms = 0.0;
+  bool fresh = false;
   for (auto _ : state) {
     DStarPlus ds = base;  // untimed: the planner state before the scan
     s.applyScan();
@@ -116,8 +120,8 @@ void BM_DStarRepair(benchmark::State& state) {
     cells = ds.lastStats().cells_changed;
     const bool ok = ds.replan(s.moved, p);
     const double t1 = cpuSeconds();
-    if (!ok || ds.lastStats().full_search)
-      throw std::runtime_error("repair failed: " + ds.lastStats().reason);
+    if (!ok) throw std::runtime_error("repair failed: " + ds.lastStats().reason);
+    fresh = ds.lastStats().full_search;
     state.SetIterationTime(t1 - t0);
     expanded = ds.lastStats().expanded;
     cost = p.cost;
@@ -128,9 +132,10 @@ void BM_DStarRepair(benchmark::State& state) {
   state.counters["cells_changed"] = static_cast<double>(cells);
   state.counters["scan_keys"] = static_cast<double>(s.scan_keys.size());
   state.counters["path_cost"] = cost;
+  state.counters["fresh_search"] = fresh ? 1.0 : 0.0;
   state.counters["update_ms"] = update_ms / static_cast<double>(state.iterations());
 }
-BENCHMARK(BM_DStarRepair)->Arg(0)->Arg(1)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(20);
+BENCHMARK(BM_DStarRepair)->Arg(0)->Arg(1)->Arg(2)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(20);
 
 void BM_AStarFromScratch(benchmark::State& state) {
   Scene& s = scene(static_cast<int>(state.range(0)));
@@ -144,7 +149,7 @@ void BM_AStarFromScratch(benchmark::State& state) {
   state.counters["path_cost"] = p.cost;
   s.revertScan();
 }
-BENCHMARK(BM_AStarFromScratch)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(5);
+BENCHMARK(BM_AStarFromScratch)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->Iterations(5);
 
 void BM_AStarSearchOnly(benchmark::State& state) {
   Scene& s = scene(static_cast<int>(state.range(0)));
@@ -160,7 +165,7 @@ void BM_AStarSearchOnly(benchmark::State& state) {
   state.counters["path_cost"] = p.cost;
   s.revertScan();
 }
-BENCHMARK(BM_AStarSearchOnly)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(10);
+BENCHMARK(BM_AStarSearchOnly)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->Iterations(10);
 
 void BM_DStarInitialPlan(benchmark::State& state) {
   Scene& s = scene(static_cast<int>(state.range(0)));
@@ -193,7 +198,7 @@ void BM_DStarFreshSearch(benchmark::State& state) {
   state.counters["path_cost"] = p.cost;
   s.revertScan();
 }
-BENCHMARK(BM_DStarFreshSearch)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(10);
+BENCHMARK(BM_DStarFreshSearch)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->Iterations(10);
 
 // The explorer's usual call: a new goal on the map the planner already holds
 // (the cost layer is kept; only the search is new).

@@ -74,6 +74,9 @@ TEST(PlannerDStar, SameCostAsAStarAfterRandomEditsManySeeds) {
     DStarPlus::Config dc;
     dc.cost = cost();
     dc.simplify = false;
+    // Odd seeds: always repair (no fresh search for changes near the goal),
+    // so the repair code is exercised on every round.
+    if (seed % 2 == 1) dc.near_goal_fraction = 0.0;
     AStarPlanner::Config ac;
     ac.cost = cost();
     ac.simplify = false;
@@ -227,6 +230,38 @@ TEST(PlannerDStar, UnreportedMapGrowthTriggersARebuild) {
   ASSERT_TRUE(as.plan(tree, s, g, pa)) << as.lastStats().reason;
   EXPECT_NEAR(p.cost, pa.cost, 1e-9 * pa.cost);
   EXPECT_GT(p.cost, 6.0 + 0.5);
+}
+}  // namespace
+}  // namespace mcq::planner
+
+namespace mcq::planner {
+namespace {
+// A change that raises costs close to the goal makes the next replan a fresh
+// search (cheaper than repairing most of the backward tree); with the rule
+// off it is repaired. Both give A*'s cost.
+TEST(PlannerDStar, ChangeNearTheGoalSearchesAfresh) {
+  for (const double fraction : {0.5, 0.0}) {
+    octomap::OcTree tree(0.2);
+    test::makeRoom(tree, Eigen::Vector3d(-10, -2.8, 0), Eigen::Vector3d(10, 2.8, 2.4));
+    DStarPlus::Config dc;
+    dc.cost = cost();
+    dc.near_goal_fraction = fraction;
+    DStarPlus ds(dc);
+    AStarPlanner::Config ac;
+    ac.cost = cost();
+    AStarPlanner as(ac);
+    Path p, pa;
+    const Eigen::Vector3d s(-8, 0, 1.2), g(8, 0, 1.2);
+    ASSERT_TRUE(ds.plan(tree, s, g, p));
+    std::vector<octomap::OcTreeKey> keys;  // a block on the axis 2 m before the goal
+    test::fillBox(tree, Eigen::Vector3d(5.6, -0.8, 0), Eigen::Vector3d(6.4, 0.8, 2.4), true, &keys);
+    ds.updateCells(tree, keys);
+    EXPECT_EQ(ds.lastStats().change_near_goal, fraction > 0.0);
+    ASSERT_TRUE(ds.replan(s, p));
+    EXPECT_EQ(ds.lastStats().full_search, fraction > 0.0);
+    ASSERT_TRUE(as.plan(tree, s, g, pa));
+    EXPECT_NEAR(p.cost, pa.cost, 1e-9 * pa.cost) << "fraction " << fraction;
+  }
 }
 }  // namespace
 }  // namespace mcq::planner
