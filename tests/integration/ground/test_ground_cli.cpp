@@ -132,9 +132,7 @@ TEST_F(GroundCli, EveryCommandIsAcknowledged) {
       {"start", CommandKind::Start}, {"pause", CommandKind::Pause}, {"resume", CommandKind::Resume},
       {"home", CommandKind::Home},   {"land", CommandKind::Land},   {"abort", CommandKind::Abort}};
   for (const auto& [name, kind] : all) {
-    auto t0 = std::chrono::steady_clock::now();
     const auto r = run({name, "--timeout", "15"});
-    std::printf("T %s %.3f\n", name.c_str(), std::chrono::duration<double>(std::chrono::steady_clock::now()-t0).count());
     EXPECT_EQ(r.code, 0) << name << ": " << r.output;
     EXPECT_NE(r.output.find("command '" + name + "' accepted"), std::string::npos) << r.output;
   }
