@@ -60,15 +60,22 @@ void Explorer::processChanges(const mapping::Mapper& mapper, const Eigen::Vector
   // An occupied cell turned free can make its neighbours frontiers: those are
   // re-examined in pass 2 in full (rare: flips are few).
   candidates_.clear();
+  deferred_.clear();
   octomap::OcTreeKey nk;
+  const double r2 = config_.detector.known_radius_m * config_.detector.known_radius_m;
+  CellState nb[27];
   for (const mapping::ChangedCell& c : changes) {
     store_.noteMapChange(centre(tree, c.key));
-    const CellState s = reader.state(c.key);
+    // One neighbourhood read serves pass 1 (only free neighbours can be stored
+    // frontiers) and, for a free changed cell, its own Alg. 1 test.
+    reader.neighbourhood(c.key, nb);
+    const CellState s = nb[13];
     if (!c.newly_known) r.frontiers_removed += store_.remove(c.key) ? 1 : 0;
-    if (s == CellState::Free) candidates_.insert(packKey(c.key));
     const bool freed = !c.newly_known && s == CellState::Free;
     for (const auto& d : offsets_) {
       if (!neighbourKey(c.key, d, nk)) continue;
+      // Only free cells can be frontiers (or stored ones).
+      if (nb[(d[0] + 1) * 9 + (d[1] + 1) * 3 + (d[2] + 1)] != CellState::Free) continue;
       if (freed) {
         candidates_.insert(packKey(nk));
         continue;
@@ -79,9 +86,25 @@ void Explorer::processChanges(const mapping::Mapper& mapper, const Eigen::Vector
         r.frontiers_removed += store_.remove(nk) ? 1 : 0;
       }
     }
+    if (s != CellState::Free) continue;
+    ++r.cells_examined;
+    const Eigen::Vector3d p = centre(tree, c.key);
+    int unknown = 0;
+    const bool is_frontier = (p - p_W).squaredNorm() >= r2 &&
+                             frontierFromNeighbourhood(nb, config_.detector, offsets_, &unknown);
+    deferred_.push_back(Deferred{c.key, p, is_frontier, unknown});
   }
-  // Pass 2 -- full Alg. 1 test of the changed free cells (and freed neighbourhoods).
-  r.cells_examined = candidates_.size();
+  // Pass 2 -- apply the changed free cells' own results (after all of pass 1, so
+  // their fresh counts are not decremented again), then the full Alg. 1 test of
+  // the neighbours of freed cells.
+  for (const Deferred& d : deferred_) {
+    if (d.frontier) {
+      r.frontiers_added += store_.add(d.key, d.p_W, d.unknown) ? 1 : 0;
+    } else {
+      r.frontiers_removed += store_.remove(d.key) ? 1 : 0;
+    }
+  }
+  r.cells_examined += candidates_.size();
   int unknown = 0;
   for (std::uint64_t pk : candidates_.keys()) {
     const octomap::OcTreeKey k = unpackKey(pk);

@@ -112,6 +112,13 @@ class Explorer {
   const mapping::Mapper* last_mapper_ = nullptr;
   std::uint64_t last_scan_count_ = ~0ull;
   mapping::FlatKeySet candidates_;
+  struct Deferred {
+    octomap::OcTreeKey key;
+    Eigen::Vector3d p_W;
+    bool frontier;
+    int unknown;
+  };
+  std::vector<Deferred> deferred_;
   std::vector<ClassifiedCluster> classified_;
 };
 

@@ -49,6 +49,11 @@ bool isFrontierCell(CellStateReader& reader, const octomap::OcTreeKey& key,
   if ((p - p_vehicle_W).squaredNorm() < cfg.known_radius_m * cfg.known_radius_m) return false;
   CellState nb[27];
   reader.neighbourhood(key, nb);
+  return frontierFromNeighbourhood(nb, cfg, offsets, unknown_out);
+}
+
+bool frontierFromNeighbourhood(const CellState nb[27], const FrontierDetectorConfig& cfg,
+                               const std::vector<std::array<int, 3>>& offsets, int* unknown_out) {
   int unknown = 0;
   for (const auto& d : offsets) {
     const CellState s = nb[(d[0] + 1) * 9 + (d[1] + 1) * 3 + (d[2] + 1)];

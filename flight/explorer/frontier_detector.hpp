@@ -30,6 +30,11 @@ std::vector<std::array<int, 3>> neighbourOffsets(bool use_26);
 bool neighbourKey(const octomap::OcTreeKey& k, const std::array<int, 3>& d,
                   octomap::OcTreeKey& out);
 
+/// Alg. 1's neighbour part on a neighbourhood read by CellStateReader::neighbourhood
+/// (index 13 is the cell itself): no occupied neighbour, at least n unknown ones.
+bool frontierFromNeighbourhood(const CellState nb[27], const FrontierDetectorConfig& cfg,
+                               const std::vector<std::array<int, 3>>& offsets, int* unknown_out);
+
 /// Alg. 1 for one cell: free, at least r from p_vehicle_W, no occupied neighbour,
 /// at least n unknown neighbours. unknown_out (optional) receives the number of
 /// unknown neighbours when the cell is a frontier.

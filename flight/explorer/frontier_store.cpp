@@ -135,14 +135,29 @@ void FrontierStore::refresh(CellStateReader& reader) {
     b.dirty = false;
     b.info.num_cells = b.cells.size();
     b.info.centroid_W = b.sum_W / static_cast<double>(b.cells.size());
-    // View point: the centroid's cell if free, else the member nearest the centroid
+    // View point: the centroid's cell if free, else the free cell of its 3x3x3
+    // neighbourhood nearest the centroid, else the member nearest the centroid
     // (members are free cells by definition).
     const Eigen::Vector3d& c = b.info.centroid_W;
     octomap::OcTreeKey ck;
-    if (tree.coordToKeyChecked(c.x(), c.y(), c.z(), ck) && reader.state(ck) == CellState::Free) {
-      const octomap::point3d p = tree.keyToCoord(ck);
-      b.info.view_point_W = Eigen::Vector3d(p.x(), p.y(), p.z());
-      continue;
+    if (tree.coordToKeyChecked(c.x(), c.y(), c.z(), ck)) {
+      CellState nb[27];
+      reader.neighbourhood(ck, nb);
+      double best_nb = std::numeric_limits<double>::infinity();
+      for (int i = 0; i < 27; ++i) {
+        if (nb[i] != CellState::Free) continue;
+        const octomap::OcTreeKey k(static_cast<octomap::key_type>(ck[0] + i / 9 - 1),
+                                   static_cast<octomap::key_type>(ck[1] + (i / 3) % 3 - 1),
+                                   static_cast<octomap::key_type>(ck[2] + i % 3 - 1));
+        const octomap::point3d p = tree.keyToCoord(k);
+        const Eigen::Vector3d q(p.x(), p.y(), p.z());
+        const double d2 = i == 13 ? -1.0 : (q - c).squaredNorm();  // own cell first
+        if (d2 < best_nb) {
+          best_nb = d2;
+          b.info.view_point_W = q;
+        }
+      }
+      if (best_nb < std::numeric_limits<double>::infinity()) continue;
     }
     double best = std::numeric_limits<double>::infinity();
     for (std::uint64_t pk : b.cells) {
