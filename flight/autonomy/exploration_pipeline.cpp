@@ -121,8 +121,9 @@ ExplorationOutput ExplorationPipeline::run(const ExplorationInput& in) {
   // Algorithm 1 runs on the changed cells only; the planners repair the same cells.
   changed_.clear();
   for (const auto& kv : mapper_->changedKeys()) changed_.push_back(kv.first);
-  if (has_goal_) goal_planner_->updateCells(mapper_->tree(), changed_);
-  if (home_planned_) home_planner_->updateCells(mapper_->tree(), changed_);
+  // Both planners keep their cost layers current every scan (cheap without a search).
+  goal_planner_->updateCells(mapper_->tree(), changed_);
+  home_planner_->updateCells(mapper_->tree(), changed_);
   explorer::ExplorationResult r = explorer_ptr_->update(*mapper_, in.p_W, in.v_fwd_W, in.t_s);
   mapper_->resetChangeDetection();
 

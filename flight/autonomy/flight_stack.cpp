@@ -88,7 +88,8 @@ void FlightStack::applyExploration(const ExplorationOutput& out) {
     holding_ = false;
     following_ = out.kind;
   }
-  if (out.kind == GoalKind::Reposition && (out.new_goal || !was_reposition)) ++repositions_;
+  // A re-position is an episode: counted when the vehicle switches to one.
+  if (out.kind == GoalKind::Reposition && !was_reposition) ++repositions_;
 }
 
 bool FlightStack::detectLanded(const VehicleEstimate& est) {

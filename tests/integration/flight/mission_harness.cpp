@@ -101,7 +101,9 @@ MissionRunResult runMission(const MissionRunOptions& o) {
       res.plan_reason = pack.reason();
     }
     if (have_plan_ack && !res.plan_accepted) break;
-    if (have_plan_ack && !sent_start) {
+    // Start once the flight stack flies on the simulator's clock (its status
+    // says so): a start before its first state is rightly refused.
+    if (have_plan_ack && !sent_start && !res.status.empty()) {
       msg::MissionCommand c;
       c.command_id(start_id);
       c.issuer("test");
