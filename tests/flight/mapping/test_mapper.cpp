@@ -11,6 +11,7 @@
 #include "mapping/mapper.hpp"
 #include "mapping/radix_sort.hpp"
 #include "mapping/ray_tracer.hpp"
+#include "mapping/voxel_filter.hpp"
 #include "synthetic_tube_scan.hpp"
 #include "tree_compare.hpp"
 
@@ -175,6 +176,31 @@ TEST(Mapper, MaxRangeRaysClearFreeSpaceButMarkNothingOccupied) {
   const octomap::OcTreeNode* hit = t.search(0.1, 3.1, 0.1);
   ASSERT_NE(hit, nullptr);
   EXPECT_TRUE(t.isNodeOccupied(hit));
+}
+
+TEST(VoxelFilter, ReplacesEachVoxelByTheCentroidOfItsPoints) {
+  // Two clusters of points, each inside one 1 m voxel (away from voxel borders).
+  std::vector<Eigen::Vector3f> in = {{0.2f, 0.2f, 0.2f}, {0.4f, 0.2f, 0.2f}, {0.3f, 0.5f, 0.2f},
+                                     {5.5f, 5.5f, 5.5f}};
+  std::vector<Eigen::Vector3f> out;
+  voxelFilter(in, 1.0f, out);
+  ASSERT_EQ(out.size(), 2u);
+  std::sort(out.begin(), out.end(), [](const auto& a, const auto& b) { return a.x() < b.x(); });
+  EXPECT_NEAR(out[0].x(), 0.3f, 1e-5);
+  EXPECT_NEAR(out[0].y(), 0.3f, 1e-5);
+  EXPECT_NEAR(out[1].z(), 5.5f, 1e-5);
+}
+
+TEST(Mapper, OptionalVoxelFilterThinsTheScan) {
+  Mapper::Config cfg;
+  cfg.max_range_m = 10.0;
+  cfg.voxel_filter_size_m = 0.4;
+  Mapper mapper(cfg);
+  const Eigen::Vector3d o(0.0, 0.0, 0.15);
+  const auto pts = testing::tubeScan(o, smallScan());
+  const InsertStats st = mapper.insertScan(pts, o);
+  EXPECT_LT(st.points_used, pts.size() / 2);
+  EXPECT_GT(st.end_voxels, 1000u);
 }
 
 TEST(Mapper, RejectsBadConfigNamingTheField) {
