@@ -99,8 +99,12 @@ void RayTracer::trace(const Eigen::Vector3d& origin_W, const Eigen::Vector3d& en
     }
   }
   while (budget-- > 0) {
-    const int a = (t_max[0] < t_max[1]) ? (t_max[0] < t_max[2] ? 0 : 2)
-                                        : (t_max[1] < t_max[2] ? 1 : 2);
+    // Axis of the nearest border, written so the compiler can use conditional
+    // moves: which axis comes next is close to random, a branch would mispredict.
+    const bool c01 = t_max[0] < t_max[1];
+    const double m01 = c01 ? t_max[0] : t_max[1];
+    const int a01 = c01 ? 0 : 1;
+    const int a = m01 < t_max[2] ? a01 : 2;
     if (t_max[a] > len) break;  // next border lies beyond the origin (rounding)
     t_max[a] += t_delta[a];
     key = static_cast<std::uint64_t>(static_cast<std::int64_t>(key) + key_step[a]);
