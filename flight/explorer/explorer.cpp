@@ -47,8 +47,20 @@ void Explorer::processChanges(const mapping::Mapper& mapper, const Eigen::Vector
                               ExplorationResult& r) {
   const octomap::OcTree& tree = mapper.tree();
   CellStateReader& reader = *reader_;
-  const auto& changes = mapper.changedCells();
-  r.changed_cells = changes.size();
+  const auto& log = mapper.changedCells();
+  // If the mapper was not reset since the last update, its log still holds the
+  // entries already processed: take only the ones appended since.
+  const std::size_t first =
+      (last_mapper_ == &mapper && last_epoch_ == mapper.changeEpoch()) ? last_log_size_ : 0;
+  last_epoch_ = mapper.changeEpoch();
+  last_log_size_ = log.size();
+  struct Range {
+    const mapping::ChangedCell* b;
+    const mapping::ChangedCell* e;
+    const mapping::ChangedCell* begin() const { return b; }
+    const mapping::ChangedCell* end() const { return e; }
+  } changes{log.data() + std::min(first, log.size()), log.data() + log.size()};
+  r.changed_cells = static_cast<std::size_t>(changes.e - changes.b);
   const int n = config_.detector.min_unknown_neighbours;
   // Alg. 1 examines only the changed cells. A change also affects the frontier
   // status of its neighbours; for stored frontiers that is bookkept without

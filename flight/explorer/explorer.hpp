@@ -75,7 +75,9 @@ class Explorer {
 
   /// p_W: vehicle position; v_fwd_W: direction of travel (paper Eq. 2, normalised
   /// displacement; zero = unknown, then every cluster has alpha 0). Examines the
-  /// mapper's changed cells once per scan (call mapper.resetChangeDetection() after).
+  /// mapper's changed cells once per scan. Call mapper.resetChangeDetection() after
+  /// each update; without it only newly appended log entries are processed, and a
+  /// cell that flips again before a reset is not listed again by the mapper.
   ExplorationResult update(const mapping::Mapper& mapper, const Eigen::Vector3d& p_W,
                            const Eigen::Vector3d& v_fwd_W, double t_s);
 
@@ -111,6 +113,8 @@ class Explorer {
   const octomap::OcTree* reader_tree_ = nullptr;
   const mapping::Mapper* last_mapper_ = nullptr;
   std::uint64_t last_scan_count_ = ~0ull;
+  std::uint64_t last_epoch_ = ~0ull;
+  std::size_t last_log_size_ = 0;
   mapping::FlatKeySet candidates_;
   struct Deferred {
     octomap::OcTreeKey key;

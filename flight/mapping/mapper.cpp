@@ -53,6 +53,7 @@ const octomap::KeyBoolMap& Mapper::changedKeys() const {
 const std::vector<ChangedCell>& Mapper::changedCells() const { return tree_->changeLog(); }
 
 void Mapper::resetChangeDetection() {
+  ++change_epoch_;
   tree_->resetChangeDetection();
   tree_->clearChangeLog();
 }

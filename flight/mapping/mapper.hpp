@@ -97,7 +97,10 @@ class Mapper {
   /// Config::octomap_change_map is set: value true = new cell, false = flipped.
   const octomap::KeyBoolMap& changedKeys() const;
   void resetChangeDetection();
-  /// Number of insertScan() calls so far.
+  /// Number of resetChangeDetection() calls: a consumer that saw the change log at
+  /// the same epoch only needs the entries appended since.
+  std::uint64_t changeEpoch() const { return change_epoch_; }
+  /// Number of insertScan() / insertCells() calls so far.
   std::uint64_t scanCount() const { return scan_count_; }
 
   /// Explored volume: every known (free or occupied) cell, kept incrementally.
@@ -112,6 +115,7 @@ class Mapper {
   std::unique_ptr<MapTree> tree_;
   std::size_t known_cells_ = 0;
   std::uint64_t scan_count_ = 0;
+  std::uint64_t change_epoch_ = 0;
   // Scratch reused across scans so the steady state does not allocate.
   FlatKeySet end_keys_;
   FlatKeySet maxrange_keys_;

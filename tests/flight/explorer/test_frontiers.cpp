@@ -100,6 +100,22 @@ TEST(FrontierDetection, IncrementalGrowthEqualsOneShotDetection) {
   EXPECT_EQ(e.update(m, kFarAway, Eigen::Vector3d::UnitX(), 1.1).cells_examined, 0u);
 }
 
+TEST(FrontierDetection, WithoutAResetOnlyNewChangesAreProcessed) {
+  // Same map built as in IncrementalGrowthEqualsOneShotDetection, but the caller
+  // forgets mapper.resetChangeDetection() between the two halves.
+  mapping::Mapper m;
+  Explorer e(detectorOnly(1, true));
+  std::vector<octomap::OcTreeKey> a, b, none;
+  addBox(a, {0, 4, 0, 9, 0, 9});
+  addBox(b, {5, 9, 0, 9, 0, 9});
+  m.insertCells(a, none);
+  e.update(m, kFarAway, Eigen::Vector3d::UnitX(), 0.0);
+  m.insertCells(b, none);
+  const auto r = e.update(m, kFarAway, Eigen::Vector3d::UnitX(), 1.0);
+  EXPECT_EQ(r.changed_cells, 500u);
+  EXPECT_EQ(r.num_frontier_cells, 488u);
+}
+
 TEST(FrontierDetection, LeftoversStayAndRedetectedCellsMergeWithoutDuplicates) {
   mapping::Mapper::Config mc;
   mc.prob_hit = 0.97;
