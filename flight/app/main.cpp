@@ -45,6 +45,9 @@ int main(int argc, char** argv) {
     mcq::autonomy::ExplorationPipelineConfig pipeline;
     pipeline.mapper.resolution_m = resolution;
     pipeline.mapper.max_range_m = max_range;
+    // View points sit at the edge of the known space, often within a vehicle
+    // radius of a wall: look for a traversable cell a little farther.
+    pipeline.planner.snap_radius_m = 2.0;
 
     std::signal(SIGINT, onSignal);
     std::signal(SIGTERM, onSignal);

@@ -68,11 +68,55 @@ void ExplorationPipeline::updateHomePath(const ExplorationInput& in, bool force)
   }
 }
 
+namespace {
+bool insideShrunk(const mission::Geofence& g, const Eigen::Vector3d& p_W, double margin_m) {
+  return (p_W.array() >= g.min_W.array() + margin_m).all() && (p_W.array() <= g.max_W.array() - margin_m).all();
+}
+}  // namespace
+
+bool ExplorationPipeline::clusterNear(const Eigen::Vector3d& p_W, double radius_m) const {
+  for (const auto& c : explorer_ptr_->classified())
+    if ((c.cluster.view_point_W - p_W).norm() < radius_m) return true;
+  return false;
+}
+
+bool ExplorationPipeline::planGoal(const Eigen::Vector3d& p_W, const Eigen::Vector3d& goal_W, bool same_goal,
+                                   planner::Path& path) {
+  if (same_goal && goal_planner_->replan(p_W, path)) return true;
+  if (goal_planner_->plan(mapper_->tree(), p_W, goal_W, path)) return true;
+  if (goal_planner_->lastStats().result == planner::PlanResult::kGoalInvalid) {
+    // The cost layer's search bound was set by the map of the first plan: a
+    // goal in space mapped since then lies outside it. Rebuild once and retry.
+    goal_planner_->resetMap();
+    if (goal_planner_->plan(mapper_->tree(), p_W, goal_W, path)) return true;
+  }
+  // A view point right at the edge of the known space (or close to a wall)
+  // may have no traversable cell within the snap radius: aim at the points
+  // before it on the line of sight instead.
+  const Eigen::Vector3d back = p_W - goal_W;
+  const double len = back.norm();
+  for (double d : {1.5, 3.0}) {
+    if (len <= d + 1.0) break;
+    if (goal_planner_->plan(mapper_->tree(), p_W, goal_W + back / len * d, path)) return true;
+  }
+  return false;
+}
+
 void ExplorationPipeline::explore(const ExplorationInput& in, explorer::ExplorationResult& r,
                                   ExplorationOutput& out) {
-  // A goal the planner cannot reach is marked inaccessible and the next best
-  // one is tried, a few times per scan at most (bounded work).
-  for (int attempt = 0; attempt < 4; ++attempt) {
+  // A global re-position is a commitment: keep flying to its frontier while
+  // it is still a frontier and no directly accessible one has appeared, or
+  // the choice by Eq. 3 flips between clusters as the vehicle moves and it
+  // goes nowhere.
+  if (r.kind == explorer::GoalKind::Reposition && goal_kind_ == GoalKind::Reposition && has_goal_ &&
+      (in.p_W - goal_W_).norm() > config_.reposition_reached_m &&
+      clusterNear(goal_W_, config_.explorer.cluster_size_m)) {
+    r.goal_W = goal_W_;
+  }
+  // A goal the planner cannot reach, or outside the plan's geofence, is
+  // marked inaccessible and the next best one is tried, a few times per scan
+  // at most (bounded work).
+  for (int attempt = 0; attempt < 6; ++attempt) {
     if (r.kind == explorer::GoalKind::None) {
       out.kind = GoalKind::None;
       out.no_reachable_frontier = true;
@@ -80,11 +124,16 @@ void ExplorationPipeline::explore(const ExplorationInput& in, explorer::Explorat
       has_goal_ = false;
       return;
     }
+    if (in.geofence && in.geofence->enabled && !insideShrunk(*in.geofence, r.goal_W, config_.geofence_margin_m)) {
+      explorer_ptr_->markInaccessible(r.cluster_id);
+      explorer_ptr_->classifyAndSelect(*mapper_, in.p_W, in.v_fwd_W, r);
+      out.frontiers_direct = r.num_direct;
+      out.frontiers_indirect = r.num_indirect;
+      continue;
+    }
     const bool same_goal = has_goal_ && (r.goal_W - goal_W_).norm() < config_.goal_change_m;
     planner::Path path;
-    const bool ok = same_goal ? goal_planner_->replan(in.p_W, path)
-                              : goal_planner_->plan(mapper_->tree(), in.p_W, r.goal_W, path);
-    if (ok && !path.waypoints_W.empty()) {
+    if (planGoal(in.p_W, r.goal_W, same_goal, path) && !path.waypoints_W.empty()) {
       out.kind = r.kind == explorer::GoalKind::Direct ? GoalKind::Direct : GoalKind::Reposition;
       out.goal_W = r.goal_W;
       out.path_W = std::move(path.waypoints_W);
@@ -93,7 +142,7 @@ void ExplorationPipeline::explore(const ExplorationInput& in, explorer::Explorat
       has_goal_ = true;
       return;
     }
-    out.note = std::string("frontier at planner refused: ") + goal_planner_->lastStats().reason;
+    out.note = std::string("frontier refused by the planner: ") + goal_planner_->lastStats().reason;
     explorer_ptr_->markInaccessible(r.cluster_id);
     has_goal_ = false;
     explorer_ptr_->classifyAndSelect(*mapper_, in.p_W, in.v_fwd_W, r);

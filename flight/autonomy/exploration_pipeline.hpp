@@ -32,6 +32,8 @@ struct ExplorationPipelineConfig {
   planner::DStarPlus::Config planner;
   double goal_change_m = 1.0;       // a goal closer than this to the current one is the same goal
   int home_path_every_scans = 10;   // re-price the way home every this many scans (1 s)
+  double reposition_reached_m = 1.5;  // a re-position goal is kept until this close
+  double geofence_margin_m = 1.0;     // goals stay this far inside the geofence
 };
 
 struct ExplorationInput {
@@ -47,6 +49,8 @@ struct ExplorationInput {
   // when they differ from the pipeline's, it starts afresh with them (this
   // happens before take-off, when a plan is accepted).
   std::optional<mission::ExplorationParams> params;
+  // The plan's geofence: frontiers outside it (shrunk by a margin) are not goals.
+  std::optional<mission::Geofence> geofence;
 };
 
 struct ExplorationOutput {
@@ -74,6 +78,8 @@ class ExplorationPipeline {
  private:
   void applyParams(const mission::ExplorationParams& params);
   void updateHomePath(const ExplorationInput& in, bool force);
+  bool clusterNear(const Eigen::Vector3d& p_W, double radius_m) const;
+  bool planGoal(const Eigen::Vector3d& p_W, const Eigen::Vector3d& goal_W, bool same_goal, planner::Path& path);
   void explore(const ExplorationInput& in, explorer::ExplorationResult& r, ExplorationOutput& out);
 
   ExplorationPipelineConfig config_;

@@ -55,7 +55,10 @@ void FlightStack::fillExplorationRequest(ExplorationInput& in) {
   in.plan_home = ph == Phase::Homing;
   // Fly home at take-off height; the landing happens below it.
   in.home_W = supervisor_.home_W() + Eigen::Vector3d(0, 0, supervisor_.hasPlan() ? supervisor_.plan().takeoff_height_m : 0.0);
-  if (supervisor_.hasPlan()) in.params = supervisor_.plan().exploration;
+  if (supervisor_.hasPlan()) {
+    in.params = supervisor_.plan().exploration;
+    in.geofence = supervisor_.plan().geofence;
+  }
   in.p_W = last_est_.p_W;
   // Direction of travel (paper Eq. 2): the normalised displacement since the
   // last scan; at (near) hover, the heading.

@@ -19,7 +19,7 @@ struct ExplorationParams {
   double fov_h_rad = 1.5707963267948966;  // theta: horizontal FOV of the direct set D, rad (90 deg)
   double height_band_m = 1.5;     // h_r: max height difference of a direct frontier, m
   double w_angle = 1.0;           // W_alpha of Eq. 3, 1/rad
-  double w_height = 1.0;          // W_h of Eq. 3, 1/m
+  double w_height = 3.0;          // W_h of Eq. 3, 1/m: high, so the ceiling and floor the VLP-16 cannot see (+-15 deg) rarely win a re-position
   double w_distance = 0.1;        // W_d of Eq. 3, 1/m
 };
 

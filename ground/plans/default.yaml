@@ -25,5 +25,5 @@ exploration:                # paper Algorithms 1-2 and Eq. 3
   fov_h_deg: 90             # theta (or fov_h_rad), horizontal FOV of the direct set D
   height_band_m: 1.5        # h_r, m
   w_angle: 1.0              # W_alpha, 1/rad
-  w_height: 1.0             # W_h, 1/m
+  w_height: 3.0             # W_h, 1/m
   w_distance: 0.1           # W_d, 1/m

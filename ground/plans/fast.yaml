@@ -14,5 +14,5 @@ exploration:
   fov_h_deg: 90
   height_band_m: 1.5
   w_angle: 1.0
-  w_height: 1.0
+  w_height: 3.0
   w_distance: 0.1

@@ -55,6 +55,10 @@ TEST(ExplorationMission, TwoBranchWorldExploredWithRepositionAndReturn) {
   o.plan.version = 1;
   o.plan.time_budget_s = 600.0;
   o.plan.max_speed_m_s = 1.0;
+  // The tubes, not the skylight shaft above them (it is the way in).
+  o.plan.geofence.enabled = true;
+  o.plan.geofence.min_W = Eigen::Vector3d(-20, -60, -20);
+  o.plan.geofence.max_W = Eigen::Vector3d(130, 50, 3.5);
   o.sim_duration_s = 1200.0;
   o.wall_limit = std::chrono::seconds(900);
   o.run_dir = std::string(MCQ_BINARY_DIR) + "/test-runs/two-branch";
