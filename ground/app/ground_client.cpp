@@ -94,7 +94,7 @@ Outcome GroundClient::upload(const mission::MissionPlan& plan, double timeout_s)
   writer.raw()->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(1, 0));
   if (a.accepted())
     return {kExitOk, what + " accepted" +
-                         (a.reason().empty() || a.reason() == "accepted" ? "" : ": " + a.reason()) + note};
+                         (a.reason().empty() || a.reason() == "accepted" ? "" : " (flight: " + a.reason() + ")") + note};
   return {kExitRejected, what + " rejected: " + a.reason() + note};
 }
 
@@ -131,7 +131,7 @@ Outcome GroundClient::command(mission::CommandKind kind, double timeout_s) {
   });
   if (!got) return {kExitNoAnswer, no_ack};
   if (ack.accepted())
-    return {kExitOk, "command '" + name + "' accepted" + (ack.reason().empty() ? "" : ": " + ack.reason())};
+    return {kExitOk, "command '" + name + "' accepted" + (ack.reason().empty() ? "" : " (flight: " + ack.reason() + ")")};
   return {kExitRejected, "command '" + name + "' rejected: " + ack.reason()};
 }
 

@@ -165,6 +165,9 @@ int runScenario(const ScenarioOptions& options, std::FILE* out, std::FILE* log,
                 const std::atomic<bool>& stop) {
   const auto t0 = std::chrono::steady_clock::now();
   Scenario sc = applyOverrides(loadScenarioYaml(options.scenario_path), options);
+  // Absolute, so the command lines in summary.txt work from anywhere.
+  sc.world = fs::absolute(sc.world).string();
+  sc.plan = fs::absolute(sc.plan).string();
 
   const std::string out_dir =
       options.out_dir.empty()
