@@ -169,7 +169,7 @@ ExplorationOutput ExplorationPipeline::run(const ExplorationInput& in) {
   mapper_->insertScan(in.points_W, in.origin_W);
   // Algorithm 1 runs on the changed cells only; the planners repair the same cells.
   changed_.clear();
-  for (const auto& kv : mapper_->changedKeys()) changed_.push_back(kv.first);
+  for (const auto& c : mapper_->changedCells()) changed_.push_back(c.key);
   // Both planners keep their cost layers current every scan (cheap without a search).
   goal_planner_->updateCells(mapper_->tree(), changed_);
   home_planner_->updateCells(mapper_->tree(), changed_);
