@@ -64,6 +64,7 @@ int writeFile(const std::string& path, const std::vector<std::uint8_t>& bytes) {
 int main(int argc, char** argv) {
   CLI::App app{"mcq_ground: MCQ ground station (plans, commands, telemetry, map, report) over Fast DDS"};
   app.require_subcommand(1);
+  app.fallthrough();  // --domain may also follow the subcommand
   int domain = -1;
   app.add_option("--domain", domain, "DDS domain id (default $MCQ_DOMAIN or 0)")->check(CLI::Range(0, 232));
 
@@ -107,6 +108,7 @@ int main(int argc, char** argv) {
   double map_timeout = 30.0;
   auto* map = app.add_subcommand("map", "map operations");
   map->require_subcommand(1);
+  map->fallthrough();
   auto* map_get = map->add_subcommand("get", "fetch the onboard map as an OctoMap .bt");
   map_get->add_option("out", bt_out, "output .bt file")->required();
   map_get->add_option("--pcd", pcd_out, "also write the occupied voxel centres as a binary PCD");

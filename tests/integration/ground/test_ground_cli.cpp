@@ -147,6 +147,14 @@ TEST_F(GroundCli, EveryCommandIsAcknowledged) {
   EXPECT_NE(got[0].issuer, got[1].issuer);
 }
 
+TEST_F(GroundCli, DomainOptionBeforeOrAfterTheSubcommand) {
+  FakeFlight flight(testDomain(), {});
+  const std::string d = std::to_string(testDomain());
+  EXPECT_EQ(run({"--domain", d, "pause", "--timeout", "15"}).code, 0);
+  EXPECT_EQ(run({"resume", "--timeout", "15", "--domain", d}).code, 0);
+  EXPECT_EQ(flight.commands().size(), 2u);
+}
+
 TEST_F(GroundCli, RejectedCommandPrintsTheReason) {
   FakeFlightConfig cfg;
   cfg.reject[CommandKind::Start] = "start rejected: no plan accepted";
