@@ -5,7 +5,10 @@
 // fixed simulated latency, waiting for the job if it is not done yet, so
 // thread scheduling never changes a run.
 
+#include <algorithm>
+#include <chrono>
 #include <condition_variable>
+#include <vector>
 #include <functional>
 #include <mutex>
 #include <optional>
@@ -56,6 +59,11 @@ class ExplorationWorker {
     cv_.wait(lock, [this] { return !job_.has_value() || result_.has_value(); });
     return takeLocked();
   }
+  // Wall time of each exploration step so far (ms), for the mission summary.
+  std::vector<double> durations_ms() const {
+    std::lock_guard<std::mutex> lock(m_);
+    return durations_ms_;
+  }
   // Runs fn on the pipeline while no job is running (e.g. writing the map).
   template <typename Fn>
   auto withIdlePipeline(Fn&& fn) {
@@ -81,8 +89,11 @@ class ExplorationWorker {
       running_ = true;
       autonomy::ExplorationInput in = std::move(*job_);
       lock.unlock();
+      const auto t0 = std::chrono::steady_clock::now();
       autonomy::ExplorationOutput out = pipeline_.run(in);
+      const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
       lock.lock();
+      durations_ms_.push_back(ms);
       running_ = false;
       result_ = std::move(out);
       if (!job_) job_.emplace();  // keep "busy" until the result is taken
@@ -96,6 +107,7 @@ class ExplorationWorker {
   std::optional<autonomy::ExplorationInput> job_;
   std::optional<autonomy::ExplorationOutput> result_;
   double stamp_ = 0.0;
+  std::vector<double> durations_ms_;
   bool running_ = false;
   bool quit_ = false;
   std::thread thread_;

@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -340,6 +341,14 @@ struct FlightNode::Impl {
     if (!log) return;
     saveMap();
     std::ostringstream extra;
+    auto d = worker.durations_ms();
+    if (!d.empty()) {
+      std::sort(d.begin(), d.end());
+      extra << "exploration_steps: " << d.size() << "\n"
+            << "exploration_step_ms_median: " << d[d.size() / 2] << "\n"
+            << "exploration_step_ms_p95: " << d[d.size() * 95 / 100] << "\n"
+            << "exploration_step_ms_max: " << d.back() << "\n";
+    }
     extra << "late_exploration_results: " << late_results << "\n"
           << "nmpc_time_capped: " << stack.controller().nmpcStatistics().time_capped << "\n";
     log->summary(stack.status(), extra.str());
