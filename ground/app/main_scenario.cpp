@@ -36,7 +36,11 @@ int main(int argc, char** argv) {
   app.add_option("--command-timeout", o.command_timeout_s, "s to wait for the start ack")
       ->check(CLI::PositiveNumber);
   app.add_option("--map-timeout", o.map_timeout_s, "s to wait for the map")->check(CLI::PositiveNumber);
+  int domain = -1;
+  auto* domain_opt = app.add_option("--domain", domain, "DDS domain for the whole run (default 1 + pid % 200)")
+                         ->check(CLI::Range(0, 232));
   CLI11_PARSE(app, argc, argv);
+  if (*domain_opt) o.domain = domain;
   if (*seed_opt) o.seed = seed;
   if (*wall_opt) o.wall_limit_s = wall;
 

@@ -188,7 +188,7 @@ int runScenario(const ScenarioOptions& options, std::FILE* out, std::FILE* log,
     if (::access(exe.c_str(), X_OK) != 0)
       throw ProcessError("missing executable " + exe + " (build it first: ./mcq build)");
 
-  const int domain = domainForPid(::getpid());
+  const int domain = options.domain ? *options.domain : domainForPid(::getpid());
   const std::vector<std::pair<std::string, std::string>> env{{"MCQ_DOMAIN", std::to_string(domain)}};
 
   RunSummary sum;

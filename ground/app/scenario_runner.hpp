@@ -34,6 +34,7 @@ struct ScenarioOptions {
   std::string out_dir;                     // --out (empty: runs/<name>-<UTC time>)
   std::optional<double> wall_limit_s;      // --wall-limit
   std::string bin_dir;                     // folder of mcq_sim, mcq_flight, mcq_ground (empty: ours)
+  std::optional<int> domain;               // --domain (default: domainForPid)
   double upload_timeout_s = 60.0;          // the flight may take a while to come up
   double command_timeout_s = 15.0;
   double map_timeout_s = 60.0;

@@ -15,15 +15,12 @@
 #include <gtest/gtest.h>
 
 #include "app/process.hpp"
+#include "test_domain.hpp"
 #include "test_files.hpp"
 
 namespace mcq::testing {
 
 namespace fs = std::filesystem;
-
-// 1..232 from the pid: every test case runs in its own process (ctest), so
-// concurrent tests do not share a domain.
-inline int testDomain() { return 1 + static_cast<int>(::getpid() % 232); }
 
 struct CliRun {
   int code = -1;

@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "app/process.hpp"
+#include "test_domain.hpp"
 #include "test_files.hpp"
 
 namespace mcq::testing {
@@ -43,7 +44,8 @@ TEST(ScenarioRunner, UnansweredUploadStillLeavesACompleteRunDir) {
   const std::string log = (dir / "scenario.log").string();
   ground::app::SpawnSpec spec{MCQ_SCENARIO_EXE,
                               {(dir / "scenario.yaml").string(), "--out", run.string(), "--bin-dir",
-                               bin.string(), "--seed", "9", "--upload-timeout", "1", "--map-timeout", "1"},
+                               bin.string(), "--seed", "9", "--upload-timeout", "1", "--map-timeout", "1",
+                               "--domain", std::to_string(testDomain())},
                               log,
                               {}};
   const int code = ground::app::runToEnd(spec, 60.0);
@@ -59,6 +61,7 @@ TEST(ScenarioRunner, UnansweredUploadStillLeavesACompleteRunDir) {
   EXPECT_NE(summary.find("exit_map: 2\n"), std::string::npos) << summary;  // nobody sent a map
   EXPECT_NE(summary.find("exit_sim: 0\n"), std::string::npos) << summary;  // stopped by SIGTERM
   EXPECT_NE(summary.find("clean_end: no\n"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("dds_domain: " + std::to_string(testDomain()) + "\n"), std::string::npos) << summary;
 
   for (const char* f : {"inputs/scenario-scenario.yaml", "inputs/plan-plan.yaml", "inputs/world-world.yaml", "telemetry.csv",
                         "events.csv", "logs/ground.log", "logs/flight.log", "sim", "flight"})
