@@ -89,11 +89,12 @@ void Simulation::checkContact() {
   const double d = world_->distanceToSurface(s.p_W, 2.0 * r + 1.0);
   bool contact = d < r || !world_->isFree(s.p_W);
   if (contact && world_->isFree(s.p_W)) {
-    // The nearest surface is the floor right below (take-off or landing at
-    // gentle speeds): the legs touch it by design.
+    // The nearest surface is the floor right below, and the vehicle climbs
+    // away from it or descends onto it gently (take-off, landing): the legs
+    // touch it by design.
     const auto floor = world_->floorHeightBelow(s.p_W);
     const bool floor_is_nearest = floor && (s.p_W.z() - *floor) <= d + 0.05;
-    const bool gentle = std::abs(s.v_W.z()) < config_.touchdown_max_vz_m_s &&
+    const bool gentle = s.v_W.z() > -config_.touchdown_max_vz_m_s &&
                         s.v_W.head<2>().norm() < config_.touchdown_max_vxy_m_s;
     if (floor_is_nearest && gentle && s.p_W.z() - *floor >= config_.landing_gear_height_m - 0.05)
       contact = false;

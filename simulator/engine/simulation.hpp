@@ -28,7 +28,7 @@ struct SimulationConfig {
   double collision_margin_m = 0.0; // added to the vehicle's bounding radius
   double landing_gear_height_m = 0.3;  // body origin above the floor when landed
   // Touching the floor right below at take-off/landing speeds is not a collision.
-  double touchdown_max_vz_m_s = 1.0;
+  double touchdown_max_vz_m_s = 1.0;   // descent speed onto the floor still counted as landing
   double touchdown_max_vxy_m_s = 0.5;
   dynamics::VehicleSimulator::Config vehicle;
   sensors::LidarConfig lidar;
