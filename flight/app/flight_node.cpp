@@ -142,7 +142,10 @@ struct FlightNode::Impl {
       event(d.accepted ? "plan_accepted" : "plan_rejected",
             "plan '" + plan.plan_id + "' v" + std::to_string(plan.version) + ": " + ack.reason(), !d.accepted);
     }
-    while (command_r.take(command_in)) {
+    // Commands wait for the first control step: they are decided on the
+    // vehicle's state (a start before it would be refused for no reason the
+    // operator can act on); the ground's timeout still bounds the wait.
+    while (answered_step != std::numeric_limits<std::uint64_t>::max() && command_r.take(command_in)) {
       msg::CommandAck ack;
       ack.stamp(stampOf(now_s()));
       ack.command_id(command_in.command_id());
