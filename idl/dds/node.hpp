@@ -54,6 +54,21 @@ class Writer {
     writer_->get_publication_matched_status(s);
     return s.current_count;
   }
+  // True if the reader this writer matched most recently belongs to the
+  // participant that wrote the sample described by `info` (e.g. a command):
+  // on a volatile topic a reply written before that match is lost for good,
+  // and discovery is not symmetric (the requester may see us long before we
+  // see its reader). Fast DDS 2.9 does not implement
+  // get_matched_subscriptions(), so only the last match can be checked:
+  // false negatives if another reader matched since (callers bound the wait).
+  bool lastMatchIsSenderOf(const fdds::SampleInfo& info) const {
+    fdds::PublicationMatchedStatus s;
+    writer_->get_publication_matched_status(s);
+    if (s.current_count <= 0) return false;
+    namespace rtps = eprosima::fastrtps::rtps;
+    return rtps::iHandle2GUID(s.last_subscription_handle).guidPrefix ==
+           rtps::iHandle2GUID(info.publication_handle).guidPrefix;
+  }
   fdds::DataWriter* raw() const { return writer_; }
 
  private:
