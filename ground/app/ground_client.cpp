@@ -158,7 +158,16 @@ MapResult GroundClient::fetchMap(double timeout_s) {
   MapAssembler assembler(req.request_id(), req.issuer());
   msg::MapChunk chunk;
   bool failed = false;
+  // Chunks are volatile: a flight that replies before it has matched our
+  // chunk reader loses them. Asking again (same request id) is idempotent:
+  // the assembler ignores chunks it already has.
+  constexpr auto kResendEvery = std::chrono::seconds(4);
+  auto next_resend = Clock::now() + kResendEvery;
   waitUntil(*node_, deadline, [&] {
+    if (Clock::now() >= next_resend && !assembler.complete()) {
+      writer.write(req);
+      next_resend = Clock::now() + kResendEvery;
+    }
     while (chunks.take(chunk)) {
       const auto st = assembler.add(viewOf(chunk));
       if (st == MapAssembler::Status::Error) failed = true;

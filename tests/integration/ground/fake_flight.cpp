@@ -52,10 +52,22 @@ FakeFlight::~FakeFlight() {
   thread_.join();
 }
 
+namespace {
+// Like the real flight should: reply only once the reply writer has matched
+// the requester's reader (bounded), else a volatile reply is lost.
+template <typename W>
+void awaitReader(const W& writer, const fdds::SampleInfo& info) {
+  const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+  while (!writer.lastMatchIsSenderOf(info) && std::chrono::steady_clock::now() < end)
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+}
+}  // namespace
+
 void FakeFlight::loop() {
   msg::MissionPlan plan;
   msg::MissionCommand cmd;
   msg::MapRequest req;
+  fdds::SampleInfo info;
   while (!stop_.load()) {
     impl_->node.wait(std::chrono::milliseconds(100));
     while (impl_->plans.take(plan)) {
@@ -77,7 +89,7 @@ void FakeFlight::loop() {
       std::lock_guard<std::mutex> lock(impl_->write_mutex);
       impl_->plan_acks.write(ack);
     }
-    while (impl_->commands.take(cmd)) {
+    while (impl_->commands.take(cmd, info)) {
       const auto kind = ground::app::fromMsg(cmd.kind());
       {
         std::lock_guard<std::mutex> lock(mutex_);
@@ -91,10 +103,12 @@ void FakeFlight::loop() {
       const auto r = config_.reject.find(kind);
       ack.accepted(r == config_.reject.end());
       ack.reason(r == config_.reject.end() ? "" : r->second);
+      awaitReader(impl_->command_acks, info);
       std::lock_guard<std::mutex> lock(impl_->write_mutex);
       impl_->command_acks.write(ack);
     }
-    while (impl_->map_requests.take(req)) {
+    while (impl_->map_requests.take(req, info)) {
+      awaitReader(impl_->chunks, info);
       {
         std::lock_guard<std::mutex> lock(mutex_);
         ++map_requests_;
