@@ -239,7 +239,16 @@ int runScenario(const ScenarioOptions& options, std::FILE* out, std::FILE* log,
   if (up_rc != 0) {
     outcome = up_rc == 1 ? "plan rejected" : "plan upload unanswered";
   } else {
-    const int st_rc = runToEnd(start, options.command_timeout_s + 10.0);
+    // The flight may still be coming up (e.g. no vehicle state yet while the
+    // simulator loads a large world) and say so by rejecting the start: ask
+    // again for a while. Only on a rejection (exit 1): after an unanswered
+    // start (exit 2) it may have been executed, so it is never repeated.
+    const auto start_t0 = std::chrono::steady_clock::now();
+    int st_rc = runToEnd(start, options.command_timeout_s + 10.0);
+    while (st_rc == 1 && secondsSince(start_t0) < options.start_retry_s && !stop.load()) {
+      std::this_thread::sleep_for(std::chrono::seconds(2));
+      st_rc = runToEnd(start, options.command_timeout_s + 10.0);
+    }
     sum.steps[kStart].exit_code = st_rc;
     if (st_rc != 0) outcome = st_rc == 1 ? "start rejected" : "start unanswered";
   }

@@ -37,6 +37,7 @@ struct ScenarioOptions {
   std::optional<int> domain;               // --domain (default: domainForPid)
   double upload_timeout_s = 60.0;          // the flight may take a while to come up
   double command_timeout_s = 15.0;
+  double start_retry_s = 60.0;             // a rejected start is asked again for this long
   double map_timeout_s = 60.0;
   double stop_grace_s = 10.0;
 };
