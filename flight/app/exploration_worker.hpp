@@ -40,6 +40,7 @@ class ExplorationWorker {
   void submit(autonomy::ExplorationInput&& in) {
     {
       std::lock_guard<std::mutex> lock(m_);
+      stamp_ = in.t_s;  // here, not when the thread picks it up: the due time must not race
       job_ = std::move(in);
     }
     cv_.notify_all();
@@ -85,7 +86,6 @@ class ExplorationWorker {
     while (true) {
       cv_.wait(lock, [this] { return quit_ || (job_.has_value() && !result_.has_value() && !running_); });
       if (quit_) return;
-      stamp_ = job_->t_s;
       running_ = true;
       autonomy::ExplorationInput in = std::move(*job_);
       lock.unlock();

@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <algorithm>
 #include <filesystem>
@@ -62,6 +63,7 @@ struct FlightNode::Impl {
   autonomy::VehicleEstimate est;
   std::uint64_t answered_step = std::numeric_limits<std::uint64_t>::max();
   std::uint32_t last_scan_seq = 0;
+  long long last_battery_ns = -1;
   msg::LidarScan scan_msg;
   bool scan_pending = false;
   bool sim_stopped = false;
@@ -70,6 +72,11 @@ struct FlightNode::Impl {
   std::uint32_t status_seq = 0, event_seq = 0;
   std::uint64_t late_results = 0;
   bool end_reported = false;
+  bool stack_stepped = false;
+  std::chrono::steady_clock::time_point last_state_wall{};
+  bool estimate_lost = false;   // the stack has seen a state (commands are decided from then on)
+  std::uint64_t held_step = std::numeric_limits<std::uint64_t>::max();
+  std::chrono::steady_clock::time_point last_held_status{};
 
   // Scratch samples.
   msg::SimClock clock_in;
@@ -145,7 +152,7 @@ struct FlightNode::Impl {
     // Commands wait for the first control step: they are decided on the
     // vehicle's state (a start before it would be refused for no reason the
     // operator can act on); the ground's timeout still bounds the wait.
-    while (answered_step != std::numeric_limits<std::uint64_t>::max() && command_r.take(command_in)) {
+    while (stack_stepped && command_r.take(command_in)) {
       msg::CommandAck ack;
       ack.stamp(stampOf(now_s()));
       ack.command_id(command_in.command_id());
@@ -199,6 +206,7 @@ struct FlightNode::Impl {
       autonomy::BatteryReading b;
       if (auto why = toBattery(battery_in, b)) rejectSample("battery", *why);
       else stack.onBattery(b);
+      last_battery_ns = std::max<long long>(last_battery_ns, battery_in.stamp().t_ns());
     }
     while (clock_r.take(clock_in)) {
       if (!lockstep_known) {
@@ -227,6 +235,11 @@ struct FlightNode::Impl {
         continue;
       }
       last_state_ns = state_in.stamp().t_ns();
+      last_state_wall = std::chrono::steady_clock::now();
+      if (estimate_lost) {
+        estimate_lost = false;
+        event("estimate_restored", "state estimate back: closed-loop control resumes");
+      }
       est = e;
       state_step = state_in.step();
       have_state = true;
@@ -254,7 +267,11 @@ struct FlightNode::Impl {
   bool readyToAnswer() const {
     if (!have_state || state_step == answered_step) return false;
     if (!lockstep) return true;
-    return have_clock && clock.step() == state_step && last_scan_seq >= clock.scan_seq();
+    // Lockstep: everything the simulator published for this step must be in
+    // (state, the announced scan and battery sample), or a run would depend
+    // on which topic's sample happened to arrive first.
+    return have_clock && clock.step() == state_step && last_scan_seq >= clock.scan_seq() &&
+           last_battery_ns >= clock.battery_t_ns();
   }
 
   void applyResult(const autonomy::ExplorationOutput& out) {
@@ -272,8 +289,24 @@ struct FlightNode::Impl {
     return buf;
   }
 
-  void controlStep() {
+  // Returns false when the step is held (not answered yet).
+  bool controlStep() {
     const double t = est.t_s;
+    // Lockstep: the simulation waits at its first step until the mission is
+    // started, so every run starts its mission at the same simulated instant
+    // and a seed gives the same run, whenever the operator's commands arrive.
+    if (lockstep && config.hold_until_start && stack.phase() == Phase::Idle) {
+      const auto now = std::chrono::steady_clock::now();
+      if (held_step != state_step || now - last_held_status > std::chrono::milliseconds(500)) {
+        stack.step(est);  // Idle: the supervisor sees the state, the rotors stay off
+        stack_stepped = true;
+        held_step = state_step;
+        last_held_status = now;
+        fillStatus(stack.status(), ++status_seq, status_out);
+        status_w.write(status_out);
+      }
+      return false;
+    }
     // Exploration results take effect at scan stamp + latency (simulated time).
     if (worker.busy()) {
       if (lockstep) {
@@ -297,6 +330,7 @@ struct FlightNode::Impl {
     }
 
     const auto omega = stack.step(est);
+    stack_stepped = true;
     command_out.step(state_step);
     command_out.stamp(stampOf(t));
     for (int i = 0; i < 8; ++i) command_out.omega_rad_s()[i] = omega[i];
@@ -329,6 +363,26 @@ struct FlightNode::Impl {
       fillStatus(stack.status(), ++status_seq, status_out);
       status_w.write(status_out);
     }
+    return true;
+  }
+
+  // Real time: without a state estimate the control loop cannot run. Never
+  // fly on old data: command a gentle open-loop descent (all rotors a little
+  // below hover, level) until the estimate returns.
+  void watchEstimate() {
+    if (lockstep || !have_state || !mission::isAirborne(stack.phase())) return;
+    const double since = std::chrono::duration<double>(std::chrono::steady_clock::now() - last_state_wall).count();
+    if (since < config.state_timeout_s) return;
+    if (!estimate_lost) {
+      estimate_lost = true;
+      event("estimate_lost", "no state estimate for " + std::to_string(since) + " s: open-loop descent", true);
+    }
+    const auto& v = stack.controller().config().vehicle;
+    const double hover = std::sqrt(v.mass_kg * v.gravity_m_s2 / (8.0 * v.thrust_coeff_N_s2));
+    command_out.step(0);
+    command_out.stamp(stampOf(est.t_s));
+    for (int i = 0; i < 8; ++i) command_out.omega_rad_s()[i] = config.failsafe_descent_frac * hover;
+    actuators_w.write(command_out);
   }
 
   void saveMap() {
@@ -364,13 +418,14 @@ struct FlightNode::Impl {
       handleGround();
       takeVehicleSamples();
       while (readyToAnswer()) {
-        controlStep();
+        if (!controlStep()) break;
         takeVehicleSamples();
       }
       if (sim_stopped) {
         spdlog::info("simulator stopped: flight stack ends");
         break;
       }
+      watchEstimate();
     }
     worker.wait();
     if (!end_reported) finish();

@@ -21,7 +21,13 @@ struct FlightNodeConfig {
   double status_period_s = 0.5;          // MissionStatus at 2 Hz
   double log_period_s = 0.1;             // flight_log.csv at 10 Hz
   double map_save_period_s = 60.0;       // map.bt refreshed every this much simulated time
-  double idle_timeout_s = 0.0;           // wall s without any clock before exiting, 0 = never
+  // Lockstep: do not answer the first step until the mission is started, so
+  // the mission begins at simulated t = 0 in every run (determinism).
+  bool hold_until_start = true;
+  // Real time: no state estimate this long (wall s) -> open-loop descent at
+  // this fraction of the hover rotor speed until it returns.
+  double state_timeout_s = 0.3;
+  double failsafe_descent_frac = 0.97;
 };
 
 class FlightNode {

@@ -36,6 +36,7 @@ struct SimNode::Impl {
   msg::BatteryState battery_msg;
   msg::ActuatorCommand command_msg;
   std::uint32_t event_seq = 0;
+  long long last_battery_ns = -1;
   std::uint64_t rejected_samples = 0;
   std::ofstream truth_csv;
 
@@ -77,6 +78,7 @@ struct SimNode::Impl {
     if (sim->batteryDue()) {
       fillBattery(*sim, battery_msg);
       battery_w.write(battery_msg);
+      last_battery_ns = sim->time_ns();
       recordTruth();
     }
     publishEvents();
@@ -89,6 +91,7 @@ struct SimNode::Impl {
     clock_msg.dt_ns(static_cast<long long>(std::llround(sim->config().dt_s * 1e9)));
     clock_msg.lockstep(config.lockstep);
     clock_msg.scan_seq(sim->scanSeq());
+    clock_msg.battery_t_ns(last_battery_ns);
     clock_msg.running(running);
     clock_w.write(clock_msg);
   }

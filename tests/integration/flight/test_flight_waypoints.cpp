@@ -4,6 +4,12 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <sstream>
+#include <string>
+#include <vector>
 
 #include "mission_harness.hpp"
 
@@ -36,6 +42,47 @@ TEST(FlightMission, ShortMissionTakesOffExploresReturnsAndLands) {
   for (const char* ph : {"takeoff", "explore", "homing", "landing", "landed"})
     EXPECT_NE(std::find(r.phases.begin(), r.phases.end(), ph), r.phases.end()) << ph;
   EXPECT_EQ(r.flight_exit, 0);
+}
+
+}  // namespace
+
+namespace {
+
+std::string readFile(const std::string& path) {
+  std::ifstream in(path);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+// Lockstep determinism of the whole system: the same seed gives the same
+// mission record, sample for sample, whatever the thread scheduling and
+// whenever the ground's plan and start arrive.
+TEST(FlightMission, SameSeedGivesTheSameMissionRecord) {
+  std::vector<std::string> logs;
+  for (int run = 0; run < 2; ++run) {
+    MissionRunOptions o;
+    o.world = std::string(MCQ_SOURCE_DIR) + "/simulator/worlds/straight.yaml";
+    o.plan.plan_id = "determinism";
+    o.plan.time_budget_s = 15.0;
+    o.sim_duration_s = 120.0;
+    o.seed = 5;
+    o.wall_limit = std::chrono::seconds(300);
+    o.run_dir = std::string(MCQ_BINARY_DIR) + "/test-runs/determinism-" + std::to_string(run);
+    std::filesystem::remove_all(o.run_dir);
+    const auto r = mcq::testing::runMission(o);
+    ASSERT_TRUE(r.landed) << ::testing::PrintToString(r.phases);
+    logs.push_back(readFile(o.run_dir + "/flight/flight_log.csv"));
+  }
+  ASSERT_GT(logs[0].size(), 1000u);
+  // Report the first differing line, not two whole logs.
+  std::istringstream a(logs[0]), b(logs[1]);
+  std::string la, lb;
+  int line = 0;
+  while (std::getline(a, la)) {
+    ++line;
+    ASSERT_TRUE(static_cast<bool>(std::getline(b, lb))) << "second log ends at line " << line;
+    ASSERT_EQ(la, lb) << "first difference at line " << line;
+  }
+  EXPECT_FALSE(static_cast<bool>(std::getline(b, lb))) << "second log is longer";
 }
 
 }  // namespace
