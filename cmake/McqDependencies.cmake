@@ -25,6 +25,13 @@ if(NOT TARGET mcq::octomap)
   target_include_directories(mcq::octomap INTERFACE ${OCTOMAP_INCLUDE_DIRS})
   target_link_libraries(mcq::octomap INTERFACE ${OCTOMAP_LIBRARIES})
 endif()
+# pcl_io drags in VTK, whose VTK::mpi names MPI::MPI_C; FindMPI cannot make
+# that target in a C++-only project, so generation would fail. The MPI
+# libraries reach the link through VTK's shared libraries, so an empty
+# placeholder is enough.
+if(NOT TARGET MPI::MPI_C)
+  add_library(MPI::MPI_C INTERFACE IMPORTED GLOBAL)
+endif()
 # PCL likewise: one interface target with what we use.
 if(NOT TARGET mcq::pcl)
   add_library(mcq::pcl INTERFACE IMPORTED)

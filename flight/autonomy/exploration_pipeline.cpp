@@ -82,8 +82,11 @@ bool ExplorationPipeline::clusterNear(const Eigen::Vector3d& p_W, double radius_
 
 bool ExplorationPipeline::planGoal(const Eigen::Vector3d& p_W, const Eigen::Vector3d& goal_W, bool same_goal,
                                    planner::Path& path) {
+  const auto capped = [this] { return goal_planner_->lastStats().result == planner::PlanResult::kExpansionCap; };
   if (same_goal && goal_planner_->replan(p_W, path)) return true;
+  if (same_goal && capped()) return false;  // the search goes on at the next scan
   if (goal_planner_->plan(mapper_->tree(), p_W, goal_W, path)) return true;
+  if (capped()) return false;
   if (goal_planner_->lastStats().result == planner::PlanResult::kGoalInvalid) {
     // The cost layer's search bound was set by the map of the first plan: a
     // goal in space mapped since then lies outside it. Rebuild once and retry.
@@ -140,6 +143,17 @@ void ExplorationPipeline::explore(const ExplorationInput& in, explorer::Explorat
       out.new_goal = !same_goal;
       if (!same_goal) goal_W_ = r.goal_W;
       has_goal_ = true;
+      return;
+    }
+    if (goal_planner_->lastStats().result == planner::PlanResult::kExpansionCap) {
+      // Not refused: the search hit its work bound and resumes on the next
+      // scan. Keep flying the current path meanwhile (no new path here).
+      out.kind = r.kind == explorer::GoalKind::Direct ? GoalKind::Direct : GoalKind::Reposition;
+      out.goal_W = r.goal_W;
+      out.new_goal = !same_goal;
+      goal_W_ = r.goal_W;
+      has_goal_ = true;
+      out.note = "planning to the frontier continues on the next scan";
       return;
     }
     out.note = std::string("frontier refused by the planner: ") + goal_planner_->lastStats().reason;

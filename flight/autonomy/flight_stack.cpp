@@ -91,8 +91,14 @@ void FlightStack::applyExploration(const ExplorationOutput& out) {
     holding_ = false;
     following_ = out.kind;
   }
-  // A re-position is an episode: counted when the vehicle switches to one.
-  if (out.kind == GoalKind::Reposition && !was_reposition) ++repositions_;
+  // A re-position is an episode: counted when the vehicle switches to one
+  // whose goal is not the one it was already re-positioning to.
+  if (out.kind == GoalKind::Reposition && !was_reposition &&
+      (!has_reposition_goal_ || (out.goal_W - last_reposition_goal_W_).norm() > config_.reposition_same_goal_m)) {
+    ++repositions_;
+    last_reposition_goal_W_ = out.goal_W;
+    has_reposition_goal_ = true;
+  }
 }
 
 bool FlightStack::detectLanded(const VehicleEstimate& est) {

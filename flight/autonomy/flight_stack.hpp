@@ -39,6 +39,7 @@ struct FlightStackConfig {
   double near_hover_speed_m_s = 0.15;  // "near hover" for the plan-while-flying statistic
   double apf_crop_m = 4.0;           // scan points kept for the APF (around the sensor)
   double explore_speed_floor_m_s = 0.2;  // direction of travel needs this much speed
+  double reposition_same_goal_m = 4.0;   // a re-position to within this of the last one is the same
 };
 
 struct VehicleEstimate {
@@ -149,6 +150,8 @@ class FlightStack {
   bool has_exploration_ = false;
   std::uint64_t repositions_ = 0;
   GoalKind following_ = GoalKind::None;
+  bool has_reposition_goal_ = false;
+  Eigen::Vector3d last_reposition_goal_W_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d p_prev_scan_W_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d v_fwd_W_ = Eigen::Vector3d::UnitX();
   double hover_power_W_ = 0.0;

@@ -22,14 +22,7 @@ mcq_library(mcq_ground_app_dds
     watcher.cpp
   PUBLIC_LIBS mcq_ground_app_core mcq_dds)
 
-# OctoMap + PCL in one translation unit. pcl_io drags in VTK, whose VTK::mpi
-# names MPI::MPI_C; FindMPI cannot make that target in a C++-only project, so
-# without it generation fails. The MPI libraries reach the link through the
-# VTK shared libraries' own dependencies, so an empty global placeholder is
-# enough (TODO lead: move this next to find_package(PCL) in McqDependencies).
-if(NOT TARGET MPI::MPI_C)
-  add_library(MPI::MPI_C INTERFACE IMPORTED GLOBAL)
-endif()
+# OctoMap + PCL in one translation unit (see McqDependencies for pcl_io).
 mcq_library(mcq_ground_map_export
   SOURCES map_export.cpp
   PRIVATE_LIBS mcq::octomap mcq::pcl_io)

@@ -24,11 +24,11 @@ inline constexpr TopicSpec kActuators{"mcq/actuators/command", "mcq.control"};  
 inline constexpr TopicSpec kPlan{"mcq/mission/plan", "mcq.latched"};                // MissionPlan
 inline constexpr TopicSpec kPlanAck{"mcq/mission/plan_ack", "mcq.latched"};         // PlanAck
 inline constexpr TopicSpec kCommand{"mcq/mission/command", "mcq.command"};          // MissionCommand
-inline constexpr TopicSpec kCommandAck{"mcq/mission/command_ack", "mcq.command"};   // CommandAck
+inline constexpr TopicSpec kCommandAck{"mcq/mission/command_ack", "mcq.reply"};   // CommandAck
 inline constexpr TopicSpec kStatus{"mcq/mission/status", "mcq.status"};             // MissionStatus
 inline constexpr TopicSpec kFlightEvent{"mcq/flight/event", "mcq.event"};           // Event
 inline constexpr TopicSpec kMapRequest{"mcq/map/request", "mcq.command"};           // MapRequest
-inline constexpr TopicSpec kMapChunk{"mcq/map/chunk", "mcq.command"};               // MapChunk
+inline constexpr TopicSpec kMapChunk{"mcq/map/chunk", "mcq.reply"};               // MapChunk
 }  // namespace topics
 
 }  // namespace mcq::dds

@@ -142,6 +142,24 @@
       <topic><historyQos><kind>KEEP_LAST</kind><depth>64</depth></historyQos></topic>
     </data_reader>
 
+    <!-- Replies (command acks, map chunks): reliable and transient-local on
+         both ends, so a reply written before discovery has matched the
+         asker's reader is still delivered (askers filter by id and issuer). -->
+    <data_writer profile_name="mcq.reply">
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
+      </qos>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>64</depth></historyQos></topic>
+    </data_writer>
+    <data_reader profile_name="mcq.reply">
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
+      </qos>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>64</depth></historyQos></topic>
+    </data_reader>
+
     <!-- Events: reliable and transient-local with a history, so a recorder
          that joins late still gets the recent ones. -->
     <data_writer profile_name="mcq.event">
