@@ -30,7 +30,10 @@ struct ExplorationPipelineConfig {
   mapping::MapperConfig mapper;
   explorer::ExplorerConfig explorer;
   planner::DStarPlus::Config planner;
-  double goal_change_m = 1.0;       // a goal closer than this to the current one is the same goal
+  // A goal closer than this to the current one is the same goal: D*+ repairs
+  // its search instead of starting a new one (the least-alpha goal drifts
+  // ahead a little with every scan).
+  double goal_change_m = 3.0;
   int home_path_every_scans = 10;   // re-price the way home every this many scans (1 s)
   double reposition_reached_m = 1.5;  // a re-position goal is kept until this close
   double geofence_margin_m = 1.0;     // goals stay this far inside the geofence

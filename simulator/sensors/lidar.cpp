@@ -1,6 +1,11 @@
 #include "sensors/lidar.hpp"
 
 #include <cmath>
+#include <condition_variable>
+#include <mutex>
+#include <thread>
+#include <utility>
+#include <vector>
 #include <random>
 #include <stdexcept>
 #include <string>
@@ -63,7 +68,31 @@ struct Lidar::Impl {
   std::vector<std::uint16_t> ring_of;
   std::vector<float> t_of;
   std::unique_ptr<world::EmbreeScene> scene;
-  Gaussian normal{1};
+  // The scan is cast in `threads` contiguous parts of cast_order, part k by
+  // worker k (part 0 by the caller), each with its own noise stream, so the
+  // result does not depend on thread scheduling.
+  std::vector<Gaussian> normals;
+  std::vector<std::pair<int, int>> parts;         // [begin, end) of cast_order
+  std::vector<std::vector<LidarPoint>> part_out;  // scratch per part (k >= 1)
+  std::vector<std::thread> workers;
+  std::mutex mu;
+  std::condition_variable cv;
+  std::uint64_t generation{0};
+  int pending{0};
+  bool quit{false};
+  Eigen::Matrix3f scan_R_WL{Eigen::Matrix3f::Identity()};  // pose of the scan being cast
+  Eigen::Vector3f scan_o_W{Eigen::Vector3f::Zero()};
+
+  void castPart(int part, std::vector<LidarPoint>& out);
+  void workerLoop(int part);
+  ~Impl() {
+    {
+      std::lock_guard<std::mutex> lock(mu);
+      quit = true;
+    }
+    cv.notify_all();
+    for (auto& t : workers) t.join();
+  }
 };
 
 Lidar::Lidar(const LidarConfig& c, const world::TriangleMesh& mesh) : impl_(std::make_unique<Impl>()) {
@@ -77,7 +106,7 @@ Lidar::Lidar(const LidarConfig& c, const world::TriangleMesh& mesh) : impl_(std:
   Impl& m = *impl_;
   m.config = c;
   m.n_az = static_cast<int>(std::lround(360.0 / c.az_step_deg));
-  m.normal = Gaussian(c.seed);
+  require(c.threads >= 1 && c.threads <= 16, "threads", "must be in 1..16");
   const std::size_t n = static_cast<std::size_t>(m.n_az) * static_cast<std::size_t>(c.rings);
   m.dir_L.reserve(n);
   for (int a = 0; a < m.n_az; ++a)
@@ -93,6 +122,28 @@ Lidar::Lidar(const LidarConfig& c, const world::TriangleMesh& mesh) : impl_(std:
     for (int r = 0; r < c.rings; ++r)
       for (int a = a0; a < std::min(a0 + kPacket, m.n_az); ++a) m.cast_order.push_back(a * c.rings + r);
   m.scene = std::make_unique<world::EmbreeScene>(mesh);  // Embree copies the mesh data
+  const int n_cast = static_cast<int>(m.cast_order.size());
+  for (int k = 0; k < c.threads; ++k) {
+    // Part 0 keeps the seed itself (one thread = the single-stream scan).
+    m.normals.emplace_back(c.seed + 0x9E3779B97F4A7C15ull * static_cast<std::uint64_t>(k));
+    m.parts.emplace_back(n_cast * k / c.threads, n_cast * (k + 1) / c.threads);
+  }
+  m.part_out.resize(static_cast<std::size_t>(c.threads));
+  for (int k = 1; k < c.threads; ++k) m.workers.emplace_back([&m, k] { m.workerLoop(k); });
+}
+
+void Lidar::Impl::workerLoop(int part) {
+  std::uint64_t seen = 0;
+  std::unique_lock<std::mutex> lock(mu);
+  while (true) {
+    cv.wait(lock, [&] { return quit || generation != seen; });
+    if (quit) return;
+    seen = generation;
+    lock.unlock();
+    castPart(part, part_out[static_cast<std::size_t>(part)]);
+    lock.lock();
+    if (--pending == 0) cv.notify_all();
+  }
 }
 
 Lidar::~Lidar() = default;
@@ -111,31 +162,52 @@ void Lidar::scan(const Eigen::Isometry3d& T_W_L, std::vector<LidarPoint>& out) {
   Impl& m = *impl_;
   out.clear();
   out.reserve(m.dir_L.size());
-  const Eigen::Matrix3f R_WL = T_W_L.rotation().cast<float>();
-  const Eigen::Vector3f o_W = T_W_L.translation().cast<float>();
-  const float t_near = static_cast<float>(m.config.min_range_m);
-  const float t_far = static_cast<float>(m.config.max_range_m);
-  const float noise_std = static_cast<float>(m.config.range_noise_std_m);
+  m.scan_R_WL = T_W_L.rotation().cast<float>();
+  m.scan_o_W = T_W_L.translation().cast<float>();
+  if (!m.workers.empty()) {
+    std::lock_guard<std::mutex> lock(m.mu);
+    m.pending = static_cast<int>(m.workers.size());
+    ++m.generation;
+  }
+  m.cv.notify_all();
+  m.castPart(0, out);
+  if (!m.workers.empty()) {
+    std::unique_lock<std::mutex> lock(m.mu);
+    m.cv.wait(lock, [&] { return m.pending == 0; });
+    for (std::size_t k = 1; k < m.part_out.size(); ++k)
+      out.insert(out.end(), m.part_out[k].begin(), m.part_out[k].end());
+  }
+}
+
+void Lidar::Impl::castPart(int part, std::vector<LidarPoint>& out) {
+  Impl& self = *this;  // (the caller's Impl in scan())
+  if (part != 0) out.clear();
+  Gaussian& normal = self.normals[static_cast<std::size_t>(part)];
+  const Eigen::Matrix3f R_WL = self.scan_R_WL;
+  const Eigen::Vector3f o_W = self.scan_o_W;
+  const float t_near = static_cast<float>(self.config.min_range_m);
+  const float t_far = static_cast<float>(self.config.max_range_m);
+  const float noise_std = static_cast<float>(self.config.range_noise_std_m);
   RTCIntersectContext ctx;
   rtcInitIntersectContext(&ctx);
   ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
   RTCRayHit16 rh;
   int valid[kPacket];
-  const int n = static_cast<int>(m.cast_order.size());
+  const int n = self.parts[static_cast<std::size_t>(part)].second;
   int packet_ray[kPacket];
   int count = 0;
-  for (int base = 0; base < n; base += count) {
-    // A packet never spans two rings: it ends where the azimuth block does.
+  for (int base = self.parts[static_cast<std::size_t>(part)].first; base < n; base += count) {
+    // A packet never spans two rings (nor two parts): it ends where the azimuth block does.
     count = 0;
-    const int ring = m.ring_of[static_cast<std::size_t>(m.cast_order[static_cast<std::size_t>(base)])];
+    const int ring = self.ring_of[static_cast<std::size_t>(self.cast_order[static_cast<std::size_t>(base)])];
     while (count < kPacket && base + count < n &&
-           m.ring_of[static_cast<std::size_t>(m.cast_order[static_cast<std::size_t>(base + count)])] == ring) {
-      packet_ray[count] = m.cast_order[static_cast<std::size_t>(base + count)];
+           self.ring_of[static_cast<std::size_t>(self.cast_order[static_cast<std::size_t>(base + count)])] == ring) {
+      packet_ray[count] = self.cast_order[static_cast<std::size_t>(base + count)];
       ++count;
     }
     for (int k = 0; k < kPacket; ++k) {
       valid[k] = k < count ? -1 : 0;
-      const Eigen::Vector3f d = k < count ? (R_WL * m.dir_L[static_cast<std::size_t>(packet_ray[k])]).eval()
+      const Eigen::Vector3f d = k < count ? (R_WL * self.dir_L[static_cast<std::size_t>(packet_ray[k])]).eval()
                                           : Eigen::Vector3f::UnitX();
       rh.ray.org_x[k] = o_W.x();
       rh.ray.org_y[k] = o_W.y();
@@ -152,13 +224,13 @@ void Lidar::scan(const Eigen::Isometry3d& T_W_L, std::vector<LidarPoint>& out) {
       rh.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
       rh.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
     }
-    rtcIntersect16(valid, m.scene->handle(), &ctx, &rh);
+    rtcIntersect16(valid, self.scene->handle(), &ctx, &rh);
     for (int k = 0; k < count; ++k) {
       if (rh.hit.geomID[k] == RTC_INVALID_GEOMETRY_ID) continue;
       const std::size_t i = static_cast<std::size_t>(packet_ray[k]);
-      const float range = rh.ray.tfar[k] + (noise_std > 0.0f ? noise_std * m.normal() : 0.0f);
-      const Eigen::Vector3f p = range * m.dir_L[i];
-      out.push_back(LidarPoint{p.x(), p.y(), p.z(), m.ring_of[i], m.t_of[i]});
+      const float range = rh.ray.tfar[k] + (noise_std > 0.0f ? noise_std * normal() : 0.0f);
+      const Eigen::Vector3f p = range * self.dir_L[i];
+      out.push_back(LidarPoint{p.x(), p.y(), p.z(), self.ring_of[i], self.t_of[i]});
     }
   }
 }

@@ -21,6 +21,10 @@ struct LidarConfig {
   double min_range_m{0.5};
   double range_noise_std_m{0.02};  // Gaussian, along the ray
   std::uint64_t seed{1};
+  // Threads casting one scan (the caller's plus threads-1 persistent
+  // workers); each part of the scan has its own noise stream, so a scan is
+  // the same for a seed whatever the scheduling.
+  int threads{2};
 };
 
 struct LidarPoint {
