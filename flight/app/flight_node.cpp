@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <algorithm>
+#include <atomic>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -28,6 +29,11 @@ namespace mcq::flight {
 
 namespace topics = dds::topics;
 using mission::Phase;
+
+namespace {
+std::atomic<bool> g_real_time{false};
+}
+bool realTimeClockEnabled() { return g_real_time.load(std::memory_order_relaxed); }
 
 struct FlightNode::Impl {
   FlightNodeConfig config;
@@ -212,6 +218,7 @@ struct FlightNode::Impl {
       if (!lockstep_known) {
         lockstep = clock_in.lockstep();
         lockstep_known = true;
+        g_real_time.store(!lockstep);
         // Scans are reliable in lockstep (the clock announces them and we
         // wait for them), best effort in real time; the reader follows.
         scan_r.emplace(node.reader<msg::LidarScanPubSubType>(

@@ -30,6 +30,10 @@ struct FlightNodeConfig {
   double failsafe_descent_frac = 0.97;
 };
 
+// True once the node knows it flies in real time (not lockstep): the process
+// clock may then bound computations (the NMPC time cap).
+bool realTimeClockEnabled();
+
 class FlightNode {
  public:
   FlightNode(const FlightNodeConfig& config, const autonomy::FlightStackConfig& stack,

@@ -1,5 +1,6 @@
 // mcq_flight: the onboard flight stack process.
 //   mcq_flight [--log-dir DIR] [--domain N] [--map-resolution M] [--max-range M]
+#include <chrono>
 #include <csignal>
 #include <cstdio>
 
@@ -20,13 +21,15 @@ int main(int argc, char** argv) {
   CLI::App app{"mcq_flight: MCQ onboard flight stack (mapping, frontiers, D*+, APF, NMPC) over Fast DDS"};
   std::string log_dir, log_file;
   int domain = -1;
-  double resolution = 0.2, max_range = 30.0, latency = 0.1;
+  double resolution = 0.2, max_range = 30.0, latency = 0.1, nmpc_cap_s = 0.02;
   app.add_option("--log-dir", log_dir, "mission log folder (flight_log.csv, events.csv, map.bt, summary.txt)");
   app.add_option("--log-file", log_file, "also write the process log to this file");
   app.add_option("--domain", domain, "DDS domain id (default $MCQ_DOMAIN or 0)")->check(CLI::Range(0, 232));
   app.add_option("--map-resolution", resolution, "OctoMap resolution, m")->check(CLI::Range(0.05, 2.0));
   app.add_option("--max-range", max_range, "sensor range R used for mapping, m")->check(CLI::Range(1.0, 200.0));
   app.add_option("--latency", latency, "exploration result latency after a scan, s")->check(CLI::Range(0.01, 2.0));
+  app.add_option("--nmpc-time-cap", nmpc_cap_s, "real time: cap on one NMPC solve, s (0 = none)")
+      ->check(CLI::Range(0.0, 0.05));
   CLI11_PARSE(app, argc, argv);
 
   try {
@@ -42,6 +45,14 @@ int main(int argc, char** argv) {
     cfg.exploration_latency_s = latency;
 
     mcq::autonomy::FlightStackConfig stack;
+    // The NMPC's time cap (best iterate returned, event counted) uses the
+    // process's clock, in real time only: in lockstep a wall-clock cap would
+    // make the run depend on the machine's load, so the clock reads 0 there.
+    stack.controller.nmpc.max_solve_time_s = nmpc_cap_s;
+    stack.controller.nmpc.now_s = [] {
+      if (!mcq::flight::realTimeClockEnabled()) return 0.0;
+      return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+    };
     mcq::autonomy::ExplorationPipelineConfig pipeline;
     pipeline.mapper.resolution_m = resolution;
     pipeline.mapper.max_range_m = max_range;

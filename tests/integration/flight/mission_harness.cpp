@@ -77,6 +77,7 @@ MissionRunResult runMission(const MissionRunOptions& o) {
   std::vector<std::string> sim_args = {MCQ_SIM_BIN, "--world", o.world, "--seed", std::to_string(o.seed),
                                        "--duration", std::to_string(o.sim_duration_s), "--record",
                                        o.run_dir + "/sim", "--peer-timeout", "120"};
+  if (o.realtime) sim_args.push_back("--realtime");
   std::vector<std::string> flight_args = {MCQ_FLIGHT_BIN, "--log-dir", o.run_dir + "/flight"};
   flight_args.insert(flight_args.end(), o.flight_args.begin(), o.flight_args.end());
   ChildProcess flight(flight_args, o.run_dir + "/flight.log");

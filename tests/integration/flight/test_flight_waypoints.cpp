@@ -86,3 +86,30 @@ TEST(FlightMission, SameSeedGivesTheSameMissionRecord) {
 }
 
 }  // namespace
+
+namespace {
+
+// The same chain paced to the wall clock: best-effort scans, no lockstep
+// hold, the NMPC time cap active. Take-off, flight along the tube, homing,
+// landing, no collision.
+TEST(FlightMission, RealTimeMissionTakesOffAndLands) {
+  MissionRunOptions o;
+  o.world = std::string(MCQ_SOURCE_DIR) + "/simulator/worlds/straight.yaml";
+  o.plan.plan_id = "realtime";
+  o.plan.time_budget_s = 20.0;
+  o.sim_duration_s = 90.0;
+  o.realtime = true;
+  o.wall_limit = std::chrono::seconds(150);
+  o.run_dir = std::string(MCQ_BINARY_DIR) + "/test-runs/realtime";
+  std::filesystem::remove_all(o.run_dir);
+  const auto r = mcq::testing::runMission(o);
+  ASSERT_TRUE(r.plan_accepted) << r.plan_reason;
+  ASSERT_TRUE(r.start_accepted) << r.start_reason;
+  EXPECT_TRUE(r.landed) << ::testing::PrintToString(r.phases);
+  EXPECT_EQ(r.collisions(), 0u);
+  double max_dist = 0.0;
+  for (const auto& s : r.status) max_dist = std::max(max_dist, s.distance_from_base_m);
+  EXPECT_GT(max_dist, 3.0);
+}
+
+}  // namespace
