@@ -14,6 +14,7 @@
 #include "mcq_vehicle.h"
 
 #include "autonomy/flight_stack.hpp"
+#include "dds/plan_convert.hpp"
 #include "mission/command.hpp"
 #include "mission/plan.hpp"
 
@@ -92,30 +93,7 @@ inline std::optional<std::string> toBattery(const msg::BatteryState& m, autonomy
   return std::nullopt;
 }
 
-inline mission::MissionPlan toPlan(const msg::MissionPlan& m) {
-  mission::MissionPlan p;
-  p.plan_id = m.plan_id();
-  p.version = m.version();
-  p.time_budget_s = m.time_budget_s();
-  p.max_speed_m_s = m.max_speed_m_s();
-  p.takeoff_height_m = m.takeoff_height_m();
-  p.exploration.n_neighbours = m.exploration().n_neighbours();
-  p.exploration.known_radius_m = m.exploration().known_radius_m();
-  p.exploration.fov_h_rad = m.exploration().fov_h_rad();
-  p.exploration.height_band_m = m.exploration().height_band_m();
-  p.exploration.w_angle = m.exploration().w_angle();
-  p.exploration.w_height = m.exploration().w_height();
-  p.exploration.w_distance = m.exploration().w_distance();
-  p.battery_reserve_frac = m.battery_reserve_frac();
-  p.home_at_start = m.home_at_start();
-  p.home_W = toEigen(m.home_W());
-  p.geofence.enabled = m.geofence().enabled();
-  p.geofence.min_W = toEigen(m.geofence().min_W());
-  p.geofence.max_W = toEigen(m.geofence().max_W());
-  p.world = m.world();
-  p.vehicle = m.vehicle();
-  return p;
-}
+inline mission::MissionPlan toPlan(const msg::MissionPlan& m) { return dds::planFromMsg(m); }
 
 inline msg::Phase toMsg(mission::Phase p) { return static_cast<msg::Phase>(static_cast<int>(p)); }
 inline std::optional<mission::CommandKind> toCommand(msg::CommandKind k) {

@@ -8,6 +8,7 @@
 #include "mcq_mission.h"
 #include "mcq_sim.h"
 
+#include "dds/plan_convert.hpp"
 #include "app/map_assembler.hpp"
 #include "app/telemetry.hpp"
 #include "mission/command.hpp"
@@ -56,59 +57,10 @@ inline const char* severityName(msg::Severity s) {
 }
 
 inline msg::MissionPlan toMsg(const mission::MissionPlan& p, std::int64_t stamp_ns) {
-  msg::MissionPlan m;
-  m.plan_id(p.plan_id);
-  m.version(p.version);
-  m.stamp(stampNs(stamp_ns));
-  m.time_budget_s(p.time_budget_s);
-  m.max_speed_m_s(p.max_speed_m_s);
-  m.takeoff_height_m(p.takeoff_height_m);
-  msg::ExplorationParams e;
-  e.n_neighbours(p.exploration.n_neighbours);
-  e.known_radius_m(p.exploration.known_radius_m);
-  e.fov_h_rad(p.exploration.fov_h_rad);
-  e.height_band_m(p.exploration.height_band_m);
-  e.w_angle(p.exploration.w_angle);
-  e.w_height(p.exploration.w_height);
-  e.w_distance(p.exploration.w_distance);
-  m.exploration(e);
-  m.battery_reserve_frac(p.battery_reserve_frac);
-  m.home_at_start(p.home_at_start);
-  m.home_W(toMsg(p.home_W));
-  msg::Geofence g;
-  g.enabled(p.geofence.enabled);
-  g.min_W(toMsg(p.geofence.min_W));
-  g.max_W(toMsg(p.geofence.max_W));
-  m.geofence(g);
-  m.world(p.world);
-  m.vehicle(p.vehicle);
-  return m;
+  return dds::planToMsg(p, stamp_ns);
 }
 
-inline mission::MissionPlan fromMsg(const msg::MissionPlan& m) {
-  mission::MissionPlan p;
-  p.plan_id = m.plan_id();
-  p.version = m.version();
-  p.time_budget_s = m.time_budget_s();
-  p.max_speed_m_s = m.max_speed_m_s();
-  p.takeoff_height_m = m.takeoff_height_m();
-  p.exploration.n_neighbours = m.exploration().n_neighbours();
-  p.exploration.known_radius_m = m.exploration().known_radius_m();
-  p.exploration.fov_h_rad = m.exploration().fov_h_rad();
-  p.exploration.height_band_m = m.exploration().height_band_m();
-  p.exploration.w_angle = m.exploration().w_angle();
-  p.exploration.w_height = m.exploration().w_height();
-  p.exploration.w_distance = m.exploration().w_distance();
-  p.battery_reserve_frac = m.battery_reserve_frac();
-  p.home_at_start = m.home_at_start();
-  p.home_W = fromMsg(m.home_W());
-  p.geofence.enabled = m.geofence().enabled();
-  p.geofence.min_W = fromMsg(m.geofence().min_W());
-  p.geofence.max_W = fromMsg(m.geofence().max_W());
-  p.world = m.world();
-  p.vehicle = m.vehicle();
-  return p;
-}
+inline mission::MissionPlan fromMsg(const msg::MissionPlan& m) { return dds::planFromMsg(m); }
 
 inline StatusSample fromMsg(const msg::MissionStatus& m) {
   StatusSample s;

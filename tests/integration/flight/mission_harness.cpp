@@ -6,7 +6,9 @@
 #include <cmath>
 
 #include "../child_process.hpp"
+#include "../test_domain.hpp"
 #include "dds/node.hpp"
+#include "dds/plan_convert.hpp"
 #include "mcq_commonPubSubTypes.h"
 #include "mcq_missionPubSubTypes.h"
 #include "mission/command.hpp"
@@ -17,52 +19,17 @@ namespace dds = mcq::dds;
 namespace msg = mcq::msg;
 namespace topics = dds::topics;
 
-int testDomain(int offset) { return 1 + static_cast<int>((::getpid() * 13 + offset) % 99); }
+int testDomain(int) { return reserveTestDomain(1, 99); }
 
 std::size_t MissionRunResult::collisions() const {
   return static_cast<std::size_t>(std::count(sim_event_codes.begin(), sim_event_codes.end(), "collision"));
 }
 
-namespace {
-msg::Vec3 v3(const Eigen::Vector3d& v) {
-  msg::Vec3 m;
-  m.x(v.x());
-  m.y(v.y());
-  m.z(v.z());
-  return m;
-}
-
-msg::MissionPlan toMsg(const mission::MissionPlan& p) {
-  msg::MissionPlan m;
-  m.plan_id(p.plan_id);
-  m.version(p.version);
-  m.time_budget_s(p.time_budget_s);
-  m.max_speed_m_s(p.max_speed_m_s);
-  m.takeoff_height_m(p.takeoff_height_m);
-  m.exploration().n_neighbours(p.exploration.n_neighbours);
-  m.exploration().known_radius_m(p.exploration.known_radius_m);
-  m.exploration().fov_h_rad(p.exploration.fov_h_rad);
-  m.exploration().height_band_m(p.exploration.height_band_m);
-  m.exploration().w_angle(p.exploration.w_angle);
-  m.exploration().w_height(p.exploration.w_height);
-  m.exploration().w_distance(p.exploration.w_distance);
-  m.battery_reserve_frac(p.battery_reserve_frac);
-  m.home_at_start(p.home_at_start);
-  m.home_W(v3(p.home_W));
-  m.geofence().enabled(p.geofence.enabled);
-  m.geofence().min_W(v3(p.geofence.min_W));
-  m.geofence().max_W(v3(p.geofence.max_W));
-  m.world(p.world);
-  m.vehicle(p.vehicle);
-  return m;
-}
-}  // namespace
-
 MissionRunResult runMission(const MissionRunOptions& o) {
   MissionRunResult res;
   const auto wall0 = std::chrono::steady_clock::now();
   std::filesystem::create_directories(o.run_dir);
-  const int domain = testDomain(static_cast<int>(std::hash<std::string>{}(o.run_dir) % 50));
+  const int domain = testDomain(0);
   ::setenv("MCQ_DOMAIN", std::to_string(domain).c_str(), 1);
 
   dds::Node node("test_ground", domain);
@@ -83,7 +50,7 @@ MissionRunResult runMission(const MissionRunOptions& o) {
   ChildProcess flight(flight_args, o.run_dir + "/flight.log");
   ChildProcess sim(sim_args, o.run_dir + "/sim.log");
 
-  auto plan = toMsg(o.plan);
+  auto plan = dds::planToMsg(o.plan, 0);
   plan_w.write(plan);
   bool sent_start = false, have_plan_ack = false, airborne = false;
   int last_phase = -1;

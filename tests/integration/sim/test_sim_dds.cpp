@@ -12,6 +12,7 @@
 #include <Eigen/Core>
 
 #include "../child_process.hpp"
+#include "../test_domain.hpp"
 #include "dds/node.hpp"
 #include "mcq_commonPubSubTypes.h"
 #include "mcq_lidarPubSubTypes.h"
@@ -25,7 +26,7 @@ namespace msg = mcq::msg;
 namespace testing = mcq::testing;
 namespace topics = dds::topics;
 
-int testDomain(int offset) { return 100 + static_cast<int>((::getpid() * 7 + offset) % 100); }
+int testDomain(int) { return testing::reserveTestDomain(100, 199); }
 
 struct FlightRecord {
   std::vector<std::uint64_t> steps;

@@ -1,0 +1,80 @@
+#pragma once
+// The mission plan between its plain model (flight/mission, shared by the
+// flight stack and the ground station) and its DDS message, in one place for
+// both ends.
+
+#include <cstdint>
+
+#include "mcq_mission.h"
+#include "mission/plan.hpp"
+
+namespace mcq::dds {
+
+inline msg::Vec3 vec3ToMsg(const Eigen::Vector3d& v) {
+  msg::Vec3 m;
+  m.x(v.x());
+  m.y(v.y());
+  m.z(v.z());
+  return m;
+}
+inline Eigen::Vector3d vec3FromMsg(const msg::Vec3& m) { return {m.x(), m.y(), m.z()}; }
+
+inline msg::MissionPlan planToMsg(const mission::MissionPlan& p, std::int64_t stamp_ns) {
+  msg::MissionPlan m;
+  m.plan_id(p.plan_id);
+  m.version(p.version);
+  msg::Stamp stamp;
+  stamp.t_ns(stamp_ns);
+  m.stamp(stamp);
+  m.time_budget_s(p.time_budget_s);
+  m.max_speed_m_s(p.max_speed_m_s);
+  m.takeoff_height_m(p.takeoff_height_m);
+  msg::ExplorationParams e;
+  e.n_neighbours(p.exploration.n_neighbours);
+  e.known_radius_m(p.exploration.known_radius_m);
+  e.fov_h_rad(p.exploration.fov_h_rad);
+  e.height_band_m(p.exploration.height_band_m);
+  e.w_angle(p.exploration.w_angle);
+  e.w_height(p.exploration.w_height);
+  e.w_distance(p.exploration.w_distance);
+  m.exploration(e);
+  m.battery_reserve_frac(p.battery_reserve_frac);
+  m.home_at_start(p.home_at_start);
+  m.home_W(vec3ToMsg(p.home_W));
+  msg::Geofence g;
+  g.enabled(p.geofence.enabled);
+  g.min_W(vec3ToMsg(p.geofence.min_W));
+  g.max_W(vec3ToMsg(p.geofence.max_W));
+  m.geofence(g);
+  m.world(p.world);
+  m.vehicle(p.vehicle);
+  return m;
+}
+
+// No validation here: the receiver runs mission::validatePlan on the result.
+inline mission::MissionPlan planFromMsg(const msg::MissionPlan& m) {
+  mission::MissionPlan p;
+  p.plan_id = m.plan_id();
+  p.version = m.version();
+  p.time_budget_s = m.time_budget_s();
+  p.max_speed_m_s = m.max_speed_m_s();
+  p.takeoff_height_m = m.takeoff_height_m();
+  p.exploration.n_neighbours = m.exploration().n_neighbours();
+  p.exploration.known_radius_m = m.exploration().known_radius_m();
+  p.exploration.fov_h_rad = m.exploration().fov_h_rad();
+  p.exploration.height_band_m = m.exploration().height_band_m();
+  p.exploration.w_angle = m.exploration().w_angle();
+  p.exploration.w_height = m.exploration().w_height();
+  p.exploration.w_distance = m.exploration().w_distance();
+  p.battery_reserve_frac = m.battery_reserve_frac();
+  p.home_at_start = m.home_at_start();
+  p.home_W = vec3FromMsg(m.home_W());
+  p.geofence.enabled = m.geofence().enabled();
+  p.geofence.min_W = vec3FromMsg(m.geofence().min_W());
+  p.geofence.max_W = vec3FromMsg(m.geofence().max_W());
+  p.world = m.world();
+  p.vehicle = m.vehicle();
+  return p;
+}
+
+}  // namespace mcq::dds
