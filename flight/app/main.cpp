@@ -59,9 +59,10 @@ int main(int argc, char** argv) {
     // View points sit at the edge of the known space, often within a vehicle
     // radius of a wall: look for a traversable cell a little farther.
     pipeline.planner.snap_radius_m = 2.0;
-    // Bounded work per scan: a search that needs more continues on the next
-    // scan's replan (D*+ keeps its state) instead of stalling the pipeline.
-    pipeline.planner.max_expansions = 300000;
+    // Bounded work per scan: a frontier whose search needs more is set aside
+    // (inaccessible until the map around it changes) instead of stalling the
+    // pipeline.
+    pipeline.planner.max_expansions = 150000;
 
     std::signal(SIGINT, onSignal);
     std::signal(SIGTERM, onSignal);

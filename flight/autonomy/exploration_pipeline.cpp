@@ -61,6 +61,7 @@ void ExplorationPipeline::updateHomePath(const ExplorationInput& in, bool force)
     home_W_ = in.home_W;
   } else {
     ok = home_planner_->replan(in.p_W, path);
+    home_planned_ = ok;  // a failed or capped repair: a fresh search next time
   }
   if (ok) {
     home_path_W_ = path.waypoints_W;
@@ -82,16 +83,20 @@ bool ExplorationPipeline::clusterNear(const Eigen::Vector3d& p_W, double radius_
 
 bool ExplorationPipeline::planGoal(const Eigen::Vector3d& p_W, const Eigen::Vector3d& goal_W, bool same_goal,
                                    planner::Path& path) {
-  const auto capped = [this] { return goal_planner_->lastStats().result == planner::PlanResult::kExpansionCap; };
+  const auto result = [this] { return goal_planner_->lastStats().result; };
   if (same_goal && goal_planner_->replan(p_W, path)) return true;
-  if (same_goal && capped()) return false;  // the search goes on at the next scan
   if (goal_planner_->plan(mapper_->tree(), p_W, goal_W, path)) return true;
-  if (capped()) return false;
-  if (goal_planner_->lastStats().result == planner::PlanResult::kGoalInvalid) {
+  // A search that hit its work bound is given up for this frontier (the
+  // caller marks it inaccessible until the map around it changes): carrying
+  // it on scan after scan lets the search and its cost cache grow without
+  // bound in a large map.
+  if (result() == planner::PlanResult::kExpansionCap) return false;
+  if (result() == planner::PlanResult::kGoalInvalid) {
     // The cost layer's search bound was set by the map of the first plan: a
     // goal in space mapped since then lies outside it. Rebuild once and retry.
     goal_planner_->resetMap();
     if (goal_planner_->plan(mapper_->tree(), p_W, goal_W, path)) return true;
+    if (result() == planner::PlanResult::kExpansionCap) return false;
   }
   // A view point right at the edge of the known space (or close to a wall)
   // may have no traversable cell within the snap radius: aim at the points
@@ -101,6 +106,7 @@ bool ExplorationPipeline::planGoal(const Eigen::Vector3d& p_W, const Eigen::Vect
   for (double d : {1.5, 3.0}) {
     if (len <= d + 1.0) break;
     if (goal_planner_->plan(mapper_->tree(), p_W, goal_W + back / len * d, path)) return true;
+    if (result() == planner::PlanResult::kExpansionCap) return false;
   }
   return false;
 }
@@ -119,7 +125,7 @@ void ExplorationPipeline::explore(const ExplorationInput& in, explorer::Explorat
   // A goal the planner cannot reach, or outside the plan's geofence, is
   // marked inaccessible and the next best one is tried, a few times per scan
   // at most (bounded work).
-  for (int attempt = 0; attempt < 6; ++attempt) {
+  for (int attempt = 0; attempt < 4; ++attempt) {
     if (r.kind == explorer::GoalKind::None) {
       out.kind = GoalKind::None;
       out.no_reachable_frontier = true;
@@ -143,17 +149,6 @@ void ExplorationPipeline::explore(const ExplorationInput& in, explorer::Explorat
       out.new_goal = !same_goal;
       if (!same_goal) goal_W_ = r.goal_W;
       has_goal_ = true;
-      return;
-    }
-    if (goal_planner_->lastStats().result == planner::PlanResult::kExpansionCap) {
-      // Not refused: the search hit its work bound and resumes on the next
-      // scan. Keep flying the current path meanwhile (no new path here).
-      out.kind = r.kind == explorer::GoalKind::Direct ? GoalKind::Direct : GoalKind::Reposition;
-      out.goal_W = r.goal_W;
-      out.new_goal = !same_goal;
-      goal_W_ = r.goal_W;
-      has_goal_ = true;
-      out.note = "planning to the frontier continues on the next scan";
       return;
     }
     out.note = std::string("frontier refused by the planner: ") + goal_planner_->lastStats().reason;
