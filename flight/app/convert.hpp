@@ -29,14 +29,8 @@ inline msg::Stamp stampOf(double t_s) {
 inline bool finite(const msg::Vec3& v) {
   return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z());
 }
-inline Eigen::Vector3d toEigen(const msg::Vec3& v) { return {v.x(), v.y(), v.z()}; }
-inline msg::Vec3 toMsg(const Eigen::Vector3d& v) {
-  msg::Vec3 m;
-  m.x(v.x());
-  m.y(v.y());
-  m.z(v.z());
-  return m;
-}
+inline Eigen::Vector3d toEigen(const msg::Vec3& v) { return dds::vec3FromMsg(v); }
+inline msg::Vec3 toMsg(const Eigen::Vector3d& v) { return dds::vec3ToMsg(v); }
 
 // State estimate: finite, unit quaternion, plausible magnitudes.
 inline std::optional<std::string> toEstimate(const msg::VehicleState& m, autonomy::VehicleEstimate& out) {

@@ -96,7 +96,6 @@ class ExplorationWorker {
       durations_ms_.push_back(ms);
       running_ = false;
       result_ = std::move(out);
-      if (!job_) job_.emplace();  // keep "busy" until the result is taken
       cv_.notify_all();
     }
   }

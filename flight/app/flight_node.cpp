@@ -134,7 +134,7 @@ struct FlightNode::Impl {
 
   void rejectSample(const std::string& topic, const std::string& why) {
     stack.countRejectedSample();
-    const auto n = stack.status().rejected_samples;
+    const auto n = stack.rejectedSamples();
     // Report the first ones and then every 100th: a flood must not flood the log.
     if (n <= 10 || n % 100 == 0)
       event("sample_rejected", topic + ": " + why + " (" + std::to_string(n) + " rejected so far)", true);

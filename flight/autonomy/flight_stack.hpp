@@ -100,6 +100,7 @@ class FlightStack {
   void onScan(double t_s, const std::vector<Eigen::Vector3f>& points_W, const Eigen::Vector3d& origin_W);
   // The process layer counts samples it refused.
   void countRejectedSample() { ++rejected_samples_; }
+  std::uint64_t rejectedSamples() const { return rejected_samples_; }
   // A valid scan arrived (for the scans-lost failsafe), whether or not it is mapped.
   void noteScan(double t_s) { last_scan_t_s_ = std::max(last_scan_t_s_, t_s); }
 

@@ -16,15 +16,9 @@
 
 namespace mcq::ground::app {
 
-inline msg::Vec3 toMsg(const Eigen::Vector3d& v) {
-  msg::Vec3 m;
-  m.x(v.x());
-  m.y(v.y());
-  m.z(v.z());
-  return m;
-}
+inline msg::Vec3 toMsg(const Eigen::Vector3d& v) { return dds::vec3ToMsg(v); }
 
-inline Eigen::Vector3d fromMsg(const msg::Vec3& m) { return {m.x(), m.y(), m.z()}; }
+inline Eigen::Vector3d fromMsg(const msg::Vec3& m) { return dds::vec3FromMsg(m); }
 
 inline msg::Stamp stampNs(std::int64_t t_ns) {
   msg::Stamp s;

@@ -5,19 +5,11 @@
 
 #include <cstdint>
 
+#include "dds/vec_convert.hpp"
 #include "mcq_mission.h"
 #include "mission/plan.hpp"
 
 namespace mcq::dds {
-
-inline msg::Vec3 vec3ToMsg(const Eigen::Vector3d& v) {
-  msg::Vec3 m;
-  m.x(v.x());
-  m.y(v.y());
-  m.z(v.z());
-  return m;
-}
-inline Eigen::Vector3d vec3FromMsg(const msg::Vec3& m) { return {m.x(), m.y(), m.z()}; }
 
 inline msg::MissionPlan planToMsg(const mission::MissionPlan& p, std::int64_t stamp_ns) {
   msg::MissionPlan m;

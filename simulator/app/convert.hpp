@@ -9,18 +9,13 @@
 #include "mcq_lidar.h"
 #include "mcq_sim.h"
 #include "mcq_vehicle.h"
+#include "dds/vec_convert.hpp"
 
 #include "engine/simulation.hpp"
 
 namespace mcq::sim {
 
-inline msg::Vec3 toMsg(const Eigen::Vector3d& v) {
-  msg::Vec3 m;
-  m.x(v.x());
-  m.y(v.y());
-  m.z(v.z());
-  return m;
-}
+inline msg::Vec3 toMsg(const Eigen::Vector3d& v) { return dds::vec3ToMsg(v); }
 
 inline msg::Quat toMsg(const Eigen::Quaterniond& q) {
   msg::Quat m;
