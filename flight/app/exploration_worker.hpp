@@ -6,7 +6,6 @@
 // thread scheduling never changes a run.
 
 #include <algorithm>
-#include <chrono>
 #include <condition_variable>
 #include <vector>
 #include <functional>
@@ -14,6 +13,7 @@
 #include <optional>
 #include <thread>
 
+#include "app/clock.hpp"
 #include "autonomy/exploration_pipeline.hpp"
 
 namespace mcq::flight {
@@ -89,9 +89,10 @@ class ExplorationWorker {
       running_ = true;
       autonomy::ExplorationInput in = std::move(*job_);
       lock.unlock();
-      const auto t0 = std::chrono::steady_clock::now();
+      // Wall time of the step, for the performance record only (never a decision).
+      const double t0 = Clock::wall_s();
       autonomy::ExplorationOutput out = pipeline_.run(in);
-      const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+      const double ms = 1e3 * (Clock::wall_s() - t0);
       lock.lock();
       durations_ms_.push_back(ms);
       running_ = false;

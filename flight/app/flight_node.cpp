@@ -30,13 +30,9 @@ namespace mcq::flight {
 namespace topics = dds::topics;
 using mission::Phase;
 
-namespace {
-std::atomic<bool> g_real_time{false};
-}
-bool realTimeClockEnabled() { return g_real_time.load(std::memory_order_relaxed); }
-
 struct FlightNode::Impl {
   FlightNodeConfig config;
+  std::shared_ptr<Clock> clock;  // the one source of mission and wall time
   autonomy::FlightStack stack;
   autonomy::ExplorationPipeline pipeline;
   ExplorationWorker worker;
@@ -58,11 +54,10 @@ struct FlightNode::Impl {
 
   std::unique_ptr<autonomy::MissionLog> log;
 
-  // Lockstep bookkeeping.
-  bool lockstep_known = false;
-  bool lockstep = true;
-  bool have_clock = false;
-  msg::SimClock clock;
+  // Lockstep bookkeeping (the simulator's clock topic).
+  bool scan_reader_made = false;
+  bool have_tick = false;
+  msg::SimClock tick;  // the newest accepted tick: step, announced scan and battery
   bool have_state = false;
   std::uint64_t state_step = 0;
   long long last_state_ns = std::numeric_limits<long long>::min();
@@ -79,10 +74,10 @@ struct FlightNode::Impl {
   std::uint64_t late_results = 0;
   bool end_reported = false;
   bool stack_stepped = false;
-  std::chrono::steady_clock::time_point last_state_wall{};
+  double last_state_wall_s = 0.0;
   bool estimate_lost = false;   // the stack has seen a state (commands are decided from then on)
   std::uint64_t held_step = std::numeric_limits<std::uint64_t>::max();
-  std::chrono::steady_clock::time_point last_held_status{};
+  double last_held_status_wall_s = 0.0;
 
   // Scratch samples.
   msg::SimClock clock_in;
@@ -94,9 +89,10 @@ struct FlightNode::Impl {
   msg::ActuatorCommand command_out;
   msg::MissionStatus status_out;
 
-  Impl(const FlightNodeConfig& c, const autonomy::FlightStackConfig& sc,
+  Impl(const FlightNodeConfig& c, std::shared_ptr<Clock> clk, const autonomy::FlightStackConfig& sc,
        const autonomy::ExplorationPipelineConfig& pc)
       : config(c),
+        clock(std::move(clk)),
         stack(sc),
         pipeline(pc),
         worker(pipeline),
@@ -114,9 +110,22 @@ struct FlightNode::Impl {
         command_ack_w(node.writer<msg::CommandAckPubSubType>(topics::kCommandAck)),
         map_chunk_w(node.writer<msg::MapChunkPubSubType>(topics::kMapChunk)) {
     if (!config.log_dir.empty()) log = std::make_unique<autonomy::MissionLog>(config.log_dir);
+    if (clock->known()) makeScanReader();
   }
 
-  double now_s() const { return have_clock ? toSeconds(clock.stamp()) : est.t_s; }
+  // Mission time. Before the clock is known (nothing heard yet) events and
+  // acknowledgements carry the last estimate's stamp (0 before any).
+  double now_s() const { return clock->now_s().value_or(est.t_s); }
+  bool lockstep() const { return !clock->paced(); }
+
+  // Scans are reliable in lockstep (the clock announces them and we wait for
+  // them), best effort when paced; the reader follows the clock's mode.
+  void makeScanReader() {
+    scan_r.emplace(node.reader<msg::LidarScanPubSubType>(
+        topics::kLidar, lockstep() ? topics::kLidarLockstepProfile : nullptr));
+    scan_reader_made = true;
+    spdlog::info("time: {}", lockstep() ? "simulator, lockstep" : "paced (real time)");
+  }
 
   void event(const std::string& code, const std::string& text, bool error = false) {
     msg::Event m;
@@ -215,20 +224,18 @@ struct FlightNode::Impl {
       last_battery_ns = std::max<long long>(last_battery_ns, battery_in.stamp().t_ns());
     }
     while (clock_r.take(clock_in)) {
-      if (!lockstep_known) {
-        lockstep = clock_in.lockstep();
-        lockstep_known = true;
-        g_real_time.store(!lockstep);
-        // Scans are reliable in lockstep (the clock announces them and we
-        // wait for them), best effort in real time; the reader follows.
-        scan_r.emplace(node.reader<msg::LidarScanPubSubType>(
-            topics::kLidar, lockstep ? topics::kLidarLockstepProfile : nullptr));
-        spdlog::info("simulator found: {} mode", lockstep ? "lockstep" : "real-time");
+      SimTick t;
+      t.step = clock_in.step();
+      t.t_ns = clock_in.stamp().t_ns();
+      t.lockstep = clock_in.lockstep();
+      if (auto why = clock->onSimTick(t); !why.empty()) {
+        rejectSample("simulator clock", why);
+        continue;
       }
-      if (have_clock && clock_in.step() < clock.step()) continue;
-      clock = clock_in;
-      have_clock = true;
-      if (!clock.running()) sim_stopped = true;
+      if (!scan_reader_made) makeScanReader();
+      tick = clock_in;
+      have_tick = true;
+      if (!tick.running()) sim_stopped = true;
     }
     while (state_r.take(state_in)) {
       if (state_in.stamp().t_ns() < last_state_ns) {
@@ -242,7 +249,7 @@ struct FlightNode::Impl {
         continue;
       }
       last_state_ns = state_in.stamp().t_ns();
-      last_state_wall = std::chrono::steady_clock::now();
+      last_state_wall_s = Clock::wall_s();
       if (estimate_lost) {
         estimate_lost = false;
         event("estimate_restored", "state estimate back: closed-loop control resumes");
@@ -273,12 +280,12 @@ struct FlightNode::Impl {
 
   bool readyToAnswer() const {
     if (!have_state || state_step == answered_step) return false;
-    if (!lockstep) return true;
+    if (!lockstep()) return true;
     // Lockstep: everything the simulator published for this step must be in
     // (state, the announced scan and battery sample), or a run would depend
     // on which topic's sample happened to arrive first.
-    return have_clock && clock.step() == state_step && last_scan_seq >= clock.scan_seq() &&
-           last_battery_ns >= clock.battery_t_ns();
+    return have_tick && tick.step() == state_step && last_scan_seq >= tick.scan_seq() &&
+           last_battery_ns >= tick.battery_t_ns();
   }
 
   void applyResult(const autonomy::ExplorationOutput& out) {
@@ -298,17 +305,22 @@ struct FlightNode::Impl {
 
   // Returns false when the step is held (not answered yet).
   bool controlStep() {
+    // The stack runs on the estimate's stamp (the time its data describes);
+    // in lockstep that is the clock's time exactly (readyToAnswer), paced it
+    // is the newest state, and staleness is watched on the clock.
     const double t = est.t_s;
     // Lockstep: the simulation waits at its first step until the mission is
     // started, so every run starts its mission at the same simulated instant
     // and a seed gives the same run, whenever the operator's commands arrive.
-    if (lockstep && config.hold_until_start && stack.phase() == Phase::Idle) {
-      const auto now = std::chrono::steady_clock::now();
-      if (held_step != state_step || now - last_held_status > std::chrono::milliseconds(500)) {
+    if (lockstep() && config.hold_until_start && stack.phase() == Phase::Idle) {
+      // The held step is re-announced twice a (wall) second so the ground
+      // sees a live vehicle while the simulation waits.
+      const double now = Clock::wall_s();
+      if (held_step != state_step || now - last_held_status_wall_s > 0.5) {
         stack.step(est);  // Idle: the supervisor sees the state, the rotors stay off
         stack_stepped = true;
         held_step = state_step;
-        last_held_status = now;
+        last_held_status_wall_s = now;
         fillStatus(stack.status(), ++status_seq, status_out);
         status_w.write(status_out);
       }
@@ -316,7 +328,7 @@ struct FlightNode::Impl {
     }
     // Exploration results take effect at scan stamp + latency (simulated time).
     if (worker.busy()) {
-      if (lockstep) {
+      if (lockstep()) {
         if (t + 1e-9 >= worker.jobStamp() + config.exploration_latency_s)
           if (auto out = worker.wait()) applyResult(*out);
       } else if (auto out = worker.poll()) {
@@ -377,8 +389,8 @@ struct FlightNode::Impl {
   // fly on old data: command a gentle open-loop descent (all rotors a little
   // below hover, level) until the estimate returns.
   void watchEstimate() {
-    if (lockstep || !have_state || !mission::isAirborne(stack.phase())) return;
-    const double since = std::chrono::duration<double>(std::chrono::steady_clock::now() - last_state_wall).count();
+    if (!clock->paced() || !have_state || !mission::isAirborne(stack.phase())) return;
+    const double since = Clock::wall_s() - last_state_wall_s;
     if (since < config.state_timeout_s) return;
     if (!estimate_lost) {
       estimate_lost = true;
@@ -419,7 +431,8 @@ struct FlightNode::Impl {
   }
 
   int run(const std::atomic<bool>& stop) {
-    spdlog::info("flight stack up on domain {}, waiting for the simulator clock", config.domain_id);
+    spdlog::info("flight stack up on domain {}, {}", config.domain_id,
+                 clock->known() ? "on the system clock" : "waiting for the simulator clock");
     while (!stop.load()) {
       node.wait(std::chrono::milliseconds(20));
       handleGround();
@@ -442,9 +455,10 @@ struct FlightNode::Impl {
   }
 };
 
-FlightNode::FlightNode(const FlightNodeConfig& config, const autonomy::FlightStackConfig& stack,
+FlightNode::FlightNode(const FlightNodeConfig& config, std::shared_ptr<Clock> clock,
+                       const autonomy::FlightStackConfig& stack,
                        const autonomy::ExplorationPipelineConfig& pipeline)
-    : impl_(std::make_unique<Impl>(config, stack, pipeline)) {}
+    : impl_(std::make_unique<Impl>(config, std::move(clock), stack, pipeline)) {}
 FlightNode::~FlightNode() = default;
 int FlightNode::run(const std::atomic<bool>& stop) { return impl_->run(stop); }
 

@@ -9,6 +9,7 @@
 #include <memory>
 #include <string>
 
+#include "app/clock.hpp"
 #include "autonomy/exploration_pipeline.hpp"
 #include "autonomy/flight_stack.hpp"
 
@@ -30,13 +31,12 @@ struct FlightNodeConfig {
   double failsafe_descent_frac = 0.97;
 };
 
-// True once the node knows it flies in real time (not lockstep): the process
-// clock may then bound computations (the NMPC time cap).
-bool realTimeClockEnabled();
-
 class FlightNode {
  public:
-  FlightNode(const FlightNodeConfig& config, const autonomy::FlightStackConfig& stack,
+  // `clock` is the process's one time source (shared with the NMPC's compute
+  // cap, which main wires to it).
+  FlightNode(const FlightNodeConfig& config, std::shared_ptr<Clock> clock,
+             const autonomy::FlightStackConfig& stack,
              const autonomy::ExplorationPipelineConfig& pipeline);
   ~FlightNode();
   int run(const std::atomic<bool>& stop);

@@ -1,6 +1,5 @@
 // mcq_flight: the onboard flight stack process.
-//   mcq_flight [--log-dir DIR] [--domain N] [--map-resolution M] [--max-range M]
-#include <chrono>
+//   mcq_flight [--log-dir DIR] [--domain N] [--clock sim|system] [--map-resolution M] [--max-range M]
 #include <csignal>
 #include <cstdio>
 
@@ -28,6 +27,11 @@ int main(int argc, char** argv) {
   app.add_option("--map-resolution", resolution, "OctoMap resolution, m")->check(CLI::Range(0.05, 2.0));
   app.add_option("--max-range", max_range, "sensor range R used for mapping, m")->check(CLI::Range(1.0, 200.0));
   app.add_option("--latency", latency, "exploration result latency after a scan, s")->check(CLI::Range(0.01, 2.0));
+  std::string clock_name = "sim";
+  app.add_option("--clock", clock_name,
+                 "time source: sim (the simulator's clock topic, lockstep or real time) or system "
+                 "(the flight computer's monotonic clock, which the vehicle's estimator stamps with)")
+      ->check(CLI::IsMember({"sim", "system"}));
   app.add_option("--nmpc-time-cap", nmpc_cap_s, "real time: cap on one NMPC solve, s (0 = none)")
       ->check(CLI::Range(0.0, 0.05));
   CLI11_PARSE(app, argc, argv);
@@ -45,14 +49,12 @@ int main(int argc, char** argv) {
     cfg.exploration_latency_s = latency;
 
     mcq::autonomy::FlightStackConfig stack;
-    // The NMPC's time cap (best iterate returned, event counted) uses the
-    // process's clock, in real time only: in lockstep a wall-clock cap would
-    // make the run depend on the machine's load, so the clock reads 0 there.
+    std::shared_ptr<mcq::flight::Clock> clock = mcq::flight::makeClock(*mcq::flight::clockSourceFromName(clock_name));
+    // The NMPC's time cap (best iterate returned, event counted) reads wall
+    // time when the clock is paced only: in lockstep a wall-clock cap would
+    // make the run depend on the machine's load, so the cap clock reads 0.
     stack.controller.nmpc.max_solve_time_s = nmpc_cap_s;
-    stack.controller.nmpc.now_s = [] {
-      if (!mcq::flight::realTimeClockEnabled()) return 0.0;
-      return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-    };
+    stack.controller.nmpc.now_s = [clock] { return clock->capClock_s(); };
     mcq::autonomy::ExplorationPipelineConfig pipeline;
     pipeline.mapper.resolution_m = resolution;
     pipeline.mapper.max_range_m = max_range;
@@ -66,7 +68,7 @@ int main(int argc, char** argv) {
 
     std::signal(SIGINT, onSignal);
     std::signal(SIGTERM, onSignal);
-    mcq::flight::FlightNode node(cfg, stack, pipeline);
+    mcq::flight::FlightNode node(cfg, clock, stack, pipeline);
     return node.run(g_stop);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "mcq_flight: error: %s\n", e.what());
