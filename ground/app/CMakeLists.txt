@@ -11,6 +11,7 @@ mcq_library(mcq_ground_app_core
     map_assembler.cpp
     record_sink.cpp
     process.cpp
+    container_spec.cpp
     scenario_runner.cpp
   PUBLIC_LIBS mcq_ground_report mcq_mission Eigen3::Eigen)
 

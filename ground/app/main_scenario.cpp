@@ -1,5 +1,5 @@
 // mcq_scenario: the mission runner.
-//   mcq_scenario SCENARIO.yaml [--world FILE] [--seed N] [--out DIR] [--wall-limit S]
+//   mcq_scenario SCENARIO.yaml [--world FILE] [--seed N] [--out DIR] [--wall-limit S] [--containers]
 // Starts mcq_sim, mcq_flight and `mcq_ground record` on a fresh DDS domain,
 // uploads the plan, starts the mission, waits for its end, fetches the map,
 // stops everything and builds the report; the last line printed is the
@@ -36,6 +36,10 @@ int main(int argc, char** argv) {
   app.add_option("--command-timeout", o.command_timeout_s, "s to wait for the start ack")
       ->check(CLI::PositiveNumber);
   app.add_option("--map-timeout", o.map_timeout_s, "s to wait for the map")->check(CLI::PositiveNumber);
+  app.add_flag("--containers", o.containers,
+               "run mcq_sim and mcq_flight as podman containers (build them first: ./mcq container build)");
+  app.add_option("--sim-image", o.sim_image, "simulator image for --containers");
+  app.add_option("--flight-image", o.flight_image, "flight-stack image for --containers");
   int domain = -1;
   auto* domain_opt = app.add_option("--domain", domain, "DDS domain for the whole run (default 1 + pid % 200)")
                          ->check(CLI::Range(0, 232));

@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <ctime>
 #include <filesystem>
 #include <fstream>
@@ -11,6 +12,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "app/container_spec.hpp"
 #include "app/process.hpp"
 #include "report/run_files.hpp"
 
@@ -153,6 +155,11 @@ void copyInput(const std::string& from, const std::string& dir, const char* role
                        ec.message().c_str());
 }
 
+SpawnSpec loggedTo(SpawnSpec spec, const std::string& log_path) {
+  spec.log_path = log_path;
+  return spec;
+}
+
 std::string fmt(double v) {
   char b[32];
   std::snprintf(b, sizeof b, "%g", v);
@@ -211,6 +218,21 @@ int runScenario(const ScenarioOptions& options, std::FILE* out, std::FILE* log,
     sim.args.push_back(fmt(sc.sim_time_limit_s));
   }
   SpawnSpec flight{flight_exe, {"--log-dir", L.flight_dir, "--domain", std::to_string(domain)}, L.flight_log, env};
+  std::string podman;
+  std::vector<std::string> containers;  // names, removed at the end
+  if (options.containers) {
+    const char* path = std::getenv("PATH");
+    podman = findPodman(path ? path : "");
+    for (const auto& image : {options.sim_image, options.flight_image})
+      if (runToEnd(loggedTo(imageCheck(podman, image), L.ground_log), 60.0) != 0)
+        throw ProcessError("--containers: no image " + image + " (build the images: ./mcq container build)");
+    // Same paths inside as outside: the arguments stay those of the host run.
+    const std::string world_dir = fs::path(sc.world).parent_path().string();
+    const std::string tag = std::to_string(domain) + "-" + std::to_string(::getpid());
+    containers = {"mcq-sim-" + tag, "mcq-flight-" + tag};
+    sim = containerized(sim, {podman, options.sim_image, containers[0], {L.root}, {world_dir}});
+    flight = containerized(flight, {podman, options.flight_image, containers[1], {L.root}, {}});
+  }
   SpawnSpec record{ground_exe, {"record", "--out", L.root, "--until-end"}, L.ground_log, env};
   auto ground = [&](std::vector<std::string> args) { return SpawnSpec{ground_exe, std::move(args), L.ground_log, env}; };
   SpawnSpec upload = ground({"upload", sc.plan, "--timeout", fmt(options.upload_timeout_s)});
@@ -228,6 +250,9 @@ int runScenario(const ScenarioOptions& options, std::FILE* out, std::FILE* log,
   std::fprintf(log, "[scenario] %s: run dir %s, DDS domain %d, seed %llu, %s\n", sc.name.c_str(),
                L.root.c_str(), domain, static_cast<unsigned long long>(sc.seed),
                sc.lockstep ? "lockstep" : "real time");
+  if (options.containers)
+    std::fprintf(log, "[scenario] sim and flight in containers %s, %s (podman, host network and IPC)\n",
+                 options.sim_image.c_str(), options.flight_image.c_str());
   // The recorder first, so it sees every event from the start.
   Child rec = Child::spawn(record);
   Child simc = Child::spawn(sim);
@@ -290,6 +315,8 @@ int runScenario(const ScenarioOptions& options, std::FILE* out, std::FILE* log,
   sum.steps[kFlight].exit_code = flc.stop(options.stop_grace_s);
   sum.steps[kSim].exit_code = simc.stop(options.stop_grace_s);
   sum.steps[kRecord].exit_code = rec.stop(5.0);
+  // A podman run killed after its grace period leaves its container behind.
+  for (const auto& name : containers) runToEnd(loggedTo(containerRemoval(podman, name), L.ground_log), 60.0);
 
   const int rep_rc = runToEnd(report, 120.0);
   sum.steps[kReport].exit_code = rep_rc;

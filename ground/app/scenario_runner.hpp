@@ -35,6 +35,9 @@ struct ScenarioOptions {
   std::optional<double> wall_limit_s;      // --wall-limit
   std::string bin_dir;                     // folder of mcq_sim, mcq_flight, mcq_ground (empty: ours)
   std::optional<int> domain;               // --domain (default: domainForPid)
+  bool containers = false;                 // --containers: sim and flight in podman (docs/containers.md)
+  std::string sim_image = "localhost/mcq_sim:latest";
+  std::string flight_image = "localhost/mcq_flight:latest";
   double upload_timeout_s = 60.0;          // the flight may take a while to come up
   double command_timeout_s = 15.0;
   double start_retry_s = 60.0;             // a rejected start is asked again for this long

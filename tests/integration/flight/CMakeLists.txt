@@ -12,3 +12,7 @@ mcq_test(test_integration_flight SOURCES test_flight_waypoints.cpp LIBS mcq_miss
 mcq_test(test_integration_exploration SOURCES test_exploration_two_branch.cpp
   LIBS mcq_mission_harness mcq::octomap LABELS integration TIMEOUT 1200)
 target_compile_definitions(test_integration_exploration PRIVATE MCQ_SIM_BIN="$<TARGET_FILE:mcq_sim>")
+
+# Issue 4: energy-aware return in a tube too long for a small battery.
+mcq_test(test_integration_energy_return SOURCES test_energy_return.cpp LIBS mcq_mission_harness
+  LABELS integration TIMEOUT 1000)

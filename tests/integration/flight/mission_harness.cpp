@@ -45,6 +45,7 @@ MissionRunResult runMission(const MissionRunOptions& o) {
                                        "--duration", std::to_string(o.sim_duration_s), "--record",
                                        o.run_dir + "/sim", "--peer-timeout", "120"};
   if (o.realtime) sim_args.push_back("--realtime");
+  sim_args.insert(sim_args.end(), o.sim_args.begin(), o.sim_args.end());
   std::vector<std::string> flight_args = {MCQ_FLIGHT_BIN, "--log-dir", o.run_dir + "/flight"};
   flight_args.insert(flight_args.end(), o.flight_args.begin(), o.flight_args.end());
   ChildProcess flight(flight_args, o.run_dir + "/flight.log");

@@ -21,6 +21,7 @@ struct MissionRunOptions {
   std::chrono::seconds wall_limit{600};
   std::string run_dir;              // logs go here
   std::vector<std::string> flight_args;  // extra mcq_flight arguments
+  std::vector<std::string> sim_args;     // extra mcq_sim arguments (e.g. --vehicle FILE)
   bool realtime = false;            // mcq_sim --realtime instead of lockstep
 };
 

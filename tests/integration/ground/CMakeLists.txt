@@ -21,3 +21,14 @@ mcq_test(test_ground_cli_scenario
 target_compile_definitions(test_ground_cli_scenario PRIVATE
   MCQ_GROUND_EXE="$<TARGET_FILE:mcq_ground>" MCQ_SCENARIO_EXE="$<TARGET_FILE:mcq_scenario>")
 add_dependencies(test_ground_cli_scenario mcq_ground mcq_scenario)
+
+# mcq_sim and mcq_flight as podman containers, the ground on the host
+# (docs/containers.md): a short mission must land.
+mcq_test(test_integration_containers
+  SOURCES test_containers.cpp
+  LABELS integration TIMEOUT 1200)
+target_compile_definitions(test_integration_containers PRIVATE MCQ_SCENARIO_EXE="$<TARGET_FILE:mcq_scenario>")
+add_dependencies(test_integration_containers mcq_scenario mcq_ground mcq_sim mcq_flight)
+
+# The podman command lines of mcq_scenario --containers (no podman needed).
+mcq_test(test_container_spec SOURCES test_container_spec.cpp LIBS mcq_ground_app_core TIMEOUT 60)
