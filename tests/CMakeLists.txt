@@ -1,7 +1,7 @@
 # Unit tests mirror the source tree; integration/ and scenarios/ run the
 # real processes over Fast DDS; bench/ holds the Google Benchmark programs
 # (each registered by the test folder of its component).
-foreach(dir simulator/dynamics simulator/world simulator/sensors simulator/engine
+foreach(dir simulator/dynamics simulator/world simulator/sensors simulator/faults simulator/engine
             flight/mission flight/control flight/mapping flight/explorer flight/planner
             flight/autonomy flight/app ground/plan ground/report integration scenarios)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt

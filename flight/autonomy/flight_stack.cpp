@@ -183,8 +183,13 @@ std::array<double, 8> FlightStack::step(const VehicleEstimate& est) {
   in.landed = landed_;
   in.no_reachable_frontier = has_exploration_ && last_exploration_.no_reachable_frontier;
   in.reposition_active = following_ == GoalKind::Reposition;
-  const double capacity = battery_.capacity_J > 0 ? battery_.capacity_J : config_.supervisor.battery_capacity_J;
-  in.energy_remaining_J = capacity - battery_.energy_used_J;
+  // What the power system says is left: state of charge times capacity, so a
+  // pack that did not start full, or lost a string in flight, is seen as it
+  // is (capacity - energy used would assume a full, intact pack). Without a
+  // reported capacity: the configured one less the energy used.
+  in.energy_remaining_J = battery_.capacity_J > 0
+                              ? battery_.soc * battery_.capacity_J
+                              : config_.supervisor.battery_capacity_J - battery_.energy_used_J;
   in.energy_capacity_J = battery_.capacity_J;
   const double home_len = has_exploration_ && last_exploration_.home_path_length_m >= 0
                               ? last_exploration_.home_path_length_m

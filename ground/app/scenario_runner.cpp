@@ -1,5 +1,7 @@
 #include "app/scenario_runner.hpp"
 
+#include "report/expectations.hpp"
+
 #include <unistd.h>
 
 #include <chrono>
@@ -14,6 +16,7 @@
 
 #include "app/container_spec.hpp"
 #include "app/process.hpp"
+#include "report/expectations.hpp"
 #include "report/run_files.hpp"
 
 namespace fs = std::filesystem;
@@ -32,6 +35,7 @@ RunLayout RunLayout::at(const std::string& root) {
   l.events_csv = p(kEventsCsv);
   l.report_html = p(kReportHtml);
   l.summary_txt = p("summary.txt");
+  l.verdict_txt = p("verdict.txt");
   l.logs_dir = p("logs");
   l.sim_log = p("logs/sim.log");
   l.sim_console_log = p("logs/sim.console.log");
@@ -118,6 +122,8 @@ std::string formatSummary(const RunSummary& s) {
     << "dds_domain: " << s.domain << "\n"
     << "outcome: " << s.outcome << "\n"
     << "clean_end: " << (s.clean ? "yes" : "no") << "\n"
+    << "faults: " << s.faults << "\n"
+    << "verdict: " << (s.verdict.empty() ? "(no expectations)" : s.verdict) << "\n"
     << "wall_time_s: " << wall << "\n";
   for (const auto& step : s.steps) {
     o << "exit_" << step.name << ": ";
@@ -213,6 +219,12 @@ int runScenario(const ScenarioOptions& options, std::FILE* out, std::FILE* log,
                  "--record", L.sim_dir, "--log-file", L.sim_log},
                 L.sim_console_log, env};
   if (!sc.lockstep) sim.args.push_back("--realtime");
+  if (sc.fault_count > 0) {
+    // The simulator reads the `faults:` list from the scenario file itself.
+    sim.args.push_back("--faults");
+    sim.args.push_back(fs::absolute(sc.faults_file).string());
+  }
+  sum.faults = sc.fault_count;
   if (sc.sim_time_limit_s > 0) {
     sim.args.push_back("--duration");
     sim.args.push_back(fmt(sc.sim_time_limit_s));
@@ -324,17 +336,34 @@ int runScenario(const ScenarioOptions& options, std::FILE* out, std::FILE* log,
 
   sum.outcome = outcome;
   sum.clean = outcome == "landed" && sum.steps[kRecord].exit_code == 0;
+  // A scenario with expectations is a test case: its verdict decides.
+  std::vector<ExpectationCheck> checks;
+  if (sc.expect.any()) {
+    checks = checkExpectations(sc.expect, L.root);
+    std::size_t failed = 0;
+    for (const auto& c : checks) failed += c.pass ? 0 : 1;
+    sum.verdict = failed == 0 ? "PASS" : "FAIL (" + std::to_string(failed) + " of " + std::to_string(checks.size()) + " checks)";
+    std::ofstream v(L.verdict_txt);
+    v << verdictText(checks);
+    for (const auto& c : checks)
+      std::fprintf(log, "[scenario] %s %s: %s\n", c.pass ? "PASS" : "FAIL", c.name.c_str(), c.detail.c_str());
+  }
   sum.wall_time_s = secondsSince(t0);
   {
     std::ofstream s(L.summary_txt);
     s << formatSummary(sum);
   }
   std::fprintf(log, "[scenario] summary: %s\n", L.summary_txt.c_str());
+  if (!sum.verdict.empty()) std::fprintf(out, "verdict: %s (%s)\n", sum.verdict.c_str(), L.verdict_txt.c_str());
   if (rep_rc == 0)
     std::fprintf(out, "%s\n", L.report_html.c_str());
   else
     std::fprintf(out, "report not built (see %s); run dir %s\n", L.ground_log.c_str(), L.root.c_str());
   std::fflush(out);
+  if (sc.expect.any()) {
+    if (!allPass(checks)) return kExitVerdictFailed;
+    return rep_rc == 0 ? 0 : 1;
+  }
   return sum.clean && rep_rc == 0 ? 0 : 1;
 }
 

@@ -19,7 +19,7 @@ namespace mcq::ground::app {
 
 struct RunLayout {
   std::string root;
-  std::string map_bt, map_pcd, map_xyz, telemetry_csv, events_csv, report_html, summary_txt;
+  std::string map_bt, map_pcd, map_xyz, telemetry_csv, events_csv, report_html, summary_txt, verdict_txt;
   std::string logs_dir, sim_log, sim_console_log, flight_log, ground_log;
   std::string sim_dir, flight_dir, inputs_dir;
   static RunLayout at(const std::string& root);
@@ -77,15 +77,22 @@ struct RunSummary {
   };
   std::vector<Step> steps;
   std::string report_path;     // empty if the report failed
+  std::size_t faults = 0;      // test-bench faults scheduled in the simulator
+  std::string verdict;         // "PASS", "FAIL (k of n checks)", empty: no expectations
   RunLayout layout;
 };
+
+// Exit code of runScenario when the scenario's expectations are not met.
+inline constexpr int kExitVerdictFailed = 4;
 
 // The text of summary.txt ("key: value" lines).
 std::string formatSummary(const RunSummary& s);
 
-// Runs everything; progress to `log`; returns the process exit code (0 only
-// if the mission ended cleanly). The last line printed to `out` is the
-// report's path. `stop` (SIGINT/SIGTERM) ends the wait early; the children
+// Runs everything; progress to `log`; returns the process exit code: without
+// expectations 0 only if the mission ended cleanly (landed) and the report was
+// built; with expectations 0 if every check passed and the report was built,
+// kExitVerdictFailed if a check failed. The last line printed to `out` is the
+// report's path (after the verdict line, if any). `stop` (SIGINT/SIGTERM) ends the wait early; the children
 // are still stopped and the run dir still completed.
 int runScenario(const ScenarioOptions& options, std::FILE* out, std::FILE* log,
                 const std::atomic<bool>& stop);

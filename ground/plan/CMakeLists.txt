@@ -6,6 +6,7 @@ mcq_library(mcq_ground_plan
     plan_yaml.cpp
     scenario_yaml.cpp
   PUBLIC_LIBS mcq_mission
-  PRIVATE_LIBS yaml-cpp)
+  # The scenario's fault list is checked with the simulator's own parser.
+  PRIVATE_LIBS yaml-cpp mcq_sim_faults)
 # Fallback root for repo-relative paths in scenario files.
 target_compile_definitions(mcq_ground_plan PRIVATE MCQ_GROUND_REPO_ROOT="${PROJECT_SOURCE_DIR}")

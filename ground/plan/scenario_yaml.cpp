@@ -4,6 +4,8 @@
 #include <filesystem>
 #include <limits>
 
+#include "faults/fault_yaml.hpp"
+#include "mission/command.hpp"
 #include "plan/plan_yaml.hpp"
 #include "plan/yaml_fields.hpp"
 
@@ -62,6 +64,10 @@ Scenario parseScenarioYaml(const std::string& text, const std::string& scenario_
                            const ScenarioLoadOptions& options, const std::string& source) {
   detail::Report report;
   Scenario s;
+  auto line = [&](const char* f) {
+    const auto it = report.lines.find(f);
+    return it == report.lines.end() ? -1 : it->second;
+  };
   try {
     const auto root = detail::parseDocument(text, report);
     if (root) {
@@ -75,15 +81,60 @@ Scenario parseScenarioYaml(const std::string& text, const std::string& scenario_
       top.boolean("lockstep", s.lockstep);
       top.number("wall_time_limit_s", s.wall_time_limit_s);
       top.number("sim_time_limit_s", s.sim_time_limit_s);
+      if (top.accept("faults")) {
+        // The simulator's own parser: the same errors here as mcq_sim would give.
+        try {
+          s.fault_count = sim::parseFaultsYaml(text, source).faults().size();
+          s.faults_file = source;
+        } catch (const sim::FaultError& e) {
+          report.add("faults", e.what(), line("faults"));
+        }
+      }
+      if (auto ex = top.child("expect")) {
+        auto& x = s.expect;
+        auto opt_number = [&](const char* k, std::optional<double>& out) {
+          if (!ex->has(k)) return;
+          double v = 0.0;
+          ex->number(k, v);
+          out = v;
+        };
+        auto opt_count = [&](const char* k, std::optional<long long>& out) {
+          if (!ex->has(k)) return;
+          long long v = 0;
+          ex->integer(k, v, 0, 1000000000);
+          out = v;
+        };
+        if (ex->has("outcome")) {
+          std::string v;
+          ex->text("outcome", v);
+          x.outcome = v;
+        }
+        opt_number("min_explored_m3", x.min_explored_m3);
+        opt_count("max_collisions", x.max_collisions);
+        opt_count("min_repositions", x.min_repositions);
+        opt_number("max_mission_time_s", x.max_mission_time_s);
+        opt_number("min_final_soc", x.min_final_soc);
+        opt_number("max_final_distance_from_base_m", x.max_final_distance_from_base_m);
+        ex->texts("phases", x.phases);
+        ex->texts("events", x.events);
+        ex->texts("absent_events", x.absent_events);
+        ex->texts("event_texts", x.event_texts);
+        ex->finish();
+        if (!x.any()) report.add("expect", "names no check (outcome, min_explored_m3, ...)", ex->line());
+        auto known_phase = [&](const std::string& f, const std::string& v) {
+          if (!mission::parsePhase(v))
+            report.add(f, "unknown phase '" + v + "' (idle, takeoff, exploring, ..., landed, aborted)", line(f.c_str()));
+        };
+        if (x.outcome) known_phase("expect.outcome", *x.outcome);
+        for (const auto& p : x.phases) known_phase("expect.phases", p);
+        if (x.min_final_soc && (*x.min_final_soc < 0.0 || *x.min_final_soc > 1.0))
+          report.add("expect.min_final_soc", "must be in [0, 1]", line("expect.min_final_soc"));
+      }
       top.finish();
     }
   } catch (const std::exception& e) {
     report.add("yaml", std::string("cannot read document: ") + e.what(), -1);
   }
-  auto line = [&](const char* f) {
-    const auto it = report.lines.find(f);
-    return it == report.lines.end() ? -1 : it->second;
-  };
   if (report.issues.empty()) {
     if (s.name.empty()) report.add("name", "must not be empty", line("name"));
     if (s.world.empty()) report.add("world", "must not be empty", line("world"));

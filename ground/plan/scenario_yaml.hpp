@@ -2,12 +2,36 @@
 // A scenario: which world, which plan, which seed, and the run limits. Read
 // by mcq_scenario (ground/app) to start the simulator, flight and ground.
 #include <cstdint>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "mission/plan.hpp"
 #include "plan/plan_error.hpp"
 
 namespace mcq::ground {
+
+// What a scenario run must show to pass (a hardware-in-the-loop style test
+// case): each set field is one check on the run directory
+// (ground/report/expectations.hpp). Nothing set: no verdict.
+struct ScenarioExpectations {
+  std::optional<std::string> outcome;                 // last phase: landed, aborted, ...
+  std::optional<double> min_explored_m3;              // final explored volume
+  std::optional<long long> max_collisions;            // simulator "collision" events
+  std::optional<long long> min_repositions;
+  std::optional<double> max_mission_time_s;           // last mission_time_s
+  std::optional<double> min_final_soc;                // last battery state of charge, 0..1
+  std::optional<double> max_final_distance_from_base_m;
+  std::vector<std::string> phases;                    // each must be seen in telemetry
+  std::vector<std::string> events;                    // event codes that must appear
+  std::vector<std::string> absent_events;             // event codes that must not appear
+  std::vector<std::string> event_texts;               // each must occur in some event's text
+  bool any() const {
+    return outcome || min_explored_m3 || max_collisions || min_repositions || max_mission_time_s ||
+           min_final_soc || max_final_distance_from_base_m || !phases.empty() || !events.empty() ||
+           !absent_events.empty() || !event_texts.empty();
+  }
+};
 
 struct Scenario {
   std::string name;
@@ -17,6 +41,11 @@ struct Scenario {
   bool lockstep = true;            // simulator steps only when the flight stack is done
   double wall_time_limit_s = 3600.0;  // the run is stopped after this much real time
   double sim_time_limit_s = 1200.0;   // ... or this much simulated time
+  // Test-bench faults (`faults:` list, schema in simulator/faults/fault_yaml.hpp):
+  // validated here, applied by mcq_sim, which reads them from the scenario file.
+  std::size_t fault_count = 0;
+  std::string faults_file;            // the scenario file itself when it has faults
+  ScenarioExpectations expect;
 };
 
 struct ScenarioLoadOptions {

@@ -236,6 +236,27 @@ void MapReader::text(const char* key, std::string& out, bool required) {
   out = v->Scalar();
 }
 
+void MapReader::texts(const char* key, std::vector<std::string>& out, bool required) {
+  const auto v = value(key, required);
+  if (!v) return;
+  if (!v->IsSequence()) {
+    report_.add(field(key), std::string("expected a list of texts, got ") + typeName(*v), lineOf(*v));
+    return;
+  }
+  out.clear();
+  for (std::size_t i = 0; i < v->size(); ++i) {
+    const YAML::Node e = (*v)[i];
+    if (!e.IsScalar() || e.Scalar().empty()) {
+      report_.add(field(key) + "[" + std::to_string(i) + "]", std::string("expected a text, got ") + typeName(e),
+                  lineOf(e));
+      continue;
+    }
+    out.push_back(e.Scalar());
+  }
+}
+
+bool MapReader::accept(const char* key) { return value(key, false).has_value(); }
+
 void MapReader::vec3(const char* key, Eigen::Vector3d& out, bool required) {
   const auto v = value(key, required);
   if (!v) return;

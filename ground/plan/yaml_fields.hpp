@@ -43,6 +43,11 @@ class MapReader {
   void boolean(const char* key, bool& out, bool required = false);
   void text(const char* key, std::string& out, bool required = false);
   void vec3(const char* key, Eigen::Vector3d& out, bool required = false);
+  // A list of texts, e.g. [failsafe, homing].
+  void texts(const char* key, std::vector<std::string>& out, bool required = false);
+  // Accepts the key without reading it (another parser owns its value);
+  // returns whether it is present.
+  bool accept(const char* key);
   // A nested mapping; nullopt if absent (or wrong type: then an issue is added).
   std::optional<MapReader> child(const char* key, bool required = false);
   // Records the value line under another field name (e.g. fov_h_deg -> fov_h_rad).

@@ -6,6 +6,8 @@ mcq_library(mcq_ground_report
     run_files.cpp
     status_line.cpp
     report.cpp
+    csv_reader.cpp
+    expectations.cpp
   PUBLIC_LIBS mcq_ground_plan)
 # Default location of the drawing script: next to this file in the source tree,
 # and a copy in the build tree's share/mcq for installed-style runs.

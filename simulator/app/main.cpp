@@ -13,6 +13,7 @@
 
 #include "app/sim_node.hpp"
 #include "dds/node.hpp"
+#include "faults/fault_yaml.hpp"
 #include "world/truth_export.hpp"
 #include "world/world.hpp"
 
@@ -34,7 +35,7 @@ std::shared_ptr<const mcq::world::World> loadWorld(const std::string& path,
 
 int main(int argc, char** argv) {
   CLI::App app{"mcq_sim: Mars coaxial quadrotor simulator (6-DOF, CVODE, Embree lidar) over Fast DDS"};
-  std::string world_path, vehicle_path, record_dir, log_file, truth_out;
+  std::string world_path, vehicle_path, record_dir, log_file, truth_out, faults_path;
   std::vector<double> start;
   double start_yaw = 0.0, resolution = 0.2, duration = 0.0, rate_hz = 200.0, rt_factor = 1.0;
   double stall_timeout = 60.0, first_timeout = 0.0;
@@ -60,6 +61,10 @@ int main(int argc, char** argv) {
   app.add_option("--log-file", log_file, "also log to this file");
   app.add_option("--stall-timeout", stall_timeout, "lockstep: wall s without a command before giving up");
   app.add_option("--peer-timeout", first_timeout, "lockstep: wall s to wait for the first command (0 = forever)");
+  app.add_option("--faults", faults_path,
+                 "YAML file with a 'faults:' list (a scenario file carries its own): lidar_dropout, "
+                 "rotor_degradation, battery_cell_loss on simulated time")
+      ->check(CLI::ExistingFile);
   app.add_option("--range-noise", range_noise, "lidar range noise std, m");
   app.add_option("--pos-noise", pos_noise, "state estimate position noise std, m");
   app.add_option("--vel-noise", vel_noise, "state estimate velocity noise std, m/s");
@@ -100,6 +105,10 @@ int main(int argc, char** argv) {
     if (vel_noise >= 0) cfg.estimator.vel_std_m_s = vel_noise;
     if (att_noise >= 0) cfg.estimator.att_std_rad = att_noise;
     if (rate_noise >= 0) cfg.estimator.rate_std_rad_s = rate_noise;
+    if (!faults_path.empty()) {
+      cfg.faults = mcq::sim::loadFaultsYaml(faults_path);
+      for (const auto& f : cfg.faults.faults()) spdlog::info("fault scheduled: {}", mcq::sim::describe(f));
+    }
 
     mcq::sim::SimNodeConfig node_cfg;
     node_cfg.domain_id = domain >= 0 ? domain : mcq::dds::domainIdFromEnv(0);

@@ -1,5 +1,6 @@
 #include "engine/simulation.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <cstdlib>
@@ -36,6 +37,11 @@ Simulation::Simulation(const SimulationConfig& config, std::shared_ptr<const wor
     vehicle_.setSupportHeight(*floor + gear_m);
   }
   vehicle_.reset(s0);
+  commanded_ = vehicle_.rotorCommand();
+  energy_ = vehicle_.energy();
+  remaining_J_ = energy_.soc * energy_.battery_capacity_J;
+  last_energy_used_J_ = energy_.energy_used_J;
+  applyFaults(-1.0);
   produceOutputs();
 }
 
@@ -53,21 +59,72 @@ bool Simulation::applyCommand(const std::array<double, 8>& omega_rad_s) {
       return false;
     }
   }
-  return vehicle_.setRotorCommand(omega_rad_s);
+  commanded_ = omega_rad_s;
+  if (config_.faults.empty()) return vehicle_.setRotorCommand(omega_rad_s);
+  const auto k = config_.faults.rotorSpeedFactors(time_s());
+  std::array<double, 8> reached = omega_rad_s;
+  for (std::size_t i = 0; i < 8; ++i) reached[i] *= k[i];
+  return vehicle_.setRotorCommand(reached);
 }
 
 void Simulation::advance() {
+  const double t_prev = time_s();
   updateSupport();
   vehicle_.step(config_.dt_s);
   ++step_;
   checkContact();
+  applyFaults(t_prev);
   produceOutputs();
+}
+
+// Faults starting or ending in (t_prev, now] become events; a rotor fault
+// that starts or ends changes what the held command reaches.
+void Simulation::applyFaults(double t_prev_s) {
+  if (config_.faults.empty()) return;
+  const double t = time_s();
+  bool rotors_changed = false;
+  for (const Fault* f : config_.faults.startingIn(t_prev_s, t)) {
+    events_.push_back({t, "fault_start", describe(*f), true});
+    rotors_changed |= f->kind == FaultKind::RotorDegradation;
+  }
+  for (const Fault* f : config_.faults.endingIn(t_prev_s, t)) {
+    events_.push_back({t, "fault_end", describe(*f), false});
+    rotors_changed |= f->kind == FaultKind::RotorDegradation;
+  }
+  if (rotors_changed) {
+    const auto k = config_.faults.rotorSpeedFactors(t);
+    std::array<double, 8> reached = commanded_;
+    for (std::size_t i = 0; i < 8; ++i) reached[i] *= k[i];
+    vehicle_.setRotorCommand(reached);
+  }
+}
+
+// A lost battery string takes its share of the pack's capacity and of the
+// energy left in it (the state of charge of the remaining cells is
+// unchanged at that instant); afterwards the smaller pack drains faster.
+void Simulation::updateBattery() {
+  const auto& e = vehicle_.energy();
+  energy_ = e;
+  if (config_.faults.empty()) return;
+  const double capacity0 = e.battery_capacity_J;
+  remaining_J_ -= e.energy_used_J - last_energy_used_J_;
+  last_energy_used_J_ = e.energy_used_J;
+  const double lost = config_.faults.capacityLostFraction(time_s());
+  if (lost > capacity_lost_fraction_) {
+    remaining_J_ *= (1.0 - lost) / (1.0 - capacity_lost_fraction_);
+    capacity_lost_fraction_ = lost;
+  }
+  energy_.battery_capacity_J = capacity0 * (1.0 - capacity_lost_fraction_);
+  energy_.soc = std::clamp(remaining_J_ / energy_.battery_capacity_J, 0.0, 1.0);
 }
 
 void Simulation::produceOutputs() {
   const auto& s = vehicle_.state();
   estimate_ = estimator_.estimate(s.p_W, s.v_W, s.q_WB, s.w_B);
-  scan_due_ = (step_ % steps_per_scan_) == 0;
+  updateBattery();
+  // A pulled lidar takes no scan: the scan sequence (and the clock's
+  // announcement of it) does not advance, so the flight is never waited for.
+  scan_due_ = (step_ % steps_per_scan_) == 0 && !config_.faults.lidarDropped(time_s());
   battery_due_ = (step_ % steps_per_battery_) == 0;
   if (scan_due_) {
     const Eigen::Isometry3d T_W_B = Eigen::Translation3d(s.p_W) * s.q_WB;

@@ -15,6 +15,7 @@
 #include <Eigen/Geometry>
 
 #include "dynamics/vehicle_simulator.hpp"
+#include "faults/fault_schedule.hpp"
 #include "sensors/lidar.hpp"
 #include "sensors/state_estimator.hpp"
 #include "world/world.hpp"
@@ -33,6 +34,8 @@ struct SimulationConfig {
   dynamics::VehicleSimulator::Config vehicle;
   sensors::LidarConfig lidar;
   sensors::StateEstimator::Config estimator;
+  // Test-bench faults on simulated time (empty: a healthy vehicle).
+  FaultSchedule faults;
 };
 
 // Something the simulator reports (collision, rejected command, ...).
@@ -60,6 +63,7 @@ class Simulation {
 
   // Applies the rotor-speed command for this step. Non-finite or negative
   // values are rejected (the previous command stays) and reported as an event.
+  // A degraded rotor (fault schedule) reaches only its fraction of the command.
   bool applyCommand(const std::array<double, 8>& omega_rad_s);
 
   // Integrates one step, checks contact with the world, and prepares the next
@@ -70,7 +74,9 @@ class Simulation {
   std::vector<SimEvent> takeEvents();
 
   const dynamics::RigidBodyState& truth() const { return vehicle_.state(); }
-  const dynamics::EnergyState& energy() const { return vehicle_.energy(); }
+  // The battery as the power system measures it: the vehicle's energy model,
+  // less any capacity a battery_cell_loss fault took away.
+  const dynamics::EnergyState& energy() const { return energy_; }
   bool inContact() const { return in_contact_; }
   std::uint64_t collisions() const { return collisions_; }
   std::uint64_t rejectedCommands() const { return rejected_commands_; }
@@ -81,6 +87,8 @@ class Simulation {
   void produceOutputs();
   void checkContact();
   void updateSupport();
+  void applyFaults(double t_prev_s);
+  void updateBattery();
 
   SimulationConfig config_;
   std::shared_ptr<const world::World> world_;
@@ -100,6 +108,11 @@ class Simulation {
   std::uint64_t collisions_ = 0;
   std::uint64_t rejected_commands_ = 0;
   std::vector<SimEvent> events_;
+  std::array<double, 8> commanded_{};   // the last accepted command, before any rotor fault
+  dynamics::EnergyState energy_;
+  double remaining_J_ = 0.0;            // energy left in the pack, J
+  double last_energy_used_J_ = 0.0;
+  double capacity_lost_fraction_ = 0.0;
 };
 
 }  // namespace mcq::sim

@@ -66,3 +66,89 @@ TEST(Simulation, NonFiniteCommandIsRejectedAndReported) {
 }
 
 }  // namespace
+
+// ---- test-bench faults ------------------------------------------------------
+
+namespace {
+mcq::sim::Fault makeFault(mcq::sim::FaultKind kind, double at_s) {
+  mcq::sim::Fault f;
+  f.kind = kind;
+  f.at_s = at_s;
+  return f;
+}
+}  // namespace
+
+TEST(SimulationFaults, LidarDropoutTakesNoScansAndSaysSo) {
+  SimulationConfig cfg;
+  auto f = makeFault(mcq::sim::FaultKind::LidarDropout, 0.2);
+  f.duration_s = 0.3;
+  cfg.faults = mcq::sim::FaultSchedule({f});
+  Simulation sim(cfg, straightWorld());
+  std::vector<std::uint64_t> scan_steps;
+  std::vector<std::string> codes;
+  std::vector<std::uint32_t> seqs;
+  for (int i = 0; i < 140; ++i) {
+    if (sim.scanDue()) {
+      scan_steps.push_back(sim.step());
+      seqs.push_back(sim.scanSeq());
+    }
+    for (auto& e : sim.takeEvents()) codes.push_back(e.code);
+    sim.applyCommand({});
+    sim.advance();
+  }
+  // 20 steps a scan (5 ms steps): 0.2-0.5 s is steps 40-99.
+  EXPECT_EQ(scan_steps, (std::vector<std::uint64_t>{0, 20, 100, 120}));
+  EXPECT_EQ(seqs, (std::vector<std::uint32_t>{1, 2, 3, 4})) << "no sequence number is skipped";
+  EXPECT_EQ(codes, (std::vector<std::string>{"fault_start", "fault_end"}));
+}
+
+TEST(SimulationFaults, DegradedRotorReachesItsFractionOfTheCommand) {
+  SimulationConfig cfg;
+  auto f = makeFault(mcq::sim::FaultKind::RotorDegradation, 0.5);
+  f.rotor = 3;
+  f.speed_factor = 0.5;
+  cfg.faults = mcq::sim::FaultSchedule({f});
+  Simulation sim(cfg, straightWorld());
+  std::array<double, 8> cmd;
+  cmd.fill(200.0);  // below hover: stays on the floor
+  for (int i = 0; i < 100; ++i) {  // 0.5 s healthy
+    sim.applyCommand(cmd);
+    sim.advance();
+  }
+  const double before = sim.truth().omega_rad_s[2];
+  EXPECT_GT(before, 150.0);
+  sim.applyCommand(cmd);  // held command: the fault acts without a new one
+  for (int i = 0; i < 300; ++i) sim.advance();
+  EXPECT_NEAR(sim.truth().omega_rad_s[2], 100.0, 5.0);
+  EXPECT_NEAR(sim.truth().omega_rad_s[0], 200.0, 5.0) << "the other rotors are untouched";
+}
+
+TEST(SimulationFaults, BatteryCellLossShrinksThePackAndItDrainsFaster) {
+  auto run = [](bool fault) {
+    SimulationConfig cfg;
+    if (fault) {
+      auto f = makeFault(mcq::sim::FaultKind::BatteryCellLoss, 0.5);
+      f.capacity_fraction = 0.5;
+      cfg.faults = mcq::sim::FaultSchedule({f});
+    }
+    Simulation sim(cfg, straightWorld());
+    std::array<double, 8> cmd;
+    cmd.fill(200.0);
+    std::vector<mcq::dynamics::EnergyState> e;
+    for (int i = 0; i <= 400; ++i) {
+      if (i == 99 || i == 101 || i == 400) e.push_back(sim.energy());
+      sim.applyCommand(cmd);
+      sim.advance();
+    }
+    return e;
+  };
+  const auto healthy = run(false), faulty = run(true);
+  EXPECT_DOUBLE_EQ(faulty[0].battery_capacity_J, healthy[0].battery_capacity_J);
+  EXPECT_NEAR(faulty[1].battery_capacity_J, 0.5 * healthy[1].battery_capacity_J, 1e-6);
+  EXPECT_NEAR(faulty[1].soc, healthy[1].soc, 1e-4) << "the cells left keep their charge at that instant";
+  const double drop_healthy = healthy[1].soc - healthy[2].soc;
+  const double drop_faulty = faulty[1].soc - faulty[2].soc;
+  ASSERT_GT(drop_healthy, 0.0);
+  EXPECT_NEAR(drop_faulty / drop_healthy, 2.0, 0.02) << "half the pack drains twice as fast";
+  EXPECT_DOUBLE_EQ(faulty[2].energy_used_J, healthy[2].energy_used_J) << "the vehicle draws the same power";
+}
