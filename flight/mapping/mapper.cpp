@@ -64,7 +64,12 @@ double Mapper::knownVolume_m3() const {
 }
 
 bool Mapper::writeBinary(const std::string& path) const {
-  return const_cast<MapTree&>(*tree_).writeBinary(path);
+  // writeBinaryConst, not writeBinary: OctoMap's writeBinary first converts the
+  // tree to maximum likelihood and prunes it, i.e. it changes the map being
+  // flown. The flight process saves the map from its control thread, so that
+  // change landed before or after a scan depending on thread timing and made
+  // same-seed runs differ (issue 2). The file holds the same occupancy.
+  return tree_->writeBinaryConst(path);
 }
 
 InsertStats Mapper::insertCells(const std::vector<octomap::OcTreeKey>& free_cells,

@@ -108,6 +108,7 @@ class Mapper {
   std::size_t knownCellCount() const { return known_cells_; }
 
   /// Writes the tree as an OctoMap binary (.bt) file; false on I/O failure.
+  /// Leaves the tree untouched (no maximum-likelihood conversion, no pruning).
   bool writeBinary(const std::string& path) const;
 
  private:

@@ -73,27 +73,33 @@ TEST(FlightMission, SameSeedGivesTheSameMissionRecord) {
     logs.push_back(readFile(o.run_dir + "/flight/flight_log.csv"));
   }
   ASSERT_GT(logs[0].size(), 1000u);
-  // Every column must match except the sizes of D and I: those were seen to
-  // differ by a few clusters in about one run in six (known issue, not yet
-  // traced), while the trajectory, phases, goals, energy and explored volume
-  // never did. Report the first differing line, not two whole logs.
-  const auto strip = [](const std::string& line) {
+  // Every column must match, the sizes of D and I included (they used to
+  // differ in about one run in six: saving map.bt converted the map to maximum
+  // likelihood before or after a scan depending on thread timing; fixed in
+  // Mapper::writeBinary, unit test MapWrite.*). Report the first differing
+  // line and column, not two whole logs.
+  const auto split = [](const std::string& line) {
     std::vector<std::string> f;
     std::stringstream ss(line);
     std::string x;
     while (std::getline(ss, x, ',')) f.push_back(x);
-    std::string out;
-    for (std::size_t i = 0; i < f.size(); ++i)
-      if (i != 23 && i != 24) out += f[i] + ",";  // frontiers_direct, frontiers_indirect
-    return out;
+    return f;
   };
   std::istringstream a(logs[0]), b(logs[1]);
-  std::string la, lb;
+  std::string la, lb, header;
+  std::getline(std::istringstream(logs[0]), header);
+  const auto names = split(header);
   int line = 0;
   while (std::getline(a, la)) {
     ++line;
     ASSERT_TRUE(static_cast<bool>(std::getline(b, lb))) << "second log ends at line " << line;
-    ASSERT_EQ(strip(la), strip(lb)) << "first difference at line " << line;
+    if (la == lb) continue;
+    const auto fa = split(la), fb = split(lb);
+    std::size_t col = 0;
+    while (col < fa.size() && col < fb.size() && fa[col] == fb[col]) ++col;
+    FAIL() << "first difference at line " << line << ", column " << col + 1 << " ("
+           << (col < names.size() ? names[col] : std::string("?")) << "):\n  " << la << "\n  "
+           << lb;
   }
   EXPECT_FALSE(static_cast<bool>(std::getline(b, lb))) << "second log is longer";
 }
