@@ -1,6 +1,12 @@
-// One VLP-16-like scan (28,800 points) in a 5 m diameter tube at 0.2 m:
+// One VLP-16-like scan (28,800 points) in a 5 m radius tube at 0.2 m:
 // Mapper::insertScan against plain OcTree::insertPointCloud, at 30 m and 100 m range.
+// Three cases: "Fast"/"Plain" = first scan into an empty map; "Steady" = the same
+// scan again into that map; "Flight" = the next scan of a vehicle flying along the
+// tube at 1 m/s (a scan every 0.1 m) into the map of its previous scans, which is
+// what the flight stack sees.
 #include <benchmark/benchmark.h>
+
+#include <cmath>
 
 #include <octomap/OcTree.h>
 
@@ -27,6 +33,24 @@ octomap::Pointcloud toOctomap(const std::vector<Eigen::Vector3f>& pts) {
   return pc;
 }
 
+octomap::point3d toPoint(const Eigen::Vector3d& p) {
+  return octomap::point3d(static_cast<float>(p.x()), static_cast<float>(p.y()),
+                          static_cast<float>(p.z()));
+}
+
+// Pose of scan i of the flight case: 1 m/s along the tube axis, 10 scans a second,
+// a gentle lateral and vertical weave; scans 0..kFlightHistory-1 fill the map first.
+constexpr int kFlightHistory = 10;
+Eigen::Vector3d flightPose(int i) {
+  const double x = -0.1 * kFlightHistory + 0.1 * i;
+  return {x, 0.4 * std::sin(0.3 * x), 0.15 + 0.2 * std::sin(0.5 * x)};
+}
+mt::TubeScanConfig flightScanConfig(int i) {
+  mt::TubeScanConfig c;
+  c.seed = 100 + static_cast<std::uint64_t>(i);  // fresh range noise every scan
+  return c;
+}
+
 void BM_InsertScanFast(benchmark::State& state) {
   const double range = static_cast<double>(state.range(0));
   Mapper::Config cfg;
@@ -47,12 +71,12 @@ void BM_InsertScanFast(benchmark::State& state) {
   Mapper m(cfg);
   m.insertScan(scan(), kOrigin);
   octomap::OcTree plain(cfg.resolution_m);
-  plain.insertPointCloud(toOctomap(scan()), octomap::point3d(0.f, 0.f, 0.15f), range);
+  plain.insertPointCloud(toOctomap(scan()), toPoint(kOrigin), range);
   state.counters["agreement"] = mt::compareTrees(m.tree(), plain).fraction();
 }
 
 void BM_InsertScanFastSteady(benchmark::State& state) {
-  // Second and later scans into an existing map (the steady state in flight).
+  // The same scan again into the map it made.
   const double range = static_cast<double>(state.range(0));
   Mapper::Config cfg;
   cfg.max_range_m = range;
@@ -64,6 +88,43 @@ void BM_InsertScanFastSteady(benchmark::State& state) {
   }
 }
 
+void BM_InsertScanFastFlight(benchmark::State& state) {
+  const double range = static_cast<double>(state.range(0));
+  Mapper::Config cfg;
+  cfg.max_range_m = range;
+  Mapper m(cfg);
+  int i = 0;
+  for (; i < kFlightHistory; ++i) {
+    m.insertScan(mt::tubeScan(flightPose(i), flightScanConfig(i)), flightPose(i));
+    m.resetChangeDetection();
+  }
+  double created = 0.0;
+  std::int64_t n = 0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    const auto pts = mt::tubeScan(flightPose(i), flightScanConfig(i));
+    state.ResumeTiming();
+    const auto st = m.insertScan(pts, flightPose(i));
+    benchmark::DoNotOptimize(st);
+    state.PauseTiming();
+    m.resetChangeDetection();
+    created += static_cast<double>(st.cells_created);
+    ++n;
+    ++i;
+    state.ResumeTiming();
+  }
+  state.counters["new_cells"] = n ? created / static_cast<double>(n) : 0.0;
+  // Agreement with the plain call after the same sequence of scans.
+  Mapper a(cfg);
+  octomap::OcTree plain(cfg.resolution_m);
+  for (int j = 0; j < kFlightHistory + 10; ++j) {
+    const auto pts = mt::tubeScan(flightPose(j), flightScanConfig(j));
+    a.insertScan(pts, flightPose(j));
+    plain.insertPointCloud(toOctomap(pts), toPoint(flightPose(j)), range);
+  }
+  state.counters["agreement"] = mt::compareTrees(a.tree(), plain).fraction();
+}
+
 void BM_InsertPointCloudPlain(benchmark::State& state) {
   const double range = static_cast<double>(state.range(0));
   const octomap::Pointcloud pc = toOctomap(scan());
@@ -71,28 +132,49 @@ void BM_InsertPointCloudPlain(benchmark::State& state) {
     state.PauseTiming();
     octomap::OcTree tree(0.2);
     state.ResumeTiming();
-    tree.insertPointCloud(pc, octomap::point3d(0.f, 0.f, 0.15f), range);
+    tree.insertPointCloud(pc, toPoint(kOrigin), range);
     benchmark::DoNotOptimize(tree.size());
   }
 }
-
-}  // namespace
 
 void BM_InsertPointCloudPlainSteady(benchmark::State& state) {
   const double range = static_cast<double>(state.range(0));
   const octomap::Pointcloud pc = toOctomap(scan());
   octomap::OcTree tree(0.2);
-  tree.insertPointCloud(pc, octomap::point3d(0.f, 0.f, 0.15f), range);
+  tree.insertPointCloud(pc, toPoint(kOrigin), range);
   for (auto _ : state) {
-    tree.insertPointCloud(pc, octomap::point3d(0.f, 0.f, 0.15f), range);
+    tree.insertPointCloud(pc, toPoint(kOrigin), range);
     benchmark::DoNotOptimize(tree.size());
   }
 }
 
+void BM_InsertPointCloudPlainFlight(benchmark::State& state) {
+  const double range = static_cast<double>(state.range(0));
+  octomap::OcTree tree(0.2);
+  int i = 0;
+  for (; i < kFlightHistory; ++i)
+    tree.insertPointCloud(toOctomap(mt::tubeScan(flightPose(i), flightScanConfig(i))),
+                          toPoint(flightPose(i)), range);
+  for (auto _ : state) {
+    state.PauseTiming();
+    const auto pc = toOctomap(mt::tubeScan(flightPose(i), flightScanConfig(i)));
+    state.ResumeTiming();
+    tree.insertPointCloud(pc, toPoint(flightPose(i)), range);
+    benchmark::DoNotOptimize(tree.size());
+    ++i;
+  }
+}
+
+}  // namespace
+
 BENCHMARK(BM_InsertScanFast)->Arg(30)->Arg(100)->Unit(benchmark::kMillisecond)->MinTime(1.0);
 BENCHMARK(BM_InsertScanFastSteady)->Arg(30)->Arg(100)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_InsertScanFastFlight)->Arg(30)->Arg(100)->Unit(benchmark::kMillisecond)
+    ->Iterations(40);
 BENCHMARK(BM_InsertPointCloudPlain)->Arg(30)->Arg(100)->Unit(benchmark::kMillisecond)
     ->Iterations(5);
 BENCHMARK(BM_InsertPointCloudPlainSteady)->Arg(30)->Arg(100)->Unit(benchmark::kMillisecond)
+    ->Iterations(5);
+BENCHMARK(BM_InsertPointCloudPlainFlight)->Arg(30)->Arg(100)->Unit(benchmark::kMillisecond)
     ->Iterations(5);
 BENCHMARK_MAIN();
