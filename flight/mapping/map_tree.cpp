@@ -6,18 +6,54 @@
 
 namespace mcq::mapping {
 
-MapTree::BatchStats MapTree::applySortedUpdates(const std::vector<std::uint64_t>& updates) {
+namespace {
+// Depth of the node whose subtree is one brick (16^3 cells).
+constexpr unsigned kBrickDepth = 16u - ScanBricks::kLevels;
+
+// OR of the bits [bit0, bit0 + n) of a bitmap (n = 8^k, a whole subtree).
+std::uint64_t rangeBits(const std::uint64_t* w, unsigned bit0, unsigned n) {
+  if (n >= 64) {
+    std::uint64_t any = 0;
+    for (unsigned i = bit0 >> 6, e = (bit0 + n) >> 6; i < e; ++i) any |= w[i];
+    return any;
+  }
+  return (w[bit0 >> 6] >> (bit0 & 63u)) & ((1ull << n) - 1u);
+}
+}  // namespace
+
+struct MapTree::BrickView {
+  const std::uint64_t* free;
+  const std::uint64_t* occupied;
+  std::uint64_t base;  // Morton code of the brick's first cell
+};
+
+MapTree::BatchStats MapTree::applyBricks(const ScanBricks& bricks) {
   BatchStats stats;
-  if (updates.empty()) return stats;
+  const auto& list = bricks.sorted();
+  if (list.empty()) return stats;
+  assert(tree_depth == 16u);
   bool created_root = false;
   if (root == nullptr) {
     root = new octomap::OcTreeNode();
     ++tree_size;
     created_root = true;
   }
-  applyRecurs(root, created_root, 0, updates.data(), updates.data() + updates.size(), stats);
+  applyTop(root, created_root, 0, list.data(), list.data() + list.size(), bricks, stats);
   size_changed = true;
   return stats;
+}
+
+MapTree::BatchStats MapTree::applySortedUpdates(const std::vector<std::uint64_t>& codes) {
+  code_bricks_.clear();
+  for (std::uint64_t c : codes) {
+    const octomap::OcTreeKey k = keyFromMorton(c & kMortonMask);
+    if (c & kOccupiedBit)
+      code_bricks_.setOccupied(k);
+    else
+      code_bricks_.setFree(k);
+  }
+  code_bricks_.finalize();
+  return applyBricks(code_bricks_);
 }
 
 void MapTree::clearChangeLog() {
@@ -25,15 +61,12 @@ void MapTree::clearChangeLog() {
   flipped_.clear();
 }
 
-bool MapTree::wouldChange(const octomap::OcTreeNode* node, const std::uint64_t* begin,
-                          const std::uint64_t* end) const {
+bool MapTree::wouldChange(const octomap::OcTreeNode* node, bool any_free,
+                          bool any_occupied) const {
   // Mirrors the early abort of OccupancyOcTreeBase::updateNode: a node clamped at
   // the bound an update pushes towards is not touched (and a pruned one not expanded).
   const float l = node->getLogOdds();
-  for (const std::uint64_t* u = begin; u != end; ++u) {
-    if ((*u & kOccupiedBit) ? (l < clamping_thres_max) : (l > clamping_thres_min)) return true;
-  }
-  return false;
+  return (any_occupied && l < clamping_thres_max) || (any_free && l > clamping_thres_min);
 }
 
 void MapTree::updateLeaf(octomap::OcTreeNode* leaf, bool just_created, std::uint64_t code,
@@ -61,35 +94,104 @@ void MapTree::updateLeaf(octomap::OcTreeNode* leaf, bool just_created, std::uint
   }
 }
 
-void MapTree::applyRecurs(octomap::OcTreeNode* node, bool just_created, unsigned depth,
-                          const std::uint64_t* begin, const std::uint64_t* end,
-                          BatchStats& stats) {
-  if (depth == tree_depth) {
-    assert(end - begin == 1);  // keys are unique
-    if (!just_created && !wouldChange(node, begin, end)) return;
-    updateLeaf(node, just_created, *begin, stats);
-    return;
+bool MapTree::applyTop(octomap::OcTreeNode* node, bool just_created, unsigned depth,
+                       const ScanBricks::Entry* begin, const ScanBricks::Entry* end,
+                       const ScanBricks& bricks, BatchStats& stats) {
+  if (depth == kBrickDepth) {
+    assert(end - begin == 1);  // bricks are unique
+    const ScanBricks::Brick& b = bricks.brick(begin->slot);
+    return applyInBrick(node, just_created, depth,
+                        BrickView{b.free, b.occupied, begin->code << (3 * ScanBricks::kSideBits)},
+                        0, stats);
   }
   if (!just_created && !nodeHasChildren(node)) {
     // An existing childless inner node is a pruned block of identical leaves.
-    if (!wouldChange(node, begin, end)) return;
+    bool any_free = false, any_occ = false;
+    for (const ScanBricks::Entry* e = begin; e != end; ++e) {
+      any_free |= e->has_free;
+      any_occ |= e->has_occupied;
+    }
+    if (!wouldChange(node, any_free, any_occ)) return false;
     expandNode(node);
+    just_created = true;  // for the return value: the subtree changed
   }
-  const unsigned shift = 3u * (tree_depth - 1u - depth);
-  const std::uint64_t* it = begin;
+  // Brick codes hold 3 bits per level from depth 0 to kBrickDepth - 1.
+  const unsigned shift = 3u * (kBrickDepth - 1u - depth);
+  bool changed = just_created;
+  const ScanBricks::Entry* it = begin;
   while (it != end) {
-    const unsigned idx = static_cast<unsigned>((*it >> shift) & 7u);
-    const std::uint64_t* group_end = it + 1;
-    while (group_end != end && ((*group_end >> shift) & 7u) == idx) ++group_end;
+    const unsigned idx = static_cast<unsigned>((it->code >> shift) & 7u);
+    const ScanBricks::Entry* group_end = it + 1;
+    while (group_end != end && ((group_end->code >> shift) & 7u) == idx) ++group_end;
     bool created = false;
     if (!nodeChildExists(node, idx)) {
       createNodeChild(node, idx);
       created = true;
     }
-    applyRecurs(getNodeChild(node, idx), created, depth + 1, it, group_end, stats);
+    changed |= applyTop(getNodeChild(node, idx), created, depth + 1, it, group_end, bricks, stats);
     it = group_end;
   }
-  if (!pruneNode(node)) node->updateOccupancyChildren();
+  finishNode(node, changed);
+  return changed;
+}
+
+void MapTree::finishNode(octomap::OcTreeNode* node, bool changed) {
+  // As on updateNode's way up. A subtree where no leaf changed and no node was
+  // created or expanded is as it was: its root is already pruned or up to date.
+  if (changed && !pruneNode(node)) node->updateOccupancyChildren();
+}
+
+bool MapTree::applyInBrick(octomap::OcTreeNode* node, bool just_created, unsigned depth,
+                           const BrickView& b, unsigned bit0, BatchStats& stats) {
+  // The node's cells are the bits [bit0, bit0 + n) of the brick, its children
+  // eight consecutive ranges of n / 8.
+  const unsigned n = 1u << (3u * (tree_depth - depth));
+  if (!just_created && !nodeHasChildren(node)) {
+    if (!wouldChange(node, rangeBits(b.free, bit0, n) != 0, rangeBits(b.occupied, bit0, n) != 0))
+      return false;
+    expandNode(node);
+    just_created = true;  // for the return value: the subtree changed
+  }
+  bool changed = just_created;
+  if (n == 8) {  // children are leaves: one bit each
+    const unsigned w = bit0 >> 6, s = bit0 & 63u;
+    const unsigned occ = static_cast<unsigned>((b.occupied[w] >> s) & 0xFFu);
+    unsigned mask = static_cast<unsigned>(((b.free[w] | b.occupied[w]) >> s) & 0xFFu);
+    while (mask) {
+      const unsigned idx = static_cast<unsigned>(__builtin_ctz(mask));
+      mask &= mask - 1u;
+      bool created = false;
+      if (!nodeChildExists(node, idx)) {
+        createNodeChild(node, idx);
+        created = true;
+      }
+      octomap::OcTreeNode* leaf = getNodeChild(node, idx);
+      const bool o = (occ >> idx) & 1u;
+      if (!created && !wouldChange(leaf, !o, o)) continue;
+      updateLeaf(leaf, created, (b.base | (bit0 + idx)) | (o ? kOccupiedBit : 0u), stats);
+      changed = true;
+    }
+    finishNode(node, changed);
+    return changed;
+  }
+  const unsigned cn = n / 8u;
+  unsigned mask = 0;
+  for (unsigned idx = 0; idx < 8; ++idx) {
+    const unsigned c0 = bit0 + idx * cn;
+    if ((rangeBits(b.free, c0, cn) | rangeBits(b.occupied, c0, cn)) != 0) mask |= 1u << idx;
+  }
+  while (mask) {
+    const unsigned idx = static_cast<unsigned>(__builtin_ctz(mask));
+    mask &= mask - 1u;
+    bool created = false;
+    if (!nodeChildExists(node, idx)) {
+      createNodeChild(node, idx);
+      created = true;
+    }
+    changed |= applyInBrick(getNodeChild(node, idx), created, depth + 1, b, bit0 + idx * cn, stats);
+  }
+  finishNode(node, changed);
+  return changed;
 }
 
 }  // namespace mcq::mapping

@@ -8,6 +8,7 @@
 #include <octomap/OcTree.h>
 
 #include "mapping/flat_key_set.hpp"
+#include "mapping/scan_bricks.hpp"
 
 namespace mcq::mapping {
 
@@ -31,10 +32,14 @@ class MapTree : public octomap::OcTree {
     std::size_t leaves_updated = 0;  ///< leaves whose log-odds were touched
   };
 
-  /// Applies each update once (codes sorted by Morton code, keys unique). The result
-  /// equals calling updateNode(key, occupied, false) for each update in turn
-  /// (pruning, inner-node occupancy, clamping and change detection included), but the
-  /// shared upper levels of the tree are visited once instead of once per key.
+  /// Applies each update of a finalized ScanBricks once, in one depth-first descent.
+  /// The result equals calling updateNode(key, occupied, false) for each update in
+  /// turn (pruning, inner-node occupancy, clamping and change detection included),
+  /// but shared upper levels are visited once, and below a brick node the children
+  /// holding updates are found from bit ranges.
+  BatchStats applyBricks(const ScanBricks& bricks);
+
+  /// The same for a list of codes (any order, keys unique): they are put in bricks.
   BatchStats applySortedUpdates(const std::vector<std::uint64_t>& codes);
 
   /// Cells changed by applySortedUpdates since clearChangeLog(), each listed once.
@@ -44,14 +49,20 @@ class MapTree : public octomap::OcTree {
   void clearChangeLog();
 
  private:
-  void applyRecurs(octomap::OcTreeNode* node, bool just_created, unsigned depth,
-                   const std::uint64_t* begin, const std::uint64_t* end, BatchStats& stats);
+  struct BrickView;
+  // Both return true when the subtree changed (a leaf updated, a node created).
+  bool applyTop(octomap::OcTreeNode* node, bool just_created, unsigned depth,
+                const ScanBricks::Entry* begin, const ScanBricks::Entry* end,
+                const ScanBricks& bricks, BatchStats& stats);
+  bool applyInBrick(octomap::OcTreeNode* node, bool just_created, unsigned depth,
+                    const BrickView& b, unsigned bit0, BatchStats& stats);
+  void finishNode(octomap::OcTreeNode* node, bool changed);
   void updateLeaf(octomap::OcTreeNode* leaf, bool just_created, std::uint64_t code,
                   BatchStats& stats);
   std::vector<ChangedCell> change_log_;
   FlatKeySet flipped_;  // cells already in change_log_ because they flipped
-  bool wouldChange(const octomap::OcTreeNode* node, const std::uint64_t* begin,
-                   const std::uint64_t* end) const;
+  ScanBricks code_bricks_;  // scratch of applySortedUpdates
+  bool wouldChange(const octomap::OcTreeNode* node, bool any_free, bool any_occupied) const;
 };
 
 }  // namespace mcq::mapping

@@ -4,7 +4,6 @@
 #include <cmath>
 
 #include "mapping/key_utils.hpp"
-#include "mapping/radix_sort.hpp"
 #include "mapping/voxel_filter.hpp"
 
 namespace mcq::mapping {
@@ -76,18 +75,11 @@ InsertStats Mapper::insertCells(const std::vector<octomap::OcTreeKey>& free_cell
                                 const std::vector<octomap::OcTreeKey>& occupied_cells) {
   InsertStats stats;
   ++scan_count_;
-  end_keys_.clear();
-  for (const auto& k : occupied_cells) end_keys_.insert(packKey(k));
-  maxrange_keys_.clear();  // reused as the set of free cells
-  for (const auto& k : free_cells) maxrange_keys_.insert(packKey(k));
-  codes_.clear();
-  for (std::uint64_t pk : maxrange_keys_.keys())
-    if (!end_keys_.contains(pk)) codes_.push_back(mortonFromPacked(pk));
-  stats.free_cells = codes_.size();
-  for (std::uint64_t pk : end_keys_.keys()) codes_.push_back(mortonFromPacked(pk) | kOccupiedBit);
-  stats.end_voxels = end_keys_.size();
-  radixSort48(codes_, sort_scratch_);
-  const MapTree::BatchStats b = tree_->applySortedUpdates(codes_);
+  bricks_.clear();
+  for (const auto& k : occupied_cells) stats.end_voxels += bricks_.setOccupied(k);
+  for (const auto& k : free_cells) bricks_.setFree(k);
+  stats.free_cells = bricks_.finalize();
+  const MapTree::BatchStats b = tree_->applyBricks(bricks_);
   known_cells_ += b.leaves_created;
   stats.cells_created = b.leaves_created;
   stats.changed_cells = tree_->changeLog().size();
@@ -107,15 +99,14 @@ InsertStats Mapper::insertScan(const std::vector<Eigen::Vector3f>& points_W,
   }
 
   const Eigen::Vector3f o = origin_W.cast<float>();
-  const octomap::point3d origin(o.x(), o.y(), o.z());
   const float max_r = static_cast<float>(config_.max_range_m);
   const float min_r = static_cast<float>(config_.min_range_m);
 
   // 1) Bin end points by map voxel: one ray per voxel instead of one per point.
-  end_keys_.clear();
+  //    Hits go straight into the scan's bricks as occupied cells.
+  bricks_.clear();
   maxrange_keys_.clear();
   ray_ends_.clear();
-  std::size_t num_hit_rays = 0;
   truncated_.clear();
   for (const Eigen::Vector3f& p : *points) {
     if (!p.allFinite()) continue;
@@ -126,7 +117,7 @@ InsertStats Mapper::insertScan(const std::vector<Eigen::Vector3f>& points_W,
     octomap::OcTreeKey key;
     if (r <= max_r) {
       if (!tree_->coordToKeyChecked(octomap::point3d(p.x(), p.y(), p.z()), key)) continue;
-      if (end_keys_.insert(packKey(key))) ray_ends_.push_back(p);
+      if (bricks_.setOccupied(key)) ray_ends_.push_back(p);
     } else {
       // Truncated ray: free space up to the range limit, no hit (as insertPointCloud).
       const Eigen::Vector3f e = o + d * (max_r / r);
@@ -134,51 +125,23 @@ InsertStats Mapper::insertScan(const std::vector<Eigen::Vector3f>& points_W,
       if (maxrange_keys_.insert(packKey(key))) truncated_.push_back(e);
     }
   }
-  num_hit_rays = ray_ends_.size();
-  ray_ends_.insert(ray_ends_.end(), truncated_.begin(), truncated_.end());
-  stats.end_voxels = num_hit_rays;
+  stats.end_voxels = ray_ends_.size();
   stats.maxrange_rays = truncated_.size();
+  ray_ends_.insert(ray_ends_.end(), truncated_.begin(), truncated_.end());
 
   // 2) Free cells: the union of the rays' cells (end cell excluded, as computeRayKeys),
-  //    traced from each end back towards the sensor.
-  // The rays stay inside the box spanned by the sensor and the ray ends.
-  {
-    std::uint32_t lo[3], hi[3];
-    const octomap::OcTreeKey ko = tree_->coordToKey(origin);
-    for (int i = 0; i < 3; ++i) lo[i] = hi[i] = ko[i];
-    for (const Eigen::Vector3f& e : ray_ends_) {
-      const octomap::OcTreeKey k = tree_->coordToKey(octomap::point3d(e.x(), e.y(), e.z()));
-      for (int i = 0; i < 3; ++i) {
-        lo[i] = std::min<std::uint32_t>(lo[i], k[i]);
-        hi[i] = std::max<std::uint32_t>(hi[i], k[i]);
-      }
-    }
-    for (int i = 0; i < 3; ++i) {  // one cell of slack for rounding at the borders
-      lo[i] = lo[i] > 0 ? lo[i] - 1 : 0;
-      hi[i] = hi[i] < 65535 ? hi[i] + 1 : 65535;
-    }
-    free_keys_.reset(lo, hi, config_.max_bitmap_cells);
-  }
-  // End voxels go in first: rays walking through them add nothing (occupied wins).
-  for (std::uint64_t pk : end_keys_.keys()) free_keys_.insert(pk);
-  const std::size_t num_end = free_keys_.size();
+  //    traced from each end back towards the sensor into the bricks' free bitmaps.
   RayTraceStats trace_stats;
   for (const Eigen::Vector3f& e : ray_ends_) {
-    tracer_.trace(origin_W, e.cast<double>(), config_.ray_stop_after_seen, free_keys_,
-                  trace_stats);
+    tracer_.trace(origin_W, e.cast<double>(), config_.ray_stop_after_seen, bricks_, trace_stats);
   }
   stats.ray_cells_visited = trace_stats.cells_visited;
 
-  // 3) One update per cell, occupied preferred over free, in depth-first order.
-  codes_.clear();
-  codes_.reserve(free_keys_.size() + end_keys_.size());
-  const std::vector<std::uint64_t>& cells = free_keys_.keys();
-  for (std::size_t i = num_end; i < cells.size(); ++i) codes_.push_back(mortonFromPacked(cells[i]));
-  stats.free_cells = codes_.size();
-  for (std::uint64_t pk : end_keys_.keys()) codes_.push_back(mortonFromPacked(pk) | kOccupiedBit);
-  radixSort48(codes_, sort_scratch_);
+  // 3) Occupied wins over free; the bricks in Morton order are the depth-first order.
+  stats.free_cells = bricks_.finalize();
 
-  const MapTree::BatchStats b = tree_->applySortedUpdates(codes_);
+  // 4) One descent for the whole scan.
+  const MapTree::BatchStats b = tree_->applyBricks(bricks_);
   known_cells_ += b.leaves_created;
   stats.cells_created = b.leaves_created;
   stats.changed_cells = tree_->changeLog().size();

@@ -11,10 +11,10 @@
 #include <Eigen/Core>
 #include <octomap/OcTree.h>
 
-#include "mapping/dense_cell_set.hpp"
 #include "mapping/flat_key_set.hpp"
 #include "mapping/map_tree.hpp"
 #include "mapping/ray_tracer.hpp"
+#include "mapping/scan_bricks.hpp"
 
 namespace mcq::mapping {
 
@@ -40,9 +40,6 @@ struct MapperConfig {
   /// consecutive cells already cleared by this scan's earlier rays; 0 walks every
   /// ray to the sensor (exactly insertPointCloud's free cells for the binned rays).
   int ray_stop_after_seen = 0;
-  /// Largest scan bounding box (in cells) cleared through a bitmap (1 bit a cell);
-  /// larger boxes use a hash set (slower, any size). 2^27 cells = 16 MB.
-  std::size_t max_bitmap_cells = std::size_t{1} << 27;
   /// Also fill OctoMap's change map (enableChangeDetection); costs ~0.1 us per
   /// changed cell (a node-based hash map), so it is off unless a user needs it.
   bool octomap_change_map = false;
@@ -118,14 +115,11 @@ class Mapper {
   std::uint64_t scan_count_ = 0;
   std::uint64_t change_epoch_ = 0;
   // Scratch reused across scans so the steady state does not allocate.
-  FlatKeySet end_keys_;
-  FlatKeySet maxrange_keys_;
-  DenseCellSet free_keys_;
+  ScanBricks bricks_;         // this scan's free and occupied cells
+  FlatKeySet maxrange_keys_;  // distinct end voxels of truncated rays
   std::vector<Eigen::Vector3f> ray_ends_;
   std::vector<Eigen::Vector3f> truncated_;
   std::vector<Eigen::Vector3f> filtered_;
-  std::vector<std::uint64_t> codes_;
-  std::vector<std::uint64_t> sort_scratch_;
   RayTracer tracer_;
 };
 

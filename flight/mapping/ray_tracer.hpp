@@ -1,18 +1,18 @@
 #pragma once
-// Free-space ray tracing in OcTree key space (Amanatides & Woo voxel walk) that runs
-// from the end point back to the sensor and may stop where it joins cells an earlier
-// ray of the same scan already cleared: near the sensor all rays of a scan run
-// through the same few cells, so walking them again adds nothing but time.
+// Free-space ray tracing in OcTree key space (Amanatides & Woo voxel walk) from the
+// end point back to the sensor, marking cells in a ScanBricks bitmap. The walk keeps
+// the cell's Morton code and steps it along an axis with a masked add, so a step is
+// a few register operations and one OR into a cache line; the brick is looked up
+// only when the walk leaves it (at most one step in 16 per axis).
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
 #include <limits>
-#include <type_traits>
 
 #include <Eigen/Core>
 
-#include "mapping/dense_cell_set.hpp"
-
+#include "mapping/key_utils.hpp"
+#include "mapping/scan_bricks.hpp"
 
 namespace mcq::mapping {
 
@@ -29,107 +29,121 @@ class RayTracer {
         inv_resolution_(1.0 / resolution_m),
         tree_max_val_(static_cast<int>(tree_max_val)) {}
 
-  /// Inserts the cells from origin_W (included) to end_W (excluded) into free_keys,
-  /// the same cells as OcTree::computeRayKeys. With stop_after_seen > 0 the walk
-  /// (end to origin) stops after that many consecutive cells already in free_keys.
-  /// CellSet: FlatKeySet or DenseCellSet (bool insert(std::uint64_t packed_key)).
-  template <class CellSet>
+  /// Marks free the cells from origin_W (included) to end_W (excluded), the same
+  /// cells as OcTree::computeRayKeys. With stop_after_seen > 0 the walk (end to
+  /// origin) stops after that many consecutive cells already marked free.
   void trace(const Eigen::Vector3d& origin_W, const Eigen::Vector3d& end_W, int stop_after_seen,
-             CellSet& free_keys, RayTraceStats& stats) const;
+             ScanBricks& bricks, RayTraceStats& stats) const {
+    if (stop_after_seen > 0)
+      walk<true>(origin_W, end_W, stop_after_seen, bricks, stats);
+    else
+      walk<false>(origin_W, end_W, 0, bricks, stats);
+  }
 
  private:
+  template <bool kStopEarly>
+  void walk(const Eigen::Vector3d& origin_W, const Eigen::Vector3d& end_W, int stop_after_seen,
+            ScanBricks& bricks, RayTraceStats& stats) const;
+
   double resolution_m_;
   double inv_resolution_;
   int tree_max_val_;
 };
 
-template <class CellSet>
-void RayTracer::trace(const Eigen::Vector3d& origin_W, const Eigen::Vector3d& end_W,
-                      int stop_after_seen, CellSet& free_keys, RayTraceStats& stats) const {
+template <bool kStopEarly>
+void RayTracer::walk(const Eigen::Vector3d& origin_W, const Eigen::Vector3d& end_W,
+                     int stop_after_seen, ScanBricks& bricks, RayTraceStats& stats) const {
   // Cell indices relative to the key offset (OcTree::coordToKey = floor(x/res) + max_val).
-  int cur[3], goal[3], step[3];
-  double t_max[3], t_delta[3];
+  int cur[3], goal[3];
   const Eigen::Vector3d dir = origin_W - end_W;  // walk end -> origin
   const double len = dir.norm();
   for (int i = 0; i < 3; ++i) {
     cur[i] = static_cast<int>(std::floor(end_W[i] * inv_resolution_));
     goal[i] = static_cast<int>(std::floor(origin_W[i] * inv_resolution_));
   }
-  auto packed = [this](const int c[3]) {
-    return static_cast<std::uint64_t>(c[0] + tree_max_val_) |
-           (static_cast<std::uint64_t>(c[1] + tree_max_val_) << 16) |
-           (static_cast<std::uint64_t>(c[2] + tree_max_val_) << 32);
-  };
   if (cur[0] == goal[0] && cur[1] == goal[1] && cur[2] == goal[2]) return;  // same cell
   if (len <= 0.0) return;
+  auto mortonOf = [this](const int c[3]) {
+    return mortonCode(octomap::OcTreeKey(static_cast<octomap::key_type>(c[0] + tree_max_val_),
+                                         static_cast<octomap::key_type>(c[1] + tree_max_val_),
+                                         static_cast<octomap::key_type>(c[2] + tree_max_val_)));
+  };
+  // Per axis: distance to the next border (t), between borders (dt), and the step
+  // of the Morton code as a dilated integer (d = lowest bit of the axis mask for +1,
+  // the whole mask for -1), added as ((code | ~M) + d) & M: the set bits of ~M carry
+  // the sum over the other axes' bits. Scalars, not arrays, so that the loop runs in
+  // registers.
+  double t[3], dt[3];
+  std::uint64_t dd[3];
   for (int i = 0; i < 3; ++i) {
+    const std::uint64_t m = ScanBricks::kAxisMask[i];
     const double d = dir[i] / len;
     if (d > 0.0) {
-      step[i] = 1;
-      t_max[i] = ((cur[i] + 1) * resolution_m_ - end_W[i]) / d;
-      t_delta[i] = resolution_m_ / d;
+      t[i] = ((cur[i] + 1) * resolution_m_ - end_W[i]) / d;
+      dt[i] = resolution_m_ / d;
+      dd[i] = m & (~m + 1u);  // lowest bit
     } else if (d < 0.0) {
-      step[i] = -1;
-      t_max[i] = (cur[i] * resolution_m_ - end_W[i]) / d;
-      t_delta[i] = -resolution_m_ / d;
+      t[i] = (cur[i] * resolution_m_ - end_W[i]) / d;
+      dt[i] = -resolution_m_ / d;
+      dd[i] = m;
     } else {
-      step[i] = 0;
-      t_max[i] = t_delta[i] = std::numeric_limits<double>::infinity();
+      t[i] = dt[i] = std::numeric_limits<double>::infinity();
+      dd[i] = 0u;
     }
   }
-  int seen_run = 0;
+  double tx = t[0], ty = t[1], tz = t[2];
+  const double dtx = dt[0], dty = dt[1], dtz = dt[2];
+  const std::uint64_t ddx = dd[0], ddy = dd[1], ddz = dd[2];
+  constexpr std::uint64_t kMx = ScanBricks::kAxisMask[0], kMy = ScanBricks::kAxisMask[1],
+                          kMz = ScanBricks::kAxisMask[2];
   // Bound the walk: a ray crosses at most |d0|+|d1|+|d2| cell borders.
-  int budget = std::abs(goal[0] - cur[0]) + std::abs(goal[1] - cur[1]) +
-               std::abs(goal[2] - cur[2]) + 3;
-  // The packed key (and, for a bitmap, the bit index) change by a constant per step.
-  std::uint64_t key = packed(cur);
-  const std::uint64_t goal_key = packed(goal);
-  std::int64_t key_step[3], idx_step[3] = {0, 0, 0};
-  std::size_t idx = 0;
-  constexpr bool kDense = std::is_same_v<CellSet, DenseCellSet>;
-  bool dense = false;
-  if constexpr (kDense) {
-    dense = free_keys.usesBitmap();
-    if (dense) idx = free_keys.indexOf(key);
-  }
-  for (int i = 0; i < 3; ++i) {
-    key_step[i] = static_cast<std::int64_t>(step[i]) * (std::int64_t{1} << (16 * i));
-    if constexpr (kDense) {
-      if (dense) idx_step[i] = step[i] * static_cast<std::int64_t>(free_keys.stride(i));
-    }
-  }
-  while (budget-- > 0) {
-    // Axis of the nearest border, written so the compiler can use conditional
-    // moves: which axis comes next is close to random, a branch would mispredict.
-    const bool c01 = t_max[0] < t_max[1];
-    const double m01 = c01 ? t_max[0] : t_max[1];
-    const int a01 = c01 ? 0 : 1;
-    const int a = m01 < t_max[2] ? a01 : 2;
-    if (t_max[a] > len) break;  // next border lies beyond the origin (rounding)
-    t_max[a] += t_delta[a];
-    key = static_cast<std::uint64_t>(static_cast<std::int64_t>(key) + key_step[a]);
-    ++stats.cells_visited;
-    bool is_new;
-    if constexpr (kDense) {
-      if (dense) {
-        idx = static_cast<std::size_t>(static_cast<std::int64_t>(idx) + idx_step[a]);
-        is_new = free_keys.insertIndexed(idx, key);
-      } else {
-        is_new = free_keys.insert(key);
-      }
-    } else {
-      is_new = free_keys.insert(key);
-    }
-    if (key == goal_key) return;
-    if (stop_after_seen > 0) {
-      seen_run = is_new ? 0 : seen_run + 1;
-      if (seen_run >= stop_after_seen) {
+  const int budget = std::abs(goal[0] - cur[0]) + std::abs(goal[1] - cur[1]) +
+                     std::abs(goal[2] - cur[2]) + 3;
+  std::uint64_t code = mortonOf(cur);
+  const std::uint64_t goal_code = mortonOf(goal);
+  std::uint64_t* words = bricks.freeWords(ScanBricks::brickCode(code));
+  int seen_run = 0;
+  int n = 0;
+  for (; n < budget; ++n) {
+    // Axis of the nearest border, chosen with conditional moves: which axis comes
+    // next is close to random, a branch would mispredict. Ties go to the later axis.
+    const bool c01 = tx < ty;
+    const double m01 = c01 ? tx : ty;
+    const bool sz = !(m01 < tz);
+    const bool sx = c01 && !sz;
+    const bool sy = !c01 && !sz;
+    if ((sz ? tz : m01) > len) break;  // next border lies beyond the origin (rounding)
+    tx += sx ? dtx : 0.0;
+    ty += sy ? dty : 0.0;
+    tz += sz ? dtz : 0.0;
+    const std::uint64_t m = sx ? kMx : (sy ? kMy : kMz);
+    const std::uint64_t d = sx ? ddx : (sy ? ddy : ddz);
+    const std::uint64_t next = (((code | ~m) + d) & m) | (code & ~m);
+    if ((next ^ code) >> (3 * ScanBricks::kSideBits))  // left the brick
+      words = bricks.freeWords(ScanBricks::brickCode(next));
+    code = next;
+    const std::uint32_t bit = ScanBricks::cellBit(code);
+    std::uint64_t& w = words[bit >> 6];
+    const std::uint64_t mask = 1ull << (bit & 63u);
+    if constexpr (kStopEarly) {
+      seen_run = (w & mask) ? seen_run + 1 : 0;
+      w |= mask;
+      if (seen_run >= stop_after_seen && code != goal_code) {
         ++stats.rays_stopped_early;
+        stats.cells_visited += static_cast<std::uint64_t>(n + 1);
         return;
       }
+    } else {
+      w |= mask;
+    }
+    if (code == goal_code) {
+      stats.cells_visited += static_cast<std::uint64_t>(n + 1);
+      return;
     }
   }
-  free_keys.insert(goal_key);
+  stats.cells_visited += static_cast<std::uint64_t>(n);
+  const std::uint32_t gbit = ScanBricks::cellBit(goal_code);
+  bricks.freeWords(ScanBricks::brickCode(goal_code))[gbit >> 6] |= 1ull << (gbit & 63u);
 }
 
 }  // namespace mcq::mapping

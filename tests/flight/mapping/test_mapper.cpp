@@ -3,14 +3,15 @@
 #include <algorithm>
 #include <cstdio>
 #include <random>
+#include <set>
 
 #include <octomap/OcTree.h>
 
 #include "mapping/key_utils.hpp"
 #include "mapping/map_tree.hpp"
 #include "mapping/mapper.hpp"
-#include "mapping/radix_sort.hpp"
 #include "mapping/ray_tracer.hpp"
+#include "mapping/scan_bricks.hpp"
 #include "mapping/voxel_filter.hpp"
 #include "synthetic_tube_scan.hpp"
 #include "tree_compare.hpp"
@@ -22,6 +23,18 @@ octomap::Pointcloud toOctomap(const std::vector<Eigen::Vector3f>& pts) {
   octomap::Pointcloud pc;
   for (const auto& p : pts) pc.push_back(p.x(), p.y(), p.z());
   return pc;
+}
+
+// Packed keys of the free cells of finalized bricks.
+std::set<std::uint64_t> freeCells(const ScanBricks& bricks) {
+  std::set<std::uint64_t> out;
+  for (const auto& e : bricks.sorted()) {
+    const auto& b = bricks.brick(e.slot);
+    for (unsigned bit = 0; bit < ScanBricks::kCells; ++bit)
+      if ((b.free[bit >> 6] >> (bit & 63u)) & 1u)
+        out.insert(packKey(keyFromMorton((e.code << 12) | bit)));
+  }
+  return out;
 }
 
 octomap::point3d toPoint(const Eigen::Vector3d& p) {
@@ -78,7 +91,7 @@ TEST(RayTracer, SameCellsAsComputeRayKeys) {
   std::mt19937_64 rng(3);
   std::uniform_real_distribution<double> u(-12.0, 12.0);
   octomap::KeyRay ray;
-  FlatKeySet mine;
+  ScanBricks mine;
   std::size_t mismatched_rays = 0;
   for (int i = 0; i < 500; ++i) {
     const Eigen::Vector3d o(u(rng) * 0.1, u(rng) * 0.1, u(rng) * 0.1);
@@ -89,7 +102,8 @@ TEST(RayTracer, SameCellsAsComputeRayKeys) {
     tracer.trace(o, e, 0, mine, st);
     std::set<std::uint64_t> ref;
     for (const auto& k : ray) ref.insert(packKey(k));
-    std::set<std::uint64_t> got(mine.keys().begin(), mine.keys().end());
+    mine.finalize();
+    const std::set<std::uint64_t> got = freeCells(mine);
     // Float (octomap) and double (ours) may break exact corner ties differently.
     if (ref != got) ++mismatched_rays;
     EXPECT_NEAR(static_cast<double>(got.size()), static_cast<double>(ref.size()), 2.0);
@@ -253,11 +267,6 @@ TEST(MapTree, BatchUpdateEqualsSequentialUpdateNode) {
       seq.updateNode(k, occupied, false);
       codes.push_back(mortonCode(k) | (occupied ? kOccupiedBit : 0u));
     }
-    std::vector<std::uint64_t> scratch;
-    radixSort48(codes, scratch);
-    ASSERT_TRUE(std::is_sorted(codes.begin(), codes.end(), [](std::uint64_t a, std::uint64_t b) {
-      return (a & kMortonMask) < (b & kMortonMask);
-    }));
     batch.applySortedUpdates(codes);
     ASSERT_EQ(batch.size(), seq.size()) << "round " << round;
     ASSERT_EQ(batch.getNumLeafNodes(), seq.getNumLeafNodes());

@@ -1,0 +1,86 @@
+#pragma once
+// One scan's cell updates as bitmaps over 16^3-cell bricks. A brick is exactly the
+// subtree of an OcTree node four levels above the leaves, and the bit of a cell in
+// its brick is the cell's Morton code (OcTree child order), so:
+// - a ray walk sets neighbouring bits of a few cache lines (no hash per cell),
+// - the bricks sorted by their own Morton code list every update in the tree's
+//   depth-first order without sorting the cells (MapTree::applyBricks),
+// - a subtree's updates are a contiguous bit range (child of a brick node: 8 words,
+//   then 1 word, then 1 byte, then 1 bit), tested with a few ORs.
+// Only touched bricks are allocated, so the memory follows the scan, not its box.
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include <octomap/OcTreeKey.h>
+
+namespace mcq::mapping {
+
+class ScanBricks {
+ public:
+  static constexpr unsigned kSideBits = 4;  ///< 16 cells a side
+  static constexpr unsigned kLevels = kSideBits;  ///< tree levels inside a brick
+  static constexpr unsigned kCells = 1u << (3 * kSideBits);  ///< 4096
+  static constexpr unsigned kWords = kCells / 64;
+  /// Bits of a 48-bit Morton code (mapping/key_utils.hpp) along each key axis.
+  static constexpr std::uint64_t kAxisMask[3] = {0x249249249249ull, 0x492492492492ull,
+                                                 0x924924924924ull};
+
+  struct Brick {
+    std::uint64_t free[kWords];
+    std::uint64_t occupied[kWords];
+  };
+  struct Entry {
+    std::uint64_t code;  ///< brick code: the Morton code of its cells >> 12
+    std::uint32_t slot;
+    bool has_free;
+    bool has_occupied;
+  };
+
+  ScanBricks();
+
+  /// Forgets every brick (keeps the memory).
+  void clear();
+
+  /// A cell's Morton code is (brick code << 12) | its bit in the brick.
+  static std::uint64_t brickCode(std::uint64_t morton) { return morton >> (3 * kSideBits); }
+  static std::uint32_t cellBit(std::uint64_t morton) {
+    return static_cast<std::uint32_t>(morton & (kCells - 1u));
+  }
+
+  /// Free bitmap of the brick with this brick code, created if new. The address
+  /// stays valid until clear().
+  std::uint64_t* freeWords(std::uint64_t brick_code) { return bricks_[slotFor(brick_code)]->free; }
+  /// Marks a cell occupied; true if it was not marked yet.
+  bool setOccupied(const octomap::OcTreeKey& k);
+  void setFree(const octomap::OcTreeKey& k);
+
+  /// Clears the free bits of occupied cells (a hit wins over a miss), lists the
+  /// bricks in Morton order (sorted()) and returns the number of free cells.
+  std::size_t finalize();
+  const std::vector<Entry>& sorted() const { return sorted_; }
+  const Brick& brick(std::uint32_t slot) const { return *bricks_[slot]; }
+  std::size_t brickCount() const { return used_; }
+
+ private:
+  std::uint32_t slotFor(std::uint64_t brick_code) {
+    return brick_code == last_key_ ? last_slot_ : lookup(brick_code);
+  }
+  std::uint32_t lookup(std::uint64_t brick_code);
+  std::uint32_t insertSlow(std::uint64_t brick_key);
+  void grow();
+
+  static constexpr std::uint64_t kEmpty = ~0ull;
+  std::vector<std::unique_ptr<Brick>> bricks_;  // stable addresses, reused scan after scan
+  std::vector<std::uint64_t> brick_keys_;       // brick code by slot
+  std::size_t used_ = 0;
+  std::vector<std::uint64_t> table_keys_;       // open addressing: brick key -> slot
+  std::vector<std::uint32_t> table_slots_;
+  unsigned shift_ = 0;
+  std::uint64_t last_key_ = kEmpty;  // one-entry cache: consecutive lookups hit one brick
+  std::uint32_t last_slot_ = 0;
+  std::vector<Entry> sorted_;
+};
+
+}  // namespace mcq::mapping
