@@ -157,16 +157,22 @@ bool MapTree::applyInBrick(octomap::OcTreeNode* node, bool just_created, unsigne
     const unsigned w = bit0 >> 6, s = bit0 & 63u;
     const unsigned occ = static_cast<unsigned>((b.occupied[w] >> s) & 0xFFu);
     unsigned mask = static_cast<unsigned>(((b.free[w] | b.occupied[w]) >> s) & 0xFFu);
+    // An inner node holds the largest log-odds of its children: at the lower bound,
+    // every existing child is clamped free and a miss leaves it as it is, so the
+    // leaves need not be read (they are the cache misses of a steady-state scan).
+    const bool all_clamped_free = !just_created && node->getLogOdds() <= clamping_thres_min;
     while (mask) {
       const unsigned idx = static_cast<unsigned>(__builtin_ctz(mask));
       mask &= mask - 1u;
+      const bool o = (occ >> idx) & 1u;
       bool created = false;
       if (!nodeChildExists(node, idx)) {
         createNodeChild(node, idx);
         created = true;
+      } else if (all_clamped_free && !o) {
+        continue;
       }
       octomap::OcTreeNode* leaf = getNodeChild(node, idx);
-      const bool o = (occ >> idx) & 1u;
       if (!created && !wouldChange(leaf, !o, o)) continue;
       updateLeaf(leaf, created, (b.base | (bit0 + idx)) | (o ? kOccupiedBit : 0u), stats);
       changed = true;

@@ -1,7 +1,6 @@
 #include "mapping/scan_bricks.hpp"
 
 #include <algorithm>
-#include <bitset>
 #include <cstring>
 
 #include "mapping/key_utils.hpp"
@@ -101,7 +100,7 @@ std::size_t ScanBricks::finalize() {
       b.free[w] &= ~b.occupied[w];
       any_free |= b.free[w];
       any_occ |= b.occupied[w];
-      free_cells += static_cast<std::size_t>(std::bitset<64>(b.free[w]).count());
+      free_cells += static_cast<std::size_t>(__builtin_popcountll(b.free[w]));
     }
     // A truncated ray's end brick may hold no cell (its end cell is not free).
     if (any_free == 0 && any_occ == 0) continue;
