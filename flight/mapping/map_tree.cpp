@@ -21,6 +21,17 @@ std::uint64_t rangeBits(const std::uint64_t* w, unsigned bit0, unsigned n) {
 }
 }  // namespace
 
+// Asks for the existing children among mask before they are visited, so that their
+// cache misses (nodes are scattered on the heap) overlap instead of queueing.
+void MapTree::prefetchChildren(const octomap::OcTreeNode* node, unsigned mask) const {
+  if (!nodeHasChildren(node)) return;
+  while (mask) {
+    const unsigned idx = static_cast<unsigned>(__builtin_ctz(mask));
+    mask &= mask - 1u;
+    if (nodeChildExists(node, idx)) __builtin_prefetch(getNodeChild(node, idx));
+  }
+}
+
 struct MapTree::BrickView {
   const std::uint64_t* free;
   const std::uint64_t* occupied;
@@ -53,6 +64,7 @@ MapTree::BatchStats MapTree::applySortedUpdates(const std::vector<std::uint64_t>
       code_bricks_.setFree(k);
   }
   code_bricks_.finalize();
+  dropClampedUpdates(code_bricks_);
   return applyBricks(code_bricks_);
 }
 
@@ -73,8 +85,16 @@ void MapTree::updateLeaf(octomap::OcTreeNode* leaf, bool just_created, std::uint
                          BatchStats& stats) {
   const float delta = (code & kOccupiedBit) ? prob_hit_log : prob_miss_log;
   const bool occ_before = isNodeOccupied(leaf);
+  const float l_before = leaf->getLogOdds();
   updateNodeLogOdds(leaf, delta);
   ++stats.leaves_updated;
+  // Keep clamped_ in step: the update moved the cell off one bound, maybe onto the other.
+  const std::uint64_t morton = code & kMortonMask;
+  const bool hit = code & kOccupiedBit;
+  if (!just_created && (hit ? l_before <= clamping_thres_min : l_before >= clamping_thres_max))
+    clamped_.clear(morton, !hit);
+  if (hit ? leaf->getLogOdds() >= clamping_thres_max : leaf->getLogOdds() <= clamping_thres_min)
+    clamped_.set(morton, hit);
   if (just_created) ++stats.leaves_created;
   const bool flipped = !just_created && occ_before != isNodeOccupied(leaf);
   if (!just_created && !flipped) return;
@@ -161,6 +181,7 @@ bool MapTree::applyInBrick(octomap::OcTreeNode* node, bool just_created, unsigne
     // every existing child is clamped free and a miss leaves it as it is, so the
     // leaves need not be read (they are the cache misses of a steady-state scan).
     const bool all_clamped_free = !just_created && node->getLogOdds() <= clamping_thres_min;
+    prefetchChildren(node, all_clamped_free ? (mask & occ) : mask);
     while (mask) {
       const unsigned idx = static_cast<unsigned>(__builtin_ctz(mask));
       mask &= mask - 1u;
@@ -186,6 +207,7 @@ bool MapTree::applyInBrick(octomap::OcTreeNode* node, bool just_created, unsigne
     const unsigned c0 = bit0 + idx * cn;
     if ((rangeBits(b.free, c0, cn) | rangeBits(b.occupied, c0, cn)) != 0) mask |= 1u << idx;
   }
+  prefetchChildren(node, mask);
   while (mask) {
     const unsigned idx = static_cast<unsigned>(__builtin_ctz(mask));
     mask &= mask - 1u;

@@ -39,6 +39,11 @@ class MapTree : public octomap::OcTree {
   /// holding updates are found from bit ranges.
   BatchStats applyBricks(const ScanBricks& bricks);
 
+  /// Drops from a finalized scan the updates that cannot change a cell: misses on
+  /// cells at the lower clamp, hits on cells at the upper clamp (updateNode's early
+  /// abort). In a map of earlier scans that is most of a scan; returns how many.
+  std::size_t dropClampedUpdates(ScanBricks& scan) const { return scan.removeKnown(clamped_); }
+
   /// The same for a list of codes (any order, keys unique): they are put in bricks.
   BatchStats applySortedUpdates(const std::vector<std::uint64_t>& codes);
 
@@ -57,11 +62,15 @@ class MapTree : public octomap::OcTree {
   bool applyInBrick(octomap::OcTreeNode* node, bool just_created, unsigned depth,
                     const BrickView& b, unsigned bit0, BatchStats& stats);
   void finishNode(octomap::OcTreeNode* node, bool changed);
+  void prefetchChildren(const octomap::OcTreeNode* node, unsigned mask) const;
   void updateLeaf(octomap::OcTreeNode* leaf, bool just_created, std::uint64_t code,
                   BatchStats& stats);
   std::vector<ChangedCell> change_log_;
   FlatKeySet flipped_;  // cells already in change_log_ because they flipped
   ScanBricks code_bricks_;  // scratch of applySortedUpdates
+  // Every cell at the lower clamp (free bitmap) or the upper one (occupied bitmap).
+  // Never cleared: only this class updates the tree, updateLeaf keeps it in step.
+  ScanBricks clamped_;
   bool wouldChange(const octomap::OcTreeNode* node, bool any_free, bool any_occupied) const;
 };
 

@@ -79,6 +79,7 @@ InsertStats Mapper::insertCells(const std::vector<octomap::OcTreeKey>& free_cell
   for (const auto& k : occupied_cells) stats.end_voxels += bricks_.setOccupied(k);
   for (const auto& k : free_cells) bricks_.setFree(k);
   stats.free_cells = bricks_.finalize();
+  stats.clamped_skipped = tree_->dropClampedUpdates(bricks_);
   const MapTree::BatchStats b = tree_->applyBricks(bricks_);
   known_cells_ += b.leaves_created;
   stats.cells_created = b.leaves_created;
@@ -140,7 +141,9 @@ InsertStats Mapper::insertScan(const std::vector<Eigen::Vector3f>& points_W,
   // 3) Occupied wins over free; the bricks in Morton order are the depth-first order.
   stats.free_cells = bricks_.finalize();
 
-  // 4) One descent for the whole scan.
+  // 4) One descent for the whole scan, without the updates that would not change
+  //    a cell (clamped; in a map of earlier scans most of them).
+  stats.clamped_skipped = tree_->dropClampedUpdates(bricks_);
   const MapTree::BatchStats b = tree_->applyBricks(bricks_);
   known_cells_ += b.leaves_created;
   stats.cells_created = b.leaves_created;

@@ -55,7 +55,8 @@ struct InsertStats {
   std::size_t points_used = 0;      ///< after the optional voxel filter and range gate
   std::size_t end_voxels = 0;       ///< unique occupied end voxels (hits within range)
   std::size_t maxrange_rays = 0;    ///< unique truncated rays (free only)
-  std::size_t free_cells = 0;       ///< unique cells updated as free
+  std::size_t free_cells = 0;       ///< unique cells observed free
+  std::size_t clamped_skipped = 0;  ///< updates on clamped cells, dropped (no change)
   std::size_t ray_cells_visited = 0;  ///< cells walked by the ray tracer
   std::size_t cells_created = 0;    ///< newly known leaf cells
   std::size_t changed_cells = 0;    ///< changed keys accumulated since the last reset

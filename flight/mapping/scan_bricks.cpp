@@ -73,6 +73,50 @@ void ScanBricks::grow() {
   }
 }
 
+const ScanBricks::Brick* ScanBricks::find(std::uint64_t bk) const {
+  std::size_t s = static_cast<std::size_t>((bk * 0x9E3779B97F4A7C15ull) >> shift_);
+  const std::size_t mask = table_keys_.size() - 1;
+  while (true) {
+    const std::uint64_t v = table_keys_[s];
+    if (v == bk) return bricks_[table_slots_[s]].get();
+    if (v == kEmpty) return nullptr;
+    s = (s + 1) & mask;
+  }
+}
+
+void ScanBricks::clear(std::uint64_t morton, bool occupied) {
+  const Brick* b = find(brickCode(morton));
+  if (b == nullptr) return;
+  const std::uint32_t bit = cellBit(morton);
+  Brick* w = const_cast<Brick*>(b);  // find() is const for the const callers
+  (occupied ? w->occupied : w->free)[bit >> 6] &= ~(1ull << (bit & 63u));
+}
+
+std::size_t ScanBricks::removeKnown(const ScanBricks& known) {
+  std::size_t removed = 0;
+  std::size_t out = 0;
+  for (std::size_t i = 0; i < sorted_.size(); ++i) {
+    Entry e = sorted_[i];
+    if (const Brick* k = known.find(e.code)) {
+      Brick& b = *bricks_[e.slot];
+      std::uint64_t any_free = 0, any_occ = 0;
+      for (unsigned w = 0; w < kWords; ++w) {
+        removed += static_cast<std::size_t>(__builtin_popcountll(b.free[w] & k->free[w]) +
+                                            __builtin_popcountll(b.occupied[w] & k->occupied[w]));
+        b.free[w] &= ~k->free[w];
+        b.occupied[w] &= ~k->occupied[w];
+        any_free |= b.free[w];
+        any_occ |= b.occupied[w];
+      }
+      e.has_free = any_free != 0;
+      e.has_occupied = any_occ != 0;
+    }
+    if (e.has_free || e.has_occupied) sorted_[out++] = e;
+  }
+  sorted_.resize(out);
+  return removed;
+}
+
 bool ScanBricks::setOccupied(const octomap::OcTreeKey& k) {
   const std::uint64_t code = mortonCode(k);
   Brick& b = *bricks_[slotFor(brickCode(code))];
@@ -84,11 +128,7 @@ bool ScanBricks::setOccupied(const octomap::OcTreeKey& k) {
   return true;
 }
 
-void ScanBricks::setFree(const octomap::OcTreeKey& k) {
-  const std::uint64_t code = mortonCode(k);
-  const std::uint32_t bit = cellBit(code);
-  freeWords(brickCode(code))[bit >> 6] |= 1ull << (bit & 63u);
-}
+void ScanBricks::setFree(const octomap::OcTreeKey& k) { set(mortonCode(k), false); }
 
 std::size_t ScanBricks::finalize() {
   sorted_.clear();

@@ -55,6 +55,19 @@ class ScanBricks {
   /// Marks a cell occupied; true if it was not marked yet.
   bool setOccupied(const octomap::OcTreeKey& k);
   void setFree(const octomap::OcTreeKey& k);
+  /// By Morton code, in the free or the occupied bitmap; clear never creates a brick.
+  void set(std::uint64_t morton, bool occupied) {
+    Brick& b = *bricks_[slotFor(brickCode(morton))];
+    (occupied ? b.occupied : b.free)[cellBit(morton) >> 6] |= 1ull << (cellBit(morton) & 63u);
+  }
+  void clear(std::uint64_t morton, bool occupied);
+  /// The brick with this code, or nullptr (never creates one).
+  const Brick* find(std::uint64_t brick_code) const;
+
+  /// After finalize(): drops the free cells that are free in `known` too and the
+  /// occupied cells occupied in `known` too, and the bricks left with no cell;
+  /// returns the number of cells dropped.
+  std::size_t removeKnown(const ScanBricks& known);
 
   /// Clears the free bits of occupied cells (a hit wins over a miss), lists the
   /// bricks in Morton order (sorted()) and returns the number of free cells.

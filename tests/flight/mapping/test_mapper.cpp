@@ -287,5 +287,79 @@ TEST(MapTree, BatchUpdateEqualsSequentialUpdateNode) {
   }
 }
 
+TEST(MapTree, ClampedCellsSkippedByTheBatchStillEqualSequentialUpdateNode) {
+  // A block is hit until clamped occupied, then missed until clamped free, then hit
+  // again: every clamp transition of the skip bitmaps, against updateNode.
+  MapTree batch(0.2);
+  octomap::OcTree seq(0.2);
+  std::vector<octomap::OcTreeKey> block, ring;
+  for (unsigned i = 0; i < 6; ++i)
+    for (unsigned j = 0; j < 6; ++j) {
+      block.emplace_back(32766 + i, 32766 + j, 32768);
+      ring.emplace_back(32766 + i, 32766 + j, 32769);  // always free: clamps and prunes
+    }
+  std::size_t skipped_total = 0;
+  for (int round = 0; round < 24; ++round) {
+    const bool hit = round < 8 || round >= 16;
+    std::vector<std::uint64_t> codes;
+    for (const auto& k : block) {
+      seq.updateNode(k, hit, false);
+      codes.push_back(mortonCode(k) | (hit ? kOccupiedBit : 0u));
+    }
+    for (const auto& k : ring) {
+      seq.updateNode(k, false, false);
+      codes.push_back(mortonCode(k));
+    }
+    const MapTree::BatchStats st = batch.applySortedUpdates(codes);
+    if (round > 10) {
+      EXPECT_LT(st.leaves_updated, codes.size()) << "round " << round;
+    }
+    skipped_total += codes.size() - st.leaves_updated;
+    ASSERT_EQ(batch.size(), seq.size()) << "round " << round;
+    for (auto it = seq.begin_leafs(), end = seq.end_leafs(); it != end; ++it) {
+      const octomap::OcTreeNode* n = batch.search(it.getKey(), it.getDepth());
+      ASSERT_NE(n, nullptr);
+      ASSERT_FLOAT_EQ(n->getLogOdds(), it->getLogOdds()) << "round " << round;
+    }
+  }
+  EXPECT_GT(skipped_total, 0u);
+}
+
+TEST(Mapper, RepeatedScansSkipClampedCellsAndStillAgreeWithThePlainCall) {
+  Mapper::Config cfg;
+  cfg.max_range_m = 10.0;
+  Mapper mapper(cfg);
+  octomap::OcTree plain(cfg.resolution_m);
+  InsertStats last;
+  for (int i = 0; i < 8; ++i) {
+    const Eigen::Vector3d o(0.1 * i, 0.05 * i, 0.15);
+    const auto pts = testing::tubeScan(o, smallScan());
+    last = mapper.insertScan(pts, o);
+    plain.insertPointCloud(toOctomap(pts), toPoint(o), cfg.max_range_m);
+  }
+  EXPECT_GT(last.clamped_skipped, last.free_cells / 2) << "most cells are clamped by now";
+  EXPECT_GE(testing::compareTrees(mapper.tree(), plain).fraction(), 0.99);
+  std::uint64_t cells = 0;
+  const auto& t = mapper.tree();
+  for (auto it = t.begin_leafs(), end = t.end_leafs(); it != end; ++it)
+    cells += 1ull << (3u * (t.getTreeDepth() - it.getDepth()));
+  EXPECT_EQ(mapper.knownCellCount(), cells);
+}
+
+TEST(Mapper, ATruncatedRayEndingAloneInABlockMakesNothingThereKnown) {
+  // The ray's last cell (x in [3.2, 3.4), the first cell of a 16^3 block) is its end,
+  // which is not cleared: the block must stay unknown, not become one free leaf.
+  Mapper::Config cfg;
+  cfg.max_range_m = 3.25;
+  Mapper mapper(cfg);
+  const Eigen::Vector3d o(0.1, 0.1, 0.1);
+  mapper.insertScan({Eigen::Vector3f(20.1f, 0.1f, 0.1f)}, o);
+  const auto& t = mapper.tree();
+  EXPECT_EQ(t.search(3.3, 0.1, 0.1), nullptr);
+  EXPECT_EQ(t.search(5.0, 1.0, 1.0), nullptr);
+  ASSERT_NE(t.search(3.1, 0.1, 0.1), nullptr);
+  EXPECT_EQ(mapper.knownCellCount(), 16u);  // x cells 0.0 .. 3.2
+}
+
 }  // namespace
 }  // namespace mcq::mapping
