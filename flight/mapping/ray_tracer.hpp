@@ -105,19 +105,33 @@ void RayTracer::walk(const Eigen::Vector3d& origin_W, const Eigen::Vector3d& end
   int seen_run = 0;
   int n = 0;
   for (; n < budget; ++n) {
-    // Axis of the nearest border, chosen with conditional moves: which axis comes
-    // next is close to random, a branch would mispredict. Ties go to the later axis.
-    const bool c01 = tx < ty;
-    const double m01 = c01 ? tx : ty;
-    const bool sz = !(m01 < tz);
-    const bool sx = c01 && !sz;
-    const bool sy = !c01 && !sz;
-    if ((sz ? tz : m01) > len) break;  // next border lies beyond the origin (rounding)
-    tx += sx ? dtx : 0.0;
-    ty += sy ? dty : 0.0;
-    tz += sz ? dtz : 0.0;
-    const std::uint64_t m = sx ? kMx : (sy ? kMy : kMz);
-    const std::uint64_t d = sx ? ddx : (sy ? ddy : ddz);
+    // Nearest border first (ties go to the later axis). Plain branches: rays run
+    // mostly along one axis, so the predictor gets most of them right, and this
+    // measured faster than conditional moves or fixed-point masks here.
+    std::uint64_t m, d;
+    if (tx < ty) {
+      if (tx < tz) {
+        if (tx > len) break;  // next border lies beyond the origin (rounding)
+        tx += dtx;
+        m = kMx;
+        d = ddx;
+      } else {
+        if (tz > len) break;
+        tz += dtz;
+        m = kMz;
+        d = ddz;
+      }
+    } else if (ty < tz) {
+      if (ty > len) break;
+      ty += dty;
+      m = kMy;
+      d = ddy;
+    } else {
+      if (tz > len) break;
+      tz += dtz;
+      m = kMz;
+      d = ddz;
+    }
     const std::uint64_t next = (((code | ~m) + d) & m) | (code & ~m);
     if ((next ^ code) >> (3 * ScanBricks::kSideBits))  // left the brick
       words = bricks.freeWords(ScanBricks::brickCode(next));
