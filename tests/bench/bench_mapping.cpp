@@ -89,9 +89,11 @@ void BM_InsertScanFastSteady(benchmark::State& state) {
 }
 
 void BM_InsertScanFastFlight(benchmark::State& state) {
+  // Arguments: range (m), PCL voxel-grid leaf (cm, 0 = off).
   const double range = static_cast<double>(state.range(0));
   Mapper::Config cfg;
   cfg.max_range_m = range;
+  cfg.voxel_filter_size_m = 0.01 * static_cast<double>(state.range(1));
   Mapper m(cfg);
   int i = 0;
   for (; i < kFlightHistory; ++i) {
@@ -169,8 +171,8 @@ void BM_InsertPointCloudPlainFlight(benchmark::State& state) {
 
 BENCHMARK(BM_InsertScanFast)->Arg(30)->Arg(100)->Unit(benchmark::kMillisecond)->MinTime(1.0);
 BENCHMARK(BM_InsertScanFastSteady)->Arg(30)->Arg(100)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_InsertScanFastFlight)->Arg(30)->Arg(100)->Unit(benchmark::kMillisecond)
-    ->Iterations(40);
+BENCHMARK(BM_InsertScanFastFlight)->Args({30, 0})->Args({100, 0})->Args({30, 20})->Args({30, 30})
+    ->Unit(benchmark::kMillisecond)->Iterations(40);
 BENCHMARK(BM_InsertPointCloudPlain)->Arg(30)->Arg(100)->Unit(benchmark::kMillisecond)
     ->Iterations(5);
 BENCHMARK(BM_InsertPointCloudPlainSteady)->Arg(30)->Arg(100)->Unit(benchmark::kMillisecond)
