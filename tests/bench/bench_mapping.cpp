@@ -6,7 +6,10 @@
 // what the flight stack sees.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cmath>
+#include <ctime>
+#include <vector>
 
 #include <octomap/OcTree.h>
 
@@ -36,6 +39,18 @@ octomap::Pointcloud toOctomap(const std::vector<Eigen::Vector3f>& pts) {
 octomap::point3d toPoint(const Eigen::Vector3d& p) {
   return octomap::point3d(static_cast<float>(p.x()), static_cast<float>(p.y()),
                           static_cast<float>(p.z()));
+}
+
+double threadCpuMs() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return 1e3 * static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_nsec);
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
+  return v[v.size() / 2];
 }
 
 // Pose of scan i of the flight case: 1 m/s along the tube axis, 10 scans a second,
@@ -102,11 +117,14 @@ void BM_InsertScanFastFlight(benchmark::State& state) {
   }
   double created = 0.0;
   std::int64_t n = 0;
+  std::vector<double> scan_cpu_ms;  // per scan, for the median the issue asks for
   for (auto _ : state) {
     state.PauseTiming();
     const auto pts = mt::tubeScan(flightPose(i), flightScanConfig(i));
     state.ResumeTiming();
+    const double t0 = threadCpuMs();
     const auto st = m.insertScan(pts, flightPose(i));
+    scan_cpu_ms.push_back(threadCpuMs() - t0);
     benchmark::DoNotOptimize(st);
     state.PauseTiming();
     m.resetChangeDetection();
@@ -116,6 +134,7 @@ void BM_InsertScanFastFlight(benchmark::State& state) {
     state.ResumeTiming();
   }
   state.counters["new_cells"] = n ? created / static_cast<double>(n) : 0.0;
+  state.counters["scan_median_cpu_ms"] = median(scan_cpu_ms);
   // Agreement with the plain call after the same sequence of scans.
   Mapper a(cfg);
   octomap::OcTree plain(cfg.resolution_m);
