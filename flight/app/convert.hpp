@@ -4,6 +4,8 @@
 // that fails is refused with a reason (counted by the caller), never asserted.
 
 #include <cmath>
+#include <cstdlib>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -72,6 +74,38 @@ inline void scanToWorld(const msg::LidarScan& m, const autonomy::VehicleEstimate
     }
     points_W.push_back(R * pl + o);
   }
+}
+
+// Simulator clock: stamp = step x dt with dt in (0, 1] s, as mcq_sim counts
+// time; anything else is not a clock the flight stack can follow.
+inline std::optional<std::string> checkClock(const msg::SimClock& m) {
+  const long long dt = m.dt_ns();
+  if (dt <= 0 || dt > 1000000000LL) return "step length " + std::to_string(dt) + " ns not in (0, 1] s";
+  if (m.stamp().t_ns() < 0) return "negative time";
+  if (m.step() > static_cast<unsigned long long>(std::numeric_limits<long long>::max() / dt))
+    return "step number beyond any mission";
+  const long long expect = static_cast<long long>(m.step()) * dt;
+  if (std::llabs(m.stamp().t_ns() - expect) > dt / 2) return "stamp does not match step x step length";
+  return std::nullopt;
+}
+
+// A scan's header and points: a whole scan is refused (not mapped, its
+// sequence number not taken) when its frame is not finite or when most of
+// its points are not finite or out of range.
+inline std::optional<std::string> checkScan(const msg::LidarScan& m) {
+  if (m.points().size() > 200000) return "more than 200,000 points";
+  if (!finite(m.p_B_L())) return "non-finite lidar mount offset";
+  if (!std::isfinite(m.max_range_m()) || m.max_range_m() <= 0.f || m.max_range_m() > 1000.f)
+    return "max range not finite in (0, 1000] m";
+  std::size_t bad = 0;
+  const float max_r = m.max_range_m() * 1.05f;
+  for (const auto& pt : m.points()) {
+    const float r2 = pt.x() * pt.x() + pt.y() * pt.y() + pt.z() * pt.z();
+    if (!std::isfinite(r2) || r2 > max_r * max_r) ++bad;
+  }
+  if (bad * 2 > m.points().size())
+    return std::to_string(bad) + " of " + std::to_string(m.points().size()) + " points non-finite or out of range";
+  return std::nullopt;
 }
 
 inline std::optional<std::string> toBattery(const msg::BatteryState& m, autonomy::BatteryReading& out) {

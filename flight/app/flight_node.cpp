@@ -9,7 +9,10 @@
 #include <atomic>
 #include <filesystem>
 #include <fstream>
+#include <cctype>
 #include <limits>
+#include <map>
+#include <optional>
 #include <sstream>
 
 #include <spdlog/spdlog.h>
@@ -144,10 +147,17 @@ struct FlightNode::Impl {
   void rejectSample(const std::string& topic, const std::string& why) {
     stack.countRejectedSample();
     const auto n = stack.rejectedSamples();
-    // Report the first ones and then every 100th: a flood must not flood the log.
-    if (n <= 10 || n % 100 == 0)
-      event("sample_rejected", topic + ": " + why + " (" + std::to_string(n) + " rejected so far)", true);
+    // Report the first three of each kind (topic and reason, numbers left
+    // out) and then every 100th: each kind is named, a flood does not flood the log.
+    std::string kind = topic + ":";
+    for (char ch : why)
+      if (!std::isdigit(static_cast<unsigned char>(ch))) kind += ch;
+    const auto k = ++rejected_by_kind[kind];
+    if (k <= 3 || k % 100 == 0)
+      event("sample_rejected", topic + ": " + why + " (" + std::to_string(k) + " of this kind, " +
+                                   std::to_string(n) + " rejected so far)", true);
   }
+  std::map<std::string, std::uint64_t> rejected_by_kind;
 
   // ---- ground side ---------------------------------------------------------
   void handleGround() {
@@ -224,6 +234,10 @@ struct FlightNode::Impl {
       last_battery_ns = std::max<long long>(last_battery_ns, battery_in.stamp().t_ns());
     }
     while (clock_r.take(clock_in)) {
+      if (auto why = tickProblem(clock_in)) {
+        rejectSample("simulator clock", *why);
+        continue;
+      }
       SimTick t;
       t.step = clock_in.step();
       t.t_ns = clock_in.stamp().t_ns();
@@ -235,16 +249,23 @@ struct FlightNode::Impl {
       if (!scan_reader_made) makeScanReader();
       tick = clock_in;
       have_tick = true;
+      last_tick_wall_s = Clock::wall_s();
       if (!tick.running()) sim_stopped = true;
     }
+    // Content first (a bad sample is named for what is wrong with it), then
+    // its place in time: never fly on a sample older than the last one taken.
     while (state_r.take(state_in)) {
+      autonomy::VehicleEstimate e;
+      if (auto why = toEstimate(state_in, e)) {
+        rejectSample("vehicle state", *why);
+        continue;
+      }
+      if (state_in.stamp().t_ns() == last_state_ns) continue;  // a repeat of the same step
       if (state_in.stamp().t_ns() < last_state_ns) {
         rejectSample("vehicle state", "stamp goes backwards");
         continue;
       }
-      if (state_in.stamp().t_ns() == last_state_ns) continue;  // a repeat of the same step
-      autonomy::VehicleEstimate e;
-      if (auto why = toEstimate(state_in, e)) {
+      if (auto why = stateTimeProblem(state_in)) {
         rejectSample("vehicle state", *why);
         continue;
       }
@@ -260,13 +281,21 @@ struct FlightNode::Impl {
     }
     if (scan_r) {
       while (scan_r->take(state_scan_scratch)) {
+        if (auto why = checkScan(state_scan_scratch)) {
+          rejectSample("lidar scan", *why);
+          continue;
+        }
+        if (auto why = scanTimeProblem(state_scan_scratch)) {
+          rejectSample("lidar scan", *why);
+          continue;
+        }
         if (state_scan_scratch.seq() == last_scan_seq) continue;  // a repeat
         if (state_scan_scratch.seq() < last_scan_seq) {
           rejectSample("lidar scan", "sequence number goes backwards");
           continue;
         }
-        if (state_scan_scratch.points().size() > 200000) {
-          rejectSample("lidar scan", "more than 200,000 points");
+        if (auto why = scanSeqProblem(state_scan_scratch)) {
+          rejectSample("lidar scan", *why);
           continue;
         }
         last_scan_seq = state_scan_scratch.seq();
@@ -277,6 +306,56 @@ struct FlightNode::Impl {
     }
   }
   msg::LidarScan state_scan_scratch;
+  double last_tick_wall_s = 0.0;
+
+  // What the Clock does not check (it has no step length): a tick must be
+  // self-consistent (stamp = step x dt, dt in (0, 1] s), keep its step
+  // length, and not jump ahead. In lockstep the simulator advances one step
+  // per answered command, so a tick more than a step ahead is not ours
+  // (following it would stall the run); paced, it may run ahead of a busy
+  // flight loop, by at most 5 s plus 10x the wall time since the last tick.
+  std::optional<std::string> tickProblem(const msg::SimClock& c) const {
+    if (auto why = checkClock(c)) return why;
+    if (!have_tick) return std::nullopt;
+    if (c.dt_ns() != tick.dt_ns()) return std::string("step length changed mid-run");
+    if (c.step() < tick.step() || c.lockstep() != tick.lockstep()) return std::nullopt;  // the Clock names these
+    const double ahead_s = static_cast<double>(c.stamp().t_ns() - tick.stamp().t_ns()) * 1e-9;
+    const double allowed_s = lockstep() ? static_cast<double>(tick.dt_ns()) * 1.5e-9
+                                        : 5.0 + 10.0 * (Clock::wall_s() - last_tick_wall_s);
+    if (ahead_s > allowed_s) return "step jumps " + std::to_string(ahead_s) + " s ahead of the clock";
+    return std::nullopt;
+  }
+
+  // Out-of-order or future state stamps: in lockstep the stamp is the step's
+  // time and at most two steps ahead of the clock; paced, at most 1 s.
+  std::optional<std::string> stateTimeProblem(const msg::VehicleState& m) const {
+    if (!have_tick) return std::nullopt;
+    const long long t = m.stamp().t_ns();
+    if (lockstep() && static_cast<long long>(m.step()) * tick.dt_ns() != t)
+      return std::string("stamp does not match its step");
+    const long long tol = lockstep() ? 2 * tick.dt_ns() : 1000000000LL;
+    if (t > tick.stamp().t_ns() + tol)
+      return "stamp " + std::to_string(static_cast<double>(t - tick.stamp().t_ns()) * 1e-9) +
+             " s ahead of the simulator clock";
+    return std::nullopt;
+  }
+
+  // A scan must be fresh (never map or avoid on one older than 1 s) and not
+  // from the future; its sequence number at most the next the clock announces.
+  std::optional<std::string> scanTimeProblem(const msg::LidarScan& m) const {
+    if (!have_tick) return std::nullopt;
+    const double age_s = static_cast<double>(tick.stamp().t_ns() - m.stamp().t_ns()) * 1e-9;
+    if (age_s > 1.0) return "stale: " + std::to_string(age_s) + " s older than the simulator clock";
+    if (age_s < -0.5) return "stamp " + std::to_string(-age_s) + " s ahead of the simulator clock";
+    return std::nullopt;
+  }
+  std::optional<std::string> scanSeqProblem(const msg::LidarScan& m) const {
+    if (!have_tick) return std::nullopt;
+    const std::uint32_t lead = lockstep() ? 1 : 2;
+    if (m.seq() > tick.scan_seq() + lead)
+      return "sequence number " + std::to_string(m.seq()) + " ahead of the clock's " + std::to_string(tick.scan_seq());
+    return std::nullopt;
+  }
 
   bool readyToAnswer() const {
     if (!have_state || state_step == answered_step) return false;
@@ -366,6 +445,7 @@ struct FlightNode::Impl {
     }
     if (log && t >= next_log_t && stack.phase() != Phase::Idle) {
       log->record(stack.status());
+      stack.clearControlExtremes();
       next_log_t = t + config.log_period_s;
     }
     if (log && t >= next_map_t && stack.phase() != Phase::Idle) {

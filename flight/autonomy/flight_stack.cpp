@@ -49,9 +49,14 @@ void FlightStack::onScan(double t_s, const std::vector<Eigen::Vector3f>& points_
     if ((p - o).squaredNorm() <= r2) apf_points_W_.push_back(p);
 }
 
+bool FlightStack::flyingTrajectory() const {
+  return supervisor_.hasPlan() && !supervisor_.plan().trajectory.empty();
+}
+
 void FlightStack::fillExplorationRequest(ExplorationInput& in) {
   const Phase ph = supervisor_.phase();
-  in.explore = ph == Phase::Explore || ph == Phase::Reposition;
+  // A trajectory plan maps (the map is still made and logged) but does not explore.
+  in.explore = (ph == Phase::Explore || ph == Phase::Reposition) && !flyingTrajectory();
   in.plan_home = ph == Phase::Homing;
   // Fly home at take-off height; the landing happens below it.
   in.home_W = supervisor_.home_W() + Eigen::Vector3d(0, 0, supervisor_.hasPlan() ? supervisor_.plan().takeoff_height_m : 0.0);
@@ -110,10 +115,21 @@ bool FlightStack::detectLanded(const VehicleEstimate& est) {
   return false;
 }
 
-Eigen::Vector3d FlightStack::referenceFor(const VehicleEstimate& est, double dt_s, double& yaw_ref) {
+Eigen::Vector3d FlightStack::referenceFor(const VehicleEstimate& est, double dt_s, double& yaw_ref,
+                                          Eigen::Vector3d& v_ref) {
   const Phase ph = supervisor_.phase();
   const double yaw = yawOf(est.q_WB);
   yaw_ref = yaw_hold_;
+  v_ref.setZero();
+  if (ph == Phase::Explore && flyingTrajectory() && trajectory_tau_s_ >= 0.0) {
+    // A control test manoeuvre is flown as given, without the APF (which would
+    // turn it into a 1 m carrot): the plan is for known free space, inside the
+    // geofence; the heading is held (yaw costs energy on a coaxial vehicle).
+    const Eigen::Vector3d origin = start_W_ + Eigen::Vector3d(0, 0, supervisor_.plan().takeoff_height_m);
+    const TrajectorySample r = sampleTrajectory(supervisor_.plan().trajectory, origin, trajectory_tau_s_);
+    v_ref = r.v_W;
+    return r.p_W;
+  }
   if (ph == Phase::TakeOff) {
     yaw_ref = start_yaw_;
     return start_W_ + Eigen::Vector3d(0, 0, supervisor_.plan().takeoff_height_m);
@@ -183,6 +199,8 @@ std::array<double, 8> FlightStack::step(const VehicleEstimate& est) {
   in.landed = landed_;
   in.no_reachable_frontier = has_exploration_ && last_exploration_.no_reachable_frontier;
   in.reposition_active = following_ == GoalKind::Reposition;
+  in.trajectory_complete = flyingTrajectory() && trajectory_tau_s_ >= 0.0 &&
+                           trajectory_tau_s_ >= supervisor_.plan().trajectory.back().t_s;
   // What the power system says is left: state of charge times capacity, so a
   // pack that did not start full, or lost a string in flight, is seen as it
   // is (capacity - energy used would assume a full, intact pack). Without a
@@ -212,32 +230,68 @@ std::array<double, 8> FlightStack::step(const VehicleEstimate& est) {
       started_ = true;
       landed_ = false;
       controller_.reset();
+      has_u_prev_ = false;
       apf_.reset();
+      trajectory_tau_s_ = -1.0;
     }
     if (ph == Phase::Homing) follower_.clear();  // the next plan is the way home
     prev_phase_ = ph;
   }
+  // Trajectory time runs while the trajectory is flown (a pause or failsafe
+  // hold stops it), from 0 when take-off height is first reached.
+  if (ph == Phase::Explore && flyingTrajectory())
+    trajectory_tau_s_ = trajectory_tau_s_ < 0.0 ? 0.0 : trajectory_tau_s_ + dt_s;
   if (mission::isAirborne(ph)) airborne_seen_ = true;
 
   if (descends(ph) && !landed_ && detectLanded(est)) landed_ = true;
   if (ph == Phase::Idle || ph == Phase::Landed || (descends(ph) && landed_)) {
     controller_.reset();
+    has_u_prev_ = false;
     std::array<double, 8> off{};
     return off;
   }
 
   double yaw_ref = 0.0;
+  Eigen::Vector3d v_ref = Eigen::Vector3d::Zero();
   control::FlightController::Input ci;
   ci.t_s = est.t_s;
   ci.p_W = est.p_W;
   ci.v_W = est.v_W;
   ci.q_WB = est.q_WB;
   ci.w_B = est.w_B;
-  ci.p_ref_W = referenceFor(est, dt_s, yaw_ref);
-  ci.v_ref_W.setZero();
+  ci.p_ref_W = referenceFor(est, dt_s, yaw_ref, v_ref);
+  ci.v_ref_W = v_ref;
   ci.yaw_ref_rad = yaw_ref;
-  return controller_.update(ci);
+  p_ref_W_ = ci.p_ref_W;
+  const auto omega = controller_.update(ci);
+  recordControl();
+  return omega;
 }
+
+void FlightStack::recordControl() {
+  const long solves = controller_.nmpcStatistics().solves;
+  if (solves == nmpc_solves_seen_) return;
+  nmpc_solves_seen_ = solves;
+  // The input the controller applies (u0 after its rate clamp), per NMPC step.
+  const control::NmpcInput u = controller_.lastNmpcResult().u0;
+  const double tilt = std::max(std::abs(u(1)), std::abs(u(2)));
+  const double step = has_u_prev_ ? (u.tail<2>() - u_prev_.tail<2>()).cwiseAbs().maxCoeff() : 0.0;
+  u_prev_ = u;
+  has_u_prev_ = true;
+  if (!has_extremes_) {
+    thrust_min_ = thrust_max_ = u(0);
+    tilt_max_ = tilt;
+    tilt_step_max_ = step;
+    has_extremes_ = true;
+    return;
+  }
+  thrust_min_ = std::min(thrust_min_, u(0));
+  thrust_max_ = std::max(thrust_max_, u(0));
+  tilt_max_ = std::max(tilt_max_, tilt);
+  tilt_step_max_ = std::max(tilt_step_max_, step);
+}
+
+void FlightStack::clearControlExtremes() { has_extremes_ = false; }
 
 bool FlightStack::missionEnded() const {
   const Phase ph = supervisor_.phase();
@@ -277,6 +331,14 @@ FlightStatus FlightStack::status() const {
   s.rejected_samples = rejected_samples_;
   s.near_hover_frac = explore_time_s_ > 0 ? near_hover_time_s_ / explore_time_s_ : 0.0;
   s.reason = supervisor_.lastReason();
+  s.p_ref_W = p_ref_W_;
+  s.trajectory_time_s = supervisor_.phase() == Phase::Explore ? trajectory_tau_s_ : -1.0;
+  if (has_extremes_) {
+    s.thrust_min_m_s2 = thrust_min_;
+    s.thrust_max_m_s2 = thrust_max_;
+    s.tilt_ref_max_rad = tilt_max_;
+    s.tilt_ref_step_max_rad = tilt_step_max_;
+  }
   return s;
 }
 

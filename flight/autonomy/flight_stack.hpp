@@ -17,6 +17,7 @@
 
 #include "autonomy/exploration_pipeline.hpp"
 #include "autonomy/path_follower.hpp"
+#include "autonomy/trajectory.hpp"
 #include "control/flight_controller.hpp"
 #include "control/potential_field.hpp"
 #include "mission/energy.hpp"
@@ -84,6 +85,16 @@ struct FlightStatus {
   std::uint64_t rejected_samples = 0;
   double near_hover_frac = 0.0;
   std::string reason;
+  // Control record (docs/control.md): the position reference handed to the
+  // controller, the trajectory time (-1 outside a trajectory plan's flight),
+  // and the extremes of the applied NMPC input u0 = [T, phi_ref, theta_ref]
+  // since the last clearControlExtremes(): thrust and tilt bounds, and the
+  // per-NMPC-step change of phi_ref/theta_ref (paper Eq. 5).
+  Eigen::Vector3d p_ref_W = Eigen::Vector3d::Zero();
+  double trajectory_time_s = -1.0;
+  double thrust_min_m_s2 = 0.0, thrust_max_m_s2 = 0.0;
+  double tilt_ref_max_rad = 0.0;
+  double tilt_ref_step_max_rad = 0.0;
 };
 
 class FlightStack {
@@ -118,10 +129,14 @@ class FlightStack {
   const control::FlightController& controller() const { return controller_; }
   // True once a mission has been flown and the vehicle is down again.
   bool missionEnded() const;
+  // Starts a new interval of the control extremes in status() (after a log row).
+  void clearControlExtremes();
 
  private:
-  Eigen::Vector3d referenceFor(const VehicleEstimate& est, double dt_s, double& yaw_ref);
+  Eigen::Vector3d referenceFor(const VehicleEstimate& est, double dt_s, double& yaw_ref, Eigen::Vector3d& v_ref);
   void updateStatistics(const VehicleEstimate& est, double dt_s);
+  void recordControl();
+  bool flyingTrajectory() const;
   bool detectLanded(const VehicleEstimate& est);
 
   FlightStackConfig config_;
@@ -159,6 +174,17 @@ class FlightStack {
   mission::Phase prev_phase_ = mission::Phase::Idle;
   double accel_t_s_ = -1.0;
   double last_energy_to_home_J_ = 0.0;
+
+  // trajectory plan
+  double trajectory_tau_s_ = -1.0;   // s since take-off height reached; -1 before
+  Eigen::Vector3d p_ref_W_ = Eigen::Vector3d::Zero();
+
+  // control record
+  long nmpc_solves_seen_ = 0;
+  bool has_u_prev_ = false;
+  control::NmpcInput u_prev_ = control::NmpcInput::Zero();
+  bool has_extremes_ = false;
+  double thrust_min_ = 0.0, thrust_max_ = 0.0, tilt_max_ = 0.0, tilt_step_max_ = 0.0;
 
   // statistics
   std::uint64_t rejected_samples_ = 0;

@@ -26,7 +26,9 @@ MissionLog::MissionLog(const std::string& dir) : dir_(dir) {
   log_ << "t_s,phase,mission_time_s,x_m,y_m,z_m,vx_m_s,vy_m_s,vz_m_s,yaw_rad,forward_speed_m_s,"
           "accel_m_s2,yaw_rate_rad_s,battery_soc,energy_used_J,power_W,energy_to_home_J,"
           "explored_volume_m3,distance_from_base_m,goal_kind,goal_x_m,goal_y_m,goal_z_m,"
-          "frontiers_direct,frontiers_indirect,repositions,rejected_samples,near_hover_frac\n";
+          "frontiers_direct,frontiers_indirect,repositions,rejected_samples,near_hover_frac,"
+          "ref_x_m,ref_y_m,ref_z_m,trajectory_time_s,thrust_min_m_s2,thrust_max_m_s2,"
+          "tilt_ref_max_rad,tilt_ref_step_max_rad\n";
   events_ << "t_s,code,text\n";
   log_.flush();
   events_.flush();
@@ -42,7 +44,9 @@ void MissionLog::record(const FlightStatus& s) {
        << s.distance_from_base_m << ',' << toString(s.goal_kind) << ',' << s.goal_W.x() << ','
        << s.goal_W.y() << ',' << s.goal_W.z() << ',' << s.frontiers_direct << ','
        << s.frontiers_indirect << ',' << s.repositions << ',' << s.rejected_samples << ','
-       << s.near_hover_frac << '\n';
+       << s.near_hover_frac << ',' << s.p_ref_W.x() << ',' << s.p_ref_W.y() << ',' << s.p_ref_W.z()
+       << ',' << s.trajectory_time_s << ',' << s.thrust_min_m_s2 << ',' << s.thrust_max_m_s2 << ','
+       << s.tilt_ref_max_rad << ',' << s.tilt_ref_step_max_rad << '\n';
   log_.flush();
 }
 

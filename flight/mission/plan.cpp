@@ -8,6 +8,12 @@ bool sameParams(const ExplorationParams& a, const ExplorationParams& b) {
          a.fov_h_rad == b.fov_h_rad && a.height_band_m == b.height_band_m &&
          a.w_angle == b.w_angle && a.w_height == b.w_height && a.w_distance == b.w_distance;
 }
+bool sameTrajectory(const std::vector<TrajectoryPoint>& a, const std::vector<TrajectoryPoint>& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (a[i].t_s != b[i].t_s || a[i].p_H != b[i].p_H) return false;
+  return true;
+}
 }  // namespace
 
 bool samePlanContent(const MissionPlan& a, const MissionPlan& b) {
@@ -17,7 +23,7 @@ bool samePlanContent(const MissionPlan& a, const MissionPlan& b) {
          a.battery_reserve_frac == b.battery_reserve_frac && a.home_at_start == b.home_at_start &&
          a.home_W == b.home_W && a.geofence.enabled == b.geofence.enabled &&
          a.geofence.min_W == b.geofence.min_W && a.geofence.max_W == b.geofence.max_W &&
-         a.world == b.world && a.vehicle == b.vehicle;
+         a.world == b.world && a.vehicle == b.vehicle && sameTrajectory(a.trajectory, b.trajectory);
 }
 
 }  // namespace mcq::mission

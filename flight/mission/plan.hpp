@@ -3,6 +3,7 @@
 // Mirrors mcq::msg::MissionPlan (idl/mcq_mission.idl) field for field.
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -33,6 +34,13 @@ struct Geofence {
   }
 };
 
+// A point of a trajectory plan: the reference is linear between points and
+// two points at the same time make a step (docs/mission.md).
+struct TrajectoryPoint {
+  double t_s = 0.0;                                // since take-off height was reached, s
+  Eigen::Vector3d p_H = Eigen::Vector3d::Zero();   // offset from the hover point (home + take-off height), m
+};
+
 struct MissionPlan {
   std::string plan_id;             // non-empty; (plan_id, version) identifies a plan
   std::uint32_t version = 1;
@@ -46,6 +54,9 @@ struct MissionPlan {
   Geofence geofence;
   std::string world;               // informative (world file name)
   std::string vehicle;             // informative (vehicle name)
+  // Empty: explore. Otherwise a control test manoeuvre flown as a
+  // time-parametrised reference instead of exploring, then home and land.
+  std::vector<TrajectoryPoint> trajectory;
 };
 
 // Field-by-field equality (exact doubles: a re-sent plan is a bit-identical copy).

@@ -224,6 +224,10 @@ void MissionSupervisor::update(const SupervisorInput& in) {
       return;
     case Phase::Explore:
       if (checkReturnTriggers(in, true)) return;
+      if (in.trajectory_complete) {
+        transition(Phase::Homing, in.t_s, "trajectory flown: homing");
+        return;
+      }
       if (in.reposition_active) transition(Phase::Reposition, in.t_s, "dead end: global re-position");
       return;
     case Phase::Reposition:

@@ -41,6 +41,7 @@ struct SupervisorInput {
   bool landed = true;
   bool no_reachable_frontier = false;  // explorer: D and I empty or all inaccessible
   bool reposition_active = false;      // explorer/planner: flying to a frontier of I
+  bool trajectory_complete = false;    // a trajectory plan's last point is reached
   double energy_remaining_J = 0.0;
   double energy_to_home_J = 0.0;       // e.g. energyToHome_J(path length home, hover power)
   double power_W = 0.0;                // present electrical power, for the look-ahead

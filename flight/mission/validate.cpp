@@ -50,6 +50,37 @@ class Checker {
   std::vector<PlanIssue>& out_;
 };
 
+// A trajectory plan (docs/mission.md): times from 0, non-decreasing, within
+// the time budget; offsets finite; no timed segment faster than the plan's
+// speed limit (a step, two points at one time, is flown under that limit by
+// the controller's speed profile).
+void validateTrajectory(const MissionPlan& p, Checker& c) {
+  const auto& tr = p.trajectory;
+  if (tr.size() > kMaxTrajectoryPoints) {
+    c.add("trajectory", "at most " + std::to_string(kMaxTrajectoryPoints) + " points, got " + std::to_string(tr.size()));
+    return;
+  }
+  for (std::size_t i = 0; i < tr.size(); ++i) {
+    const std::string f = "trajectory[" + std::to_string(i) + "]";
+    if (!c.range(f + ".t_s", tr[i].t_s, 0.0, p.time_budget_s, false, "s (0 to the time budget)")) continue;
+    if (!c.finite3(f + ".p_H", tr[i].p_H)) continue;
+    if (tr[i].p_H.cwiseAbs().maxCoeff() > kMaxTrajectoryOffset_m) {
+      c.add(f + ".p_H", "must be within " + num(kMaxTrajectoryOffset_m) + " m of the hover point");
+      continue;
+    }
+    if (i == 0 || !std::isfinite(tr[i - 1].t_s) || !tr[i - 1].p_H.allFinite()) continue;
+    const double dt = tr[i].t_s - tr[i - 1].t_s;
+    if (dt < 0.0) {
+      c.add(f + ".t_s", "must not be before the previous point's (" + num(tr[i - 1].t_s) + " s), got " + num(tr[i].t_s));
+    } else if (dt > 0.0) {
+      const double v = (tr[i].p_H - tr[i - 1].p_H).norm() / dt;
+      if (std::isfinite(p.max_speed_m_s) && v > p.max_speed_m_s * (1.0 + 1e-9))
+        c.add(f, "segment from the previous point needs " + num(v) + " m/s, above max_speed_m_s " +
+                     num(p.max_speed_m_s));
+    }
+  }
+}
+
 }  // namespace
 
 std::vector<PlanIssue> validatePlan(const MissionPlan& p) {
@@ -86,6 +117,7 @@ std::vector<PlanIssue> validatePlan(const MissionPlan& p) {
       c.add("home_W", "lies outside the geofence");
     }
   }
+  validateTrajectory(p, c);
   return issues;
 }
 

@@ -40,6 +40,13 @@ inline msg::MissionPlan planToMsg(const mission::MissionPlan& p, std::int64_t st
   m.geofence(g);
   m.world(p.world);
   m.vehicle(p.vehicle);
+  m.trajectory().reserve(p.trajectory.size());
+  for (const auto& q : p.trajectory) {
+    msg::TrajectoryPoint t;
+    t.t_s(q.t_s);
+    t.p_H(vec3ToMsg(q.p_H));
+    m.trajectory().push_back(t);
+  }
   return m;
 }
 
@@ -66,6 +73,8 @@ inline mission::MissionPlan planFromMsg(const msg::MissionPlan& m) {
   p.geofence.max_W = vec3FromMsg(m.geofence().max_W());
   p.world = m.world();
   p.vehicle = m.vehicle();
+  p.trajectory.reserve(m.trajectory().size());
+  for (const auto& t : m.trajectory()) p.trajectory.push_back({t.t_s(), vec3FromMsg(t.p_H())});
   return p;
 }
 

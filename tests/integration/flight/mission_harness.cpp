@@ -25,7 +25,8 @@ std::size_t MissionRunResult::collisions() const {
   return static_cast<std::size_t>(std::count(sim_event_codes.begin(), sim_event_codes.end(), "collision"));
 }
 
-MissionRunResult runMission(const MissionRunOptions& o) {
+MissionRunResult runMission(const MissionRunOptions& o,
+                            const std::function<void(int, const MissionRunResult&)>& on_tick) {
   MissionRunResult res;
   const auto wall0 = std::chrono::steady_clock::now();
   std::filesystem::create_directories(o.run_dir);
@@ -102,6 +103,7 @@ MissionRunResult runMission(const MissionRunOptions& o) {
       s.frontiers_direct = st.frontiers_direct();
       s.frontiers_indirect = st.frontiers_indirect();
       s.distance_from_base_m = st.distance_from_base_m();
+      s.rejected_samples = st.rejected_samples();
       res.status.push_back(s);
       if (s.phase != last_phase) {
         res.phases.push_back(mission::toString(static_cast<mission::Phase>(s.phase)));
@@ -111,6 +113,7 @@ MissionRunResult runMission(const MissionRunOptions& o) {
       if (mission::isAirborne(ph)) airborne = true;
       if (airborne && (ph == mission::Phase::Landed || ph == mission::Phase::Aborted)) res.landed = true;
     }
+    if (on_tick) on_tick(domain, res);
     if (res.landed || !sim.running()) break;
   }
   res.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();

@@ -4,6 +4,7 @@
 // (plan upload, start command, status and event recording).
 #include <chrono>
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -21,7 +22,7 @@ struct MissionRunOptions {
   std::chrono::seconds wall_limit{600};
   std::string run_dir;              // logs go here
   std::vector<std::string> flight_args;  // extra mcq_flight arguments
-  std::vector<std::string> sim_args;     // extra mcq_sim arguments (e.g. --vehicle FILE)
+  std::vector<std::string> sim_args;     // extra mcq_sim arguments (e.g. --vehicle FILE, fault injection)
   bool realtime = false;            // mcq_sim --realtime instead of lockstep
 };
 
@@ -34,6 +35,7 @@ struct StatusSample {
   std::uint32_t repositions = 0;
   std::uint32_t frontiers_direct = 0, frontiers_indirect = 0;
   double distance_from_base_m = 0.0;
+  std::uint32_t rejected_samples = 0;
 };
 
 struct MissionRunResult {
@@ -52,7 +54,10 @@ struct MissionRunResult {
   std::size_t collisions() const;
 };
 
-MissionRunResult runMission(const MissionRunOptions& options);
+// on_tick, if given, is called about every 100 ms of wall time with the run's
+// DDS domain and what has been recorded so far (a test can act on the run).
+MissionRunResult runMission(const MissionRunOptions& options,
+                            const std::function<void(int domain, const MissionRunResult&)>& on_tick = {});
 
 int testDomain(int offset);
 

@@ -1,0 +1,26 @@
+#pragma once
+// The reference of a trajectory plan (docs/mission.md, "Trajectory plans"):
+// linear between the plan's timed points, with its velocity fed forward to
+// the NMPC; two points at one time make a step.
+
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "mission/plan.hpp"
+
+namespace mcq::autonomy {
+
+struct TrajectorySample {
+  Eigen::Vector3d p_W = Eigen::Vector3d::Zero();
+  Eigen::Vector3d v_W = Eigen::Vector3d::Zero();
+  bool done = false;  // tau is at or past the last point
+};
+
+// The reference at tau_s (s since the trajectory began) for offsets taken
+// from origin_W (the hover point). Before the first point: the first point;
+// after the last: the last, at rest. An empty trajectory gives origin_W, done.
+TrajectorySample sampleTrajectory(const std::vector<mission::TrajectoryPoint>& points,
+                                  const Eigen::Vector3d& origin_W, double tau_s);
+
+}  // namespace mcq::autonomy
