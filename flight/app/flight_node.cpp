@@ -443,7 +443,9 @@ struct FlightNode::Impl {
       status_w.write(status_out);
       next_status_t = t + config.status_period_s;
     }
-    if (log && t >= next_log_t && stack.phase() != Phase::Idle) {
+    // The record ends with the mission: rows after it would depend on when
+    // the processes are stopped, not on the flight (same-seed runs compare it).
+    if (log && !end_reported && t >= next_log_t && stack.phase() != Phase::Idle) {
       log->record(stack.status());
       stack.clearControlExtremes();
       next_log_t = t + config.log_period_s;

@@ -252,8 +252,7 @@ TEST(BadSamplesOverDds, RejectedCountedNamedAndTheFlightFliesOn) {
 
   // Flew as if nothing had happened: lockstep makes a run a function of its
   // seed, so the same mission without the injector must give the same record,
-  // row for row (all but the rejected count and the frontier-set sizes, which
-  // differ in about one run in six, see test_flight_waypoints.cpp).
+  // row for row, every column but the rejected count.
   o.run_dir += "-clean";
   std::filesystem::remove_all(o.run_dir);
   const auto clean = mcq::testing::runMission(o);
@@ -264,7 +263,7 @@ TEST(BadSamplesOverDds, RejectedCountedNamedAndTheFlightFliesOn) {
   ASSERT_GT(a.rows.size(), 300u);
   for (std::size_t i = 0; i < a.rows.size(); ++i)
     for (const auto& [name, col] : a.column) {
-      if (name == "rejected_samples" || name == "frontiers_direct" || name == "frontiers_indirect") continue;
+      if (name == "rejected_samples") continue;
       ASSERT_EQ(a.rows[i][col], b.rows[i].at(b.column.at(name))) << "row " << i << " column " << name;
     }
 }
