@@ -1,131 +1,189 @@
 #include "explorer/cell_state.hpp"
 
+#include <algorithm>
+
 namespace mcq::explorer {
+
+namespace {
+std::uint64_t blockKeyOf(const octomap::OcTreeKey& k, unsigned bits) {
+  return static_cast<std::uint64_t>(k[0] >> bits) | (static_cast<std::uint64_t>(k[1] >> bits) << 16) |
+         (static_cast<std::uint64_t>(k[2] >> bits) << 32);
+}
+}  // namespace
 
 CellStateReader::CellStateReader(const octomap::OcTree& tree) : tree_(tree) {}
 
-void CellStateReader::invalidate() { slots_.fill(Slot{}); }
-
-CellState CellStateReader::state(const octomap::OcTreeKey& key) {
-  const unsigned max_depth = tree_.getTreeDepth();
-  const unsigned block_depth = max_depth - kBlockLevels;
-  const std::uint64_t block = (static_cast<std::uint64_t>(key[0] >> kBlockLevels)) |
-                              (static_cast<std::uint64_t>(key[1] >> kBlockLevels) << 16) |
-                              (static_cast<std::uint64_t>(key[2] >> kBlockLevels) << 32);
-  Slot& s = slots_[(block * 0x9E3779B97F4A7C15ull) >> 52];
-  // nodeHasChildren scans all 8 child pointers; it is only needed to tell a pruned
-  // leaf from a missing child once nodeChildExists said no.
-  if (s.block != block) {
-    // Walk from the root to the block's node (or to a pruned leaf / missing child).
-    s.block = block;
-    s.node = tree_.getRoot();
-    s.depth = 0;
-    while (s.node != nullptr && s.depth < block_depth) {
-      const unsigned idx =
-          octomap::computeChildIdx(key, static_cast<int>(max_depth - 1 - s.depth));
-      if (tree_.nodeChildExists(s.node, idx)) {
-        s.node = tree_.getNodeChild(s.node, idx);
-        ++s.depth;
-        continue;
-      }
-      if (tree_.nodeHasChildren(s.node)) s.node = nullptr;  // else: pruned leaf
-      break;
-    }
-  }
-  const octomap::OcTreeNode* n = s.node;
-  unsigned depth = s.depth;
-  if (n == nullptr) return CellState::Unknown;
-  while (depth < max_depth) {
-    const unsigned idx = octomap::computeChildIdx(key, static_cast<int>(max_depth - 1 - depth));
-    if (tree_.nodeChildExists(n, idx)) {
-      n = tree_.getNodeChild(n, idx);
-      ++depth;
-      continue;
-    }
-    if (tree_.nodeHasChildren(n)) return CellState::Unknown;
-    break;  // a childless node above max depth is a pruned block: its value holds
-  }
-  return tree_.isNodeOccupied(n) ? CellState::Occupied : CellState::Free;
+void CellStateReader::invalidate() {
+  index_.clear();
+  blocks_.clear();
+  last_key_ = ~0ull;
 }
 
-const octomap::OcTreeNode* CellStateReader::parentNode(const octomap::OcTreeKey& key,
-                                                       unsigned& depth_out) {
+const CellState* CellStateReader::block(const octomap::OcTreeKey& key) {
+  const std::uint64_t bk = blockKeyOf(key, kBlockBits);
+  if (bk == last_key_) return blocks_.data() + last_offset_;
+  bool inserted = false;
+  std::uint32_t& slot = index_.emplace(bk, 0, inserted);
+  if (inserted && blocks_.size() >= kMaxBlocks * kBlockCells) {
+    invalidate();  // bounded memory: start afresh (no pointer into blocks_ is held)
+    return block(key);
+  }
+  if (inserted) {
+    ++fills_;
+    slot = static_cast<std::uint32_t>(blocks_.size() / kBlockCells);
+    blocks_.resize(blocks_.size() + kBlockCells, CellState::Unknown);
+    const octomap::OcTreeKey base(static_cast<octomap::key_type>(key[0] & ~kMask),
+                                  static_cast<octomap::key_type>(key[1] & ~kMask),
+                                  static_cast<octomap::key_type>(key[2] & ~kMask));
+    fill(blocks_.data() + static_cast<std::size_t>(slot) * kBlockCells, base);
+  }
+  last_key_ = bk;
+  last_offset_ = static_cast<std::size_t>(slot) * kBlockCells;
+  return blocks_.data() + last_offset_;
+}
+
+void CellStateReader::fillBox(CellState* out, CellState s, unsigned x0, unsigned y0, unsigned z0,
+                              unsigned size) {
+  for (unsigned x = x0; x < x0 + size; ++x)
+    for (unsigned y = y0; y < y0 + size; ++y)
+      for (unsigned z = z0; z < z0 + size; ++z) out[inBlock(x, y, z)] = s;
+}
+
+void CellStateReader::fill(CellState* out, const octomap::OcTreeKey& base) {
+  // Descend to the block's node (8 cells a side); a missing child is unknown
+  // space, a childless node above it a pruned block whose value holds for all.
   const unsigned max_depth = tree_.getTreeDepth();
-  const unsigned block_depth = max_depth - kBlockLevels;
-  const std::uint64_t block = (static_cast<std::uint64_t>(key[0] >> kBlockLevels)) |
-                              (static_cast<std::uint64_t>(key[1] >> kBlockLevels) << 16) |
-                              (static_cast<std::uint64_t>(key[2] >> kBlockLevels) << 32);
-  Slot& s = slots_[(block * 0x9E3779B97F4A7C15ull) >> 52];
-  if (s.block != block) {
-    s.block = block;
-    s.node = tree_.getRoot();
-    s.depth = 0;
-    while (s.node != nullptr && s.depth < block_depth) {
-      const unsigned idx =
-          octomap::computeChildIdx(key, static_cast<int>(max_depth - 1 - s.depth));
-      if (tree_.nodeChildExists(s.node, idx)) {
-        s.node = tree_.getNodeChild(s.node, idx);
-        ++s.depth;
+  const unsigned block_depth = max_depth - kBlockBits;
+  const octomap::OcTreeNode* n = tree_.getRoot();
+  if (n == nullptr) return;
+  for (unsigned depth = 0; depth < block_depth; ++depth) {
+    const unsigned idx = octomap::computeChildIdx(base, static_cast<int>(max_depth - 1 - depth));
+    if (tree_.nodeChildExists(n, idx)) {
+      n = tree_.getNodeChild(n, idx);
+      continue;
+    }
+    if (!tree_.nodeHasChildren(n))
+      fillBox(out, tree_.isNodeOccupied(n) ? CellState::Occupied : CellState::Free, 0, 0, 0, kEdge);
+    return;
+  }
+  fillRecurs(out, n, block_depth, 0, 0, 0);
+}
+
+void CellStateReader::fillRecurs(CellState* out, const octomap::OcTreeNode* node, unsigned depth,
+                                 unsigned x0, unsigned y0, unsigned z0) {
+  const unsigned max_depth = tree_.getTreeDepth();
+  const CellState own = tree_.isNodeOccupied(node) ? CellState::Occupied : CellState::Free;
+  if (depth == max_depth) {
+    out[inBlock(x0, y0, z0)] = own;
+    return;
+  }
+  const unsigned half = 1u << (max_depth - depth - 1);
+  if (!tree_.nodeHasChildren(node)) {  // pruned: 8 equal children merged
+    fillBox(out, own, x0, y0, z0, 2 * half);
+    return;
+  }
+  for (unsigned i = 0; i < 8; ++i) {
+    if (!tree_.nodeChildExists(node, i)) continue;  // unknown: stays 0
+    // Child index bits: x = 1, y = 2, z = 4 (octomap::computeChildIdx).
+    fillRecurs(out, tree_.getNodeChild(node, i), depth + 1, x0 + ((i & 1) ? half : 0),
+               y0 + ((i & 2) ? half : 0), z0 + ((i & 4) ? half : 0));
+  }
+}
+
+void CellStateReader::patchOne(const octomap::OcTreeKey& key) {
+  const std::uint32_t* slot = index_.find(blockKeyOf(key, kBlockBits));
+  if (slot == nullptr) return;
+  const unsigned max_depth = tree_.getTreeDepth();
+  // Levels shared with the previous key's descent: above the highest differing bit.
+  unsigned depth = 0;
+  if (path_[0] != nullptr && path_depth_ > 0) {
+    const unsigned diff = static_cast<unsigned>((key[0] ^ path_key_[0]) | (key[1] ^ path_key_[1]) |
+                                                (key[2] ^ path_key_[2]));
+    unsigned h = 0;  // number of low bits that may differ
+    for (unsigned d = diff; d != 0; d >>= 1) ++h;
+    depth = std::min(path_depth_, max_depth - std::min(h, max_depth));
+  }
+  path_key_ = key;
+  const octomap::OcTreeNode* n = path_[depth];
+  CellState st = CellState::Unknown;
+  if (n != nullptr) {
+    while (true) {
+      if (depth == max_depth) {
+        st = tree_.isNodeOccupied(n) ? CellState::Occupied : CellState::Free;
+        break;
+      }
+      const unsigned idx = octomap::computeChildIdx(key, static_cast<int>(max_depth - 1 - depth));
+      if (tree_.nodeChildExists(n, idx)) {
+        n = tree_.getNodeChild(n, idx);
+        path_[++depth] = n;
         continue;
       }
-      if (tree_.nodeHasChildren(s.node)) s.node = nullptr;
+      // A childless inner node is a pruned block; else the cell is unknown.
+      if (!tree_.nodeHasChildren(n))
+        st = tree_.isNodeOccupied(n) ? CellState::Occupied : CellState::Free;
       break;
     }
   }
-  const octomap::OcTreeNode* n = s.node;
-  unsigned depth = s.depth;
-  if (n == nullptr) return nullptr;
-  while (depth < max_depth - 1) {
-    const unsigned idx = octomap::computeChildIdx(key, static_cast<int>(max_depth - 1 - depth));
-    if (tree_.nodeChildExists(n, idx)) {
-      n = tree_.getNodeChild(n, idx);
-      ++depth;
-      continue;
-    }
-    if (tree_.nodeHasChildren(n)) return nullptr;
-    break;
-  }
-  depth_out = depth;
-  return n;
+  path_depth_ = depth;
+  blocks_[static_cast<std::size_t>(*slot) * kBlockCells +
+          inBlock(key[0] & kMask, key[1] & kMask, key[2] & kMask)] = st;
+}
+
+CellState CellStateReader::state(const octomap::OcTreeKey& key) {
+  return block(key)[inBlock(key[0] & kMask, key[1] & kMask, key[2] & kMask)];
 }
 
 void CellStateReader::neighbourhood(const octomap::OcTreeKey& key, CellState out[27]) {
-  const unsigned max_depth = tree_.getTreeDepth();
-  for (int i = 0; i < 27; ++i) out[i] = CellState::Unknown;
-  // Parent blocks (2 cells a side) covering key-1 .. key+1 on each axis.
-  int lo[3], hi[3];
-  for (int a = 0; a < 3; ++a) {
-    lo[a] = (static_cast<int>(key[a]) - 1) >> 1;
-    hi[a] = (static_cast<int>(key[a]) + 1) >> 1;
+  const unsigned lx = key[0] & kMask, ly = key[1] & kMask, lz = key[2] & kMask;
+  if (lx - 1u < kEdge - 2u && ly - 1u < kEdge - 2u && lz - 1u < kEdge - 2u) {
+    // The 3x3x3 cells lie in the key's own block.
+    const CellState* b = block(key) + inBlock(lx, ly, lz);
+    int i = 0;
+    for (int dx = -1; dx <= 1; ++dx)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dz = -1; dz <= 1; ++dz) out[i++] = b[dx * static_cast<int>(kEdge * kEdge) + dy * static_cast<int>(kEdge) + dz];
+    return;
   }
-  for (int bx = lo[0]; bx <= hi[0]; ++bx)
-    for (int by = lo[1]; by <= hi[1]; ++by)
-      for (int bz = lo[2]; bz <= hi[2]; ++bz) {
-        if (bx < 0 || by < 0 || bz < 0 || bx > 32767 || by > 32767 || bz > 32767) continue;
-        const octomap::OcTreeKey base(static_cast<octomap::key_type>(bx << 1),
-                                      static_cast<octomap::key_type>(by << 1),
-                                      static_cast<octomap::key_type>(bz << 1));
-        unsigned depth = 0;
-        const octomap::OcTreeNode* p = parentNode(base, depth);
-        if (p == nullptr) continue;  // all unknown
-        const bool pruned = depth < max_depth - 1 || !tree_.nodeHasChildren(p);
-        const CellState whole =
-            tree_.isNodeOccupied(p) ? CellState::Occupied : CellState::Free;
-        for (int c = 0; c < 8; ++c) {
-          const int x = (bx << 1) + (c & 1), y = (by << 1) + ((c >> 1) & 1),
-                    z = (bz << 1) + ((c >> 2) & 1);
-          const int dx = x - key[0], dy = y - key[1], dz = z - key[2];
-          if (dx < -1 || dx > 1 || dy < -1 || dy > 1 || dz < -1 || dz > 1) continue;
-          CellState st = CellState::Unknown;
-          if (pruned) {
-            st = whole;
-          } else if (tree_.nodeChildExists(p, static_cast<unsigned>(c))) {
-            st = tree_.isNodeOccupied(tree_.getNodeChild(p, static_cast<unsigned>(c)))
-                     ? CellState::Occupied
-                     : CellState::Free;
-          }
-          out[(dx + 1) * 9 + (dy + 1) * 3 + (dz + 1)] = st;
+  // Across block borders: at most 2 blocks an axis (bit a of a block's number:
+  // the upper one on axis a). Find each block once, by offset (block() may move
+  // blocks_), then read the cells.
+  bool ok[3][3];
+  int sel[3][3];
+  unsigned loc[3][3];
+  for (int a = 0; a < 3; ++a) {
+    const int lo = (static_cast<int>(key[a]) - 1) >> kBlockBits;
+    for (int j = 0; j < 3; ++j) {
+      const int c = static_cast<int>(key[a]) + j - 1;
+      ok[a][j] = c >= 0 && c <= 65535;
+      sel[a][j] = ok[a][j] ? (c >> kBlockBits) - lo : 0;
+      loc[a][j] = static_cast<unsigned>(c) & kMask;
+    }
+  }
+  std::size_t offset[8];
+  bool have[8] = {};
+  for (int jx = 0; jx < 3; ++jx)
+    for (int jy = 0; jy < 3; ++jy)
+      for (int jz = 0; jz < 3; ++jz) {
+        if (!ok[0][jx] || !ok[1][jy] || !ok[2][jz]) continue;
+        const int b = sel[0][jx] | (sel[1][jy] << 1) | (sel[2][jz] << 2);
+        if (have[b]) continue;
+        const octomap::OcTreeKey k(static_cast<octomap::key_type>(key[0] + jx - 1),
+                                   static_cast<octomap::key_type>(key[1] + jy - 1),
+                                   static_cast<octomap::key_type>(key[2] + jz - 1));
+        offset[b] = static_cast<std::size_t>(block(k) - blocks_.data());
+        have[b] = true;
+      }
+  const CellState* data = blocks_.data();
+  int i = 0;
+  for (int jx = 0; jx < 3; ++jx)
+    for (int jy = 0; jy < 3; ++jy)
+      for (int jz = 0; jz < 3; ++jz, ++i) {
+        if (!ok[0][jx] || !ok[1][jy] || !ok[2][jz]) {
+          out[i] = CellState::Unknown;
+          continue;
         }
+        const int b = sel[0][jx] | (sel[1][jy] << 1) | (sel[2][jz] << 2);
+        out[i] = data[offset[b] + inBlock(loc[0][jx], loc[1][jy], loc[2][jz])];
       }
 }
 

@@ -1,42 +1,79 @@
 #pragma once
 // Reading cell states (unknown / free / occupied) from an OcTree quickly when the
-// queries are local, as the 26 neighbours of a cell are: the reader remembers the
-// tree node of recently used 8x8x8 blocks and descends only the last 3 levels.
-#include <array>
+// queries are local, as the 26 neighbours of a cell and the probes of a segment
+// are. The first query in an 8x8x8-cell block copies the block's 512 states out
+// of the tree in one walk of its subtree; every later query in the block is an
+// array read. Profiling (callgrind, issue 4) showed the pointer chasing of
+// per-query tree descents was ~60 % of a frontier update. The copies outlive a
+// tree change if the caller patch()es every cell that changed (the mapper's
+// change log lists them all), so a scan re-reads only the blocks it reaches
+// first; else invalidate().
 #include <cstdint>
+#include <vector>
 
 #include <octomap/OcTree.h>
 
+#include "explorer/flat_key_map.hpp"
+
 namespace mcq::explorer {
 
-enum class CellState : std::uint8_t { Unknown, Free, Occupied };
+enum class CellState : std::uint8_t { Unknown = 0, Free = 1, Occupied = 2 };
 
 class CellStateReader {
  public:
   explicit CellStateReader(const octomap::OcTree& tree);
 
   CellState state(const octomap::OcTreeKey& key);
-  /// States of the 3x3x3 cells around key (index (dx+1)*9 + (dy+1)*3 + (dz+1)),
-  /// read from the at most 8 parent nodes of 2x2x2 cells that cover them: about a
-  /// quarter of the pointer chasing of 27 single lookups.
+  /// States of the 3x3x3 cells around key (index (dx+1)*9 + (dy+1)*3 + (dz+1));
+  /// cells off the key range are Unknown.
   void neighbourhood(const octomap::OcTreeKey& key, CellState out[27]);
-  /// Forget cached nodes (call after the tree changed).
+  /// Forget the cached blocks (after a tree change not given cell by cell).
   void invalidate();
+  /// The cells at keys may have changed in the tree: re-read those whose block is
+  /// cached. Keys in depth-first (Morton) order, as the mapper logs them, share
+  /// the upper part of their descents; any order is correct.
+  template <class It, class KeyOf>
+  void patch(It begin, It end, KeyOf key_of) {
+    path_depth_ = 0;
+    path_[0] = tree_.getRoot();
+    for (It it = begin; it != end; ++it) patchOne(key_of(*it));
+  }
+  /// Blocks held; beyond kMaxBlocks (16 MB of states) the cache starts afresh.
+  std::size_t blocksCached() const { return blocks_.size() / kBlockCells; }
+  static constexpr std::size_t kMaxBlocks = 32768;
   const octomap::OcTree& tree() const { return tree_; }
+  /// Blocks copied out of the tree so far (for benchmarks).
+  std::size_t blocksFilled() const { return fills_; }
 
  private:
-  static constexpr unsigned kBlockLevels = 3;  // cached nodes sit 3 levels above leaves
-  static constexpr std::size_t kSlots = 4096;
-  struct Slot {
-    std::uint64_t block = ~0ull;               // packed key of the block (key >> 3)
-    const octomap::OcTreeNode* node = nullptr; // deepest node found on the way down
-    unsigned depth = 0;                        // its depth
-  };
-  /// Node at depth max-1 holding key (2x2x2 cells); or a pruned leaf above it
-  /// (depth_out < max-1); nullptr if unknown.
-  const octomap::OcTreeNode* parentNode(const octomap::OcTreeKey& key, unsigned& depth_out);
+  static constexpr unsigned kBlockBits = 3;  // 8 cells a side (4 and 16 measured no better)
+  static constexpr unsigned kEdge = 1u << kBlockBits;
+  static constexpr unsigned kMask = kEdge - 1u;
+  static constexpr std::size_t kBlockCells = std::size_t{1} << (3 * kBlockBits);
+  /// Cell index inside a block: x major, z minor (neighbourhood order).
+  static std::size_t inBlock(unsigned x, unsigned y, unsigned z) {
+    return (static_cast<std::size_t>(x) << (2 * kBlockBits)) | (y << kBlockBits) | z;
+  }
+  /// The block's states (valid until the next block() call: blocks_ may grow).
+  const CellState* block(const octomap::OcTreeKey& key);
+  void fill(CellState* out, const octomap::OcTreeKey& base);
+  void patchOne(const octomap::OcTreeKey& key);
+  void fillRecurs(CellState* out, const octomap::OcTreeNode* node, unsigned depth,
+                  unsigned x0, unsigned y0, unsigned z0);
+  static void fillBox(CellState* out, CellState s, unsigned x0, unsigned y0, unsigned z0,
+                      unsigned size);
+
   const octomap::OcTree& tree_;
-  std::array<Slot, kSlots> slots_;
+  FlatKeyMap<std::uint32_t> index_;   // block key -> offset into blocks_ / kBlockCells
+  std::vector<CellState> blocks_;     // the cached blocks, kBlockCells each
+  std::uint64_t last_key_ = ~0ull;    // the block of the previous query
+  std::size_t last_offset_ = 0;       // ... and its offset in blocks_ (blocks_ may move)
+  std::size_t fills_ = 0;
+  // Descent of the previous patched key: path_[d] = its node at depth d, for
+  // d <= path_depth_ (the deepest one that exists).
+  const octomap::OcTreeNode* path_[17] = {};
+  unsigned path_depth_ = 0;
+  octomap::OcTreeKey path_key_;
 };
 
 }  // namespace mcq::explorer

@@ -61,6 +61,9 @@ void Explorer::processChanges(const mapping::Mapper& mapper, const Eigen::Vector
     const mapping::ChangedCell* end() const { return e; }
   } changes{log.data() + std::min(first, log.size()), log.data() + log.size()};
   r.changed_cells = static_cast<std::size_t>(changes.e - changes.b);
+  // Bring the reader's cached blocks up to date before any read.
+  reader.patch(changes.begin(), changes.end(),
+               [](const mapping::ChangedCell& c) -> const octomap::OcTreeKey& { return c.key; });
   const int n = config_.detector.min_unknown_neighbours;
   // Alg. 1 examines only the changed cells. A change also affects the frontier
   // status of its neighbours; for stored frontiers that is bookkept without
@@ -76,34 +79,44 @@ void Explorer::processChanges(const mapping::Mapper& mapper, const Eigen::Vector
   octomap::OcTreeKey nk;
   const double r2 = config_.detector.known_radius_m * config_.detector.known_radius_m;
   CellState nb[27];
+  bool stored[27];
   for (const mapping::ChangedCell& c : changes) {
-    store_.noteMapChange(centre(tree, c.key));
-    // One neighbourhood read serves pass 1 (only free neighbours can be stored
-    // frontiers) and, for a free changed cell, its own Alg. 1 test.
-    reader.neighbourhood(c.key, nb);
-    const CellState s = nb[13];
+    const Eigen::Vector3d p = centre(tree, c.key);
+    store_.noteMapChange(p);
+    const CellState s = reader.state(c.key);
     if (!c.newly_known) r.frontiers_removed += store_.remove(c.key) ? 1 : 0;
     const bool freed = !c.newly_known && s == CellState::Free;
-    for (const auto& d : offsets_) {
-      if (!neighbourKey(c.key, d, nk)) continue;
-      // Only free cells can be frontiers (or stored ones).
-      if (nb[(d[0] + 1) * 9 + (d[1] + 1) * 3 + (d[2] + 1)] != CellState::Free) continue;
-      if (freed) {
-        candidates_.insert(packKey(nk));
-        continue;
-      }
-      int* count = store_.unknownNeighbours(nk);
-      if (count == nullptr) continue;
-      if (s == CellState::Occupied || --*count < n) {
-        r.frontiers_removed += store_.remove(nk) ? 1 : 0;
+    // Which neighbours are stored frontiers: usually none, then pass 1 has
+    // nothing to bookkeep for this cell.
+    const bool any_stored = !freed && store_.storedNeighbourhood(c.key, stored);
+    // Alg. 1 on the cell itself: free and outside the known sphere r.
+    const bool test_self = s == CellState::Free && (p - p_W).squaredNorm() >= r2;
+    // One neighbourhood read serves pass 1 and the cell's own test; an occupied
+    // cell with no stored frontier around it needs none.
+    if (freed || any_stored || test_self) reader.neighbourhood(c.key, nb);
+    if (freed || any_stored) {
+      for (const auto& d : offsets_) {
+        const int i = (d[0] + 1) * 9 + (d[1] + 1) * 3 + (d[2] + 1);
+        // Only free cells can be frontiers (or stored ones).
+        if (nb[i] != CellState::Free) continue;
+        if (!freed && !stored[i]) continue;
+        if (!neighbourKey(c.key, d, nk)) continue;
+        if (freed) {
+          candidates_.insert(packKey(nk));
+          continue;
+        }
+        int* count = store_.unknownNeighbours(nk);
+        if (count == nullptr) continue;
+        if (s == CellState::Occupied || --*count < n) {
+          r.frontiers_removed += store_.remove(nk) ? 1 : 0;
+        }
       }
     }
     if (s != CellState::Free) continue;
     ++r.cells_examined;
-    const Eigen::Vector3d p = centre(tree, c.key);
     int unknown = 0;
-    const bool is_frontier = (p - p_W).squaredNorm() >= r2 &&
-                             frontierFromNeighbourhood(nb, config_.detector, offsets_, &unknown);
+    const bool is_frontier =
+        test_self && frontierFromNeighbourhood(nb, config_.detector, offsets_, &unknown);
     deferred_.push_back(Deferred{c.key, p, is_frontier, unknown});
   }
   // Pass 2 -- apply the changed free cells' own results (after all of pass 1, so
@@ -144,10 +157,18 @@ void Explorer::updateFrontiers(const mapping::Mapper& mapper, const Eigen::Vecto
     reader_ = std::make_unique<CellStateReader>(tree);
     reader_tree_ = &tree;
   }
-  reader_->invalidate();  // the tree changed since the last update
-
   // Each scan's changes are examined once (update may be called more often).
   if (last_mapper_ != &mapper || last_scan_count_ != mapper.scanCount()) {
+    // The reader's cached blocks stay valid if every cell changed since the last
+    // update is in the log processChanges() reads (it patches them): exactly one
+    // insertion since then, after exactly one reset (the log is not empty, so the
+    // reset came first). Without a reset a cell that flipped back is not listed
+    // again; anything else (a skipped scan, another mapper): re-read the tree.
+    const bool complete = last_mapper_ == &mapper &&
+                          mapper.scanCount() == last_scan_count_ + 1 &&
+                          mapper.changeEpoch() == last_epoch_ + 1 &&
+                          !mapper.changedCells().empty();
+    if (!complete) reader_->invalidate();
     processChanges(mapper, p_W, r);
     last_mapper_ = &mapper;
     last_scan_count_ = mapper.scanCount();

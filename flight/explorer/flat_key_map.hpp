@@ -3,6 +3,7 @@
 // backward-shift deletion, so lookups stay at one or two cache lines and nothing is
 // allocated per entry. Used for the frontier store, which is probed 26 times per
 // changed cell.
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -65,6 +66,12 @@ class FlatKeyMap {
   }
 
   std::size_t size() const { return size_; }
+  /// Empties the map, keeping its capacity.
+  void clear() {
+    if (size_ == 0) return;
+    std::fill(keys_.begin(), keys_.end(), kEmpty);
+    size_ = 0;
+  }
 
   template <class F>
   void forEach(F&& f) const {

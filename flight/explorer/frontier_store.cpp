@@ -12,6 +12,14 @@ std::uint64_t packKey(const octomap::OcTreeKey& k) {
   return static_cast<std::uint64_t>(k[0]) | (static_cast<std::uint64_t>(k[1]) << 16) |
          (static_cast<std::uint64_t>(k[2]) << 32);
 }
+std::uint64_t blockOf(const octomap::OcTreeKey& k) {
+  return static_cast<std::uint64_t>(k[0] >> 3) | (static_cast<std::uint64_t>(k[1] >> 3) << 16) |
+         (static_cast<std::uint64_t>(k[2] >> 3) << 32);
+}
+unsigned wordOf(const octomap::OcTreeKey& k) { return k[0] & 7u; }
+std::uint64_t bitOf(const octomap::OcTreeKey& k) {
+  return std::uint64_t{1} << (((k[1] & 7u) << 3) | (k[2] & 7u));
+}
 octomap::OcTreeKey unpackKey(std::uint64_t p) {
   return octomap::OcTreeKey(static_cast<octomap::key_type>(p & 0xFFFFu),
                             static_cast<octomap::key_type>((p >> 16) & 0xFFFFu),
@@ -46,6 +54,8 @@ bool FrontierStore::add(const octomap::OcTreeKey& key, const Eigen::Vector3d& p_
     e.unknown = unknown_neighbours;
     return false;
   }
+  bool new_block = false;
+  bits_.emplace(blockOf(key), BlockBits{}, new_block).w[wordOf(key)] |= bitOf(key);
   auto [it, created] = buckets_.try_emplace(id);
   Bucket& b = it->second;
   if (created) {
@@ -58,10 +68,74 @@ bool FrontierStore::add(const octomap::OcTreeKey& key, const Eigen::Vector3d& p_
   return true;
 }
 
+bool FrontierStore::stored(const octomap::OcTreeKey& key) const {
+  const BlockBits* b = bits_.find(blockOf(key));
+  return b != nullptr && (b->w[wordOf(key)] & bitOf(key)) != 0;
+}
+
+bool FrontierStore::storedNeighbourhood(const octomap::OcTreeKey& key, bool out[27]) const {
+  const unsigned lx = key[0] & 7u, ly = key[1] & 7u, lz = key[2] & 7u;
+  bool any = false;
+  if (lx - 1u < 6u && ly - 1u < 6u && lz - 1u < 6u) {  // all 27 in the key's block
+    const BlockBits* b = bits_.find(blockOf(key));
+    if (b == nullptr) return false;
+    int i = 0;
+    for (unsigned x = lx - 1; x <= lx + 1; ++x)
+      for (unsigned y = ly - 1; y <= ly + 1; ++y)
+        for (unsigned z = lz - 1; z <= lz + 1; ++z) {
+          out[i] = ((b->w[x] >> ((y << 3) | z)) & 1u) != 0;
+          any = any || out[i];
+          ++i;
+        }
+    return any;
+  }
+  // Across block borders: at most 2 blocks an axis (bit a of a block's number:
+  // the upper one on axis a), each looked up once.
+  bool ok[3][3];
+  int sel[3][3];
+  unsigned loc[3][3];
+  for (int a = 0; a < 3; ++a) {
+    const int lo = (static_cast<int>(key[a]) - 1) >> 3;
+    for (int j = 0; j < 3; ++j) {
+      const int c = static_cast<int>(key[a]) + j - 1;
+      ok[a][j] = c >= 0 && c <= 65535;
+      sel[a][j] = ok[a][j] ? (c >> 3) - lo : 0;
+      loc[a][j] = static_cast<unsigned>(c) & 7u;
+    }
+  }
+  const BlockBits* blocks[8];
+  bool have[8] = {};
+  int i = 0;
+  for (int jx = 0; jx < 3; ++jx)
+    for (int jy = 0; jy < 3; ++jy)
+      for (int jz = 0; jz < 3; ++jz, ++i) {
+        out[i] = false;
+        if (!ok[0][jx] || !ok[1][jy] || !ok[2][jz]) continue;
+        const int b = sel[0][jx] | (sel[1][jy] << 1) | (sel[2][jz] << 2);
+        if (!have[b]) {
+          blocks[b] = bits_.find(blockOf(octomap::OcTreeKey(
+              static_cast<octomap::key_type>(key[0] + jx - 1),
+              static_cast<octomap::key_type>(key[1] + jy - 1),
+              static_cast<octomap::key_type>(key[2] + jz - 1))));
+          have[b] = true;
+        }
+        out[i] = blocks[b] != nullptr &&
+                 ((blocks[b]->w[loc[0][jx]] >> ((loc[1][jy] << 3) | loc[2][jz])) & 1u) != 0;
+        any = any || out[i];
+      }
+  return any;
+}
+
 bool FrontierStore::remove(const octomap::OcTreeKey& key) {
+  if (!stored(key)) return false;  // the common case, without probing cells_
   const std::uint64_t pk = packKey(key);
   const CellEntry* e = cells_.find(pk);
   if (e == nullptr) return false;
+  BlockBits* bits = bits_.find(blockOf(key));
+  bits->w[wordOf(key)] &= ~bitOf(key);
+  bool empty = true;
+  for (std::uint64_t w : bits->w) empty = empty && w == 0;
+  if (empty) bits_.erase(blockOf(key));
   const auto bit = buckets_.find(e->cluster);
   Bucket& b = bit->second;
   b.cells.erase(pk);
@@ -72,11 +146,10 @@ bool FrontierStore::remove(const octomap::OcTreeKey& key) {
   return true;
 }
 
-bool FrontierStore::contains(const octomap::OcTreeKey& key) const {
-  return cells_.find(packKey(key)) != nullptr;
-}
+bool FrontierStore::contains(const octomap::OcTreeKey& key) const { return stored(key); }
 
 int* FrontierStore::unknownNeighbours(const octomap::OcTreeKey& key) {
+  if (!stored(key)) return nullptr;
   CellEntry* e = cells_.find(packKey(key));
   return e ? &e->unknown : nullptr;
 }

@@ -43,6 +43,12 @@ class FrontierStore {
   /// Removes a cell that is no longer a frontier; true if it was stored.
   bool remove(const octomap::OcTreeKey& key);
   bool contains(const octomap::OcTreeKey& key) const;
+  /// Which of the 3x3x3 cells around key are stored (index (dx+1)*9 + (dy+1)*3 +
+  /// (dz+1), as CellStateReader::neighbourhood); false when none is. Reads a
+  /// bitmap of the stored cells per 8x8x8 block: most changed cells have no stored
+  /// frontier near them, and one lookup in that small map then replaces 26 in the
+  /// store (random probes of a large table were the cost, issue 4).
+  bool storedNeighbourhood(const octomap::OcTreeKey& key, bool out[27]) const;
 
   /// Removes the stored cells within radius_m of p_W (Alg. 1's known sphere).
   std::size_t removeWithin(const Eigen::Vector3d& p_W, double radius_m);
@@ -77,9 +83,14 @@ class FrontierStore {
     Eigen::Vector3d p_W = Eigen::Vector3d::Zero();
     int unknown = 0;
   };
+  struct BlockBits {
+    std::uint64_t w[8] = {};  // bit (y << 3 | z) of word x: cell (x, y, z) of the block
+  };
+  bool stored(const octomap::OcTreeKey& key) const;
   double cluster_size_m_;
   int unmark_after_changes_;
   FlatKeyMap<CellEntry> cells_;  // packed key -> entry
+  FlatKeyMap<BlockBits> bits_;   // block (key >> 3) -> which of its cells are in cells_
   std::unordered_map<ClusterId, Bucket> buckets_;
   // Inaccessible marks -> changes still needed to lift them; kept while a cluster
   // is empty too, so a cluster that reappears in the same cube stays marked.

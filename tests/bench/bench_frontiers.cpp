@@ -1,9 +1,12 @@
 // Frontier update (Explorer::update: Alg. 1 on the changed cells, store, clusters,
 // D/I classification and selection) after one scan, in maps of 1e5, 1e6 and 1e7
 // known cells. The map is a straight 5 m radius tube along x, prebuilt for
-// x in [-L, 0] (walls occupied, inside free); the vehicle flies along it at 0.1 m a
-// scan with a synthetic VLP-16 scan (30 m range), so each update sees the cells one
-// scan changes. The update cost should depend on those, not on L.
+// x in [-L, 0] (walls occupied, inside free). The change set of each timed update
+// is the one flight produces: the next Mapper::insertScan of a vehicle flying
+// along the tube at 1 m/s (a VLP-16 scan every 0.1 m, flight's 0.2 m cells and
+// 30 m range) with a gentle weave and fresh range noise every scan, into the map
+// of its previous scans (the flight case of bench_mapping). The update cost
+// should depend on those changes, not on L.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -52,10 +55,30 @@ void buildTube(Mapper& m, std::size_t target_cells) {
   m.resetChangeDetection();
 }
 
+// Scan i of the flight: 1 m/s along the axis from x = -3, 10 scans a second, a
+// gentle lateral and vertical weave (as bench_mapping's flight case).
+Eigen::Vector3d flightPose(int i) {
+  const double x = -3.0 + 0.1 * i;
+  return {x, 0.4 * std::sin(0.3 * x), 0.15 + 0.2 * std::sin(0.5 * x)};
+}
+mt::TubeScanConfig flightScanConfig(int i) {
+  mt::TubeScanConfig c;
+  c.seed = 100 + static_cast<std::uint64_t>(i);  // fresh range noise every scan
+  return c;
+}
+
 struct Fixture {
   std::unique_ptr<Mapper> mapper;
   std::unique_ptr<Explorer> explorer;
-  double x = -3.0;
+  int scan = 0;
+  // Inserts the next scan; returns the vehicle position, v_fwd (paper Eq. 2).
+  Eigen::Vector3d next(Eigen::Vector3d& v_fwd) {
+    const Eigen::Vector3d o = flightPose(scan);
+    v_fwd = (o - flightPose(scan - 1)).normalized();
+    mapper->insertScan(mt::tubeScan(o, flightScanConfig(scan)), o);
+    ++scan;
+    return o;
+  }
 };
 
 Fixture& fixture(std::size_t cells) {
@@ -67,11 +90,13 @@ Fixture& fixture(std::size_t cells) {
     f.mapper = std::make_unique<Mapper>(mc);
     buildTube(*f.mapper, cells);
     f.explorer = std::make_unique<Explorer>();
-    // First scan at the open end: its many new cells are processed once, untimed.
-    const Eigen::Vector3d o(f.x, 0.0, 0.15);
-    f.mapper->insertScan(mt::tubeScan(o), o);
-    f.explorer->update(*f.mapper, o, Eigen::Vector3d::UnitX(), 0.0);
-    f.mapper->resetChangeDetection();
+    // First scans near the open end: their many new cells are processed untimed.
+    for (int i = 0; i < 10; ++i) {
+      Eigen::Vector3d v;
+      const Eigen::Vector3d o = f.next(v);
+      f.explorer->update(*f.mapper, o, v, 0.1 * i);
+      f.mapper->resetChangeDetection();
+    }
   }
   return f;
 }
@@ -82,15 +107,14 @@ void BM_FrontierUpdateAfterScan(benchmark::State& state) {
   std::size_t changed = 0, examined = 0, clusters = 0, n = 0;
   for (auto _ : state) {
     state.PauseTiming();
-    f.x += 0.1;
-    const Eigen::Vector3d o(f.x, 0.0, 0.15);
-    f.mapper->insertScan(mt::tubeScan(o), o);
+    Eigen::Vector3d v;
+    const Eigen::Vector3d o = f.next(v);
     state.ResumeTiming();
     mcq::explorer::ExplorationResult r;
     f.explorer->updateFrontiers(*f.mapper, o, r);
     benchmark::DoNotOptimize(r);
     state.PauseTiming();
-    f.explorer->classifyAndSelect(*f.mapper, o, Eigen::Vector3d::UnitX(), r);
+    f.explorer->classifyAndSelect(*f.mapper, o, v, r);
     f.mapper->resetChangeDetection();
     changed += r.changed_cells;
     examined += r.cells_examined;
@@ -110,14 +134,13 @@ void BM_ClassifyAndSelect(benchmark::State& state) {
   std::size_t direct = 0, indirect = 0, n = 0;
   for (auto _ : state) {
     state.PauseTiming();
-    f.x += 0.1;
-    const Eigen::Vector3d o(f.x, 0.0, 0.15);
-    f.mapper->insertScan(mt::tubeScan(o), o);
+    Eigen::Vector3d v;
+    const Eigen::Vector3d o = f.next(v);
     mcq::explorer::ExplorationResult r;
     f.explorer->updateFrontiers(*f.mapper, o, r);
     f.mapper->resetChangeDetection();
     state.ResumeTiming();
-    f.explorer->classifyAndSelect(*f.mapper, o, Eigen::Vector3d::UnitX(), r);
+    f.explorer->classifyAndSelect(*f.mapper, o, v, r);
     benchmark::DoNotOptimize(r);
     direct += r.num_direct;
     indirect += r.num_indirect;
@@ -127,8 +150,35 @@ void BM_ClassifyAndSelect(benchmark::State& state) {
   state.counters["I"] = static_cast<double>(indirect) / static_cast<double>(n);
 }
 
+// The whole Explorer::update (both halves), as the exploration step calls it.
+void BM_ExplorerUpdate(benchmark::State& state) {
+  Fixture& f = fixture(static_cast<std::size_t>(state.range(0)));
+  std::size_t changed = 0, n = 0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    Eigen::Vector3d v;
+    const Eigen::Vector3d o = f.next(v);
+    state.ResumeTiming();
+    const auto r = f.explorer->update(*f.mapper, o, v, 0.1 * f.scan);
+    benchmark::DoNotOptimize(r);
+    state.PauseTiming();
+    f.mapper->resetChangeDetection();
+    changed += r.changed_cells;
+    ++n;
+    state.ResumeTiming();
+  }
+  state.counters["known_cells"] = static_cast<double>(f.mapper->knownCellCount());
+  state.counters["changed_per_scan"] = static_cast<double>(changed) / static_cast<double>(n);
+}
+
 }  // namespace
 
+BENCHMARK(BM_ExplorerUpdate)
+    ->Arg(100000)
+    ->Arg(1000000)
+    ->Arg(10000000)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(30);
 BENCHMARK(BM_ClassifyAndSelect)
     ->Arg(100000)
     ->Arg(1000000)

@@ -204,6 +204,89 @@ TEST(FrontierDetection, IncrementalStoreEqualsBruteForceAfterTubeScans) {
   EXPECT_EQ(missing, 0u);
 }
 
+// The reader's cached blocks (kept across updates and patched from the change
+// log) against plain OcTree::search, on every known cell and its neighbours.
+CellState searchState(const octomap::OcTree& t, const octomap::OcTreeKey& k) {
+  const octomap::OcTreeNode* n = t.search(k);
+  if (n == nullptr) return CellState::Unknown;
+  return t.isNodeOccupied(n) ? CellState::Occupied : CellState::Free;
+}
+
+mapping::testing::TubeScanConfig noisyScan(int i) {
+  mapping::testing::TubeScanConfig sc;
+  sc.tube_radius_m = 2.5;
+  sc.tube_half_length_m = 30.0;
+  sc.azimuth_steps = 360;
+  sc.range_noise_m = 0.05;  // fresh noise each scan: cells flip
+  sc.seed = 200 + static_cast<std::uint64_t>(i);
+  return sc;
+}
+
+TEST(CellStateReader, NeighbourhoodsEqualTreeSearch) {
+  mapping::Mapper::Config mc;
+  mc.max_range_m = 8.0;
+  mapping::Mapper m(mc);
+  for (int i = 0; i < 3; ++i) {
+    const Eigen::Vector3d o(0.4 * i, 0.1 * i, 0.0);
+    m.insertScan(mapping::testing::tubeScan(o, noisyScan(i)), o);
+  }
+  CellStateReader reader(m.tree());
+  std::size_t cells = 0, wrong = 0;
+  CellState nb[27];
+  for (auto it = m.tree().begin_leafs(), end = m.tree().end_leafs(); it != end; ++it) {
+    if (it.getDepth() != m.tree().getTreeDepth()) continue;
+    const octomap::OcTreeKey k = it.getKey();
+    reader.neighbourhood(k, nb);
+    for (int i = 0; i < 27; ++i) {
+      const octomap::OcTreeKey q(static_cast<octomap::key_type>(k[0] + i / 9 - 1),
+                                 static_cast<octomap::key_type>(k[1] + (i / 3) % 3 - 1),
+                                 static_cast<octomap::key_type>(k[2] + i % 3 - 1));
+      wrong += nb[i] == searchState(m.tree(), q) ? 0 : 1;
+      wrong += reader.state(q) == searchState(m.tree(), q) ? 0 : 1;
+      ++cells;
+    }
+  }
+  EXPECT_GT(cells, 100000u);
+  EXPECT_EQ(wrong, 0u);
+}
+
+// The incremental store against brute force after flight-like scans with cell
+// flips, for two ways a caller can drive it: update and reset every scan (the
+// reader keeps its cache and patches it from the change log), and two scans
+// between updates (the reader must start afresh). Updating without resets is
+// not exact (the mapper does not list again a cell that flips back before a
+// reset; docs/explorer.md), with the old reader as with this one.
+TEST(FrontierDetection, IncrementalStoreEqualsBruteForceWithResetOrSkippedUpdates) {
+  for (int pattern : {0, 2}) {
+    mapping::Mapper::Config mc;
+    mc.max_range_m = 8.0;
+    mapping::Mapper m(mc);
+    Explorer e(detectorOnly(2, true));
+    ExplorationResult r;
+    std::size_t flips = 0;
+    for (int i = 0; i < 8; ++i) {
+      const Eigen::Vector3d o(0.3 * i, 0.2 * std::sin(i), 0.1 * std::cos(i));
+      m.insertScan(mapping::testing::tubeScan(o, noisyScan(i)), o);
+      for (const auto& c : m.changedCells()) flips += c.newly_known ? 0 : 1;
+      if (pattern == 2 && i % 2 == 0 && i != 7) continue;  // skip an update, not a reset
+      r = e.update(m, kFarAway, Eigen::Vector3d::UnitX(), i);
+      if (pattern != 1) m.resetChangeDetection();
+    }
+    const auto expected = bruteForceFrontiers(m.tree(), 2);
+    ASSERT_GT(expected.size(), 100u) << "pattern " << pattern;
+    EXPECT_GT(flips, 0u);
+    EXPECT_EQ(r.num_frontier_cells, expected.size()) << "pattern " << pattern;
+    std::size_t missing = 0;
+    for (std::uint64_t pk : expected) {
+      const octomap::OcTreeKey k(static_cast<octomap::key_type>(pk & 0xFFFF),
+                                 static_cast<octomap::key_type>((pk >> 16) & 0xFFFF),
+                                 static_cast<octomap::key_type>((pk >> 32) & 0xFFFF));
+      missing += e.store().contains(k) ? 0 : 1;
+    }
+    EXPECT_EQ(missing, 0u) << "pattern " << pattern;
+  }
+}
+
 TEST(FrontierDetection, BadConfigIsRejectedByName) {
   Explorer::Config c;
   c.detector.min_unknown_neighbours = 7;
