@@ -60,9 +60,10 @@ bool AStarPlanner::plan(CostMap& costs, const Eigen::Vector3d& start_W,
   stats_.goal_snapped = goal != costs.cellOf(goal_W);
   stats_.full_search = true;
 
-  const Eigen::Vector3d goal_c = costs.centreOf(goal);
-  // Admissible: every cell costs >= 1, so an edge costs >= its length.
-  auto h = [&](const CellIndex& c) { return (costs.centreOf(c) - goal_c).norm(); };
+  // Admissible and consistent: every cell costs >= 1, so a path costs at
+  // least its 26-grid length (the same heuristic as D*+).
+  const double res = costs.resolution();
+  auto h = [&](const CellIndex& c) { return gridDistance(c, goal) * res * (1.0 - 1e-9); };
 
   FlatMap<Node> nodes(1 << 14);
   std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;

@@ -5,6 +5,8 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
+#include <utility>
 
 namespace mcq::planner {
 
@@ -32,6 +34,20 @@ inline CellIndex unpackCell(std::uint64_t k) {
   return {static_cast<std::int32_t>(static_cast<std::int64_t>((k >> 42) & kMask) - kOff),
           static_cast<std::int32_t>(static_cast<std::int64_t>((k >> 21) & kMask) - kOff),
           static_cast<std::int32_t>(static_cast<std::int64_t>(k & kMask) - kOff)};
+}
+
+// Length, in cells, of the shortest 26-connected path between a and b
+// (steps of length 1, sqrt 2, sqrt 3): with sorted |d| p >= q >= r it is
+// (p - q) + sqrt2 (q - r) + sqrt3 r. It is the exact distance of the unit-cost
+// grid, so with every cell costing >= 1 it is an admissible and consistent
+// heuristic, and never below the Euclidean distance.
+inline double gridDistance(const CellIndex& a, const CellIndex& b) {
+  int p = std::abs(a.x - b.x), q = std::abs(a.y - b.y), r = std::abs(a.z - b.z);
+  if (p < q) std::swap(p, q);
+  if (q < r) std::swap(q, r);
+  if (p < q) std::swap(p, q);
+  constexpr double kS2 = 1.4142135623730951, kS3 = 1.7320508075688772;
+  return (p - q) + kS2 * (q - r) + kS3 * r;
 }
 
 struct Neighbour {

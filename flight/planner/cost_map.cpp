@@ -7,7 +7,7 @@
 
 namespace mcq::planner {
 namespace {
-constexpr float kUncached = -1.0f;
+constexpr float kUncached = -1.0f;  // a cell cost is >= 1 or inf
 
 std::string num(double v) { return std::to_string(v); }
 }  // namespace
@@ -28,10 +28,16 @@ void CostConfig::validate() const {
                              num(vehicle_radius_m));
   if (!(bound_margin_m >= 0.0) || !std::isfinite(bound_margin_m))
     throw PlannerConfigError("planner.bound_margin_m must be >= 0, got " + num(bound_margin_m));
+  if (cost_cache_blocks < 1 || cost_cache_blocks > (1 << 20) ||
+      (cost_cache_blocks & (cost_cache_blocks - 1)) != 0)
+    throw PlannerConfigError("planner.cost_cache_blocks must be a power of two in [1, 2^20], got " +
+                             std::to_string(cost_cache_blocks));
 }
 
-CostMap::CostMap(const CostConfig& config) : config_(config) {
+CostMap::CostMap(const CostConfig& config) : config_(config), stamp_(256), processed_(256) {
   config_.validate();
+  static const double kLen[4] = {0.0, 1.0, std::sqrt(2.0), std::sqrt(3.0)};
+  for (int i = 0; i < 4; ++i) half_len_[i] = 0.5 * config_.resolution_m * kLen[i];
   // A cell is blocked when its centre is closer than vehicle_radius + half a
   // cell to an occupied cell centre, i.e. its clearance to the wall surface
   // (half a cell nearer than the wall cell's centre) is below the vehicle
@@ -140,10 +146,11 @@ void CostMap::build(const octomap::OcTree& map) {
   occupied_.clear();
   block_of_.clear();
   blocks_.clear();
-  cost_cache_.clear();
-  stamp_.clear();
-  processed_.clear();
+  cache_.assign(static_cast<std::size_t>(config_.cost_cache_blocks), CacheBlock{});
   occupied_count_ = 0;
+  seen_map_size_ = map.size();
+  ++builds_;
+  ++version_;
 
   const unsigned depth = map.getTreeDepth() - shift_;
   const double res = config_.resolution_m;
@@ -248,14 +255,19 @@ void CostMap::growBoundTo(const CellIndex& c) {
 bool CostMap::update(const std::vector<octomap::OcTreeKey>& changed,
                      std::vector<CellIndex>& cost_changed) {
   if (map_ == nullptr) throw PlannerConfigError("planner: update() before build()");
-  ++stamp_counter_;
+  // Scratch sets hold one update's cells only: their memory is bounded by
+  // the largest scan, not by the mission.
+  stamp_.clear();
+  processed_.clear();
+  ++version_;
+  seen_map_size_ = map_->size();
   bool bound_grew = false;
   std::vector<CellIndex> touched;
   auto mark = [&](const CellIndex& c) {
-    auto [s, inserted] = stamp_.insert(packCell(c), 0);
-    if (!inserted && *s == stamp_counter_) return;
-    *s = stamp_counter_;
-    if (float* cc = cost_cache_.find(packCell(c))) *cc = kUncached;
+    if (!stamp_.insert(packCell(c), 1).second) return;
+    const std::uint64_t bk = blockKey(c);
+    CacheBlock& b = cache_[slotOf(bk)];
+    if (b.key == bk) b.cost[localIndex(c)] = kUncached;
     cost_changed.push_back(c);
   };
   const std::int32_t half = 32768 >> shift_;
@@ -264,11 +276,7 @@ bool CostMap::update(const std::vector<octomap::OcTreeKey>& changed,
                       static_cast<std::int32_t>(k[1] >> shift_) - half,
                       static_cast<std::int32_t>(k[2] >> shift_) - half};
     // Several fine keys map to one planning cell: handle each cell once.
-    {
-      auto [s, inserted] = processed_.insert(packCell(c), 0);
-      if (!inserted && *s == stamp_counter_) continue;
-      *s = stamp_counter_;
-    }
+    if (!processed_.insert(packCell(c), 1).second) continue;
     if (!inBound(c)) {
       growBoundTo(c);
       bound_grew = true;
@@ -290,14 +298,13 @@ bool CostMap::update(const std::vector<octomap::OcTreeKey>& changed,
     for (const CellIndex& t : touched) mark(t);
     touched.clear();
   }
+  if (bound_grew) ++bound_version_;
   return bound_grew;
 }
 
-double CostMap::computeCost(const CellIndex& c) const {
+double CostMap::costFromState(const CellIndex& c, CellState s, int d2) const {
   if (!inBound(c)) return kInf;
-  const int d2 = distanceSq(c);
   if (d2 >= 0 && d2 < blocked_dist_sq_) return kInf;  // no clearance for the vehicle
-  const CellState s = state(c);
   double cost = s == CellState::kFree       ? 1.0
                 : s == CellState::kOccupied ? config_.cost_occupied
                                             : config_.cost_unknown;
@@ -307,24 +314,91 @@ double CostMap::computeCost(const CellIndex& c) const {
   return cost;
 }
 
-double CostMap::cost(const CellIndex& c) {
-  if (!inBound(c)) return kInf;  // not cached: the bound may grow
-  auto [v, inserted] = cost_cache_.insert(packCell(c), kUncached);
-  if (inserted || *v == kUncached) {
-    const float f = static_cast<float>(computeCost(c));
-    *cost_cache_.find(packCell(c)) = f;
-    return f;
-  }
-  return *v;
+double CostMap::computeCost(const CellIndex& c) const {
+  if (!inBound(c)) return kInf;
+  return costFromState(c, state(c), distanceSq(c));
 }
 
-double CostMap::edgeCost(const CellIndex& a, double cost_a, const CellIndex& b,
-                         double cost_b) const {
-  if (cost_a == kInf || cost_b == kInf) return kInf;
-  const int dx = a.x - b.x, dy = a.y - b.y, dz = a.z - b.z;
-  const int n = dx * dx + dy * dy + dz * dz;
-  static const double kLen[4] = {0.0, 1.0, std::sqrt(2.0), std::sqrt(3.0)};
-  return kLen[n] * config_.resolution_m * 0.5 * (cost_a + cost_b);
+void CostMap::fillStates(const octomap::OcTreeNode* node, unsigned level, int ox, int oy, int oz,
+                         std::array<CellState, kBlockCells>& out) const {
+  // node covers the cells [o, o + 8 >> level) of the block; a leaf (pruned
+  // or at the planning depth) gives its state to all of them, a missing
+  // child leaves them unknown (the array starts unknown).
+  const int n = 8 >> level;
+  if (level == 3 || !map_->nodeHasChildren(node)) {
+    const CellState s = map_->isNodeOccupied(node) ? CellState::kOccupied : CellState::kFree;
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j)
+        for (int k = 0; k < n; ++k)
+          out[localIndex({ox + i, oy + j, oz + k})] = s;
+    return;
+  }
+  const int h = n / 2;
+  for (unsigned ci = 0; ci < 8; ++ci) {  // OctoMap child order: bit 0 x, bit 1 y, bit 2 z
+    if (!map_->nodeChildExists(node, ci)) continue;
+    fillStates(map_->getNodeChild(node, ci), level + 1, ox + ((ci & 1) ? h : 0),
+               oy + ((ci & 2) ? h : 0), oz + ((ci & 4) ? h : 0), out);
+  }
+}
+
+void CostMap::fillBlock(CacheBlock& b, std::uint64_t key, const CellIndex& origin) {
+  // One descent to the block's octree node, then its 8^3 cells, instead of
+  // a full search per cell.
+  ++cache_fills_;
+  b.key = key;
+  std::array<CellState, kBlockCells> states;
+  states.fill(CellState::kUnknown);
+  const unsigned depth = map_->getTreeDepth() - shift_;
+  const std::int64_t half = 32768 >> shift_;
+  const std::int64_t jx = origin.x + half, jy = origin.y + half, jz = origin.z + half;
+  const std::int64_t jmax = 65536 >> shift_;
+  if (depth < 3 || half % 8 != 0) {  // blocks not aligned with octree nodes: per cell
+    for (std::size_t i = 0; i < kBlockCells; ++i) b.cost[i] = kUncached;
+    return;
+  }
+  if (jx >= 0 && jy >= 0 && jz >= 0 && jx < jmax && jy < jmax && jz < jmax) {
+    const octomap::OcTreeKey k(static_cast<octomap::key_type>(jx << shift_),
+                               static_cast<octomap::key_type>(jy << shift_),
+                               static_cast<octomap::key_type>(jz << shift_));
+    if (const octomap::OcTreeNode* node = map_->search(k, depth - 3)) {
+      fillStates(node, 0, 0, 0, 0, states);
+    }
+  }
+  const std::uint32_t* bi = block_of_.find(key);
+  const Block* dist = bi ? &blocks_[*bi] : nullptr;
+  for (int x = 0; x < 8; ++x)
+    for (int y = 0; y < 8; ++y)
+      for (int z = 0; z < 8; ++z) {
+        const CellIndex c{origin.x + x, origin.y + y, origin.z + z};
+        const std::size_t li = localIndex(c);
+        const std::uint16_t d = dist ? (*dist)[li] : kNoDist;
+        b.cost[li] = static_cast<float>(costFromState(c, states[li], d == kNoDist ? -1 : int(d)));
+      }
+}
+
+CostMap::CacheBlock& CostMap::cacheBlock(const CellIndex& c) {
+  const std::uint64_t bk = blockKey(c);
+  CacheBlock& b = cache_[slotOf(bk)];
+  if (b.key != bk) fillBlock(b, bk, {c.x & ~7, c.y & ~7, c.z & ~7});
+  return b;
+}
+
+double CostMap::cost(const CellIndex& c) {
+  if (map_ == nullptr || !inBound(c)) return kInf;  // not cached: the bound may grow
+  CacheBlock& b = cacheBlock(c);
+  float& v = b.cost[localIndex(c)];
+  if (v == kUncached) v = static_cast<float>(computeCost(c));
+  return v;
+}
+
+bool CostMap::stale(const octomap::OcTree& map) const {
+  return map_ != &map || map.size() != seen_map_size_;
+}
+
+std::size_t CostMap::memoryBytes() const {
+  return occupied_.memoryBytes() + block_of_.memoryBytes() + blocks_.capacity() * sizeof(Block) +
+         cacheBytes() + stamp_.memoryBytes() + processed_.memoryBytes() +
+         offsets_.capacity() * sizeof(Offset) * 2;
 }
 
 bool CostMap::snap(const CellIndex& c, double radius_m, CellIndex& out) {

@@ -24,6 +24,7 @@
 
 namespace octomap {
 class OcTree;
+class OcTreeNode;
 }
 
 namespace mcq::planner {
@@ -41,6 +42,9 @@ struct CostConfig {
   int risk_radius_vox = 5;          // r, in planning cells
   double vehicle_radius_m = 1.0;    // clearance needed from the wall surface (incl. margin)
   double bound_margin_m = 3.0;      // search bound = known-map bbox grown by this
+  // Cost cache: this many 8^3-cell blocks (power of two), direct-mapped, so
+  // its memory is fixed (4096 blocks = 8.4 MB) however long the mission.
+  int cost_cache_blocks = 4096;
   void validate() const;            // throws PlannerConfigError naming the field
 };
 
@@ -65,6 +69,15 @@ class CostMap {
               std::vector<CellIndex>& cost_changed);
 
   bool built() const { return map_ != nullptr; }
+  // True if `map` is not the map of the layer or its node count differs from
+  // the one seen at the last build()/update() (changes were not reported).
+  bool stale(const octomap::OcTree& map) const;
+  // Counters that let several planners share one layer: build() bumps
+  // builds(), every build()/update() bumps version(), a bound growth bumps
+  // boundVersion(). A planner that missed one of them searches afresh.
+  std::uint64_t builds() const { return builds_; }
+  std::uint64_t version() const { return version_; }
+  std::uint64_t boundVersion() const { return bound_version_; }
   const octomap::OcTree* map() const { return map_; }
   const CostConfig& config() const { return config_; }
 
@@ -78,7 +91,11 @@ class CostMap {
   int distanceSq(const CellIndex& c) const;
 
   // Edge cost between 26-neighbours: length * mean cell cost (brief).
-  double edgeCost(const CellIndex& a, double cost_a, const CellIndex& b, double cost_b) const;
+  double edgeCost(const CellIndex& a, double cost_a, const CellIndex& b, double cost_b) const {
+    if (cost_a == kInf || cost_b == kInf) return kInf;
+    const int dx = a.x - b.x, dy = a.y - b.y, dz = a.z - b.z;
+    return half_len_[dx * dx + dy * dy + dz * dz] * (cost_a + cost_b);
+  }
 
   // True if p_W is finite and inside the octree's addressable extent (bad
   // external input must not reach the integer cell conversion).
@@ -94,6 +111,11 @@ class CostMap {
   std::size_t occupiedCount() const { return occupied_count_; }
   // Cells held by the distance layer (8^3-cell blocks allocated around walls).
   std::size_t layerCells() const { return blocks_.size() * kBlockCells; }
+  // Heap bytes held: occupied set and distance layer (they grow with the
+  // walls of the map, like the octree), the fixed cost cache, the scratch.
+  std::size_t memoryBytes() const;
+  std::size_t cacheBytes() const { return cache_.capacity() * sizeof(CacheBlock); }
+  std::size_t cacheFills() const { return cache_fills_; }
 
  private:
   struct Offset {
@@ -103,6 +125,13 @@ class CostMap {
   static constexpr std::uint16_t kNoDist = 0xFFFF;  // beyond the layer radius
   static constexpr std::size_t kBlockCells = 512;   // 8^3 cells per layer block
   using Block = std::array<std::uint16_t, kBlockCells>;
+  // Cost cache block: the costs of one 8^3 block of cells (kUncachedCost: to
+  // be computed); key kNoBlock: slot empty.
+  static constexpr std::uint64_t kNoBlock = ~std::uint64_t{0};
+  struct CacheBlock {
+    std::uint64_t key = kNoBlock;
+    std::array<float, kBlockCells> cost;
+  };
 
   bool isOccupiedCell(const CellIndex& c) const;
   void addOccupied(const CellIndex& c, std::vector<CellIndex>* touched);
@@ -110,12 +139,21 @@ class CostMap {
   void recomputeAround(const CellIndex& c, std::vector<CellIndex>& touched);
   void growBoundTo(const CellIndex& c);
   double computeCost(const CellIndex& c) const;
+  double costFromState(const CellIndex& c, CellState s, int d2) const;
+  CacheBlock& cacheBlock(const CellIndex& c);
+  std::size_t slotOf(std::uint64_t block_key) const {
+    return static_cast<std::size_t>((block_key * 0x9E3779B97F4A7C15ull) >> 40) & (cache_.size() - 1);
+  }
+  void fillBlock(CacheBlock& b, std::uint64_t key, const CellIndex& origin);
+  void fillStates(const octomap::OcTreeNode* node, unsigned level, int ox, int oy, int oz,
+                  std::array<CellState, kBlockCells>& out) const;
 
   CostConfig config_;
   const octomap::OcTree* map_ = nullptr;
   unsigned shift_ = 0;   // planning depth = tree depth - shift_
   std::vector<Offset> offsets_;      // within the layer radius, sorted by distance
   std::vector<Offset> offsets_xyz_;  // the same sorted by x, y, z (block locality)
+  double half_len_[4] = {0, 0, 0, 0};  // 0.5 * resolution * {0, 1, sqrt2, sqrt3}
   int layer_radius_sq_ = 0;      // strict upper bound of stored dist_sq
   int blocked_dist_sq_ = 0;      // dist_sq < this -> not traversable
   CellIndex bound_min_, bound_max_;
@@ -124,11 +162,13 @@ class CostMap {
   // 8^3 blocks so that dilation writes arrays instead of hashing every cell.
   FlatMap<std::uint32_t> block_of_;   // packed block index -> blocks_ index
   std::vector<Block> blocks_;
-  FlatMap<float> cost_cache_;         // lazily filled, invalidated by update()
-  FlatMap<std::uint32_t> stamp_;      // de-duplicates cost_changed per update()
-  FlatMap<std::uint32_t> processed_;  // de-duplicates changed cells per update()
-  std::uint32_t stamp_counter_ = 0;
+  std::vector<CacheBlock> cache_;     // direct-mapped, fixed size; invalidated per cell
+  std::size_t cache_fills_ = 0;
+  FlatMap<std::uint8_t> stamp_;      // de-duplicates cost_changed in one update()
+  FlatMap<std::uint8_t> processed_;  // de-duplicates changed cells in one update()
   std::size_t occupied_count_ = 0;
+  std::size_t seen_map_size_ = 0;
+  std::uint64_t builds_ = 0, version_ = 0, bound_version_ = 0;
 };
 
 }  // namespace mcq::planner

@@ -34,8 +34,7 @@ double DStarPlus::h(const CellIndex& a, const CellIndex& b) const {
   // least its length.
   // Shrunk by 1e-9 so that rounding can never make it inconsistent (keys
   // of cells along a shortest path then strictly increase towards the start).
-  const double dx = a.x - b.x, dy = a.y - b.y, dz = a.z - b.z;
-  return std::sqrt(dx * dx + dy * dy + dz * dz) * costs_.resolution() * (1.0 - 1e-9);
+  return gridDistance(a, b) * costs_.resolution() * (1.0 - 1e-9);
 }
 
 DStarPlus::Key DStarPlus::calculateKey(const CellIndex& s, const Node& n) const {

@@ -19,11 +19,21 @@ class FlatMap {
   explicit FlatMap(std::size_t initial_capacity = 1024) { rehash(roundUp(initial_capacity)); }
 
   std::size_t size() const { return size_; }
+  std::size_t capacity() const { return keys_.size(); }
+  std::size_t memoryBytes() const { return keys_.size() * (sizeof(std::uint64_t) + sizeof(V)); }
   bool empty() const { return size_ == 0; }
 
   void clear() {
     std::fill(keys_.begin(), keys_.end(), kEmpty);
     size_ = 0;
+  }
+  // Empties the map and gives its memory back down to `capacity` slots.
+  void reset(std::size_t capacity) {
+    keys_.clear();
+    values_.clear();
+    keys_.shrink_to_fit();
+    values_.shrink_to_fit();
+    rehash(roundUp(capacity));
   }
 
   // Pointer to the value or nullptr. Invalidated by any insertion.
