@@ -10,7 +10,15 @@
 namespace mcq::planner {
 
 DStarPlus::DStarPlus(const Config& config)
-    : config_(config), costs_(config.cost), nodes_(1 << 14), touched_(1 << 10) {}
+    : config_(config), costs_(config.cost), nodes_(1 << 14), touched_(1 << 10) {
+  const auto& nbs = neighbours26();
+  for (std::size_t i = 0; i < 26; ++i) {
+    const CellIndex& d = nbs[i].d;
+    // packCell is linear in each field while no field leaves [0, 2^21).
+    key_delta_[i] = (std::int64_t{d.x} << 42) + (std::int64_t{d.y} << 21) + std::int64_t{d.z};
+    edge_half_[i] = 0.5 * config_.cost.resolution_m * nbs[i].length_cells;
+  }
+}
 
 bool DStarPlus::fail(PlanResult r, const std::string& reason) {
   stats_.result = r;
@@ -42,14 +50,15 @@ DStarPlus::Key DStarPlus::calculateKey(const CellIndex& s, const Node& n) const 
   return {m + h(start_, s) + km_, m};  // D* Lite CalculateKey
 }
 
-void DStarPlus::updateVertex(const CellIndex& s) {
-  Node* n = nodes_.find(packCell(s));
+void DStarPlus::updateVertex(const CellIndex& s) { updateVertex(s, packCell(s), nodes_.find(packCell(s))); }
+
+void DStarPlus::updateVertex(const CellIndex& s, std::uint64_t sk, Node* n) {
   if (n->g != n->rhs) {
     const Key k = calculateKey(s, *n);
     if (n->open && n->key == k) return;
     n->key = k;
     n->open = true;
-    open_.push({k, packCell(s)});  // the old entry, if any, is now stale
+    open_.push({k, sk});  // the old entry, if any, is now stale
   } else {
     n->open = false;  // lazy deletion
   }
@@ -137,21 +146,31 @@ bool DStarPlus::computeShortestPath() {
     if (nu->g > nu->rhs) {  // overconsistent: settle and relax predecessors
       nu->g = nu->rhs;
       const double gu = nu->g;
-      for (const Neighbour& nb : neighbours26()) {
-        const CellIndex s = u + nb.d;
-        const std::uint64_t sk = packCell(s);
+      // The hot loop of every search: neighbour keys and edge lengths come
+      // from tables (packed-key deltas) instead of pack / edgeCost per edge.
+      const auto& nbs = neighbours26();
+      for (std::size_t i = 0; i < 26; ++i) {
+        const std::uint64_t sk = e.cell + static_cast<std::uint64_t>(key_delta_[i]);
         if (sk == goal_key) continue;
         Node* n = nodes_.find(sk);
-        const double cs = n ? n->cost : costs_.cost(s);
-        if (cs == CostMap::kInf) continue;  // blocked: rhs stays inf, keep the map small
-        const double c = costs_.edgeCost(s, cs, u, cu) + gu;
+        const CellIndex s = u + nbs[i].d;
+        double cs;
+        if (n != nullptr) {
+          cs = n->cost;
+        } else {
+          cs = costs_.cost(s);
+          if (cs == CostMap::kInf) continue;  // blocked: rhs stays inf, keep the map small
+        }
+        if (cs == CostMap::kInf) continue;
+        const double c = edge_half_[i] * (cs + cu) + gu;
         if (n == nullptr) {
+          if (!(c < CostMap::kInf)) continue;
           n = nodes_.insert(sk, Node{}).first;
           n->cost = static_cast<float>(cs);
         }
         if (c < n->rhs) {
           n->rhs = c;
-          updateVertex(s);
+          updateVertex(s, sk, n);
         }
       }
     } else {  // underconsistent: raise and re-evaluate dependants

@@ -91,6 +91,7 @@ class DStarPlus {
   double h(const CellIndex& a, const CellIndex& b) const;
   Key calculateKey(const CellIndex& s, const Node& n) const;
   void updateVertex(const CellIndex& s);
+  void updateVertex(const CellIndex& s, std::uint64_t key, Node* n);
   double minSuccessor(const CellIndex& s);
   bool topKey(Key& k);
   bool computeShortestPath();
@@ -114,6 +115,8 @@ class DStarPlus {
   FlatMap<std::uint32_t> touched_;        // de-duplicates vertex updates
   std::uint32_t touch_stamp_ = 0;
   PlanStats stats_;
+  std::int64_t key_delta_[26];  // packCell(c + d_i) - packCell(c)
+  double edge_half_[26];        // 0.5 * resolution * |d_i|: edge cost = this * (C_a + C_b)
 };
 
 }  // namespace mcq::planner
