@@ -56,6 +56,9 @@ CostMap::CostMap(const CostConfig& config) : config_(config), stamp_(256), proce
         if (d2 < layer_radius_sq_) offsets_.push_back({{dx, dy, dz}, d2});
       }
   offsets_xyz_ = offsets_;  // generated in x, y, z order
+  risk_by_d2_.assign(static_cast<std::size_t>(layer_radius_sq_), 0.0);
+  for (int d2 = 0; d2 < risk_sq && d2 < layer_radius_sq_; ++d2)
+    risk_by_d2_[static_cast<std::size_t>(d2)] = config_.cost_unknown / (std::sqrt(double(d2)) + 1.0);
   std::stable_sort(offsets_.begin(), offsets_.end(),
                    [](const Offset& a, const Offset& b) { return a.dist_sq < b.dist_sq; });
 }
@@ -308,9 +311,9 @@ double CostMap::costFromState(const CellIndex& c, CellState s, int d2) const {
   double cost = s == CellState::kFree       ? 1.0
                 : s == CellState::kOccupied ? config_.cost_occupied
                                             : config_.cost_unknown;
-  // Risk layer, added once per cell (paper D*+ cost, d < r).
-  const int r = config_.risk_radius_vox;
-  if (d2 >= 0 && d2 < r * r) cost += config_.cost_unknown / (std::sqrt(double(d2)) + 1.0);
+  // Risk layer, added once per cell (paper D*+ cost, d < r): C_u / (d + 1),
+  // tabulated by d^2.
+  if (d2 >= 0) cost += risk_by_d2_[static_cast<std::size_t>(d2)];
   return cost;
 }
 

@@ -154,6 +154,7 @@ class CostMap {
   std::vector<Offset> offsets_;      // within the layer radius, sorted by distance
   std::vector<Offset> offsets_xyz_;  // the same sorted by x, y, z (block locality)
   double half_len_[4] = {0, 0, 0, 0};  // 0.5 * resolution * {0, 1, sqrt2, sqrt3}
+  std::vector<double> risk_by_d2_;  // C_u / (d + 1) for d^2 < r^2, else 0 (d^2 < layer radius^2)
   int layer_radius_sq_ = 0;      // strict upper bound of stored dist_sq
   int blocked_dist_sq_ = 0;      // dist_sq < this -> not traversable
   CellIndex bound_min_, bound_max_;
