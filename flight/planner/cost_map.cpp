@@ -349,7 +349,7 @@ void CostMap::fillBlock(CacheBlock& b, std::uint64_t key, const CellIndex& origi
   // a full search per cell.
   ++cache_fills_;
   b.key = key;
-  std::array<CellState, kBlockCells> states;
+  std::array<CellState, kBlockCells>& states = b.state;
   states.fill(CellState::kUnknown);
   const unsigned depth = map_->getTreeDepth() - shift_;
   const std::int64_t half = 32768 >> shift_;
@@ -389,9 +389,19 @@ CostMap::CacheBlock& CostMap::cacheBlock(const CellIndex& c) {
 double CostMap::cost(const CellIndex& c) {
   if (map_ == nullptr || !inBound(c)) return kInf;  // not cached: the bound may grow
   CacheBlock& b = cacheBlock(c);
-  float& v = b.cost[localIndex(c)];
-  if (v == kUncached) v = static_cast<float>(computeCost(c));
+  const std::size_t li = localIndex(c);
+  float& v = b.cost[li];
+  if (v == kUncached) {
+    b.state[li] = state(c);
+    v = static_cast<float>(costFromState(c, b.state[li], distanceSq(c)));
+  }
   return v;
+}
+
+CellState CostMap::cachedState(const CellIndex& c) {
+  if (map_ == nullptr || !inBound(c)) return state(c);
+  cost(c);  // fills the cell's cache entry
+  return cacheBlock(c).state[localIndex(c)];
 }
 
 bool CostMap::stale(const octomap::OcTree& map) const {
@@ -420,7 +430,7 @@ bool CostMap::snap(const CellIndex& c, double radius_m, CellIndex& out) {
                    [](const Offset& a, const Offset& b) { return a.dist_sq < b.dist_sq; });
   for (const Offset& o : cand) {
     const CellIndex q = c + o.d;
-    if (state(q) == CellState::kFree && traversable(q)) {
+    if (cachedState(q) == CellState::kFree && traversable(q)) {
       out = q;
       return true;
     }

@@ -43,8 +43,8 @@ struct CostConfig {
   double vehicle_radius_m = 1.0;    // clearance needed from the wall surface (incl. margin)
   double bound_margin_m = 3.0;      // search bound = known-map bbox grown by this
   // Cost cache: this many 8^3-cell blocks (power of two), direct-mapped, so
-  // its memory is fixed (4096 blocks = 8.4 MB) however long the mission.
-  int cost_cache_blocks = 4096;
+  // its memory is fixed (2048 blocks = 5.3 MB) however long the mission.
+  int cost_cache_blocks = 2048;
   void validate() const;            // throws PlannerConfigError naming the field
 };
 
@@ -84,7 +84,8 @@ class CostMap {
   // Traversal cost of a cell; kInf if outside the bound or without clearance.
   double cost(const CellIndex& c);
   bool traversable(const CellIndex& c) { return cost(c) < kInf; }
-  CellState state(const CellIndex& c) const;
+  CellState state(const CellIndex& c) const;  // read from the octree
+  CellState cachedState(const CellIndex& c);  // the same through the cost cache
   bool inBound(const CellIndex& c) const;
   // Squared distance (cells^2) to the closest occupied cell, or -1 if beyond
   // the layer radius.
@@ -131,6 +132,7 @@ class CostMap {
   struct CacheBlock {
     std::uint64_t key = kNoBlock;
     std::array<float, kBlockCells> cost;
+    std::array<CellState, kBlockCells> state;  // valid where cost is
   };
 
   bool isOccupiedCell(const CellIndex& c) const;

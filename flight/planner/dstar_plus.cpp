@@ -100,7 +100,7 @@ bool DStarPlus::topKey(Key& k) {
 
 void DStarPlus::startSearch() {
   nodes_.clear();
-  open_ = decltype(open_)();
+  open_.clear();
   km_ = 0.0;
   last_ = start_;
   Node* g = nodeAt(goal_);
@@ -319,14 +319,14 @@ bool DStarPlus::extractPath(const Eigen::Vector3d& start_W, Path& out) {
   while (s != goal_) {
     if (cells.size() > max_steps)
       return fail(PlanResult::kUnreachable, "D*+: path extraction did not reach the goal");
-    const double cs = costs_.cost(s);
+    const double cs = nodes_.find(packCell(s))->cost;  // node costs are current
     double best = CostMap::kInf;
     CellIndex next = s;
     for (const Neighbour& nb : neighbours26()) {
       const CellIndex v = s + nb.d;
       const Node* n = nodes_.find(packCell(v));
       if (n == nullptr || n->g == CostMap::kInf) continue;
-      const double c = costs_.edgeCost(s, cs, v, costs_.cost(v)) + n->g;
+      const double c = costs_.edgeCost(s, cs, v, n->cost) + n->g;
       if (c < best) {
         best = c;
         next = v;

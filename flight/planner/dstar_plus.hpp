@@ -16,13 +16,13 @@
 // afresh. It cannot see value-only changes: keep reporting every scan.
 #include <Eigen/Core>
 #include <cstddef>
-#include <queue>
 #include <vector>
 
 #include <octomap/OcTreeKey.h>
 
 #include "planner/cost_map.hpp"
 #include "planner/path.hpp"
+#include "planner/quad_heap.hpp"
 
 namespace octomap {
 class OcTree;
@@ -81,7 +81,9 @@ class DStarPlus {
   struct Entry {
     Key key;
     std::uint64_t cell;
-    bool operator>(const Entry& o) const { return o.key < key; }
+  };
+  struct EntryLess {
+    bool operator()(const Entry& a, const Entry& b) const { return a.key < b.key; }
   };
 
   void ensureCostLayer(const octomap::OcTree& map);
@@ -110,7 +112,7 @@ class DStarPlus {
   bool goal_snapped_ = false;
   double km_ = 0.0;
   FlatMap<Node> nodes_;
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open_;
+  QuadHeap<Entry, EntryLess> open_;
   std::vector<CellIndex> changed_cells_;  // scratch, kept to avoid reallocation
   FlatMap<std::uint32_t> touched_;        // de-duplicates vertex updates
   std::uint32_t touch_stamp_ = 0;

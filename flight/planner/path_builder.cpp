@@ -28,7 +28,7 @@ bool lineOfSight(CostMap& costs, const CellIndex& a, const CellIndex& b, double 
     const CellIndex c = costs.cellOf(pa + (pb - pa) * (double(i) / n));
     if (c == last) continue;
     last = c;
-    if (costs.state(c) != CellState::kFree) return false;
+    if (costs.cachedState(c) != CellState::kFree) return false;
     if (costs.cost(c) > max_cost) return false;  // also rejects kInf
   }
   return true;
