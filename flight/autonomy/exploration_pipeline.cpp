@@ -1,5 +1,7 @@
 #include "autonomy/exploration_pipeline.hpp"
 
+#include <algorithm>
+
 namespace mcq::autonomy {
 
 const char* toString(GoalKind kind) {
@@ -21,9 +23,31 @@ double pathLength_m(const std::vector<Eigen::Vector3d>& waypoints_W) {
 ExplorationPipeline::ExplorationPipeline(const ExplorationPipelineConfig& config)
     : config_(config),
       mapper_(std::make_unique<mapping::Mapper>(config.mapper)),
-      goal_planner_(std::make_unique<planner::DStarPlus>(config.planner)),
-      home_planner_(std::make_unique<planner::DStarPlus>(config.planner)),
-      explorer_ptr_(std::make_unique<explorer::Explorer>(config.explorer)) {}
+      explorer_ptr_(std::make_unique<explorer::Explorer>(config.explorer)) {
+  makePlanners();
+}
+
+void ExplorationPipeline::makePlanners() {
+  // One cost layer for both searches: the risk layer and the cost cache are
+  // built and updated once, and their memory is one layer's.
+  cost_layer_ = std::make_shared<planner::CostMap>(config_.planner.cost);
+  goal_planner_ = std::make_unique<planner::DStarPlus>(config_.planner, cost_layer_);
+  home_planner_ = std::make_unique<planner::DStarPlus>(config_.planner, cost_layer_);
+}
+
+void ExplorationPipeline::countCap(const planner::DStarPlus& p, bool goal) {
+  if (p.lastStats().result != planner::PlanResult::kExpansionCap) return;
+  ++counters_.cap_hits;
+  if (goal) ++counters_.goal_cap_hits;
+}
+
+bool ExplorationPipeline::goalPlan(const Eigen::Vector3d& p_W, const Eigen::Vector3d& goal_W,
+                                   planner::Path& path) {
+  ++counters_.goal_searches;
+  const bool ok = goal_planner_->plan(mapper_->tree(), p_W, goal_W, path);
+  countCap(*goal_planner_, true);
+  return ok;
+}
 
 void ExplorationPipeline::applyParams(const mission::ExplorationParams& p) {
   // The plan's parameters of Algorithms 1, 2 and Eq. 3.
@@ -40,8 +64,7 @@ void ExplorationPipeline::applyParams(const mission::ExplorationParams& p) {
   // afresh too, so every cell goes through Algorithm 1 (before take-off this
   // loses a few scans of the pad).
   mapper_ = std::make_unique<mapping::Mapper>(config_.mapper);
-  goal_planner_ = std::make_unique<planner::DStarPlus>(config_.planner);
-  home_planner_ = std::make_unique<planner::DStarPlus>(config_.planner);
+  makePlanners();  // the layer referred to the old map
   has_goal_ = false;
   home_planned_ = false;
   home_path_length_m_ = -1.0;
@@ -56,13 +79,16 @@ void ExplorationPipeline::updateHomePath(const ExplorationInput& in, bool force)
   if (!home_planned_ || (in.home_W - home_W_).norm() > 1e-6) {
     // D* Lite searches from the goal: rooted at home, each later call only
     // repairs what the vehicle's motion and the new cells changed.
+    ++counters_.home_searches;
     ok = home_planner_->plan(mapper_->tree(), in.p_W, in.home_W, path);
     home_planned_ = ok;
     home_W_ = in.home_W;
   } else {
+    ++counters_.home_repairs;
     ok = home_planner_->replan(in.p_W, path);
     home_planned_ = ok;  // a failed or capped repair: a fresh search next time
   }
+  countCap(*home_planner_, false);
   if (ok) {
     home_path_W_ = path.waypoints_W;
     home_path_length_m_ = pathLength_m(home_path_W_);
@@ -84,18 +110,26 @@ bool ExplorationPipeline::clusterNear(const Eigen::Vector3d& p_W, double radius_
 bool ExplorationPipeline::planGoal(const Eigen::Vector3d& p_W, const Eigen::Vector3d& goal_W, bool same_goal,
                                    planner::Path& path) {
   const auto result = [this] { return goal_planner_->lastStats().result; };
-  if (same_goal && goal_planner_->replan(p_W, path)) return true;
-  if (goal_planner_->plan(mapper_->tree(), p_W, goal_W, path)) return true;
+  if (same_goal) {
+    ++counters_.goal_repairs;
+    const bool ok = goal_planner_->replan(p_W, path);
+    countCap(*goal_planner_, true);
+    if (ok) return true;
+  }
+  if (goalPlan(p_W, goal_W, path)) return true;
   // A search that hit its work bound is given up for this frontier (the
   // caller marks it inaccessible until the map around it changes): carrying
   // it on scan after scan lets the search and its cost cache grow without
   // bound in a large map.
   if (result() == planner::PlanResult::kExpansionCap) return false;
-  if (result() == planner::PlanResult::kGoalInvalid) {
-    // The cost layer's search bound was set by the map of the first plan: a
-    // goal in space mapped since then lies outside it. Rebuild once and retry.
+  auto& layer = goal_planner_->costMap();
+  if (result() == planner::PlanResult::kGoalInvalid && layer.validPoint(goal_W) &&
+      !layer.inBound(layer.cellOf(goal_W))) {
+    // The layer's search bound grows with the reported changes; a goal still
+    // outside it (map changes not reported) needs a rebuild. Only then: a
+    // rebuild of the shared layer also restarts the home search.
     goal_planner_->resetMap();
-    if (goal_planner_->plan(mapper_->tree(), p_W, goal_W, path)) return true;
+    if (goalPlan(p_W, goal_W, path)) return true;
     if (result() == planner::PlanResult::kExpansionCap) return false;
   }
   // A view point right at the edge of the known space (or close to a wall)
@@ -105,7 +139,7 @@ bool ExplorationPipeline::planGoal(const Eigen::Vector3d& p_W, const Eigen::Vect
   const double len = back.norm();
   for (double d : {1.5, 3.0}) {
     if (len <= d + 1.0) break;
-    if (goal_planner_->plan(mapper_->tree(), p_W, goal_W + back / len * d, path)) return true;
+    if (goalPlan(p_W, goal_W + back / len * d, path)) return true;
     if (result() == planner::PlanResult::kExpansionCap) return false;
   }
   return false;
@@ -179,9 +213,15 @@ ExplorationOutput ExplorationPipeline::run(const ExplorationInput& in) {
   // Algorithm 1 runs on the changed cells only; the planners repair the same cells.
   changed_.clear();
   for (const auto& c : mapper_->changedCells()) changed_.push_back(c.key);
-  // Both planners keep their cost layers current every scan (cheap without a search).
-  goal_planner_->updateCells(mapper_->tree(), changed_);
-  home_planner_->updateCells(mapper_->tree(), changed_);
+  // The shared cost layer is updated once; each planner repairs its search
+  // on the changed cells (cheap without a search). Before the first plan the
+  // layer is not built: the first plan() builds it from the whole map.
+  if (cost_layer_->built() && cost_layer_->map() == &mapper_->tree()) {
+    cost_changed_.clear();
+    cost_layer_->update(changed_, cost_changed_);
+    goal_planner_->costsChanged(cost_changed_);
+    home_planner_->costsChanged(cost_changed_);
+  }
   explorer::ExplorationResult r = explorer_ptr_->update(*mapper_, in.p_W, in.v_fwd_W, in.t_s);
   mapper_->resetChangeDetection();
 
@@ -190,7 +230,12 @@ ExplorationOutput ExplorationPipeline::run(const ExplorationInput& in) {
   out.explored_volume_m3 = mapper_->knownVolume_m3();
 
   updateHomePath(in, in.plan_home);
+  counters_.layer_bytes = cost_layer_->memoryBytes();
+  counters_.search_bytes = goal_planner_->searchBytes() + home_planner_->searchBytes();
+  counters_.max_layer_bytes = std::max(counters_.max_layer_bytes, counters_.layer_bytes);
+  counters_.max_search_bytes = std::max(counters_.max_search_bytes, counters_.search_bytes);
   out.home_path_length_m = home_path_length_m_;
+  out.planner = counters_;
 
   if (in.plan_home) {
     out.kind = GoalKind::Home;

@@ -3,7 +3,9 @@
 // scan -> OctoMap (mapping) -> frontiers on the changed cells (Alg. 1) ->
 // classification into D and I (Alg. 2) -> goal (least alpha in D, else
 // Eq. 3 in I: a re-position) -> D*+ path to it. Also keeps a D*+ search
-// rooted at home, whose path length prices the energy-aware return.
+// rooted at home, whose path length prices the energy-aware return. Both
+// D*+ planners search one shared cost layer (one map, one risk layer, one
+// fixed-size cost cache), updated once per scan.
 //
 // One call per scan, on the flight process's worker thread; the control loop
 // never touches these objects, it only receives the Output.
@@ -56,6 +58,20 @@ struct ExplorationInput {
   std::optional<mission::Geofence> geofence;
 };
 
+// Planner work and memory over the mission (cumulative since construction).
+struct PlannerCounters {
+  std::uint64_t goal_searches = 0;    // plan() calls of the goal planner (new goals, retries)
+  std::uint64_t goal_repairs = 0;     // replan() calls of the goal planner
+  std::uint64_t home_searches = 0;
+  std::uint64_t home_repairs = 0;
+  std::uint64_t cap_hits = 0;         // calls (goal or home) that hit max_expansions
+  std::uint64_t goal_cap_hits = 0;    // of which goal planner: the frontier was set aside
+  std::size_t layer_bytes = 0;        // shared cost layer now (occupied set, risk layer, cache)
+  std::size_t search_bytes = 0;       // both searches now (nodes, queues, scratch)
+  std::size_t max_layer_bytes = 0;    // maxima over the mission
+  std::size_t max_search_bytes = 0;
+};
+
 struct ExplorationOutput {
   double t_s = 0.0;
   GoalKind kind = GoalKind::None;
@@ -67,6 +83,7 @@ struct ExplorationOutput {
   std::size_t frontiers_indirect = 0;    // |I|
   double explored_volume_m3 = 0.0;       // known volume of the map
   double home_path_length_m = -1.0;      // < 0: not known yet
+  PlannerCounters planner;               // cumulative planner work, memory now (before this scan's goal search)
   std::string note;                      // why there is no goal / path
 };
 
@@ -76,10 +93,15 @@ class ExplorationPipeline {
   ExplorationOutput run(const ExplorationInput& in);
 
   const mapping::Mapper& mapper() const { return *mapper_; }
+  const PlannerCounters& plannerCounters() const { return counters_; }
+  const planner::CostMap& costLayer() const { return *cost_layer_; }
   bool writeMap(const std::string& path_bt) const { return mapper_->writeBinary(path_bt); }
 
  private:
   void applyParams(const mission::ExplorationParams& params);
+  void makePlanners();
+  bool goalPlan(const Eigen::Vector3d& p_W, const Eigen::Vector3d& goal_W, planner::Path& path);
+  void countCap(const planner::DStarPlus& p, bool goal);
   void updateHomePath(const ExplorationInput& in, bool force);
   bool clusterNear(const Eigen::Vector3d& p_W, double radius_m) const;
   bool planGoal(const Eigen::Vector3d& p_W, const Eigen::Vector3d& goal_W, bool same_goal, planner::Path& path);
@@ -87,6 +109,9 @@ class ExplorationPipeline {
 
   ExplorationPipelineConfig config_;
   std::unique_ptr<mapping::Mapper> mapper_;
+  std::shared_ptr<planner::CostMap> cost_layer_;       // shared by both planners
+  std::vector<planner::CellIndex> cost_changed_;       // cells the layer update changed
+  PlannerCounters counters_;
   std::unique_ptr<planner::DStarPlus> goal_planner_;   // rooted at the current goal
   std::unique_ptr<planner::DStarPlus> home_planner_;   // rooted at home
   bool has_goal_ = false;

@@ -9,15 +9,26 @@
 
 namespace mcq::planner {
 
-DStarPlus::DStarPlus(const Config& config)
-    : config_(config), costs_(config.cost), nodes_(1 << 14), touched_(1 << 10) {
+DStarPlus::DStarPlus(const Config& config) : DStarPlus(config, nullptr) {}
+
+DStarPlus::DStarPlus(const Config& config, std::shared_ptr<CostMap> layer)
+    : config_(config),
+      costs_(layer ? std::move(layer) : std::make_shared<CostMap>(config.cost)),
+      nodes_(1 << 14),
+      touched_(1 << 10) {
   const auto& nbs = neighbours26();
   for (std::size_t i = 0; i < 26; ++i) {
     const CellIndex& d = nbs[i].d;
     // packCell is linear in each field while no field leaves [0, 2^21).
     key_delta_[i] = (std::int64_t{d.x} << 42) + (std::int64_t{d.y} << 21) + std::int64_t{d.z};
-    edge_half_[i] = 0.5 * config_.cost.resolution_m * nbs[i].length_cells;
+    edge_half_[i] = 0.5 * costs_->config().resolution_m * nbs[i].length_cells;
   }
+}
+
+DStarPlus DStarPlus::forkWithLayerCopy() const {
+  DStarPlus d(*this);
+  d.costs_ = std::make_shared<CostMap>(*costs_);
+  return d;
 }
 
 bool DStarPlus::fail(PlanResult r, const std::string& reason) {
@@ -26,15 +37,24 @@ bool DStarPlus::fail(PlanResult r, const std::string& reason) {
   return false;
 }
 
-bool DStarPlus::mapLooksStale() const { return map_ != nullptr && map_->size() != seen_map_size_; }
+void DStarPlus::syncLayer() {
+  // Another user of a shared layer rebuilt it, grew its bound or updated it
+  // without telling this planner: the search tree no longer matches the
+  // costs, so the next search starts afresh.
+  if (costs_->builds() != seen_builds_ || costs_->boundVersion() != seen_bound_ ||
+      costs_->version() != seen_version_)
+    restart_ = true;
+  seen_builds_ = costs_->builds();
+  seen_bound_ = costs_->boundVersion();
+  seen_version_ = costs_->version();
+}
 
 void DStarPlus::ensureCostLayer(const octomap::OcTree& map) {
-  if (&map == map_ && !map_dirty_ && costs_.built() && !mapLooksStale()) return;
-  costs_.build(map);
-  map_ = &map;
-  seen_map_size_ = map.size();
-  map_dirty_ = false;
-  restart_ = true;
+  if (map_dirty_ || !costs_->built() || costs_->stale(map)) {
+    costs_->build(map);
+    map_dirty_ = false;
+  }
+  syncLayer();
 }
 
 double DStarPlus::h(const CellIndex& a, const CellIndex& b) const {
@@ -42,7 +62,7 @@ double DStarPlus::h(const CellIndex& a, const CellIndex& b) const {
   // least its length.
   // Shrunk by 1e-9 so that rounding can never make it inconsistent (keys
   // of cells along a shortest path then strictly increase towards the start).
-  return gridDistance(a, b) * costs_.resolution() * (1.0 - 1e-9);
+  return gridDistance(a, b) * costs_->resolution() * (1.0 - 1e-9);
 }
 
 DStarPlus::Key DStarPlus::calculateKey(const CellIndex& s, const Node& n) const {
@@ -66,20 +86,20 @@ void DStarPlus::updateVertex(const CellIndex& s, std::uint64_t sk, Node* n) {
 
 DStarPlus::Node* DStarPlus::nodeAt(const CellIndex& c) {
   auto [n, inserted] = nodes_.insert(packCell(c), Node{});
-  if (inserted) n->cost = static_cast<float>(costs_.cost(c));
+  if (inserted) n->cost = static_cast<float>(costs_->cost(c));
   return n;
 }
 
 double DStarPlus::minSuccessor(const CellIndex& s) {
   const Node* self = nodes_.find(packCell(s));
-  const double cs = self ? self->cost : costs_.cost(s);
+  const double cs = self ? self->cost : costs_->cost(s);
   if (cs == CostMap::kInf) return CostMap::kInf;
   double best = CostMap::kInf;
   for (const Neighbour& nb : neighbours26()) {
     const CellIndex v = s + nb.d;
     const Node* n = nodes_.find(packCell(v));
     if (n == nullptr || n->g == CostMap::kInf) continue;
-    const double c = costs_.edgeCost(s, cs, v, n->cost);
+    const double c = costs_->edgeCost(s, cs, v, n->cost);
     best = std::min(best, c + n->g);
   }
   return best;
@@ -99,7 +119,10 @@ bool DStarPlus::topKey(Key& k) {
 }
 
 void DStarPlus::startSearch() {
-  nodes_.clear();
+  if (nodes_.capacity() > 4 * config_.max_nodes)
+    nodes_.reset(1 << 14);  // give back the memory of an oversized search
+  else
+    nodes_.clear();
   open_.clear();
   km_ = 0.0;
   last_ = start_;
@@ -158,7 +181,7 @@ bool DStarPlus::computeShortestPath() {
         if (n != nullptr) {
           cs = n->cost;
         } else {
-          cs = costs_.cost(s);
+          cs = costs_->cost(s);
           if (cs == CostMap::kInf) continue;  // blocked: rhs stays inf, keep the map small
         }
         if (cs == CostMap::kInf) continue;
@@ -182,7 +205,7 @@ bool DStarPlus::computeShortestPath() {
         if (sk == goal_key) continue;
         Node* n = nodes_.find(sk);
         if (n == nullptr) continue;
-        const double c = costs_.edgeCost(s, n->cost, u, cu);
+        const double c = costs_->edgeCost(s, n->cost, u, cu);
         if (n->rhs == c + g_old) {
           n->rhs = minSuccessor(s);
           updateVertex(s);
@@ -201,14 +224,14 @@ bool DStarPlus::plan(const octomap::OcTree& map, const Eigen::Vector3d& start_W,
   ensureCostLayer(map);
   has_goal_ = false;
   CellIndex goal, start;
-  if (!costs_.validPoint(goal_W))
+  if (!costs_->validPoint(goal_W))
     return fail(PlanResult::kGoalInvalid, "goal_W is not finite or outside the map extent");
-  if (!costs_.snap(costs_.cellOf(goal_W), config_.snap_radius_m, goal))
+  if (!costs_->snap(costs_->cellOf(goal_W), config_.snap_radius_m, goal))
     return fail(PlanResult::kGoalInvalid,
                 "no free traversable cell within snap radius of the goal");
   goal_ = goal;
   goal_W_ = goal_W;
-  goal_snapped_ = goal != costs_.cellOf(goal_W);
+  goal_snapped_ = goal != costs_->cellOf(goal_W);
   has_goal_ = true;
   restart_ = true;
   return replan(start_W, out);
@@ -216,22 +239,35 @@ bool DStarPlus::plan(const octomap::OcTree& map, const Eigen::Vector3d& start_W,
 
 void DStarPlus::updateCells(const octomap::OcTree& map,
                             const std::vector<octomap::OcTreeKey>& changed) {
-  stats_.cells_changed = 0;
-  stats_.vertex_updates = 0;
-  stats_.change_near_goal = false;
-  if (&map != map_ || map_dirty_ || !costs_.built()) {
+  if (map_dirty_ || !costs_->built() || costs_->map() != &map) {
+    stats_.cells_changed = 0;
+    stats_.vertex_updates = 0;
+    stats_.change_near_goal = false;
     ensureCostLayer(map);  // different map object: rebuild, search afresh
     return;
   }
   changed_cells_.clear();
-  if (costs_.update(changed, changed_cells_)) restart_ = true;
-  seen_map_size_ = map.size();
-  stats_.cells_changed = changed_cells_.size();
+  costs_->update(changed, changed_cells_);
+  costsChanged(changed_cells_);
+}
+
+void DStarPlus::costsChanged(const std::vector<CellIndex>& cells) {
+  stats_.cells_changed = cells.size();
+  stats_.vertex_updates = 0;
+  stats_.change_near_goal = false;
+  // Exactly one layer update since this planner last looked, and no
+  // rebuild or bound growth: repair; otherwise search afresh.
+  if (costs_->builds() != seen_builds_ || costs_->boundVersion() != seen_bound_ ||
+      costs_->version() != seen_version_ + 1)
+    restart_ = true;
+  seen_builds_ = costs_->builds();
+  seen_bound_ = costs_->boundVersion();
+  seen_version_ = costs_->version();
   if (!has_goal_ || restart_) return;
   // Edge costs changed around each changed cell: re-evaluate rhs of the cell
   // and of its neighbours that the search has reached (a vertex never reached
   // has only inf-g neighbours, so its rhs stays inf). D* Lite main loop.
-  ++touch_stamp_;
+  touched_.clear();  // one update's cells: bounded by the largest scan
   const std::uint64_t goal_key = packCell(goal_);
   const Node* start_node = nodes_.find(packCell(start_));
   const double near_goal_g = (start_node && start_node->g < CostMap::kInf)
@@ -240,9 +276,7 @@ void DStarPlus::updateCells(const octomap::OcTree& map,
   auto visit = [&](const CellIndex& s, bool create) {
     const std::uint64_t sk = packCell(s);
     if (sk == goal_key) return;
-    auto [t, ins] = touched_.insert(sk, 0);
-    if (!ins && *t == touch_stamp_) return;
-    *t = touch_stamp_;
+    if (!touched_.insert(sk, 1).second) return;
     Node* n = create ? nodeAt(s) : nodes_.find(sk);
     if (n == nullptr) return;
     const double rhs = minSuccessor(s);
@@ -257,9 +291,9 @@ void DStarPlus::updateCells(const octomap::OcTree& map,
   };
   // First refresh the cost copies of every changed cell that has a node, so
   // that rhs evaluations below see new costs on every edge.
-  for (const CellIndex& c : changed_cells_)
-    if (Node* n = nodes_.find(packCell(c))) n->cost = static_cast<float>(costs_.cost(c));
-  for (const CellIndex& c : changed_cells_) {
+  for (const CellIndex& c : cells)
+    if (Node* n = nodes_.find(packCell(c))) n->cost = static_cast<float>(costs_->cost(c));
+  for (const CellIndex& c : cells) {
     if (restart_) return;  // the tree is dropped anyway
     visit(c, true);
     for (const Neighbour& nb : neighbours26()) visit(c + nb.d, false);
@@ -275,25 +309,27 @@ bool DStarPlus::replan(const Eigen::Vector3d& start_W, Path& out) {
   stats_.reason.clear();
   stats_.goal_snapped = goal_snapped_;
   if (!has_goal_) return fail(PlanResult::kNoGoal, "replan() called before plan()");
-  if (mapLooksStale()) ensureCostLayer(*map_);  // unreported map changes
+  // Unreported map changes, or a shared layer changed by someone else.
+  if (map_dirty_ || costs_->stale(*costs_->map())) ensureCostLayer(*costs_->map());
+  syncLayer();
   CellIndex s;
-  if (!costs_.validPoint(start_W))
+  if (!costs_->validPoint(start_W))
     return fail(PlanResult::kStartInvalid, "start_W is not finite or outside the map extent");
-  if (!costs_.snap(costs_.cellOf(start_W), config_.snap_radius_m, s))
+  if (!costs_->snap(costs_->cellOf(start_W), config_.snap_radius_m, s))
     return fail(PlanResult::kStartInvalid,
                 "no free traversable cell within snap radius of the start");
-  stats_.start_snapped = s != costs_.cellOf(start_W);
+  stats_.start_snapped = s != costs_->cellOf(start_W);
   // The goal is the free traversable cell nearest goal_W (as for A*): when
   // map changes move that cell, it is a new goal and a new search.
   CellIndex g;
-  if (!costs_.snap(costs_.cellOf(goal_W_), config_.snap_radius_m, g))
+  if (!costs_->snap(costs_->cellOf(goal_W_), config_.snap_radius_m, g))
     return fail(PlanResult::kGoalInvalid,
                 "no free traversable cell within snap radius of the goal any more");
   if (g != goal_) {
     goal_ = g;
     restart_ = true;
   }
-  goal_snapped_ = g != costs_.cellOf(goal_W_);
+  goal_snapped_ = g != costs_->cellOf(goal_W_);
   stats_.goal_snapped = goal_snapped_;
   if (restart_) {
     start_ = s;
@@ -303,7 +339,9 @@ bool DStarPlus::replan(const Eigen::Vector3d& start_W, Path& out) {
     last_ = s;
     start_ = s;
   }
-  if (!computeShortestPath())
+  const bool done = computeShortestPath();
+  if (nodes_.size() > config_.max_nodes) restart_ = true;  // memory bound: fresh next time
+  if (!done)
     return fail(PlanResult::kExpansionCap,
                 "D*+: expansion cap " + std::to_string(config_.max_expansions) +
                     " reached (the next replan continues the search)");
@@ -326,7 +364,7 @@ bool DStarPlus::extractPath(const Eigen::Vector3d& start_W, Path& out) {
       const CellIndex v = s + nb.d;
       const Node* n = nodes_.find(packCell(v));
       if (n == nullptr || n->g == CostMap::kInf) continue;
-      const double c = costs_.edgeCost(s, cs, v, n->cost) + n->g;
+      const double c = costs_->edgeCost(s, cs, v, n->cost) + n->g;
       if (c < best) {
         best = c;
         next = v;
@@ -339,7 +377,7 @@ bool DStarPlus::extractPath(const Eigen::Vector3d& start_W, Path& out) {
   }
   stats_.path_cells = cells.size();
   out.cost = nodes_.find(packCell(start_))->g;
-  buildWaypoints(costs_, cells, start_W, goal_W_, stats_.start_snapped, goal_snapped_,
+  buildWaypoints(*costs_, cells, start_W, goal_W_, stats_.start_snapped, goal_snapped_,
                  config_.simplify, out);
   stats_.result = PlanResult::kOk;
   return true;

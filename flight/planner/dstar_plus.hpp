@@ -16,6 +16,7 @@
 // afresh. It cannot see value-only changes: keep reporting every scan.
 #include <Eigen/Core>
 #include <cstddef>
+#include <memory>
 #include <vector>
 
 #include <octomap/OcTreeKey.h>
@@ -43,9 +44,24 @@ class DStarPlus {
     // tree, and repairing it costs several fresh searches (bench_dstar case 2).
     // 0 disables (always repair).
     double near_goal_fraction = 0.5;
+    // Memory bound of the search: a repair that leaves more nodes than this
+    // makes the next replan() a fresh search, which also gives back the node
+    // table's memory (a planner repaired for a whole mission, like the one
+    // rooted at home, would otherwise keep every node it ever touched).
+    std::size_t max_nodes = 1'000'000;
   };
 
+  // With its own cost layer (built from config.cost).
   explicit DStarPlus(const Config& config);
+  // On a cost layer shared with other planners (one map, one risk layer,
+  // one cache; config.cost is then not used). Whoever updates the layer
+  // passes the changed cells to every planner on it (costsChanged); a
+  // planner that missed an update, a rebuild or a bound growth of its layer
+  // notices it by the layer's counters and searches afresh.
+  DStarPlus(const Config& config, std::shared_ptr<CostMap> layer);
+  // A copy of this planner's search on a deep copy of its layer (tests and
+  // benchmarks replay a change on the same starting state).
+  DStarPlus forkWithLayerCopy() const;
 
   // New goal: a new search (the cost layer is reused if `map` is the map it
   // was built from). False with lastStats().reason on failure.
@@ -54,7 +70,12 @@ class DStarPlus {
 
   // The map changed at these full-resolution keys: update the affected cells'
   // costs (risk layer included) and the D* Lite vertices on their edges.
+  // (Updates the layer, then costsChanged().) On a shared layer, update the
+  // layer once with CostMap::update() and call costsChanged() on each planner.
   void updateCells(const octomap::OcTree& map, const std::vector<octomap::OcTreeKey>& changed);
+  // The layer was updated once, and these are the cells whose cost changed
+  // (CostMap::update's output): repair the D* Lite vertices on their edges.
+  void costsChanged(const std::vector<CellIndex>& cells);
 
   // The vehicle moved and/or cells changed: incremental repair (km update).
   bool replan(const Eigen::Vector3d& start_W, Path& out);
@@ -62,8 +83,14 @@ class DStarPlus {
   void resetMap() { map_dirty_ = true; }
   bool hasGoal() const { return has_goal_; }
   const PlanStats& lastStats() const { return stats_; }
-  CostMap& costMap() { return costs_; }
+  CostMap& costMap() { return *costs_; }
+  const std::shared_ptr<CostMap>& costLayer() const { return costs_; }
   std::size_t nodeCount() const { return nodes_.size(); }
+  // Heap bytes of the search (nodes, queue, scratch), without the layer.
+  std::size_t searchBytes() const {
+    return nodes_.memoryBytes() + open_.capacity() * sizeof(Entry) + touched_.memoryBytes() +
+           changed_cells_.capacity() * sizeof(CellIndex);
+  }
 
  private:
   struct Key {
@@ -87,7 +114,7 @@ class DStarPlus {
   };
 
   void ensureCostLayer(const octomap::OcTree& map);
-  bool mapLooksStale() const;
+  void syncLayer();
   Node* nodeAt(const CellIndex& c);  // inserts with the current cell cost
   void startSearch();
   double h(const CellIndex& a, const CellIndex& b) const;
@@ -101,10 +128,10 @@ class DStarPlus {
   bool fail(PlanResult r, const std::string& reason);
 
   Config config_;
-  CostMap costs_;
-  const octomap::OcTree* map_ = nullptr;
+  std::shared_ptr<CostMap> costs_;
   bool map_dirty_ = true;
-  std::size_t seen_map_size_ = 0;  // map_->size() at the last build / updateCells()
+  // The layer's counters when this planner last matched its search to it.
+  std::uint64_t seen_builds_ = 0, seen_bound_ = 0, seen_version_ = 0;
   bool restart_ = false;  // bound grew or map replaced: next replan searches afresh
   bool has_goal_ = false;
   CellIndex start_, last_, goal_;
@@ -114,8 +141,7 @@ class DStarPlus {
   FlatMap<Node> nodes_;
   QuadHeap<Entry, EntryLess> open_;
   std::vector<CellIndex> changed_cells_;  // scratch, kept to avoid reallocation
-  FlatMap<std::uint32_t> touched_;        // de-duplicates vertex updates
-  std::uint32_t touch_stamp_ = 0;
+  FlatMap<std::uint8_t> touched_;  // de-duplicates vertex updates within one update
   PlanStats stats_;
   std::int64_t key_delta_[26];  // packCell(c + d_i) - packCell(c)
   double edge_half_[26];        // 0.5 * resolution * |d_i|: edge cost = this * (C_a + C_b)

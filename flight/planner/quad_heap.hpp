@@ -15,6 +15,7 @@ class QuadHeap {
  public:
   bool empty() const { return v_.empty(); }
   std::size_t size() const { return v_.size(); }
+  std::size_t capacity() const { return v_.capacity(); }
   const T& top() const { return v_.front(); }
   void clear() { v_.clear(); }
 

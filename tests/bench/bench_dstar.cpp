@@ -110,7 +110,7 @@ void BM_DStarRepair(benchmark::State& state) {
   double update_ms = 0.0;
   bool fresh = false;
   for (auto _ : state) {
-    DStarPlus ds = base;  // untimed: the planner state before the scan
+    DStarPlus ds = base.forkWithLayerCopy();  // untimed: the planner state before the scan
     s.applyScan();
     const double t0 = cpuSeconds();
     ds.updateCells(s.tree, s.scan_keys);
