@@ -129,7 +129,7 @@ class DStarPlus {
 
   Config config_;
   std::shared_ptr<CostMap> costs_;
-  bool map_dirty_ = true;
+  bool map_dirty_ = false;  // resetMap(): rebuild the layer on the next call
   // The layer's counters when this planner last matched its search to it.
   std::uint64_t seen_builds_ = 0, seen_bound_ = 0, seen_version_ = 0;
   bool restart_ = false;  // bound grew or map replaced: next replan searches afresh
