@@ -14,8 +14,9 @@ DStarPlus::DStarPlus(const Config& config) : DStarPlus(config, nullptr) {}
 DStarPlus::DStarPlus(const Config& config, std::shared_ptr<CostMap> layer)
     : config_(config),
       costs_(layer ? std::move(layer) : std::make_shared<CostMap>(config.cost)),
-      nodes_(1 << 14),
+      nodes_(kInitialNodes),
       touched_(1 << 10) {
+  open_.reserve(std::size_t{1} << 15);
   const auto& nbs = neighbours26();
   for (std::size_t i = 0; i < 26; ++i) {
     const CellIndex& d = nbs[i].d;
@@ -28,6 +29,8 @@ DStarPlus::DStarPlus(const Config& config, std::shared_ptr<CostMap> layer)
 DStarPlus DStarPlus::forkWithLayerCopy() const {
   DStarPlus d(*this);
   d.costs_ = std::make_shared<CostMap>(*costs_);
+  d.open_.reserve(open_.capacity());  // a vector copy keeps only the size
+  d.changed_cells_.reserve(changed_cells_.capacity());
   return d;
 }
 
@@ -108,9 +111,10 @@ double DStarPlus::minSuccessor(const CellIndex& s) {
 bool DStarPlus::topKey(Key& k) {
   while (!open_.empty()) {
     const Entry& e = open_.top();
-    const Node* n = nodes_.find(e.cell);
+    Node* n = nodes_.find(e.cell);
     if (n != nullptr && n->open && n->key == e.key) {
       k = e.key;
+      top_node_ = n;
       return true;
     }
     open_.pop();
@@ -120,7 +124,7 @@ bool DStarPlus::topKey(Key& k) {
 
 void DStarPlus::startSearch() {
   if (nodes_.capacity() > 4 * config_.max_nodes)
-    nodes_.reset(1 << 14);  // give back the memory of an oversized search
+    nodes_.reset(kInitialNodes);  // give back the memory of an oversized search
   else
     nodes_.clear();
   open_.clear();
@@ -138,10 +142,17 @@ bool DStarPlus::computeShortestPath() {
   const std::uint64_t start_key = packCell(start_);
   nodeAt(start_);
   const std::uint64_t goal_key = packCell(goal_);
+  // The start node's slot only moves when the table rehashes: look it up
+  // again only then (one probe less per expansion).
+  const Node* ns = nodes_.find(start_key);
+  std::size_t ns_capacity = nodes_.capacity();
   while (true) {
     Key top;
     const bool have = topKey(top);
-    const Node* ns = nodes_.find(start_key);
+    if (nodes_.capacity() != ns_capacity) {
+      ns = nodes_.find(start_key);
+      ns_capacity = nodes_.capacity();
+    }
     const Key k_start = calculateKey(start_, *ns);
     if (!have) return true;  // queue exhausted: g(start) is final (maybe inf)
     // Stop once the start is consistent (rhs == g, not only rhs <= g) and
@@ -156,7 +167,7 @@ bool DStarPlus::computeShortestPath() {
     const Entry e = open_.top();
     open_.pop();
     const CellIndex u = unpackCell(e.cell);
-    Node* nu = nodes_.find(e.cell);
+    Node* nu = top_node_;  // found by topKey(); no insertion since
     const Key k_new = calculateKey(u, *nu);
     if (top < k_new) {  // key outdated by km: reinsert
       nu->key = k_new;

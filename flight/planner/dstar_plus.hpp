@@ -113,6 +113,10 @@ class DStarPlus {
     bool operator()(const Entry& a, const Entry& b) const { return a.key < b.key; }
   };
 
+  // Node table slots held from the start (6 MB): a repair that floods a few
+  // thousand cells then never rehashes (growing the table was a third of a
+  // worst-case repair's time, bench_dstar case 1).
+  static constexpr std::size_t kInitialNodes = std::size_t{1} << 14;
   void ensureCostLayer(const octomap::OcTree& map);
   void syncLayer();
   Node* nodeAt(const CellIndex& c);  // inserts with the current cell cost
@@ -143,6 +147,7 @@ class DStarPlus {
   std::vector<CellIndex> changed_cells_;  // scratch, kept to avoid reallocation
   FlatMap<std::uint8_t> touched_;  // de-duplicates vertex updates within one update
   PlanStats stats_;
+  Node* top_node_ = nullptr;    // node of the live top entry (topKey)
   std::int64_t key_delta_[26];  // packCell(c + d_i) - packCell(c)
   double edge_half_[26];        // 0.5 * resolution * |d_i|: edge cost = this * (C_a + C_b)
 };

@@ -19,20 +19,18 @@ class FlatMap {
   explicit FlatMap(std::size_t initial_capacity = 1024) { rehash(roundUp(initial_capacity)); }
 
   std::size_t size() const { return size_; }
-  std::size_t capacity() const { return keys_.size(); }
-  std::size_t memoryBytes() const { return keys_.size() * (sizeof(std::uint64_t) + sizeof(V)); }
+  std::size_t capacity() const { return slots_.size(); }
+  std::size_t memoryBytes() const { return slots_.size() * sizeof(Slot); }
   bool empty() const { return size_ == 0; }
 
   void clear() {
-    std::fill(keys_.begin(), keys_.end(), kEmpty);
+    for (Slot& s : slots_) s.key = kEmpty;
     size_ = 0;
   }
   // Empties the map and gives its memory back down to `capacity` slots.
   void reset(std::size_t capacity) {
-    keys_.clear();
-    values_.clear();
-    keys_.shrink_to_fit();
-    values_.shrink_to_fit();
+    slots_.clear();
+    slots_.shrink_to_fit();
     rehash(roundUp(capacity));
   }
 
@@ -40,9 +38,9 @@ class FlatMap {
   V* find(std::uint64_t key) {
     std::size_t i = slot(key);
     while (true) {
-      const std::uint64_t k = keys_[i];
-      if (k == key) return &values_[i];
-      if (k == kEmpty) return nullptr;
+      Slot& s = slots_[i];
+      if (s.key == key) return &s.value;
+      if (s.key == kEmpty) return nullptr;
       i = (i + 1) & mask_;
     }
   }
@@ -51,16 +49,16 @@ class FlatMap {
   // Inserts `init` if absent. Returns the value and whether it was inserted.
   // The reference is invalidated by the next insertion.
   std::pair<V*, bool> insert(std::uint64_t key, const V& init) {
-    if ((size_ + 1) * 2 > keys_.size()) rehash(keys_.size() * 2);
+    if ((size_ + 1) * 2 > slots_.size()) rehash(slots_.size() * 2);
     std::size_t i = slot(key);
     while (true) {
-      const std::uint64_t k = keys_[i];
-      if (k == key) return {&values_[i], false};
-      if (k == kEmpty) {
-        keys_[i] = key;
-        values_[i] = init;
+      Slot& s = slots_[i];
+      if (s.key == key) return {&s.value, false};
+      if (s.key == kEmpty) {
+        s.key = key;
+        s.value = init;
         ++size_;
-        return {&values_[i], true};
+        return {&s.value, true};
       }
       i = (i + 1) & mask_;
     }
@@ -69,11 +67,17 @@ class FlatMap {
   // Visits every (key, value) pair; order is unspecified.
   template <typename F>
   void forEach(F&& f) {
-    for (std::size_t i = 0; i < keys_.size(); ++i)
-      if (keys_[i] != kEmpty) f(keys_[i], values_[i]);
+    for (Slot& s : slots_)
+      if (s.key != kEmpty) f(s.key, s.value);
   }
 
  private:
+  // Key and value side by side: a probe touches one cache line, not two
+  // (the D*+ node table is probed 26 times per expansion).
+  struct Slot {
+    std::uint64_t key = kEmpty;
+    V value{};
+  };
   static std::size_t roundUp(std::size_t n) {
     std::size_t c = 16;
     while (c < n) c <<= 1;
@@ -84,26 +88,23 @@ class FlatMap {
     return static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ull) >> shift_);
   }
   void rehash(std::size_t capacity) {
-    std::vector<std::uint64_t> old_keys(capacity, kEmpty);
-    std::vector<V> old_values(capacity);
-    old_keys.swap(keys_);
-    old_values.swap(values_);
+    std::vector<Slot> old(capacity);
+    old.swap(slots_);
     mask_ = capacity - 1;
     shift_ = 64;
     for (std::size_t c = capacity; c > 1; c >>= 1) --shift_;
     size_ = 0;
-    for (std::size_t i = 0; i < old_keys.size(); ++i) {
-      if (old_keys[i] == kEmpty) continue;
-      std::size_t j = slot(old_keys[i]);
-      while (keys_[j] != kEmpty) j = (j + 1) & mask_;
-      keys_[j] = old_keys[i];
-      values_[j] = std::move(old_values[i]);
+    for (Slot& o : old) {
+      if (o.key == kEmpty) continue;
+      std::size_t j = slot(o.key);
+      while (slots_[j].key != kEmpty) j = (j + 1) & mask_;
+      slots_[j].key = o.key;
+      slots_[j].value = std::move(o.value);
       ++size_;
     }
   }
 
-  std::vector<std::uint64_t> keys_;
-  std::vector<V> values_;
+  std::vector<Slot> slots_;
   std::size_t size_ = 0;
   std::size_t mask_ = 0;
   unsigned shift_ = 64;

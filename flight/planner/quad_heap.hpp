@@ -18,6 +18,7 @@ class QuadHeap {
   std::size_t capacity() const { return v_.capacity(); }
   const T& top() const { return v_.front(); }
   void clear() { v_.clear(); }
+  void reserve(std::size_t n) { v_.reserve(n); }
 
   void push(const T& x) {
     std::size_t i = v_.size();

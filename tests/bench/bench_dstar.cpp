@@ -8,7 +8,9 @@
 // flyable cross-section (the path must be rebuilt around it: worst case);
 // 2: the same boulder 5 m before the goal (changes near the goal invalidate
 // most of a backward search tree: D* Lite's other bad case).
-//   BM_DStarRepair      updateCells(scan) + replan(moved start)   (manual: thread CPU time)
+//   BM_DStarRepair      updateCells(scan) + replan(moved start)   (manual: thread CPU time);
+//                       counters astar_scratch_ms / speedup: A* from scratch on
+//                       the same changed map in the same iterations, same clock
 //   BM_AStarFromScratch A* with its cost layer built from the changed map
 //   BM_AStarSearchOnly  A* on an already built cost layer of the changed map
 //   BM_DStarFreshSearch D*+ new search on the changed map (layer held)
@@ -20,6 +22,8 @@
 
 #include <cmath>
 #include <ctime>
+
+#include <sys/resource.h>
 #include <stdexcept>
 
 #include <octomap/OcTree.h>
@@ -100,18 +104,31 @@ Scene& scene(int kind) {
 DStarPlus::Config dsConfig() { return DStarPlus::Config{}; }
 AStarPlanner::Config asConfig() { return AStarPlanner::Config{}; }
 
+// Argument 1 = 1 (steady state): before the timed repair the planner has
+// searched once on a map like this (here: the changed map), so its node table
+// and queue have their working size, as in flight where a planner keeps its
+// tables from search to search; 0 (cold): a planner whose tables must grow
+// during the repair (page faults of fresh memory, ~10 us each here).
 void BM_DStarRepair(benchmark::State& state) {
   Scene& s = scene(static_cast<int>(state.range(0)));
   DStarPlus base(dsConfig());
   Path p;
+  if (state.range(1) == 1) {
+    s.applyScan();
+    if (!base.plan(s.tree, s.moved, s.goal, p)) throw std::runtime_error(base.lastStats().reason);
+    s.revertScan();
+    base.resetMap();
+  }
   if (!base.plan(s.tree, s.start, s.goal, p)) throw std::runtime_error(base.lastStats().reason);
   double cost = 0.0;
   std::size_t expanded = 0, vertex_updates = 0, cells = 0;
-  double update_ms = 0.0;
+  double update_ms = 0.0, astar_ms = 0.0, repair_ms = 0.0, faults = 0.0;
   bool fresh = false;
   for (auto _ : state) {
     DStarPlus ds = base.forkWithLayerCopy();  // untimed: the planner state before the scan
     s.applyScan();
+    rusage ru0{}, ru1{};
+    getrusage(RUSAGE_THREAD, &ru0);
     const double t0 = cpuSeconds();
     ds.updateCells(s.tree, s.scan_keys);
     const double tu = cpuSeconds();
@@ -120,13 +137,28 @@ void BM_DStarRepair(benchmark::State& state) {
     cells = ds.lastStats().cells_changed;
     const bool ok = ds.replan(s.moved, p);
     const double t1 = cpuSeconds();
+    getrusage(RUSAGE_THREAD, &ru1);
+    faults += static_cast<double>(ru1.ru_minflt - ru0.ru_minflt);
     if (!ok) throw std::runtime_error("repair failed: " + ds.lastStats().reason);
     fresh = ds.lastStats().full_search;
     state.SetIterationTime(t1 - t0);
     expanded = ds.lastStats().expanded;
     cost = p.cost;
+    // The baseline on the same changed map, timed the same way (untimed for
+    // the benchmark itself): A* with a cost layer built from scratch.
+    AStarPlanner as(AStarPlanner::Config{});
+    Path pa;
+    const double a0 = cpuSeconds();
+    if (!as.plan(s.tree, s.moved, s.goal, pa)) throw std::runtime_error(as.lastStats().reason);
+    astar_ms += 1e3 * (cpuSeconds() - a0);
+    repair_ms += 1e3 * (t1 - t0);
+    if (std::fabs(pa.cost - p.cost) > 1e-9 * pa.cost)
+      throw std::runtime_error("D*+ repair and A* disagree on the path cost");
     s.revertScan();
   }
+  state.counters["astar_scratch_ms"] = astar_ms / static_cast<double>(state.iterations());
+  state.counters["speedup"] = astar_ms / repair_ms;
+  state.counters["page_faults"] = faults / static_cast<double>(state.iterations());
   state.counters["expanded"] = static_cast<double>(expanded);
   state.counters["vertex_updates"] = static_cast<double>(vertex_updates);
   state.counters["cells_changed"] = static_cast<double>(cells);
@@ -135,7 +167,7 @@ void BM_DStarRepair(benchmark::State& state) {
   state.counters["fresh_search"] = fresh ? 1.0 : 0.0;
   state.counters["update_ms"] = update_ms / static_cast<double>(state.iterations());
 }
-BENCHMARK(BM_DStarRepair)->Arg(0)->Arg(1)->Arg(2)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(20);
+BENCHMARK(BM_DStarRepair)->Args({0, 1})->Args({1, 1})->Args({2, 1})->Args({1, 0})->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(20);
 
 void BM_AStarFromScratch(benchmark::State& state) {
   Scene& s = scene(static_cast<int>(state.range(0)));
