@@ -75,6 +75,7 @@ struct FlightNode::Impl {
   double next_status_t = 0.0, next_log_t = 0.0, next_map_t = 0.0;
   std::uint32_t status_seq = 0, event_seq = 0;
   std::uint64_t late_results = 0;
+  autonomy::PlannerCounters last_planner;  // D*+ work and memory (pipeline counters)
   bool end_reported = false;
   bool stack_stepped = false;
   double last_state_wall_s = 0.0;
@@ -368,6 +369,7 @@ struct FlightNode::Impl {
   }
 
   void applyResult(const autonomy::ExplorationOutput& out) {
+    last_planner = out.planner;
     const auto before = stack.status();
     stack.applyExploration(out);
     if (out.kind == autonomy::GoalKind::Reposition && out.new_goal)
@@ -508,7 +510,15 @@ struct FlightNode::Impl {
             << "exploration_step_ms_max: " << d.back() << "\n";
     }
     extra << "late_exploration_results: " << late_results << "\n"
-          << "nmpc_time_capped: " << stack.controller().nmpcStatistics().time_capped << "\n";
+          << "nmpc_time_capped: " << stack.controller().nmpcStatistics().time_capped << "\n"
+          << "planner_goal_searches: " << last_planner.goal_searches << "\n"
+          << "planner_goal_repairs: " << last_planner.goal_repairs << "\n"
+          << "planner_home_searches: " << last_planner.home_searches << "\n"
+          << "planner_home_repairs: " << last_planner.home_repairs << "\n"
+          << "planner_work_bound_hits: " << last_planner.cap_hits << " (goal " << last_planner.goal_cap_hits
+          << ")\n"
+          << "planner_layer_mb_max: " << last_planner.max_layer_bytes / 1e6 << "\n"
+          << "planner_search_mb_max: " << last_planner.max_search_bytes / 1e6 << "\n";
     log->summary(stack.status(), extra.str());
   }
 
