@@ -123,6 +123,9 @@ void BM_DStarRepair(benchmark::State& state) {
   double cost = 0.0;
   std::size_t expanded = 0, vertex_updates = 0, cells = 0;
   double update_ms = 0.0, astar_ms = 0.0, repair_ms = 0.0, faults = 0.0;
+  // Kept across iterations, like BM_AStarFromScratch: its layer's memory is
+  // reused (steady state), as the D*+ planner's is in the steady-state case.
+  AStarPlanner as(AStarPlanner::Config{});
   bool fresh = false;
   for (auto _ : state) {
     DStarPlus ds = base.forkWithLayerCopy();  // untimed: the planner state before the scan
@@ -146,7 +149,6 @@ void BM_DStarRepair(benchmark::State& state) {
     cost = p.cost;
     // The baseline on the same changed map, timed the same way (untimed for
     // the benchmark itself): A* with a cost layer built from scratch.
-    AStarPlanner as(AStarPlanner::Config{});
     Path pa;
     const double a0 = cpuSeconds();
     if (!as.plan(s.tree, s.moved, s.goal, pa)) throw std::runtime_error(as.lastStats().reason);
