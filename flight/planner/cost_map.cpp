@@ -317,11 +317,6 @@ double CostMap::costFromState(const CellIndex& c, CellState s, int d2) const {
   return cost;
 }
 
-double CostMap::computeCost(const CellIndex& c) const {
-  if (!inBound(c)) return kInf;
-  return costFromState(c, state(c), distanceSq(c));
-}
-
 void CostMap::fillStates(const octomap::OcTreeNode* node, unsigned level, int ox, int oy, int oz,
                          std::array<CellState, kBlockCells>& out) const {
   // node covers the cells [o, o + 8 >> level) of the block; a leaf (pruned

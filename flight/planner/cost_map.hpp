@@ -140,7 +140,6 @@ class CostMap {
   std::uint16_t* distSlot(const CellIndex& c, bool create);
   void recomputeAround(const CellIndex& c, std::vector<CellIndex>& touched);
   void growBoundTo(const CellIndex& c);
-  double computeCost(const CellIndex& c) const;
   double costFromState(const CellIndex& c, CellState s, int d2) const;
   CacheBlock& cacheBlock(const CellIndex& c);
   std::size_t slotOf(std::uint64_t block_key) const {
