@@ -147,6 +147,25 @@ bool ExplorationPipeline::planGoal(const Eigen::Vector3d& p_W, const Eigen::Vect
 
 void ExplorationPipeline::explore(const ExplorationInput& in, explorer::ExplorationResult& r,
                                   ExplorationOutput& out) {
+  // Alg. 2 declares a dead end when D is empty. A single scan's D can be
+  // empty for reasons that pass within a scan or two (the direction of travel
+  // swinging while the vehicle turns, the frontier it flies to just seen,
+  // cells of the lidar's vertical blind zone close by): measured in the
+  // straight tube, the phase flipped explore <-> reposition every 0.1-0.5 s.
+  // So a dead end is confirmed only when D stays empty for
+  // dead_end_confirm_s; until then the vehicle keeps its direct goal while
+  // that goal is still a frontier and not reached.
+  if (r.kind == explorer::GoalKind::Direct) last_direct_t_s_ = in.t_s;
+  const explorer::ExplorationResult selected = r;
+  bool kept_direct = false;
+  if (r.kind == explorer::GoalKind::Reposition && goal_kind_ == GoalKind::Direct && has_goal_ &&
+      in.t_s - last_direct_t_s_ < config_.dead_end_confirm_s &&
+      (in.p_W - goal_W_).norm() > config_.reposition_reached_m &&
+      clusterNear(goal_W_, config_.explorer.cluster_size_m)) {
+    r.kind = explorer::GoalKind::Direct;
+    r.goal_W = goal_W_;
+    kept_direct = true;
+  }
   // A global re-position is a commitment: keep flying to its frontier while
   // it is still a frontier and no directly accessible one has appeared, or
   // the choice by Eq. 3 flips between clusters as the vehicle moves and it
@@ -184,6 +203,14 @@ void ExplorationPipeline::explore(const ExplorationInput& in, explorer::Explorat
       if (!same_goal) goal_W_ = r.goal_W;
       has_goal_ = true;
       return;
+    }
+    if (kept_direct) {
+      // The kept goal is no longer reachable: take Alg. 2's choice after all
+      // (the kept goal's cluster is not the one r names, so nothing is marked).
+      r = selected;
+      kept_direct = false;
+      has_goal_ = false;
+      continue;
     }
     out.note = std::string("frontier refused by the planner: ") + goal_planner_->lastStats().reason;
     explorer_ptr_->markInaccessible(r.cluster_id);

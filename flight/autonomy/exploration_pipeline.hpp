@@ -38,6 +38,9 @@ struct ExplorationPipelineConfig {
   double goal_change_m = 3.0;
   int home_path_every_scans = 10;   // re-price the way home every this many scans (1 s)
   double reposition_reached_m = 1.5;  // a re-position goal is kept until this close
+  // A dead end (D empty, Alg. 2) must last this long before a global
+  // re-position replaces the current direct goal, s (0 = at the first empty D).
+  double dead_end_confirm_s = 1.0;
   double geofence_margin_m = 1.0;     // goals stay this far inside the geofence
 };
 
@@ -116,6 +119,7 @@ class ExplorationPipeline {
   std::unique_ptr<planner::DStarPlus> home_planner_;   // rooted at home
   bool has_goal_ = false;
   Eigen::Vector3d goal_W_ = Eigen::Vector3d::Zero();
+  double last_direct_t_s_ = -1e300;  // stamp of the last scan whose D was not empty
   GoalKind goal_kind_ = GoalKind::None;
   bool home_planned_ = false;
   Eigen::Vector3d home_W_ = Eigen::Vector3d::Zero();

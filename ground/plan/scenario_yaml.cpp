@@ -112,6 +112,7 @@ Scenario parseScenarioYaml(const std::string& text, const std::string& scenario_
         opt_number("min_explored_m3", x.min_explored_m3);
         opt_count("max_collisions", x.max_collisions);
         opt_count("min_repositions", x.min_repositions);
+        opt_count("max_repositions", x.max_repositions);
         opt_number("max_mission_time_s", x.max_mission_time_s);
         opt_number("min_final_soc", x.min_final_soc);
         opt_number("max_final_distance_from_base_m", x.max_final_distance_from_base_m);

@@ -19,6 +19,7 @@ struct ScenarioExpectations {
   std::optional<double> min_explored_m3;              // final explored volume
   std::optional<long long> max_collisions;            // simulator "collision" events
   std::optional<long long> min_repositions;
+  std::optional<long long> max_repositions;            // e.g. no re-position flapping
   std::optional<double> max_mission_time_s;           // last mission_time_s
   std::optional<double> min_final_soc;                // last battery state of charge, 0..1
   std::optional<double> max_final_distance_from_base_m;
@@ -27,7 +28,7 @@ struct ScenarioExpectations {
   std::vector<std::string> absent_events;             // event codes that must not appear
   std::vector<std::string> event_texts;               // each must occur in some event's text
   bool any() const {
-    return outcome || min_explored_m3 || max_collisions || min_repositions || max_mission_time_s ||
+    return outcome || min_explored_m3 || max_collisions || min_repositions || max_repositions || max_mission_time_s ||
            min_final_soc || max_final_distance_from_base_m || !phases.empty() || !events.empty() ||
            !absent_events.empty() || !event_texts.empty();
   }

@@ -125,6 +125,8 @@ std::vector<ExpectationCheck> checkExpectations(const ScenarioExpectations& x, c
                    std::to_string(v.collisions) + " collision events <= " + std::to_string(*x.max_collisions)});
   if (x.min_repositions)
     bound("min_repositions", v.repositions, static_cast<double>(*x.min_repositions), true, "re-positions", "");
+  if (x.max_repositions)
+    bound("max_repositions", v.repositions, static_cast<double>(*x.max_repositions), false, "re-positions", "");
   if (x.max_mission_time_s) bound("max_mission_time_s", v.mission_time, *x.max_mission_time_s, false, "mission time", " s");
   if (x.min_final_soc) bound("min_final_soc", v.soc, *x.min_final_soc, true, "final state of charge", "");
   if (x.max_final_distance_from_base_m)

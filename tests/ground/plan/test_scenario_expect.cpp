@@ -32,6 +32,7 @@ TEST(ScenarioExpect, ReadsEveryCheck) {
       "  min_explored_m3: 200\n"
       "  max_collisions: 0\n"
       "  min_repositions: 1\n"
+      "  max_repositions: 4\n"
       "  max_mission_time_s: 45\n"
       "  min_final_soc: 0.1\n"
       "  max_final_distance_from_base_m: 1.5\n"
@@ -45,6 +46,7 @@ TEST(ScenarioExpect, ReadsEveryCheck) {
   EXPECT_DOUBLE_EQ(*x.min_explored_m3, 200.0);
   EXPECT_EQ(*x.max_collisions, 0);
   EXPECT_EQ(*x.min_repositions, 1);
+  EXPECT_EQ(*x.max_repositions, 4);
   EXPECT_DOUBLE_EQ(*x.max_mission_time_s, 45.0);
   EXPECT_DOUBLE_EQ(*x.min_final_soc, 0.1);
   EXPECT_DOUBLE_EQ(*x.max_final_distance_from_base_m, 1.5);

@@ -81,6 +81,7 @@ TEST_F(ExpectationsTest, EachCheckPassesOrFailsOnTheRecord) {
   x.min_explored_m3 = 850;
   x.max_collisions = 0;  // one collision recorded: fails
   x.min_repositions = 2;
+  x.max_repositions = 1;  // 2 recorded: fails
   x.max_mission_time_s = 35;  // 40 recorded: fails
   x.min_final_soc = 0.5;
   x.max_final_distance_from_base_m = 1.0;
@@ -95,6 +96,7 @@ TEST_F(ExpectationsTest, EachCheckPassesOrFailsOnTheRecord) {
   EXPECT_EQ(by_name["min_explored_m3"], (std::vector<bool>{true}));
   EXPECT_EQ(by_name["max_collisions"], (std::vector<bool>{false}));
   EXPECT_EQ(by_name["min_repositions"], (std::vector<bool>{true}));
+  EXPECT_EQ(by_name["max_repositions"], (std::vector<bool>{false}));
   EXPECT_EQ(by_name["max_mission_time_s"], (std::vector<bool>{false}));
   EXPECT_EQ(by_name["min_final_soc"], (std::vector<bool>{true}));
   EXPECT_EQ(by_name["max_final_distance_from_base_m"], (std::vector<bool>{true}));
