@@ -107,6 +107,9 @@ int main(int argc, char** argv) {
     if (rate_noise >= 0) cfg.estimator.rate_std_rad_s = rate_noise;
     if (!faults_path.empty()) {
       cfg.faults = mcq::sim::loadFaultsYaml(faults_path);
+      if (!realtime && cfg.faults.hasStateDropout())
+        throw std::runtime_error(faults_path + ": a state_dropout fault needs --realtime (in lockstep the flight "
+                                 "stack cannot answer a step without its state)");
       for (const auto& f : cfg.faults.faults()) spdlog::info("fault scheduled: {}", mcq::sim::describe(f));
     }
 

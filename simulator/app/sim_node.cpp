@@ -69,8 +69,10 @@ struct SimNode::Impl {
   }
 
   void publishStep() {
-    fillState(*sim, state_msg);
-    state_w.write(state_msg);
+    if (sim->estimateAvailable()) {
+      fillState(*sim, state_msg);
+      state_w.write(state_msg);
+    }
     if (sim->scanDue()) {
       fillScan(*sim, scan_msg);
       scan_w.write(scan_msg);

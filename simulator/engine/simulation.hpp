@@ -57,6 +57,8 @@ class Simulation {
   const sensors::Estimate& estimate() const { return estimate_; }
   // True on the step at which a new scan was taken (scan() and scanSeq() updated).
   bool scanDue() const { return scan_due_; }
+  // False while a state_dropout fault holds the estimate back (not published).
+  bool estimateAvailable() const { return !config_.faults.stateDropped(time_s()); }
   const std::vector<sensors::LidarPoint>& scan() const { return scan_; }
   std::uint32_t scanSeq() const { return scan_seq_; }
   bool batteryDue() const { return battery_due_; }

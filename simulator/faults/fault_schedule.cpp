@@ -11,6 +11,7 @@ const char* toString(FaultKind kind) {
     case FaultKind::LidarDropout: return "lidar_dropout";
     case FaultKind::RotorDegradation: return "rotor_degradation";
     case FaultKind::BatteryCellLoss: return "battery_cell_loss";
+    case FaultKind::StateDropout: return "state_dropout";
   }
   return "?";
 }
@@ -20,6 +21,9 @@ std::string describe(const Fault& f) {
   switch (f.kind) {
     case FaultKind::LidarDropout:
       std::snprintf(buf, sizeof buf, "lidar_dropout from %.2f s", f.at_s);
+      break;
+    case FaultKind::StateDropout:
+      std::snprintf(buf, sizeof buf, "state_dropout from %.2f s", f.at_s);
       break;
     case FaultKind::RotorDegradation:
       std::snprintf(buf, sizeof buf, "rotor_degradation: rotor %d at %.0f %% of its commanded speed from %.2f s",
@@ -53,6 +57,18 @@ FaultSchedule::FaultSchedule(std::vector<Fault> faults) : faults_(std::move(faul
 bool FaultSchedule::lidarDropped(double t) const {
   for (const auto& f : faults_)
     if (f.kind == FaultKind::LidarDropout && f.activeAt(t)) return true;
+  return false;
+}
+
+bool FaultSchedule::stateDropped(double t) const {
+  for (const auto& f : faults_)
+    if (f.kind == FaultKind::StateDropout && f.activeAt(t)) return true;
+  return false;
+}
+
+bool FaultSchedule::hasStateDropout() const {
+  for (const auto& f : faults_)
+    if (f.kind == FaultKind::StateDropout) return true;
   return false;
 }
 

@@ -16,6 +16,8 @@ enum class FaultKind {
   LidarDropout,      // no scan is taken or published (connector pulled)
   RotorDegradation,  // one motor reaches only speed_factor of its commanded speed
   BatteryCellLoss,   // capacity_fraction of the pack's capacity is lost at once
+  StateDropout,      // no state estimate is published (real time only: in lockstep the
+                     // flight cannot answer a step without its state)
 };
 
 struct Fault {
@@ -42,6 +44,8 @@ class FaultSchedule {
   const std::vector<Fault>& faults() const { return faults_; }
 
   bool lidarDropped(double t_s) const;
+  bool stateDropped(double t_s) const;
+  bool hasStateDropout() const;
   // Per rotor, the fraction of the commanded speed it reaches at t (1 = healthy).
   std::array<double, 8> rotorSpeedFactors(double t_s) const;
   // Fraction of the battery capacity lost by t (battery cell losses add up, < 1).

@@ -40,6 +40,8 @@ class Parser {
     const std::string k = kind.Scalar();
     if (k == "lidar_dropout") {
       out.kind = FaultKind::LidarDropout;
+    } else if (k == "state_dropout") {
+      out.kind = FaultKind::StateDropout;
     } else if (k == "rotor_degradation") {
       out.kind = FaultKind::RotorDegradation;
       allowed.insert({"rotor", "speed_factor"});
@@ -48,7 +50,7 @@ class Parser {
       allowed = {"kind", "at_s", "capacity_fraction"};
     } else {
       fail("field '" + f + ".kind': unknown fault '" + k +
-               "' (known: lidar_dropout, rotor_degradation, battery_cell_loss)", kind);
+               "' (known: lidar_dropout, state_dropout, rotor_degradation, battery_cell_loss)", kind);
     }
     for (const auto& kv : n) {
       const std::string key = kv.first.as<std::string>();

@@ -80,6 +80,12 @@ TEST(ScenarioFaults, CountedAndTheScenarioIsTheFaultFile) {
   EXPECT_EQ(s.faults_file, "t.yaml");
 }
 
+TEST(ScenarioFaults, StateDropoutNeedsRealTime) {
+  const std::string f = "faults:\n  - {kind: state_dropout, at_s: 20, duration_s: 1}\n";
+  EXPECT_NE(errorOf(f).find("needs 'lockstep: false'"), std::string::npos) << errorOf(f);
+  EXPECT_EQ(parse("lockstep: false\n" + f).fault_count, 1u);
+}
+
 TEST(ScenarioFaults, ABadFaultIsAScenarioErrorWithItsLine) {
   const std::string e = errorOf("seed: 1\nfaults:\n  - {kind: lidar_dropout, at_s: -3}\n");
   EXPECT_NE(e.find("faults"), std::string::npos) << e;

@@ -102,6 +102,21 @@ TEST(SimulationFaults, LidarDropoutTakesNoScansAndSaysSo) {
   EXPECT_EQ(codes, (std::vector<std::string>{"fault_start", "fault_end"}));
 }
 
+TEST(SimulationFaults, StateDropoutHoldsTheEstimateBack) {
+  SimulationConfig cfg;
+  auto f = makeFault(mcq::sim::FaultKind::StateDropout, 0.1025);  // off the step grid: no rounding at the edges
+  f.duration_s = 0.05;
+  cfg.faults = mcq::sim::FaultSchedule({f});
+  Simulation sim(cfg, straightWorld());
+  std::vector<std::uint64_t> missing;
+  for (int i = 0; i < 40; ++i) {
+    if (!sim.estimateAvailable()) missing.push_back(sim.step());
+    sim.applyCommand({});
+    sim.advance();
+  }
+  EXPECT_EQ(missing, (std::vector<std::uint64_t>{21, 22, 23, 24, 25, 26, 27, 28, 29, 30}));
+}
+
 TEST(SimulationFaults, DegradedRotorReachesItsFractionOfTheCommand) {
   SimulationConfig cfg;
   auto f = makeFault(mcq::sim::FaultKind::RotorDegradation, 0.5);

@@ -42,6 +42,18 @@ TEST(FaultSchedule, LidarDropoutIsAHalfOpenWindow) {
   EXPECT_FALSE(s.lidarDropped(12.0));
 }
 
+TEST(FaultSchedule, StateDropoutIsAHalfOpenWindow) {
+  Fault f = dropout(5.0, 1.0);
+  f.kind = FaultKind::StateDropout;
+  const FaultSchedule s({f});
+  EXPECT_TRUE(s.hasStateDropout());
+  EXPECT_FALSE(s.stateDropped(4.99));
+  EXPECT_TRUE(s.stateDropped(5.0));
+  EXPECT_FALSE(s.stateDropped(6.0));
+  EXPECT_FALSE(s.lidarDropped(5.5)) << "the lidar is another fault";
+  EXPECT_FALSE(FaultSchedule({dropout(5.0, 1.0)}).hasStateDropout());
+}
+
 TEST(FaultSchedule, RotorFactorsPerRotorAndCombined) {
   const FaultSchedule s({rotor(3, 0.9, 5.0), rotor(3, 0.5, 8.0), rotor(8, 0.8, 0.0)});
   auto k = s.rotorSpeedFactors(4.0);

@@ -17,8 +17,11 @@ faults:
   - {kind: lidar_dropout, at_s: 30, duration_s: 3}
   - {kind: rotor_degradation, at_s: 20, rotor: 3, speed_factor: 0.9}
   - {kind: battery_cell_loss, at_s: 60, capacity_fraction: 0.25}
+  - {kind: state_dropout, at_s: 15, duration_s: 1}
 )");
-  ASSERT_EQ(s.faults().size(), 3u);
+  ASSERT_EQ(s.faults().size(), 4u);
+  EXPECT_EQ(s.faults()[3].kind, FaultKind::StateDropout);
+  EXPECT_TRUE(s.hasStateDropout());
   EXPECT_EQ(s.faults()[0].kind, FaultKind::LidarDropout);
   EXPECT_DOUBLE_EQ(s.faults()[0].at_s, 30.0);
   EXPECT_DOUBLE_EQ(s.faults()[0].duration_s, 3.0);
