@@ -58,7 +58,6 @@ struct FlightNode::Impl {
   std::unique_ptr<autonomy::MissionLog> log;
 
   // Lockstep bookkeeping (the simulator's clock topic).
-  bool scan_reader_made = false;
   bool have_tick = false;
   msg::SimClock tick;  // the newest accepted tick: step, announced scan and battery
   bool have_state = false;
@@ -127,7 +126,6 @@ struct FlightNode::Impl {
   void makeScanReader() {
     scan_r.emplace(node.reader<msg::LidarScanPubSubType>(
         topics::kLidar, lockstep() ? topics::kLidarLockstepProfile : nullptr));
-    scan_reader_made = true;
     spdlog::info("time: {}", lockstep() ? "simulator, lockstep" : "paced (real time)");
   }
 
@@ -247,7 +245,7 @@ struct FlightNode::Impl {
         rejectSample("simulator clock", why);
         continue;
       }
-      if (!scan_reader_made) makeScanReader();
+      if (!scan_r) makeScanReader();
       tick = clock_in;
       have_tick = true;
       last_tick_wall_s = Clock::wall_s();

@@ -60,9 +60,15 @@ bool Simulation::applyCommand(const std::array<double, 8>& omega_rad_s) {
     }
   }
   commanded_ = omega_rad_s;
-  if (config_.faults.empty()) return vehicle_.setRotorCommand(omega_rad_s);
+  return commandRotors();
+}
+
+// What the motors reach of the held command: all of it, unless a
+// rotor_degradation fault is active.
+bool Simulation::commandRotors() {
+  if (config_.faults.empty()) return vehicle_.setRotorCommand(commanded_);
   const auto k = config_.faults.rotorSpeedFactors(time_s());
-  std::array<double, 8> reached = omega_rad_s;
+  std::array<double, 8> reached = commanded_;
   for (std::size_t i = 0; i < 8; ++i) reached[i] *= k[i];
   return vehicle_.setRotorCommand(reached);
 }
@@ -91,12 +97,7 @@ void Simulation::applyFaults(double t_prev_s) {
     events_.push_back({t, "fault_end", describe(*f), false});
     rotors_changed |= f->kind == FaultKind::RotorDegradation;
   }
-  if (rotors_changed) {
-    const auto k = config_.faults.rotorSpeedFactors(t);
-    std::array<double, 8> reached = commanded_;
-    for (std::size_t i = 0; i < 8; ++i) reached[i] *= k[i];
-    vehicle_.setRotorCommand(reached);
-  }
+  if (rotors_changed) commandRotors();
 }
 
 // A lost battery string takes its share of the pack's capacity and of the

@@ -90,6 +90,7 @@ class Simulation {
   void checkContact();
   void updateSupport();
   void applyFaults(double t_prev_s);
+  bool commandRotors();
   void updateBattery();
 
   SimulationConfig config_;
