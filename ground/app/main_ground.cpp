@@ -6,6 +6,7 @@
 //   mcq_ground record --out DIR [--until-end] [--timeout S]
 //   mcq_ground map get OUT.bt [--pcd OUT.pcd] [--xyz OUT.xyz] [--timeout S]
 //   mcq_ground report RUN_DIR
+//   mcq_ground compare [LABEL=]RUN... --out DIR [--title T]
 // Exit codes: 0 ok, 1 invalid or rejected, 2 no answer in time, 3 mission
 // did not end in time (record --until-end). See docs/ground-station.md.
 #include <unistd.h>
@@ -23,6 +24,7 @@
 #include "app/watcher.hpp"
 #include "dds/node.hpp"
 #include "plan/plan_yaml.hpp"
+#include "report/comparison.hpp"
 #include "report/report.hpp"
 
 namespace {
@@ -119,6 +121,15 @@ int main(int argc, char** argv) {
   auto* report = app.add_subcommand("report", "build RUN_DIR/report.html from the recorded run");
   report->add_option("run_dir", run_dir, "run directory")->required()->check(CLI::ExistingDirectory);
 
+  std::vector<std::string> compare_runs;
+  std::string compare_out, compare_title;
+  auto* compare = app.add_subcommand(
+      "compare", "compare recorded runs (planners, settings, seeds): metrics table and overlaid figures");
+  compare->add_option("runs", compare_runs, "run directories or CSV files, each as PATH or LABEL=PATH")
+      ->required();
+  compare->add_option("--out", compare_out, "output directory (comparison.csv, .md, .html)")->required();
+  compare->add_option("--title", compare_title, "title of comparison.html");
+
   CLI11_PARSE(app, argc, argv);
 
   try {
@@ -141,6 +152,27 @@ int main(int argc, char** argv) {
       }
       std::printf("%s\n", out_path.c_str());
       return kExitOk;
+    }
+
+    if (compare->parsed()) {
+      std::vector<RunSpec> specs;
+      try {
+        for (const auto& r : compare_runs) specs.push_back(parseRunSpec(r));
+        ReportConfig cfg;
+        cfg.title = compare_title;
+        const auto res = buildComparison(specs, compare_out, cfg);
+        std::fputs(metricsMarkdown(res.metrics, {}).c_str(), stdout);
+        std::printf("%s\n%s\n", res.csv_path.c_str(), res.markdown_path.c_str());
+        if (res.html_path.empty()) {
+          std::fprintf(stderr, "compare: tables written, figures not: %s\n", res.figures_error.c_str());
+          return kExitRejected;
+        }
+        std::printf("%s\n", res.html_path.c_str());
+        return kExitOk;
+      } catch (const std::exception& e) {
+        std::fprintf(stderr, "compare failed: %s\n", e.what());
+        return kExitRejected;
+      }
     }
 
     std::signal(SIGINT, onSignal);

@@ -8,9 +8,15 @@ mcq_library(mcq_ground_report
     report.cpp
     csv_reader.cpp
     expectations.cpp
+    script_runner.cpp
+    run_metrics.cpp
+    comparison.cpp
   PUBLIC_LIBS mcq_ground_plan)
 # Default location of the drawing script: next to this file in the source tree,
 # and a copy in the build tree's share/mcq for installed-style runs.
-configure_file(make_report.py ${PROJECT_BINARY_DIR}/share/mcq/make_report.py COPYONLY)
+foreach(script make_report.py make_comparison.py report_common.py)
+  configure_file(${script} ${PROJECT_BINARY_DIR}/share/mcq/${script} COPYONLY)
+endforeach()
 target_compile_definitions(mcq_ground_report PRIVATE
-  MCQ_REPORT_SCRIPT_DEFAULT="${CMAKE_CURRENT_SOURCE_DIR}/make_report.py")
+  MCQ_REPORT_SCRIPT_DEFAULT="${CMAKE_CURRENT_SOURCE_DIR}/make_report.py"
+  MCQ_COMPARISON_SCRIPT_DEFAULT="${CMAKE_CURRENT_SOURCE_DIR}/make_comparison.py")

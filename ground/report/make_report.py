@@ -12,54 +12,18 @@ Exit codes: 0 ok, 2 bad input, 3 unexpected failure, 4 matplotlib missing.
 Errors are one line on stderr starting with "make_report: error:".
 """
 import argparse
-import csv
 import html
 import math
 import os
 import sys
 
-
-class ReportError(Exception):
-    """Bad input: reported as one line, no traceback."""
+from report_common import (ReportError, column, finite_pairs, import_pyplot, read_csv,
+                           rolling_mean, to_float)
+from report_common import fail as _fail
 
 
 def fail(msg, code):
-    print("make_report: error: " + msg, file=sys.stderr)
-    sys.exit(code)
-
-
-def to_float(text):
-    try:
-        return float(text)
-    except (TypeError, ValueError):
-        return math.nan
-
-
-def read_csv(path, required):
-    """Returns (columns, rows as dicts). Raises ReportError on bad files."""
-    try:
-        with open(path, newline="", encoding="utf-8", errors="replace") as f:
-            reader = csv.DictReader(f)
-            if reader.fieldnames is None:
-                raise ReportError(f"{path} is empty (no header)")
-            missing = [c for c in required if c not in reader.fieldnames]
-            if missing:
-                raise ReportError(f"{path}: missing column(s) {', '.join(missing)}")
-            rows = [r for r in reader if any((v or "").strip() for v in r.values())]
-            return list(reader.fieldnames), rows
-    except OSError as e:
-        raise ReportError(f"cannot read {path}: {e.strerror}")
-    except csv.Error as e:
-        raise ReportError(f"{path}: malformed CSV: {e}")
-
-
-def column(rows, name):
-    return [to_float(r.get(name)) for r in rows]
-
-
-def finite_pairs(xs, ys):
-    out = [(x, y) for x, y in zip(xs, ys) if math.isfinite(x) and math.isfinite(y)]
-    return [p[0] for p in out], [p[1] for p in out]
+    _fail("make_report", msg, code)
 
 
 def read_map_points(run_dir):
@@ -157,18 +121,6 @@ def phase_starts(cols, rows):
         if ph != prev and ph in ("homing", "landing", "failsafe", "aborted") and math.isfinite(t):
             out.append((t, ph))
         prev = ph
-    return out
-
-
-def rolling_mean(ts, vs, window_s):
-    """Trailing mean over window_s seconds (the paper's average-velocity view)."""
-    out, j, acc = [], 0, 0.0
-    for i in range(len(vs)):
-        acc += vs[i]
-        while ts[i] - ts[j] > window_s:
-            acc -= vs[j]
-            j += 1
-        out.append(acc / (i - j + 1))
     return out
 
 
@@ -337,12 +289,7 @@ def main():
     events = read_csv(ev_path, ["t_s"])[1] if os.path.isfile(ev_path) else None
     map_xy = read_map_points(run_dir)
 
-    try:
-        import matplotlib
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
-    except ImportError:
-        fail(f"matplotlib is not available to {sys.executable} (Debian: python3-matplotlib)", 4)
+    plt = import_pyplot("make_report")
 
     out = a.out or os.path.join(run_dir, "report.html")
     out_dir = os.path.dirname(os.path.abspath(out))

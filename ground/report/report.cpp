@@ -1,8 +1,5 @@
 #include "report/report.hpp"
 
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -12,51 +9,17 @@
 #include <vector>
 
 #include "report/run_files.hpp"
+#include "report/script_runner.hpp"
 
 #ifndef MCQ_REPORT_SCRIPT_DEFAULT
 #define MCQ_REPORT_SCRIPT_DEFAULT "make_report.py"
 #endif
-
-extern char** environ;
 
 namespace mcq::ground {
 
 namespace fs = std::filesystem;
 
 namespace {
-
-// Runs argv with stdout+stderr into log_path (or /dev/null); returns the exit
-// code, 127 if it could not be started, 128+signal if killed.
-int run(const std::vector<std::string>& args, const std::string& log_path) {
-  std::vector<char*> argv;
-  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_addopen(&fa, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
-  posix_spawn_file_actions_addopen(&fa, STDOUT_FILENO, log_path.c_str(),
-                                   O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&fa, STDOUT_FILENO, STDERR_FILENO);
-  pid_t pid = 0;
-  const int rc = posix_spawn(&pid, argv[0], &fa, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&fa);
-  if (rc != 0) return 127;
-  int status = 0;
-  while (waitpid(pid, &status, 0) < 0) {
-    if (errno != EINTR) return 127;
-  }
-  if (WIFEXITED(status)) return WEXITSTATUS(status);
-  if (WIFSIGNALED(status)) return 128 + WTERMSIG(status);
-  return 127;
-}
-
-std::string lastLine(const std::string& path) {
-  std::ifstream f(path);
-  std::string line, last;
-  while (std::getline(f, line))
-    if (line.find_first_not_of(" \t\r") != std::string::npos) last = line;
-  return last;
-}
 
 // Header and at least one data row.
 bool checkTelemetry(const fs::path& csv, std::string& error) {
@@ -100,7 +63,7 @@ bool reportToolsAvailable(const ReportConfig& c, std::string& why) {
     why = "report script '" + script + "' not found";
     return false;
   }
-  if (run({c.python, "-c", "import matplotlib"}, "/dev/null") != 0) {
+  if (runLogged({c.python, "-c", "import matplotlib"}, "/dev/null") != 0) {
     why = "matplotlib is not importable by " + c.python + " (install python3-matplotlib)";
     return false;
   }
@@ -139,12 +102,12 @@ int buildReport(const std::string& run_dir, const ReportConfig& c, std::string& 
     args.push_back("--title");
     args.push_back(c.title);
   }
-  const int rc = run(args, log);
+  const int rc = runLogged(args, log);
   if (rc == 0 && fs::is_regular_file(out, ec)) {
     out_path = out;
     return kReportOk;
   }
-  std::string msg = lastLine(log);
+  std::string msg = lastNonEmptyLine(log);
   if (rc == 127) msg = "cannot start " + c.python;
   if (msg.empty()) msg = "make_report.py exited with code " + std::to_string(rc);
   error = msg + " (full output: " + log + ")";
