@@ -1,6 +1,7 @@
 # ground/app: the ground-station processes.
 #   mcq_ground   -- the operator CLI (validate/upload/commands/watch/record/map/report)
 #   mcq_scenario -- the mission runner (starts mcq_sim, mcq_flight, mcq_ground)
+#   mcq_campaign -- several scenario runs, then their comparison
 # Logic lives in small classes here; the DDS messages meet plain structs only
 # in convert.hpp. See docs/ground-station.md.
 
@@ -13,6 +14,7 @@ mcq_library(mcq_ground_app_core
     process.cpp
     container_spec.cpp
     scenario_runner.cpp
+    campaign_runner.cpp
   PUBLIC_LIBS mcq_ground_report mcq_mission Eigen3::Eigen)
 
 # The DDS operations of the ground station.
@@ -36,3 +38,7 @@ target_compile_options(mcq_ground PRIVATE ${MCQ_WARNINGS})
 add_executable(mcq_scenario main_scenario.cpp)
 target_link_libraries(mcq_scenario PRIVATE mcq_ground_app_core mcq_ground_plan CLI11::CLI11)
 target_compile_options(mcq_scenario PRIVATE ${MCQ_WARNINGS})
+
+add_executable(mcq_campaign main_campaign.cpp)
+target_link_libraries(mcq_campaign PRIVATE mcq_ground_app_core mcq_ground_plan CLI11::CLI11)
+target_compile_options(mcq_campaign PRIVATE ${MCQ_WARNINGS})

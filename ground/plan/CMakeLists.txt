@@ -5,6 +5,8 @@ mcq_library(mcq_ground_plan
     yaml_fields.cpp
     plan_yaml.cpp
     scenario_yaml.cpp
+    path_resolve.cpp
+    campaign_yaml.cpp
   PUBLIC_LIBS mcq_mission
   # The scenario's fault list is checked with the simulator's own parser.
   PRIVATE_LIBS yaml-cpp mcq_sim_faults)

@@ -7,58 +7,12 @@
 #include "faults/fault_yaml.hpp"
 #include "mission/command.hpp"
 #include "plan/plan_yaml.hpp"
+#include "plan/path_resolve.hpp"
 #include "plan/yaml_fields.hpp"
-
-#ifndef MCQ_GROUND_REPO_ROOT
-#define MCQ_GROUND_REPO_ROOT ""
-#endif
 
 namespace mcq::ground {
 
 namespace fs = std::filesystem;
-
-namespace {
-
-std::string findRepoRoot(const std::string& scenario_dir, const ScenarioLoadOptions& o) {
-  if (!o.repo_root.empty()) return o.repo_root;
-  std::error_code ec;
-  fs::path p = fs::absolute(scenario_dir.empty() ? "." : scenario_dir, ec);
-  for (; !ec && !p.empty(); p = p.parent_path()) {
-    if (fs::is_directory(p / "ground", ec) && fs::is_directory(p / "simulator", ec))
-      return p.string();
-    if (p == p.parent_path()) break;
-  }
-  return MCQ_GROUND_REPO_ROOT;
-}
-
-// Resolves a relative path against the scenario folder, then the repo root.
-std::string resolve(const std::string& field, const std::string& value,
-                    const std::string& scenario_dir, const std::string& repo_root,
-                    const ScenarioLoadOptions& o, detail::Report& report) {
-  if (value.empty()) return value;
-  const fs::path v(value);
-  std::vector<fs::path> candidates;
-  if (v.is_absolute()) {
-    candidates.push_back(v);
-  } else {
-    candidates.push_back(fs::path(scenario_dir.empty() ? "." : scenario_dir) / v);
-    if (!repo_root.empty()) candidates.push_back(fs::path(repo_root) / v);
-  }
-  std::error_code ec;
-  for (const auto& c : candidates)
-    if (fs::is_regular_file(c, ec)) return c.lexically_normal().string();
-  if (o.require_files) {
-    std::string tried;
-    for (const auto& c : candidates) tried += (tried.empty() ? "" : ", ") + c.string();
-    const auto it = report.lines.find(field);
-    report.add(field, "file '" + value + "' not found (looked at " + tried + ")",
-               it == report.lines.end() ? -1 : it->second);
-    return value;
-  }
-  return candidates.back().lexically_normal().string();
-}
-
-}  // namespace
 
 Scenario parseScenarioYaml(const std::string& text, const std::string& scenario_dir,
                            const ScenarioLoadOptions& options, const std::string& source) {
@@ -150,9 +104,9 @@ Scenario parseScenarioYaml(const std::string& text, const std::string& scenario_
       if (!std::isfinite(v) || v <= 0.0)
         report.add(f, "must be a finite number > 0 s, got " + std::to_string(v), line(f));
     }
-    const std::string root = findRepoRoot(scenario_dir, options);
-    s.world = resolve("world", s.world, scenario_dir, root, options, report);
-    s.plan = resolve("plan", s.plan, scenario_dir, root, options, report);
+    const std::string root = detail::findRepoRoot(scenario_dir, options.repo_root);
+    s.world = detail::resolvePath("world", s.world, scenario_dir, root, options.require_files, report);
+    s.plan = detail::resolvePath("plan", s.plan, scenario_dir, root, options.require_files, report);
   }
   if (!report.issues.empty()) throw ScenarioError(source, std::move(report.issues));
   return s;

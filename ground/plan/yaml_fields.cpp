@@ -293,6 +293,26 @@ std::optional<MapReader> MapReader::child(const char* key, bool required) {
   return MapReader(*v, field(key), report_);
 }
 
+std::vector<MapReader> MapReader::children(const char* key, bool required) {
+  std::vector<MapReader> out;
+  const auto v = value(key, required);
+  if (!v) return out;
+  if (!v->IsSequence()) {
+    report_.add(field(key), std::string("expected a list of mappings, got ") + typeName(*v), lineOf(*v));
+    return out;
+  }
+  for (std::size_t i = 0; i < v->size(); ++i) {
+    const YAML::Node e = (*v)[i];
+    const std::string name = field(key) + "[" + std::to_string(i) + "]";
+    if (!e.IsMap()) {
+      report_.add(name, std::string("expected a mapping of keys, got ") + typeName(e), lineOf(e));
+      continue;
+    }
+    out.emplace_back(e, name, report_);
+  }
+  return out;
+}
+
 void MapReader::finish() {
   std::set<std::string> seen;
   for (auto it = map_.begin(); it != map_.end(); ++it) {

@@ -50,6 +50,9 @@ class MapReader {
   bool accept(const char* key);
   // A nested mapping; nullopt if absent (or wrong type: then an issue is added).
   std::optional<MapReader> child(const char* key, bool required = false);
+  // A list of mappings (e.g. a campaign's runs): one reader per element,
+  // prefixed "key[i]"; an element that is not a mapping is an issue.
+  std::vector<MapReader> children(const char* key, bool required = false);
   // Records the value line under another field name (e.g. fov_h_deg -> fov_h_rad).
   void alias(const char* key, const std::string& field);
   // Unknown and duplicate keys -> issues. Call once after reading.

@@ -32,3 +32,11 @@ add_dependencies(test_integration_containers mcq_scenario mcq_ground mcq_sim mcq
 
 # The podman command lines of mcq_scenario --containers (no podman needed).
 mcq_test(test_container_spec SOURCES test_container_spec.cpp LIBS mcq_ground_app_core TIMEOUT 60)
+
+# mcq_campaign: two real short missions and a baseline CSV, one comparison.
+mcq_test(test_integration_campaign
+  SOURCES test_campaign.cpp
+  LIBS mcq_ground_app_core mcq_ground_report
+  LABELS integration TIMEOUT 900)
+target_compile_definitions(test_integration_campaign PRIVATE MCQ_CAMPAIGN_EXE="$<TARGET_FILE:mcq_campaign>")
+add_dependencies(test_integration_campaign mcq_campaign mcq_scenario mcq_ground mcq_sim mcq_flight)

@@ -1,0 +1,115 @@
+#include "app/campaign_runner.hpp"
+
+#include <algorithm>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "plan/campaign_yaml.hpp"
+#include "report/comparison.hpp"
+#include "report/run_files.hpp"
+
+namespace mcq::ground::app {
+
+namespace fs = std::filesystem;
+
+std::string summaryValue(const std::string& path, const std::string& key) {
+  std::ifstream f(path);
+  std::string line;
+  const std::string prefix = key + ": ";
+  while (std::getline(f, line))
+    if (line.rfind(prefix, 0) == 0) return line.substr(prefix.size());
+  return "";
+}
+
+namespace {
+
+bool hasRecord(const fs::path& run_dir) {
+  std::error_code ec;
+  return fs::is_regular_file(run_dir / "flight" / "flight_log.csv", ec) ||
+         fs::is_regular_file(run_dir / kTelemetryCsv, ec);
+}
+
+}  // namespace
+
+int runCampaign(const CampaignOptions& o, std::FILE* out, std::FILE* log, const std::atomic<bool>& stop) {
+  const Campaign c = loadCampaignYaml(o.campaign_path);  // throws ScenarioError
+  for (const auto& l : o.only) {
+    bool found = false;
+    for (const auto& r : c.runs) found = found || r.label == l;
+    if (!found) throw std::runtime_error("--only " + l + ": the campaign has no run of that label");
+  }
+  const std::string out_dir =
+      o.out_dir.empty() ? defaultRunDir(".", c.name, static_cast<std::int64_t>(std::time(nullptr))) : o.out_dir;
+  fs::create_directories(out_dir);
+
+  std::vector<CampaignRunResult> results;
+  int first_failure = 0;
+  for (const auto& run : c.runs) {
+    CampaignRunResult res;
+    res.label = run.label;
+    res.run_dir = (fs::path(out_dir) / run.label).string();
+    const bool selected = o.only.empty() || std::find(o.only.begin(), o.only.end(), run.label) != o.only.end();
+    if (selected && !stop.load()) {
+      ScenarioOptions so = o.scenario;
+      so.scenario_path = run.scenario;
+      so.out_dir = res.run_dir;
+      if (run.seed) so.seed = *run.seed;
+      if (!run.world.empty()) so.world_override = run.world;
+      std::fprintf(log, "mcq_campaign: run '%s' (%s) into %s\n", run.label.c_str(), run.scenario.c_str(),
+                   res.run_dir.c_str());
+      std::fflush(log);
+      try {
+        res.exit_code = runScenario(so, log, log, stop);
+      } catch (const std::exception& e) {
+        std::fprintf(log, "mcq_campaign: run '%s' could not start: %s\n", run.label.c_str(), e.what());
+        res.exit_code = 1;
+      }
+      if (res.exit_code != 0 && first_failure == 0) first_failure = res.exit_code;
+    }
+    const std::string summary = (fs::path(res.run_dir) / "summary.txt").string();
+    res.outcome = summaryValue(summary, "outcome");
+    res.verdict = summaryValue(summary, "verdict");
+    results.push_back(res);
+  }
+
+  // Compare every run that left a record (a failed run is still worth seeing
+  // next to the others) and every baseline.
+  std::vector<RunSpec> specs;
+  for (const auto& r : results)
+    if (hasRecord(r.run_dir)) specs.push_back({r.run_dir, r.label});
+  for (const auto& b : c.baselines) specs.push_back({b.run, b.label});
+  std::string comparison_note;
+  int rc = first_failure;
+  if (specs.empty()) {
+    comparison_note = "no run left a record: nothing to compare";
+    if (rc == 0) rc = 1;
+  } else {
+    try {
+      ReportConfig cfg;
+      cfg.title = "MCQ campaign " + c.name + (c.description.empty() ? "" : ": " + c.description);
+      const auto cmp = buildComparison(specs, (fs::path(out_dir) / "comparison").string(), cfg);
+      std::fputs(metricsMarkdown(cmp.metrics, {}).c_str(), out);
+      comparison_note = cmp.html_path.empty() ? "tables only, figures failed: " + cmp.figures_error : cmp.html_path;
+      if (cmp.html_path.empty() && rc == 0) rc = 1;
+    } catch (const std::exception& e) {
+      comparison_note = std::string("comparison failed: ") + e.what();
+      if (rc == 0) rc = 1;
+    }
+  }
+
+  std::ostringstream s;
+  s << "campaign: " << c.name << "\ncampaign_file: " << o.campaign_path << "\n";
+  for (const auto& r : results)
+    s << "run " << r.label << ": exit " << (r.exit_code < 0 ? std::string("not flown") : std::to_string(r.exit_code))
+      << ", outcome " << (r.outcome.empty() ? "?" : r.outcome)
+      << (r.verdict.empty() ? "" : ", verdict " + r.verdict) << ", " << r.run_dir << "\n";
+  for (const auto& b : c.baselines) s << "baseline " << b.label << ": " << b.run << "\n";
+  s << "comparison: " << comparison_note << "\n";
+  std::ofstream(fs::path(out_dir) / "campaign.txt") << s.str();
+  std::fputs(s.str().c_str(), out);
+  return rc;
+}
+
+}  // namespace mcq::ground::app

@@ -1,0 +1,37 @@
+#pragma once
+// mcq_campaign: flies every run of a campaign file (ground/plan/campaign_yaml.hpp)
+// one after the other with the scenario runner, then compares them, with any
+// baselines of other planners, into <out>/comparison (ground/report/comparison.hpp).
+#include <atomic>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "app/scenario_runner.hpp"
+
+namespace mcq::ground::app {
+
+struct CampaignOptions {
+  std::string campaign_path;
+  std::string out_dir;             // empty: runs/<campaign>-<UTC time>
+  std::vector<std::string> only;   // labels to fly (empty: all); the others' earlier runs are reused if present
+  ScenarioOptions scenario;        // bin dir, containers, wall limit, timeouts: applied to every run
+};
+
+struct CampaignRunResult {
+  std::string label, run_dir;
+  int exit_code = -1;     // of the scenario runner; -1: not flown
+  std::string outcome;    // summary.txt "outcome:" of the run dir
+  std::string verdict;    // summary.txt "verdict:"
+};
+
+// "key: value" of a summary.txt ("" if absent or unreadable).
+std::string summaryValue(const std::string& summary_txt, const std::string& key);
+
+// Returns 0 if every run exited 0 and the comparison (tables and figures) was
+// built; 1 on a bad campaign file or a failed comparison; else the first
+// failing run's exit code. A failed run does not stop the campaign: the
+// comparison takes every run that recorded telemetry. Writes <out>/campaign.txt.
+int runCampaign(const CampaignOptions& options, std::FILE* out, std::FILE* log, const std::atomic<bool>& stop);
+
+}  // namespace mcq::ground::app

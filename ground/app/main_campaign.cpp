@@ -1,0 +1,52 @@
+// mcq_campaign: fly a campaign (several scenario runs) and compare them.
+//   mcq_campaign CAMPAIGN.yaml [--out DIR] [--only LABEL]... [--containers] [--wall-limit S]
+// Every run goes into DIR/<label>/ (a full mcq_scenario run directory); the
+// comparison of all runs and baselines into DIR/comparison/; a summary into
+// DIR/campaign.txt. See docs/comparison.md.
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+
+#include <CLI/CLI.hpp>
+
+#include "app/campaign_runner.hpp"
+#include "plan/plan_error.hpp"
+
+namespace {
+std::atomic<bool> g_stop{false};
+void onSignal(int) { g_stop.store(true); }
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace mcq::ground;
+  CLI::App app{"mcq_campaign: fly every run of a campaign file, then compare them (and any baselines)"};
+  app::CampaignOptions o;
+  double wall = 0.0;
+  app.add_option("campaign", o.campaign_path, "campaign YAML")->required()->check(CLI::ExistingFile);
+  app.add_option("--out", o.out_dir, "campaign directory (default runs/<campaign>-<UTC time>)");
+  app.add_option("--only", o.only, "fly only these labels (others' runs already in --out are compared)");
+  auto* wall_opt = app.add_option("--wall-limit", wall, "wall-time limit of each run, s")->check(CLI::PositiveNumber);
+  app.add_option("--bin-dir", o.scenario.bin_dir, "folder of mcq_sim, mcq_flight, mcq_ground (default: this one's)");
+  app.add_flag("--containers", o.scenario.containers, "run mcq_sim and mcq_flight as podman containers");
+  int domain = -1;
+  auto* domain_opt = app.add_option("--domain", domain, "DDS domain of every run (default 1 + pid % 200)")
+                         ->check(CLI::Range(0, 232));
+  CLI11_PARSE(app, argc, argv);
+  if (*domain_opt) o.scenario.domain = domain;
+  if (*wall_opt) o.scenario.wall_limit_s = wall;
+  if (o.scenario.bin_dir.empty()) o.scenario.bin_dir = app::selfBinDir();
+
+  std::signal(SIGINT, onSignal);
+  std::signal(SIGTERM, onSignal);
+  try {
+    return app::runCampaign(o, stdout, stderr, g_stop);
+  } catch (const PlanError& e) {
+    std::fprintf(stderr, "mcq_campaign: %s is invalid:\n", e.source().c_str());
+    for (const auto& i : e.issues())
+      std::fprintf(stderr, "  %s (line %d): %s\n", i.field.c_str(), i.line, i.message.c_str());
+    return 1;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "mcq_campaign: error: %s\n", e.what());
+    return 1;
+  }
+}

@@ -1,0 +1,83 @@
+// mcq_campaign end to end: two short straight-tube missions (real mcq_sim,
+// mcq_flight and mcq_ground over Fast DDS, seeds 3 and 4) and a baseline CSV
+// standing for another planner's exported run, compared in one table.
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "app/process.hpp"
+#include "report/csv_reader.hpp"
+#include "test_domain.hpp"
+#include "test_files.hpp"
+
+namespace mcq::testing {
+namespace {
+
+namespace fs = std::filesystem;
+
+TEST(Campaign, FliesEveryRunAndComparesThemWithTheBaseline) {
+  const fs::path dir = fs::temp_directory_path() / ("mcq_campaign_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  // Another planner's run, exported with the documented columns only: 0.4 m/s along x for 60 s.
+  {
+    std::ofstream f(dir / "other-planner.csv");
+    f << "t_s,x_m,y_m,z_m,yaw_rad,explored_volume_m3\n";
+    for (int i = 0; i <= 600; ++i) f << 0.1 * i << ',' << 0.04 * i << ",0,1.5,0," << 5.0 * i << "\n";
+  }
+  // The straight tube and short plan of tests/scenarios/nominal-straight.yaml,
+  // checked here for what a campaign must carry: the outcome and no collision.
+  const std::string repo = MCQ_SOURCE_DIR;
+  const std::string scenario = (dir / "straight.yaml").string();
+  std::ofstream(scenario) << "name: straight\nworld: " << repo << "/simulator/worlds/straight.yaml\nplan: " << repo
+                          << "/tests/scenarios/plans/short-straight.yaml\nseed: 3\nlockstep: true\n"
+                             "sim_time_limit_s: 120\nwall_time_limit_s: 600\n"
+                             "expect:\n  outcome: landed\n  max_collisions: 0\n  min_explored_m3: 200\n";
+  std::ofstream(dir / "campaign.yaml") << "campaign: two-seeds\n"
+                                          "runs:\n"
+                                          "  - label: seed-3\n"
+                                          "    scenario: " << scenario << "\n"
+                                          "  - label: seed-4\n"
+                                          "    scenario: " << scenario << "\n"
+                                          "    seed: 4\n"
+                                          "baselines:\n"
+                                          "  - label: other\n"
+                                          "    run: other-planner.csv\n";
+  const fs::path out = dir / "out";
+  const std::string log = (dir / "campaign.log").string();
+  ground::app::SpawnSpec spec{MCQ_CAMPAIGN_EXE,
+                              {(dir / "campaign.yaml").string(), "--out", out.string(), "--domain",
+                               std::to_string(testDomain())},
+                              log,
+                              {}};
+  const int code = ground::app::runToEnd(spec, 900.0);
+  const std::string text = readAll(log);
+  ASSERT_EQ(code, 0) << text;
+
+  const std::string summary = readAll((out / "campaign.txt").string());
+  EXPECT_NE(summary.find("run seed-3: exit 0, outcome landed, verdict PASS"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("run seed-4: exit 0, outcome landed, verdict PASS"), std::string::npos) << summary;
+  EXPECT_NE(readAll((out / "seed-4" / "summary.txt").string()).find("seed: 4\n"), std::string::npos);
+
+  const auto table = ground::readCsvFile((out / "comparison" / "comparison.csv").string());
+  ASSERT_EQ(table.rows.size(), 3u);
+  const auto label = *table.column("label"), vol = *table.column("explored_final_m3"),
+             fwd = *table.column("forward_mean_m_s"), src = *table.column("source");
+  EXPECT_EQ(table.rows[0][label], "seed-3");
+  EXPECT_EQ(table.rows[2][label], "other");
+  for (int r = 0; r < 2; ++r) {
+    EXPECT_GT(std::stod(table.rows[r][vol]), 200.0) << "the scenario expects at least 200 m^3";
+    EXPECT_GT(std::stod(table.rows[r][fwd]), 0.2) << "it explores in forward flight";
+    EXPECT_NE(table.rows[r][src].find("flight_log.csv"), std::string::npos) << "the onboard record is used";
+  }
+  EXPECT_NEAR(std::stod(table.rows[2][vol]), 3000.0, 1e-6);
+  EXPECT_NEAR(std::stod(table.rows[2][fwd]), 0.4, 1e-3);
+  EXPECT_TRUE(fs::is_regular_file(out / "comparison" / "comparison.html")) << summary;
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace mcq::testing
