@@ -41,9 +41,7 @@ int main(int argc, char** argv) {
   try {
     return app::runCampaign(o, stdout, stderr, g_stop);
   } catch (const PlanError& e) {
-    std::fprintf(stderr, "mcq_campaign: %s is invalid:\n", e.source().c_str());
-    for (const auto& i : e.issues())
-      std::fprintf(stderr, "  %s (line %d): %s\n", i.field.c_str(), i.line, i.message.c_str());
+    std::fprintf(stderr, "mcq_campaign: %s is invalid:\n%s", e.source().c_str(), issueLines(e).c_str());
     return 1;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "mcq_campaign: error: %s\n", e.what());

@@ -41,13 +41,7 @@ int finish(const Outcome& o) {
 }
 
 void printIssues(const PlanError& e) {
-  std::fprintf(stderr, "%s: invalid plan\n", e.source().c_str());
-  for (const auto& i : e.issues()) {
-    if (i.line > 0)
-      std::fprintf(stderr, "  %s (line %d): %s\n", i.field.c_str(), i.line, i.message.c_str());
-    else
-      std::fprintf(stderr, "  %s: %s\n", i.field.c_str(), i.message.c_str());
-  }
+  std::fprintf(stderr, "%s: invalid plan\n%s", e.source().c_str(), issueLines(e).c_str());
 }
 
 int writeFile(const std::string& path, const std::vector<std::uint8_t>& bytes) {

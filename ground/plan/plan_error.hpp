@@ -28,6 +28,10 @@ class ScenarioError : public PlanError {
   using PlanError::PlanError;
 };
 
+// One line per issue, "  field (line N): message\n" ("  field: message" when
+// the line is unknown): what the command-line tools print.
+std::string issueLines(const PlanError& error);
+
 // Files larger than this are refused before parsing.
 constexpr std::size_t kMaxYamlBytes = 1u << 20;
 

@@ -16,6 +16,16 @@ std::string describeIssues(const std::string& source, const std::vector<Issue>& 
 }
 }  // namespace
 
+std::string issueLines(const PlanError& e) {
+  std::string s;
+  for (const auto& i : e.issues()) {
+    s += "  " + i.field;
+    if (i.line > 0) s += " (line " + std::to_string(i.line) + ")";
+    s += ": " + i.message + "\n";
+  }
+  return s;
+}
+
 PlanError::PlanError(const std::string& source, std::vector<Issue> issues)
     : std::runtime_error(describeIssues(source, issues)),
       source_(source),
