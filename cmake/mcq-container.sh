@@ -52,8 +52,12 @@ cmd_build() {
   cp "$ROOT"/simulator/worlds/*.yaml "$BUILD/container/$TAG/sim/rootfs/opt/mcq/share/mcq/worlds/"
   for name in flight sim; do
     log "building localhost/mcq_$name:$TAG from $BUILD/container/$TAG/$name"
-    "${PODMAN[@]}" build --quiet -t "localhost/mcq_$name:$TAG" -f "$BUILD/container/$TAG/$name/Containerfile" \
-      "$BUILD/container/$TAG/$name" >/dev/null
+    # The binary's digest as a label: mcq_scenario --containers refuses an
+    # image whose binary is not the one in the build tree (a stale image).
+    local digest
+    digest="$(sha256sum "$BUILD/bin/mcq_$name" | cut -d' ' -f1)"
+    "${PODMAN[@]}" build --quiet --label "mcq.binary.sha256=$digest" -t "localhost/mcq_$name:$TAG" \
+      -f "$BUILD/container/$TAG/$name/Containerfile" "$BUILD/container/$TAG/$name" >/dev/null
     log "localhost/mcq_$name:$TAG: $(du -sh "$BUILD/container/$TAG/$name/rootfs" | cut -f1) rootfs"
   done
 }

@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <cctype>
 #include <sstream>
 
 namespace mcq::ground::app {
@@ -45,6 +46,43 @@ SpawnSpec containerRemoval(const std::string& podman, const std::string& name) {
 
 SpawnSpec imageCheck(const std::string& podman, const std::string& image) {
   return SpawnSpec{podman, {"image", "exists", image}, "", {}};
+}
+
+SpawnSpec imageDigestQuery(const std::string& podman, const std::string& image, const std::string& log_path) {
+  return SpawnSpec{podman,
+                   {"image", "inspect", "--format", std::string("{{index .Labels \"") + kBinaryDigestLabel + "\"}}",
+                    image},
+                   log_path,
+                   {}};
+}
+
+SpawnSpec fileDigest(const std::string& file, const std::string& log_path) {
+  return SpawnSpec{"/usr/bin/sha256sum", {file}, log_path, {}};
+}
+
+std::string digestIn(const std::string& output) {
+  std::stringstream words(output);
+  std::string w;
+  while (words >> w) {
+    if (w.size() != 64) continue;
+    bool hex = true;
+    for (char c : w) hex = hex && std::isxdigit(static_cast<unsigned char>(c));
+    if (hex) return w;
+  }
+  return "";
+}
+
+std::string staleImageReason(const std::string& image, const std::string& image_digest,
+                             const std::string& binary, const std::string& binary_digest) {
+  if (binary_digest.empty()) return "cannot read the digest of " + binary;
+  if (image_digest.empty())
+    return "image " + image + " carries no binary digest (built before ./mcq container build labelled images, "
+           "or by hand): rebuild it with ./mcq container build";
+  if (image_digest != binary_digest)
+    return "image " + image + " holds another " + binary.substr(binary.find_last_of('/') + 1) +
+           " than " + binary + " (sha256 " + image_digest.substr(0, 12) + " vs " + binary_digest.substr(0, 12) +
+           "): rebuild it with ./mcq container build, or pass --allow-stale-images";
+  return "";
 }
 
 std::string findPodman(const std::string& path_env) {

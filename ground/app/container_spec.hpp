@@ -35,6 +35,25 @@ SpawnSpec containerRemoval(const std::string& podman, const std::string& name);
 // `podman image exists IMAGE` (exit 0 if it does).
 SpawnSpec imageCheck(const std::string& podman, const std::string& image);
 
+// The label `./mcq container build` puts on each image: the sha256 of the
+// binary it holds.
+inline constexpr const char* kBinaryDigestLabel = "mcq.binary.sha256";
+
+// `podman image inspect --format {{index .Labels "mcq.binary.sha256"}} IMAGE`,
+// output to log_path.
+SpawnSpec imageDigestQuery(const std::string& podman, const std::string& image, const std::string& log_path);
+
+// `sha256sum FILE`, output to log_path.
+SpawnSpec fileDigest(const std::string& file, const std::string& log_path);
+
+// The first 64-hex-digit word of a command's output ("" if none).
+std::string digestIn(const std::string& output);
+
+// Empty if the image holds the build tree's binary, else why not (no label:
+// built before labels, or by hand; another digest: built from another build).
+std::string staleImageReason(const std::string& image, const std::string& image_digest,
+                             const std::string& binary, const std::string& binary_digest);
+
 // podman's absolute path from PATH; throws ProcessError saying how to
 // install it when there is none.
 std::string findPodman(const std::string& path_env);

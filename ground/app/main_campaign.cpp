@@ -28,6 +28,8 @@ int main(int argc, char** argv) {
   auto* wall_opt = app.add_option("--wall-limit", wall, "wall-time limit of each run, s")->check(CLI::PositiveNumber);
   app.add_option("--bin-dir", o.scenario.bin_dir, "folder of mcq_sim, mcq_flight, mcq_ground (default: this one's)");
   app.add_flag("--containers", o.scenario.containers, "run mcq_sim and mcq_flight as podman containers");
+  app.add_flag("--allow-stale-images", o.scenario.allow_stale_images,
+               "with --containers: fly images even if their binaries are not this build's");
   int domain = -1;
   auto* domain_opt = app.add_option("--domain", domain, "DDS domain of every run (default 1 + pid % 200)")
                          ->check(CLI::Range(0, 232));

@@ -39,6 +39,8 @@ int main(int argc, char** argv) {
   app.add_flag("--containers", o.containers,
                "run mcq_sim and mcq_flight as podman containers (build them first: ./mcq container build)");
   app.add_option("--sim-image", o.sim_image, "simulator image for --containers");
+  app.add_flag("--allow-stale-images", o.allow_stale_images,
+               "with --containers: fly images even if their binaries are not this build's");
   app.add_option("--flight-image", o.flight_image, "flight-stack image for --containers");
   int domain = -1;
   auto* domain_opt = app.add_option("--domain", domain, "DDS domain for the whole run (default 1 + pid % 200)")

@@ -238,6 +238,23 @@ int runScenario(const ScenarioOptions& options, std::FILE* out, std::FILE* log,
     for (const auto& image : {options.sim_image, options.flight_image})
       if (runToEnd(loggedTo(imageCheck(podman, image), L.ground_log), 60.0) != 0)
         throw ProcessError("--containers: no image " + image + " (build the images: ./mcq container build)");
+    // An image left from another build flies other code than the one the
+    // run claims: compare its binary's digest with the build tree's.
+    if (!options.allow_stale_images) {
+      const std::string tmp = (fs::path(L.root) / "logs" / "image-digest.txt").string();
+      auto output = [&](const SpawnSpec& s) {
+        fs::remove(tmp);
+        runToEnd(s, 60.0);
+        std::ifstream in(tmp);
+        return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+      };
+      for (const auto& [image, exe] : {std::pair{options.sim_image, sim_exe}, std::pair{options.flight_image, flight_exe}}) {
+        const std::string why = staleImageReason(image, digestIn(output(imageDigestQuery(podman, image, tmp))), exe,
+                                                 digestIn(output(fileDigest(exe, tmp))));
+        if (!why.empty()) throw ProcessError("--containers: " + why);
+      }
+      fs::remove(tmp);
+    }
     // Same paths inside as outside: the arguments stay those of the host run.
     const std::string world_dir = fs::path(sc.world).parent_path().string();
     const std::string tag = std::to_string(domain) + "-" + std::to_string(::getpid());

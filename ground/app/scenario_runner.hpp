@@ -36,6 +36,7 @@ struct ScenarioOptions {
   std::string bin_dir;                     // folder of mcq_sim, mcq_flight, mcq_ground (empty: ours)
   std::optional<int> domain;               // --domain (default: domainForPid)
   bool containers = false;                 // --containers: sim and flight in podman (docs/containers.md)
+  bool allow_stale_images = false;         // --allow-stale-images: fly images whose binary is not bin_dir's
   std::string sim_image = "localhost/mcq_sim:latest";
   std::string flight_image = "localhost/mcq_flight:latest";
   double upload_timeout_s = 60.0;          // the flight may take a while to come up

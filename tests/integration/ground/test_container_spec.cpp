@@ -52,6 +52,23 @@ TEST(ContainerSpec, RemovalAndImageCheck) {
   EXPECT_EQ(chk.args, (std::vector<std::string>{"image", "exists", "localhost/mcq_flight:latest"}));
 }
 
+TEST(ContainerSpec, StaleImagesAreNamed) {
+  const auto q = app::imageDigestQuery("/usr/bin/podman", "localhost/mcq_sim:latest", "/tmp/d.txt");
+  EXPECT_EQ(q.args, (std::vector<std::string>{"image", "inspect", "--format",
+                                              "{{index .Labels \"mcq.binary.sha256\"}}", "localhost/mcq_sim:latest"}));
+  EXPECT_EQ(q.log_path, "/tmp/d.txt");
+  const std::string a(64, 'a'), b = std::string(63, 'a') + "b";
+  EXPECT_EQ(app::digestIn(a + "  /x/bin/mcq_sim\n"), a) << "sha256sum's output";
+  EXPECT_EQ(app::digestIn("<no value>\n"), "") << "podman's answer for an image without the label";
+  EXPECT_EQ(app::digestIn("xyz " + std::string(64, 'g')), "");
+  EXPECT_EQ(app::staleImageReason("img", a, "/b/mcq_sim", a), "");
+  const auto other = app::staleImageReason("img", a, "/b/mcq_sim", b);
+  EXPECT_NE(other.find("holds another mcq_sim than /b/mcq_sim"), std::string::npos) << other;
+  EXPECT_NE(other.find("./mcq container build"), std::string::npos) << other;
+  EXPECT_NE(app::staleImageReason("img", "", "/b/mcq_sim", a).find("carries no binary digest"), std::string::npos);
+  EXPECT_NE(app::staleImageReason("img", a, "/b/mcq_sim", "").find("cannot read"), std::string::npos);
+}
+
 TEST(ContainerSpec, MissingPodmanIsAClearError) {
   try {
     app::findPodman("/nonexistent-a:/nonexistent-b");
