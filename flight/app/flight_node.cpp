@@ -507,7 +507,10 @@ struct FlightNode::Impl {
             << "exploration_step_ms_p95: " << d[d.size() * 95 / 100] << "\n"
             << "exploration_step_ms_max: " << d.back() << "\n";
     }
-    extra << "late_exploration_results: " << late_results << "\n"
+    extra << "exploration_execution: "
+          << (stack.executionGate().config().stop_and_plan ? "stop_and_plan" : "plan_while_flying") << "\n"
+          << "exploration_results_deferred: " << stack.executionGate().deferred() << "\n"
+          << "late_exploration_results: " << late_results << "\n"
           << "nmpc_time_capped: " << stack.controller().nmpcStatistics().time_capped << "\n"
           << "planner_goal_searches: " << last_planner.goal_searches << "\n"
           << "planner_goal_repairs: " << last_planner.goal_repairs << "\n"

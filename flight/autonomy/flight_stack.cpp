@@ -27,7 +27,11 @@ FlightStack::FlightStack(const FlightStackConfig& config)
 
 mission::PlanDecision FlightStack::offerPlan(const mission::MissionPlan& plan, double t_s) {
   auto d = supervisor_.offerPlan(plan, t_s);
-  if (d.accepted) controller_.setMaxSpeed(plan.max_speed_m_s);
+  if (d.accepted) {
+    controller_.setMaxSpeed(plan.max_speed_m_s);
+    gate_ = ExecutionGate({plan.exploration.stop_and_plan, plan.exploration.stop_planning_s,
+                           plan.exploration.stop_segment_m});
+  }
   return d;
 }
 
@@ -79,6 +83,9 @@ void FlightStack::fillExplorationRequest(ExplorationInput& in) {
 }
 
 void FlightStack::applyExploration(const ExplorationOutput& out) {
+  // Stop-and-plan baseline: a result is not taken while a goal is flown, nor
+  // before the vehicle has stopped for the planning time (execution_gate.hpp).
+  if (!gate_.admit(out.kind == GoalKind::Home || supervisor_.phase() == Phase::Homing, out.t_s)) return;
   const bool was_reposition = has_exploration_ && last_exploration_.kind == GoalKind::Reposition;
   last_exploration_ = out;
   has_exploration_ = true;
@@ -92,7 +99,8 @@ void FlightStack::applyExploration(const ExplorationOutput& out) {
     return;
   }
   if (!out.path_W.empty()) {
-    follower_.setPath(out.path_W, last_est_.p_W);
+    const bool truncate = gate_.config().stop_and_plan && out.kind != GoalKind::Home && supervisor_.phase() != Phase::Homing;
+    follower_.setPath(truncate ? firstSegment(out.path_W, gate_.config().segment_m) : out.path_W, last_est_.p_W);
     holding_ = false;
     following_ = out.kind;
   }
@@ -191,6 +199,17 @@ std::array<double, 8> FlightStack::step(const VehicleEstimate& est) {
   updateStatistics(est, dt_s);
 
   const Phase before = supervisor_.phase();
+  if (before == Phase::Explore || before == Phase::Reposition) {
+    const bool exploring_goal = following_ == GoalKind::Direct || following_ == GoalKind::Reposition;
+    const bool en_route = exploring_goal && follower_.hasPath() && !holding_ && !follower_.arrived(est.p_W);
+    gate_.onStep(est.t_s, en_route);
+    // Stop-and-plan: at the end of its path the vehicle stops where it is
+    // and hovers until the next plan is taken.
+    if (gate_.holdsPosition() && exploring_goal && !holding_) {
+      hold_W_ = est.p_W;
+      holding_ = true;
+    }
+  }
   mission::SupervisorInput in;
   in.t_s = est.t_s;
   in.p_W = est.p_W;

@@ -15,6 +15,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "autonomy/execution_gate.hpp"
 #include "autonomy/exploration_pipeline.hpp"
 #include "autonomy/path_follower.hpp"
 #include "autonomy/trajectory.hpp"
@@ -127,6 +128,8 @@ class FlightStack {
   const mission::MissionSupervisor& supervisor() const { return supervisor_; }
   std::vector<mission::Transition> takeTransitions() { return supervisor_.takeTransitions(); }
   const control::FlightController& controller() const { return controller_; }
+  // How exploration results are flown (the plan's exploration.execution).
+  const ExecutionGate& executionGate() const { return gate_; }
   // True once a mission has been flown and the vehicle is down again.
   bool missionEnded() const;
   // Starts a new interval of the control extremes in status() (after a log row).
@@ -144,6 +147,7 @@ class FlightStack {
   control::FlightController controller_;
   control::PotentialField apf_;
   PathFollower follower_;
+  ExecutionGate gate_;
 
   bool has_estimate_ = false;
   VehicleEstimate last_est_;

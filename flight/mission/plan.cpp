@@ -6,7 +6,9 @@ namespace {
 bool sameParams(const ExplorationParams& a, const ExplorationParams& b) {
   return a.n_neighbours == b.n_neighbours && a.known_radius_m == b.known_radius_m &&
          a.fov_h_rad == b.fov_h_rad && a.height_band_m == b.height_band_m &&
-         a.w_angle == b.w_angle && a.w_height == b.w_height && a.w_distance == b.w_distance;
+         a.w_angle == b.w_angle && a.w_height == b.w_height && a.w_distance == b.w_distance &&
+         a.stop_and_plan == b.stop_and_plan && a.stop_planning_s == b.stop_planning_s &&
+         a.stop_segment_m == b.stop_segment_m;
 }
 bool sameTrajectory(const std::vector<TrajectoryPoint>& a, const std::vector<TrajectoryPoint>& b) {
   if (a.size() != b.size()) return false;

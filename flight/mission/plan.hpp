@@ -22,6 +22,12 @@ struct ExplorationParams {
   double w_angle = 1.0;           // W_alpha of Eq. 3, 1/rad
   double w_height = 3.0;          // W_h of Eq. 3, 1/m: high, so the ceiling and floor the VLP-16 cannot see (+-15 deg) rarely win a re-position
   double w_distance = 0.1;        // W_d of Eq. 3, 1/m
+  // Execution (flight/autonomy/execution_gate.hpp): false = plan while flying
+  // (the paper); true = the explore-stop-plan baseline, which stops at each
+  // goal and waits stop_planning_s before it takes the next plan.
+  bool stop_and_plan = false;
+  double stop_planning_s = 2.0;   // s, [0, 60]
+  double stop_segment_m = 5.0;    // path flown per plan, m, (0, 1000]
 };
 
 struct Geofence {

@@ -106,6 +106,8 @@ std::vector<PlanIssue> validatePlan(const MissionPlan& p) {
   const bool wd = c.range("exploration.w_distance", e.w_distance, 0.0, kInf, false, "");
   if (wa && wh && wd && e.w_angle == 0.0 && e.w_height == 0.0 && e.w_distance == 0.0)
     c.add("exploration", "weights w_angle, w_height, w_distance must not all be zero (Eq. 3 cost)");
+  c.range("exploration.stop_planning_s", e.stop_planning_s, 0.0, kMaxStopPlanning_s, false, "s");
+  c.range("exploration.stop_segment_m", e.stop_segment_m, 0.0, 1000.0, true, "m");
 
   const bool home_ok = c.finite3("home_W", p.home_W);
   const bool min_ok = c.finite3("geofence.min_W", p.geofence.min_W);

@@ -19,6 +19,7 @@ constexpr double kMaxTimeBudget_s = 3600.0;
 constexpr double kMaxSpeed_m_s = 3.0;
 constexpr double kMaxReserveFrac = 0.9;
 constexpr double kMaxTakeoffHeight_m = 50.0;
+constexpr double kMaxStopPlanning_s = 60.0;  // stop-and-plan baseline: planning time, s
 constexpr std::size_t kMaxTrajectoryPoints = 20000;  // 1000 s at 20 Hz
 constexpr double kMaxTrajectoryOffset_m = 1000.0;
 

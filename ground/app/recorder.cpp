@@ -72,8 +72,12 @@ Outcome runRecorder(const RecorderConfig& config, const std::atomic<bool>& stop)
     }
     node.wait(std::chrono::milliseconds(200));
   }
+  // How many writers were matched tells a silent peer from a deaf recorder.
   const std::string counts = std::to_string(sink.statusRows()) + " status rows, " +
-                             std::to_string(sink.eventRows()) + " event rows";
+                             std::to_string(sink.eventRows()) + " event rows; writers matched: status " +
+                             std::to_string(status.matched()) + ", flight events " +
+                             std::to_string(flight_events.matched()) + ", sim events " +
+                             std::to_string(sim_events.matched()) + ", battery " + std::to_string(battery.matched());
   sink.note("info", "record_end", "recording stopped by a signal");
   // With --until-end a stop before the end is not a clean end.
   if (config.until_end) return {kExitTimeout, "recording stopped before the mission ended (" + counts + ")"};

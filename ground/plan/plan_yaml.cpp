@@ -35,6 +35,18 @@ void readExploration(detail::MapReader& m, mission::ExplorationParams& e, detail
   m.number("w_angle", e.w_angle);
   m.number("w_height", e.w_height);
   m.number("w_distance", e.w_distance);
+  // How results are flown (flight/autonomy/execution_gate.hpp).
+  if (m.has("execution")) {
+    std::string mode;
+    m.text("execution", mode);
+    if (mode == "plan_while_flying") e.stop_and_plan = false;
+    else if (mode == "stop_and_plan") e.stop_and_plan = true;
+    else if (!mode.empty())
+      r.add("exploration.execution", "must be plan_while_flying or stop_and_plan, got '" + mode + "'",
+            r.lines.count("exploration.execution") ? r.lines["exploration.execution"] : m.line());
+  }
+  m.number("stop_planning_s", e.stop_planning_s);
+  m.number("stop_segment_m", e.stop_segment_m);
   m.finish();
 }
 
@@ -130,6 +142,9 @@ std::string planToYaml(const mission::MissionPlan& p) {
     << "  w_angle: " << num(e.w_angle) << "\n"
     << "  w_height: " << num(e.w_height) << "\n"
     << "  w_distance: " << num(e.w_distance) << "\n"
+    << "  execution: " << (e.stop_and_plan ? "stop_and_plan" : "plan_while_flying") << "\n"
+    << "  stop_planning_s: " << num(e.stop_planning_s) << "\n"
+    << "  stop_segment_m: " << num(e.stop_segment_m) << "\n"
     << "world: " << quoted(p.world) << "\n"
     << "vehicle: " << quoted(p.vehicle) << "\n";
   return y.str();

@@ -27,3 +27,6 @@ exploration:                # paper Algorithms 1-2 and Eq. 3
   w_angle: 1.0              # W_alpha, 1/rad
   w_height: 3.0             # W_h, 1/m
   w_distance: 0.1           # W_d, 1/m
+  execution: plan_while_flying   # the paper's; stop_and_plan: the explore-stop-plan baseline
+  stop_planning_s: 2.0      # stop_and_plan only: time stopped before the next plan is taken, s
+  stop_segment_m: 5.0       # stop_and_plan only: path flown per plan, m

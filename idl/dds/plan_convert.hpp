@@ -29,6 +29,9 @@ inline msg::MissionPlan planToMsg(const mission::MissionPlan& p, std::int64_t st
   e.w_angle(p.exploration.w_angle);
   e.w_height(p.exploration.w_height);
   e.w_distance(p.exploration.w_distance);
+  e.stop_and_plan(p.exploration.stop_and_plan);
+  e.stop_planning_s(p.exploration.stop_planning_s);
+  e.stop_segment_m(p.exploration.stop_segment_m);
   m.exploration(e);
   m.battery_reserve_frac(p.battery_reserve_frac);
   m.home_at_start(p.home_at_start);
@@ -65,6 +68,9 @@ inline mission::MissionPlan planFromMsg(const msg::MissionPlan& m) {
   p.exploration.w_angle = m.exploration().w_angle();
   p.exploration.w_height = m.exploration().w_height();
   p.exploration.w_distance = m.exploration().w_distance();
+  p.exploration.stop_and_plan = m.exploration().stop_and_plan();
+  p.exploration.stop_planning_s = m.exploration().stop_planning_s();
+  p.exploration.stop_segment_m = m.exploration().stop_segment_m();
   p.battery_reserve_frac = m.battery_reserve_frac();
   p.home_at_start = m.home_at_start();
   p.home_W = vec3FromMsg(m.home_W());

@@ -210,8 +210,34 @@ TEST(PlanYaml, RoundTripsThroughText) {
   p.geofence.min_W = {-5, -5, -5};
   p.geofence.max_W = {5, 5, 5};
   p.exploration.w_distance = 0.1 + 0.2;  // not exactly representable in short decimal
+  p.exploration.stop_and_plan = true;
+  p.exploration.stop_planning_s = 3.5;
+  p.exploration.stop_segment_m = 7.25;
   const auto q = parsePlanYaml(planToYaml(p));
   EXPECT_TRUE(mission::samePlanContent(p, q)) << planToYaml(p);
+}
+
+TEST(PlanYaml, ExecutionModeOfTheExploration) {
+  const std::string head = "plan_id: a\nversion: 1\nexploration:\n";
+  EXPECT_FALSE(parsePlanYaml(head + "  n_neighbours: 3\n").exploration.stop_and_plan) << "default: the paper's";
+  const auto b = parsePlanYaml(head + "  execution: stop_and_plan\n  stop_planning_s: 1.5\n");
+  EXPECT_TRUE(b.exploration.stop_and_plan);
+  EXPECT_DOUBLE_EQ(b.exploration.stop_planning_s, 1.5);
+  EXPECT_FALSE(parsePlanYaml(head + "  execution: plan_while_flying\n").exploration.stop_and_plan);
+  try {
+    parsePlanYaml(head + "  execution: sometimes\n");
+    FAIL() << "accepted";
+  } catch (const PlanError& e) {
+    const std::string w = e.what();
+    EXPECT_NE(w.find("exploration.execution"), std::string::npos) << w;
+    EXPECT_NE(w.find("stop_and_plan"), std::string::npos) << w;
+  }
+  try {
+    parsePlanYaml(head + "  stop_planning_s: 90\n");
+    FAIL() << "accepted";
+  } catch (const PlanError& e) {
+    EXPECT_NE(std::string(e.what()).find("exploration.stop_planning_s"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

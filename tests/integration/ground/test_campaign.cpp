@@ -1,6 +1,7 @@
-// mcq_campaign end to end: two short straight-tube missions (real mcq_sim,
-// mcq_flight and mcq_ground over Fast DDS, seeds 3 and 4) and a baseline CSV
-// standing for another planner's exported run, compared in one table.
+// mcq_campaign end to end: three short straight-tube missions (real mcq_sim,
+// mcq_flight and mcq_ground over Fast DDS: seeds 3 and 4 planning while
+// flying, and the explore-stop-plan baseline) and a baseline CSV standing for
+// another planner's exported run, compared in one table.
 #include <unistd.h>
 
 #include <filesystem>
@@ -29,20 +30,32 @@ TEST(Campaign, FliesEveryRunAndComparesThemWithTheBaseline) {
     for (int i = 0; i <= 600; ++i) f << 0.1 * i << ',' << 0.04 * i << ",0,1.5,0," << 5.0 * i << "\n";
   }
   // The straight tube and short plan of tests/scenarios/nominal-straight.yaml,
-  // checked here for what a campaign must carry: the outcome and no collision.
+  // flown as the paper does (plan while flying) and as the explore-stop-plan
+  // baseline; checked here for what a campaign must carry: outcome, no collision.
   const std::string repo = MCQ_SOURCE_DIR;
-  const std::string scenario = (dir / "straight.yaml").string();
-  std::ofstream(scenario) << "name: straight\nworld: " << repo << "/simulator/worlds/straight.yaml\nplan: " << repo
-                          << "/tests/scenarios/plans/short-straight.yaml\nseed: 3\nlockstep: true\n"
-                             "sim_time_limit_s: 120\nwall_time_limit_s: 600\n"
-                             "expect:\n  outcome: landed\n  max_collisions: 0\n  min_explored_m3: 200\n";
+  std::string plan = readAll(repo + "/tests/scenarios/plans/short-straight.yaml");
+  ASSERT_EQ(plan.find("exploration:"), std::string::npos) << "the default exploration block is added here";
+  plan += "exploration:\n  execution: stop_and_plan\n  stop_planning_s: 2.0\n";
+  plan.replace(plan.find("plan_id: hil-short"), 18, "plan_id: hil-short-stop");
+  std::ofstream(dir / "stop-and-plan.yaml") << plan;
+  auto scenario = [&](const std::string& name, const std::string& plan_file) {
+    const std::string path = (dir / (name + ".yaml")).string();
+    std::ofstream(path) << "name: " << name << "\nworld: " << repo << "/simulator/worlds/straight.yaml\nplan: "
+                        << plan_file << "\nseed: 3\nlockstep: true\nsim_time_limit_s: 120\nwall_time_limit_s: 600\n"
+                        << "expect:\n  outcome: landed\n  max_collisions: 0\n  min_explored_m3: 200\n";
+    return path;
+  };
+  const std::string flying = scenario("flying", repo + "/tests/scenarios/plans/short-straight.yaml");
+  const std::string stopping = scenario("stopping", (dir / "stop-and-plan.yaml").string());
   std::ofstream(dir / "campaign.yaml") << "campaign: two-seeds\n"
                                           "runs:\n"
                                           "  - label: seed-3\n"
-                                          "    scenario: " << scenario << "\n"
+                                          "    scenario: " << flying << "\n"
                                           "  - label: seed-4\n"
-                                          "    scenario: " << scenario << "\n"
+                                          "    scenario: " << flying << "\n"
                                           "    seed: 4\n"
+                                          "  - label: stop-and-plan\n"
+                                          "    scenario: " << stopping << "\n"
                                           "baselines:\n"
                                           "  - label: other\n"
                                           "    run: other-planner.csv\n";
@@ -60,21 +73,31 @@ TEST(Campaign, FliesEveryRunAndComparesThemWithTheBaseline) {
   const std::string summary = readAll((out / "campaign.txt").string());
   EXPECT_NE(summary.find("run seed-3: exit 0, outcome landed, verdict PASS"), std::string::npos) << summary;
   EXPECT_NE(summary.find("run seed-4: exit 0, outcome landed, verdict PASS"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("run stop-and-plan: exit 0, outcome landed, verdict PASS"), std::string::npos) << summary;
   EXPECT_NE(readAll((out / "seed-4" / "summary.txt").string()).find("seed: 4\n"), std::string::npos);
+  EXPECT_NE(readAll((out / "stop-and-plan" / "flight" / "summary.txt").string())
+                .find("exploration_execution: stop_and_plan"),
+            std::string::npos);
 
   const auto table = ground::readCsvFile((out / "comparison" / "comparison.csv").string());
-  ASSERT_EQ(table.rows.size(), 3u);
+  ASSERT_EQ(table.rows.size(), 4u);
   const auto label = *table.column("label"), vol = *table.column("explored_final_m3"),
              fwd = *table.column("forward_mean_m_s"), src = *table.column("source");
   EXPECT_EQ(table.rows[0][label], "seed-3");
-  EXPECT_EQ(table.rows[2][label], "other");
+  EXPECT_EQ(table.rows[2][label], "stop-and-plan");
+  EXPECT_EQ(table.rows[3][label], "other");
   for (int r = 0; r < 2; ++r) {
     EXPECT_GT(std::stod(table.rows[r][vol]), 200.0) << "the scenario expects at least 200 m^3";
     EXPECT_GT(std::stod(table.rows[r][fwd]), 0.2) << "it explores in forward flight";
     EXPECT_NE(table.rows[r][src].find("flight_log.csv"), std::string::npos) << "the onboard record is used";
   }
-  EXPECT_NEAR(std::stod(table.rows[2][vol]), 3000.0, 1e-6);
-  EXPECT_NEAR(std::stod(table.rows[2][fwd]), 0.4, 1e-3);
+  // The baseline stops at every goal: it spends a larger share of its
+  // exploring time near hover than the paper's way does (the paper's claim).
+  const auto hover = *table.column("near_hover_frac");
+  EXPECT_GT(std::stod(table.rows[2][hover]), std::stod(table.rows[0][hover]) + 0.05)
+      << readAll((out / "comparison" / "comparison.md").string());
+  EXPECT_NEAR(std::stod(table.rows[3][vol]), 3000.0, 1e-6);
+  EXPECT_NEAR(std::stod(table.rows[3][fwd]), 0.4, 1e-3);
   EXPECT_TRUE(fs::is_regular_file(out / "comparison" / "comparison.html")) << summary;
   fs::remove_all(dir);
 }

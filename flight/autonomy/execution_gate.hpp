@@ -1,0 +1,52 @@
+#pragma once
+// How exploration results are executed: the paper's way, planning while
+// flying (every new goal and path replaces the current one as soon as it is
+// computed, Sec. "Incremental Frontiers Based Exploration"), or the
+// explore-stop-plan cycle of sampling planners such as GBPlanner
+// (Plan -> Execute -> Stop -> Plan, Sec. "Simulation": they "iteratively plan
+// short yet safe segmented paths"), kept as a baseline to compare against:
+// the first segment_m of a path is flown to its end, the vehicle stops, and
+// only a result computed from a scan taken after it stopped (plus the
+// planning time) sends it on. Everything else (map, frontiers, D*+) is the same, so a
+// comparison of the two isolates what planning on the move is worth.
+#include <cstdint>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace mcq::autonomy {
+
+struct ExecutionGateConfig {
+  bool stop_and_plan = false;  // false: plan while flying (the paper)
+  double planning_s = 2.0;     // stop-and-plan: time stopped before a new plan is taken, s
+  double segment_m = 5.0;      // stop-and-plan: length of path flown per plan, m
+};
+
+// The first `length_m` of a polyline (the cut point interpolated); the whole
+// path if it is shorter.
+std::vector<Eigen::Vector3d> firstSegment(const std::vector<Eigen::Vector3d>& path, double length_m);
+
+class ExecutionGate {
+ public:
+  explicit ExecutionGate(const ExecutionGateConfig& config = {}) : config_(config) {}
+
+  // Once per control step: en_route = flying an exploration goal (direct or
+  // re-position) that is not reached yet.
+  void onStep(double t_s, bool en_route);
+  // Whether an exploration result from the scan at scan_t_s may replace the
+  // current goal. Homing results always pass (the way home is never held up).
+  bool admit(bool homing, double scan_t_s);
+  // The vehicle stopped (en route no more) at this time; -1 while en route.
+  double stoppedSince() const { return stopped_since_s_; }
+  // Stop-and-plan only: whether the vehicle should hold where it is.
+  bool holdsPosition() const { return config_.stop_and_plan && stopped_since_s_ >= 0.0; }
+  std::uint64_t deferred() const { return deferred_; }  // results not taken
+  const ExecutionGateConfig& config() const { return config_; }
+
+ private:
+  ExecutionGateConfig config_;
+  double stopped_since_s_ = 0.0;  // stopped at the start of a mission
+  std::uint64_t deferred_ = 0;
+};
+
+}  // namespace mcq::autonomy
