@@ -16,6 +16,8 @@ mcq_library(mcq_ground_app_core
     scenario_runner.cpp
     campaign_runner.cpp
   PUBLIC_LIBS mcq_ground_report mcq_mission Eigen3::Eigen)
+# dds/domain_lock.hpp (header-only, no Fast DDS): the runner reserves its domain.
+target_include_directories(mcq_ground_app_core PUBLIC ${PROJECT_SOURCE_DIR}/idl)
 
 # The DDS operations of the ground station.
 mcq_library(mcq_ground_app_dds

@@ -31,7 +31,7 @@ int main(int argc, char** argv) {
   app.add_flag("--allow-stale-images", o.scenario.allow_stale_images,
                "with --containers: fly images even if their binaries are not this build's");
   int domain = -1;
-  auto* domain_opt = app.add_option("--domain", domain, "DDS domain of every run (default 1 + pid % 200)")
+  auto* domain_opt = app.add_option("--domain", domain, "DDS domain of every run (default: a free one of 1..232, locked for the run)")
                          ->check(CLI::Range(0, 232));
   CLI11_PARSE(app, argc, argv);
   if (*domain_opt) o.scenario.domain = domain;

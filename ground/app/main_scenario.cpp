@@ -43,7 +43,7 @@ int main(int argc, char** argv) {
                "with --containers: fly images even if their binaries are not this build's");
   app.add_option("--flight-image", o.flight_image, "flight-stack image for --containers");
   int domain = -1;
-  auto* domain_opt = app.add_option("--domain", domain, "DDS domain for the whole run (default 1 + pid % 200)")
+  auto* domain_opt = app.add_option("--domain", domain, "DDS domain for the whole run (default: a free one of 1..232, locked for the run)")
                          ->check(CLI::Range(0, 232));
   CLI11_PARSE(app, argc, argv);
   if (*domain_opt) o.domain = domain;

@@ -15,6 +15,7 @@
 #include <thread>
 
 #include "app/container_spec.hpp"
+#include "dds/domain_lock.hpp"
 #include "app/process.hpp"
 #include "report/expectations.hpp"
 #include "report/run_files.hpp"
@@ -74,7 +75,6 @@ Scenario applyOverrides(Scenario s, const ScenarioOptions& o) {
   return s;
 }
 
-int domainForPid(pid_t pid) { return 1 + static_cast<int>(static_cast<unsigned long>(pid) % 200u); }
 
 std::string defaultRunDir(const std::string& base, const std::string& name, std::int64_t unix_time_s) {
   std::time_t t = static_cast<std::time_t>(unix_time_s);
@@ -205,7 +205,17 @@ int runScenario(const ScenarioOptions& options, std::FILE* out, std::FILE* log,
     if (::access(exe.c_str(), X_OK) != 0)
       throw ProcessError("missing executable " + exe + " (build it first: ./mcq build)");
 
-  const int domain = options.domain ? *options.domain : domainForPid(::getpid());
+  // A domain of our own unless one was given: locked against every other
+  // run and test on this machine (dds/domain_lock.hpp), held while we live.
+  int domain = 0;
+  std::optional<dds::DomainLock> domain_lock;
+  if (options.domain) {
+    domain = *options.domain;
+  } else if ((domain_lock = dds::DomainLock::reserve(1, 232))) {
+    domain = domain_lock->domain();
+  } else {
+    throw ProcessError("no free DDS domain in 1..232 (every one is locked by a run or a test): pass --domain");
+  }
   const std::vector<std::pair<std::string, std::string>> env{{"MCQ_DOMAIN", std::to_string(domain)}};
 
   RunSummary sum;

@@ -34,7 +34,7 @@ struct ScenarioOptions {
   std::string out_dir;                     // --out (empty: runs/<name>-<UTC time>)
   std::optional<double> wall_limit_s;      // --wall-limit
   std::string bin_dir;                     // folder of mcq_sim, mcq_flight, mcq_ground (empty: ours)
-  std::optional<int> domain;               // --domain (default: domainForPid)
+  std::optional<int> domain;               // --domain (default: the first free of 1..232, dds/domain_lock.hpp)
   bool containers = false;                 // --containers: sim and flight in podman (docs/containers.md)
   bool allow_stale_images = false;         // --allow-stale-images: fly images whose binary is not bin_dir's
   std::string sim_image = "localhost/mcq_sim:latest";
@@ -49,10 +49,6 @@ struct ScenarioOptions {
 // The scenario with the command-line overrides applied. Throws
 // std::runtime_error naming the option if an override is invalid.
 Scenario applyOverrides(Scenario scenario, const ScenarioOptions& options);
-
-// A DDS domain for this run: 1..200 from the pid, so concurrent runs on one
-// machine do not cross-talk (domain 0 stays free for manual use).
-int domainForPid(pid_t pid);
 
 // "runs/<name>-YYYYmmddTHHMMSSZ" (UTC) below base.
 std::string defaultRunDir(const std::string& base, const std::string& name, std::int64_t unix_time_s);

@@ -4,6 +4,7 @@
 # separate processes over Fast DDS. Run dirs: build/scenario-runs/<name>.
 add_executable(run_scenario_case run_scenario_case.cpp)
 target_compile_options(run_scenario_case PRIVATE ${MCQ_WARNINGS})
+target_include_directories(run_scenario_case PRIVATE ${PROJECT_SOURCE_DIR}/idl)  # dds/domain_lock.hpp
 add_dependencies(run_scenario_case mcq_scenario mcq_sim mcq_flight mcq_ground)
 
 file(GLOB scenario_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.yaml)

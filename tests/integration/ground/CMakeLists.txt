@@ -27,6 +27,7 @@ add_dependencies(test_ground_cli_scenario mcq_ground mcq_scenario)
 mcq_test(test_integration_containers
   SOURCES test_containers.cpp
   LABELS integration TIMEOUT 1200)
+target_include_directories(test_integration_containers PRIVATE ${PROJECT_SOURCE_DIR}/idl)  # dds/domain_lock.hpp
 target_compile_definitions(test_integration_containers PRIVATE MCQ_SCENARIO_EXE="$<TARGET_FILE:mcq_scenario>")
 add_dependencies(test_integration_containers mcq_scenario mcq_ground mcq_sim mcq_flight)
 

@@ -9,6 +9,8 @@
 
 #include <gtest/gtest.h>
 
+#include "dds/domain_lock.hpp"
+
 #include "app/map_assembler.hpp"
 #include "app/process.hpp"
 #include "app/record_sink.hpp"
@@ -226,12 +228,14 @@ TEST_F(ScenarioArgs, OverridesReplaceScenarioValues) {
 }
 
 TEST(ScenarioRunner, DomainRunDirAndLayout) {
-  for (pid_t p : {1, 199, 200, 201, 4000000}) {
-    const int d = domainForPid(p);
-    EXPECT_GE(d, 1);
-    EXPECT_LE(d, 200);
-  }
-  EXPECT_NE(domainForPid(100), domainForPid(101));
+  // Two reservations never share a domain (the lock is per open file, also
+  // within one process); the ground tests' range is used.
+  const auto a = dds::reserveDomain(201, 232), b = dds::reserveDomain(201, 232);
+  ASSERT_TRUE(a && b);
+  EXPECT_NE(*a, *b);
+  EXPECT_GE(std::min(*a, *b), 201);
+  EXPECT_LE(std::max(*a, *b), 232);
+  EXPECT_FALSE(dds::reserveDomain(5, 4)) << "an empty range";
   EXPECT_EQ(defaultRunDir("/base", "two branch", 0), "/base/runs/two_branch-19700101T000000Z");
   const auto l = RunLayout::at("/r");
   EXPECT_EQ(l.map_bt, "/r/map.bt");
