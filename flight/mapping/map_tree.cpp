@@ -19,6 +19,30 @@ std::uint64_t rangeBits(const std::uint64_t* w, unsigned bit0, unsigned n) {
   }
   return (w[bit0 >> 6] >> (bit0 & 63u)) & ((1ull << n) - 1u);
 }
+
+// True when every bit of [bit0, bit0 + n) is set (n = 8^k >= 8).
+bool rangeFull(const std::uint64_t* w, unsigned bit0, unsigned n) {
+  if (n >= 64) {
+    for (unsigned i = bit0 >> 6, e = (bit0 + n) >> 6; i < e; ++i)
+      if (w[i] != ~0ull) return false;
+    return true;
+  }
+  const std::uint64_t m = (1ull << n) - 1u;
+  return ((w[bit0 >> 6] >> (bit0 & 63u)) & m) == m;
+}
+
+// Packed key offset (x | y << 16 | z << 32) of each cell bit inside a brick, so that a
+// cell's key is its brick's base key plus a table entry instead of a Morton decode.
+struct LocalKeys {
+  std::uint64_t packed[ScanBricks::kCells];
+  LocalKeys() {
+    for (unsigned bit = 0; bit < ScanBricks::kCells; ++bit) packed[bit] = packKey(keyFromMorton(bit));
+  }
+};
+const LocalKeys& localKeys() {
+  static const LocalKeys table;
+  return table;
+}
 }  // namespace
 
 // Asks for the existing children among mask before they are visited, so that their
@@ -36,6 +60,8 @@ struct MapTree::BrickView {
   const std::uint64_t* free;
   const std::uint64_t* occupied;
   std::uint64_t base;  // Morton code of the brick's first cell
+  std::uint64_t base_key;  // its packed key (mapping/key_utils.hpp)
+  const std::uint64_t* local;  // localKeys().packed
 };
 
 MapTree::BatchStats MapTree::applyBricks(const ScanBricks& bricks) {
@@ -82,7 +108,7 @@ bool MapTree::wouldChange(const octomap::OcTreeNode* node, bool any_free,
 }
 
 void MapTree::updateLeaf(octomap::OcTreeNode* leaf, bool just_created, std::uint64_t code,
-                         BatchStats& stats) {
+                         std::uint64_t packed_key, BatchStats& stats) {
   const float delta = (code & kOccupiedBit) ? prob_hit_log : prob_miss_log;
   const bool occ_before = isNodeOccupied(leaf);
   const float l_before = leaf->getLogOdds();
@@ -98,8 +124,8 @@ void MapTree::updateLeaf(octomap::OcTreeNode* leaf, bool just_created, std::uint
   if (just_created) ++stats.leaves_created;
   const bool flipped = !just_created && occ_before != isNodeOccupied(leaf);
   if (!just_created && !flipped) return;
-  const octomap::OcTreeKey key = keyFromMorton(code & kMortonMask);
-  if (just_created || flipped_.insert(packKey(key)))
+  const octomap::OcTreeKey key = unpackKey(packed_key);
+  if (just_created || flipped_.insert(packed_key))
     change_log_.push_back(ChangedCell{key, just_created});
   if (!use_change_detection) return;
   // Same bookkeeping as OccupancyOcTreeBase::updateNodeRecurs.
@@ -114,14 +140,32 @@ void MapTree::updateLeaf(octomap::OcTreeNode* leaf, bool just_created, std::uint
   }
 }
 
+void MapTree::fillFresh(octomap::OcTreeNode* node, const BrickView& b, unsigned bit0,
+                        unsigned n, bool occupied, BatchStats& stats) {
+  // What updateLeaf does for each of the n new leaves, once for the block.
+  updateNodeLogOdds(node, occupied ? prob_hit_log : prob_miss_log);
+  stats.leaves_created += n;
+  stats.leaves_updated += n;
+  const float l = node->getLogOdds();
+  const bool at_clamp = occupied ? l >= clamping_thres_max : l <= clamping_thres_min;
+  for (unsigned i = bit0; i < bit0 + n; ++i) {
+    if (at_clamp) clamped_.set(b.base | i, occupied);
+    const octomap::OcTreeKey key = unpackKey(b.base_key + b.local[i]);
+    change_log_.push_back(ChangedCell{key, true});
+    if (use_change_detection) changed_keys.insert(std::make_pair(key, true));
+  }
+}
+
 bool MapTree::applyTop(octomap::OcTreeNode* node, bool just_created, unsigned depth,
                        const ScanBricks::Entry* begin, const ScanBricks::Entry* end,
                        const ScanBricks& bricks, BatchStats& stats) {
   if (depth == kBrickDepth) {
     assert(end - begin == 1);  // bricks are unique
     const ScanBricks::Brick& b = bricks.brick(begin->slot);
+    const std::uint64_t base = begin->code << (3 * ScanBricks::kSideBits);
     return applyInBrick(node, just_created, depth,
-                        BrickView{b.free, b.occupied, begin->code << (3 * ScanBricks::kSideBits)},
+                        BrickView{b.free, b.occupied, base, packKey(keyFromMorton(base)),
+                                  localKeys().packed},
                         0, stats);
   }
   if (!just_created && !nodeHasChildren(node)) {
@@ -166,7 +210,17 @@ bool MapTree::applyInBrick(octomap::OcTreeNode* node, bool just_created, unsigne
   // The node's cells are the bits [bit0, bit0 + n) of the brick, its children
   // eight consecutive ranges of n / 8.
   const unsigned n = 1u << (3u * (tree_depth - depth));
-  if (!just_created && !nodeHasChildren(node)) {
+  if (just_created) {
+    // A new node whose every cell gets the same update ends, after updateNode's
+    // prune on the way up, as one leaf holding that update: make that leaf directly
+    // instead of n leaves that pruning would delete again (near the sensor of a scan
+    // into unmapped space most new cells are in such blocks).
+    const bool all_free = rangeFull(b.free, bit0, n);
+    if (all_free || rangeFull(b.occupied, bit0, n)) {
+      fillFresh(node, b, bit0, n, !all_free, stats);
+      return true;
+    }
+  } else if (!nodeHasChildren(node)) {
     if (!wouldChange(node, rangeBits(b.free, bit0, n) != 0, rangeBits(b.occupied, bit0, n) != 0))
       return false;
     expandNode(node);
@@ -195,7 +249,8 @@ bool MapTree::applyInBrick(octomap::OcTreeNode* node, bool just_created, unsigne
       }
       octomap::OcTreeNode* leaf = getNodeChild(node, idx);
       if (!created && !wouldChange(leaf, !o, o)) continue;
-      updateLeaf(leaf, created, (b.base | (bit0 + idx)) | (o ? kOccupiedBit : 0u), stats);
+      updateLeaf(leaf, created, (b.base | (bit0 + idx)) | (o ? kOccupiedBit : 0u),
+                 b.base_key + b.local[bit0 + idx], stats);
       changed = true;
     }
     finishNode(node, changed);

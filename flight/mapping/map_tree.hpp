@@ -64,7 +64,10 @@ class MapTree : public octomap::OcTree {
   void finishNode(octomap::OcTreeNode* node, bool changed);
   void prefetchChildren(const octomap::OcTreeNode* node, unsigned mask) const;
   void updateLeaf(octomap::OcTreeNode* leaf, bool just_created, std::uint64_t code,
-                  BatchStats& stats);
+                  std::uint64_t packed_key, BatchStats& stats);
+  // A new node all of whose n cells get the same update: made one pruned leaf.
+  void fillFresh(octomap::OcTreeNode* node, const BrickView& b, unsigned bit0, unsigned n,
+                 bool occupied, BatchStats& stats);
   std::vector<ChangedCell> change_log_;
   FlatKeySet flipped_;  // cells already in change_log_ because they flipped
   ScanBricks code_bricks_;  // scratch of applySortedUpdates
