@@ -1,6 +1,10 @@
 #include "mapping/map_tree.hpp"
 
+#include <algorithm>
 #include <cassert>
+#include <new>
+
+#include <boost/pool/pool.hpp>
 
 #include "mapping/key_utils.hpp"
 
@@ -43,7 +47,75 @@ const LocalKeys& localKeys() {
   static const LocalKeys table;
   return table;
 }
+// OcTreeDataNode::children is protected and only OcTreeBaseImpl is a friend; a
+// pointer to the member formed through a derived class reaches it on any node.
+struct ChildrenOf : octomap::OcTreeNode {
+  static octomap::AbstractOcTreeNode** octomap::OcTreeDataNode<float>::*member() {
+    return &ChildrenOf::children;
+  }
+};
 }  // namespace
+
+// Nodes (16 bytes) and child arrays (8 pointers) from boost pools: O(1) allocation
+// off a free list, pruned nodes return to it, everything goes back at once when the
+// tree is destroyed. Nodes are placed in the order they are created (depth first),
+// so siblings lie together, which the descent of later scans reads.
+struct MapTree::Pools {
+  boost::pool<boost::default_user_allocator_malloc_free> nodes{sizeof(octomap::OcTreeNode), 4096};
+  boost::pool<boost::default_user_allocator_malloc_free> arrays{
+      8 * sizeof(octomap::AbstractOcTreeNode*), 1024};
+};
+
+MapTree::MapTree(double resolution_m)
+    : octomap::OcTree(resolution_m), pools_(std::make_unique<Pools>()) {}
+
+MapTree::~MapTree() {
+  // The pools free every node; OcTree's destructor must not delete them again.
+  root = nullptr;
+  tree_size = 0;
+}
+
+octomap::OcTreeNode* MapTree::newNode() {
+  void* mem = pools_->nodes.malloc();
+  if (mem == nullptr) throw std::bad_alloc();
+  ++tree_size;
+  return new (mem) octomap::OcTreeNode();
+}
+
+octomap::OcTreeNode* MapTree::newChild(octomap::OcTreeNode* node, unsigned idx) {
+  // As OcTreeBaseImpl::createNodeChild, with pooled memory.
+  octomap::AbstractOcTreeNode**& children = node->*ChildrenOf::member();
+  if (children == nullptr) {
+    void* mem = pools_->arrays.malloc();
+    if (mem == nullptr) throw std::bad_alloc();
+    children = static_cast<octomap::AbstractOcTreeNode**>(mem);
+    std::fill(children, children + 8, nullptr);
+  }
+  octomap::OcTreeNode* child = newNode();
+  children[idx] = child;
+  return child;
+}
+
+void MapTree::expand(octomap::OcTreeNode* node) {
+  // As OcTreeBaseImpl::expandNode: eight children holding the node's value.
+  for (unsigned k = 0; k < 8; ++k) newChild(node, k)->copyData(*node);
+}
+
+bool MapTree::prune(octomap::OcTreeNode* node) {
+  // As OcTreeBaseImpl::pruneNode, returning the memory to the pools.
+  if (!isNodeCollapsible(node)) return false;
+  node->copyData(*getNodeChild(node, 0));
+  octomap::AbstractOcTreeNode**& children = node->*ChildrenOf::member();
+  for (unsigned i = 0; i < 8; ++i) {
+    auto* child = static_cast<octomap::OcTreeNode*>(children[i]);
+    child->~OcTreeNode();
+    pools_->nodes.free(child);
+  }
+  tree_size -= 8;
+  pools_->arrays.free(children);
+  children = nullptr;
+  return true;
+}
 
 // Asks for the existing children among mask before they are visited, so that their
 // cache misses (nodes are scattered on the heap) overlap instead of queueing.
@@ -71,8 +143,7 @@ MapTree::BatchStats MapTree::applyBricks(const ScanBricks& bricks) {
   assert(tree_depth == 16u);
   bool created_root = false;
   if (root == nullptr) {
-    root = new octomap::OcTreeNode();
-    ++tree_size;
+    root = newNode();
     created_root = true;
   }
   applyTop(root, created_root, 0, list.data(), list.data() + list.size(), bricks, stats);
@@ -176,7 +247,7 @@ bool MapTree::applyTop(octomap::OcTreeNode* node, bool just_created, unsigned de
       any_occ |= e->has_occupied;
     }
     if (!wouldChange(node, any_free, any_occ)) return false;
-    expandNode(node);
+    expand(node);
     just_created = true;  // for the return value: the subtree changed
   }
   // Brick codes hold 3 bits per level from depth 0 to kBrickDepth - 1.
@@ -189,7 +260,7 @@ bool MapTree::applyTop(octomap::OcTreeNode* node, bool just_created, unsigned de
     while (group_end != end && ((group_end->code >> shift) & 7u) == idx) ++group_end;
     bool created = false;
     if (!nodeChildExists(node, idx)) {
-      createNodeChild(node, idx);
+      newChild(node, idx);
       created = true;
     }
     changed |= applyTop(getNodeChild(node, idx), created, depth + 1, it, group_end, bricks, stats);
@@ -202,7 +273,7 @@ bool MapTree::applyTop(octomap::OcTreeNode* node, bool just_created, unsigned de
 void MapTree::finishNode(octomap::OcTreeNode* node, bool changed) {
   // As on updateNode's way up. A subtree where no leaf changed and no node was
   // created or expanded is as it was: its root is already pruned or up to date.
-  if (changed && !pruneNode(node)) node->updateOccupancyChildren();
+  if (changed && !prune(node)) node->updateOccupancyChildren();
 }
 
 bool MapTree::applyInBrick(octomap::OcTreeNode* node, bool just_created, unsigned depth,
@@ -223,7 +294,7 @@ bool MapTree::applyInBrick(octomap::OcTreeNode* node, bool just_created, unsigne
   } else if (!nodeHasChildren(node)) {
     if (!wouldChange(node, rangeBits(b.free, bit0, n) != 0, rangeBits(b.occupied, bit0, n) != 0))
       return false;
-    expandNode(node);
+    expand(node);
     just_created = true;  // for the return value: the subtree changed
   }
   bool changed = just_created;
@@ -242,7 +313,7 @@ bool MapTree::applyInBrick(octomap::OcTreeNode* node, bool just_created, unsigne
       const bool o = (occ >> idx) & 1u;
       bool created = false;
       if (!nodeChildExists(node, idx)) {
-        createNodeChild(node, idx);
+        newChild(node, idx);
         created = true;
       } else if (all_clamped_free && !o) {
         continue;
@@ -268,7 +339,7 @@ bool MapTree::applyInBrick(octomap::OcTreeNode* node, bool just_created, unsigne
     mask &= mask - 1u;
     bool created = false;
     if (!nodeChildExists(node, idx)) {
-      createNodeChild(node, idx);
+      newChild(node, idx);
       created = true;
     }
     changed |= applyInBrick(getNodeChild(node, idx), created, depth + 1, b, bit0 + idx * cn, stats);

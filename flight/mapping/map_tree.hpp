@@ -3,6 +3,7 @@
 // depth-first descent. Behaviourally it is a plain OcTree (same type name in .bt
 // files, same node type); it only adds applySortedUpdates().
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include <octomap/OcTree.h>
@@ -23,9 +24,36 @@ struct ChangedCell {
   bool newly_known;
 };
 
-class MapTree : public octomap::OcTree {
+/// An OcTree whose nodes live in pools owned by the tree (one allocation per block of
+/// nodes instead of one `new` per node: OctoMap's allocator was a third of a scan
+/// into unmapped space). Only this class may create or delete its nodes, so the
+/// OcTree is a private base: outside code gets it read-only through octree().
+class MapTree : private octomap::OcTree {
  public:
-  explicit MapTree(double resolution_m) : octomap::OcTree(resolution_m) {}
+  explicit MapTree(double resolution_m);
+  ~MapTree();
+  MapTree(const MapTree&) = delete;
+  MapTree& operator=(const MapTree&) = delete;
+
+  /// The tree, read-only (queries, iterators, writeBinaryConst, copies).
+  const octomap::OcTree& octree() const { return *this; }
+  // Configuration and the read-only queries callers use on the tree itself.
+  using octomap::OcTree::changedKeysBegin;
+  using octomap::OcTree::changedKeysEnd;
+  using octomap::OcTree::coordToKeyChecked;
+  using octomap::OcTree::enableChangeDetection;
+  using octomap::OcTree::getNumLeafNodes;
+  using octomap::OcTree::numChangesDetected;
+  using octomap::OcTree::resetChangeDetection;
+  using octomap::OcTree::search;
+  using octomap::OcTree::setClampingThresMax;
+  using octomap::OcTree::setClampingThresMin;
+  using octomap::OcTree::setProbHit;
+  using octomap::OcTree::setProbMiss;
+  using octomap::OcTree::size;
+  using octomap::OcTree::writeBinaryConst;
+  /// OctoMap's change map (filled only while enableChangeDetection(true)).
+  const octomap::KeyBoolMap& octomapChangedKeys() const { return changed_keys; }
 
   struct BatchStats {
     std::size_t leaves_created = 0;  ///< new max-depth leaves (newly known cells)
@@ -68,6 +96,14 @@ class MapTree : public octomap::OcTree {
   // A new node all of whose n cells get the same update: made one pruned leaf.
   void fillFresh(octomap::OcTreeNode* node, const BrickView& b, unsigned bit0, unsigned n,
                  bool occupied, BatchStats& stats);
+  // Node storage (map_tree.cpp): every node and child array of this tree.
+  struct Pools;
+  octomap::OcTreeNode* newNode();
+  octomap::OcTreeNode* newChild(octomap::OcTreeNode* node, unsigned idx);
+  void expand(octomap::OcTreeNode* node);
+  bool prune(octomap::OcTreeNode* node);
+  std::unique_ptr<Pools> pools_;
+
   std::vector<ChangedCell> change_log_;
   FlatKeySet flipped_;  // cells already in change_log_ because they flipped
   ScanBricks code_bricks_;  // scratch of applySortedUpdates

@@ -37,17 +37,9 @@ Mapper::Mapper(const Config& config)
 
 Mapper::~Mapper() = default;
 
-const octomap::OcTree& Mapper::tree() const { return *tree_; }
+const octomap::OcTree& Mapper::tree() const { return tree_->octree(); }
 
-const octomap::KeyBoolMap& Mapper::changedKeys() const {
-  // OcTree exposes only iterators; the map itself is what the explorer walks.
-  struct Access : MapTree {
-    static const octomap::KeyBoolMap& of(const MapTree& t) {
-      return static_cast<const Access&>(t).changed_keys;
-    }
-  };
-  return Access::of(*tree_);
-}
+const octomap::KeyBoolMap& Mapper::changedKeys() const { return tree_->octomapChangedKeys(); }
 
 const std::vector<ChangedCell>& Mapper::changedCells() const { return tree_->changeLog(); }
 
