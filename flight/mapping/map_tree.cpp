@@ -61,13 +61,34 @@ struct ChildrenOf : octomap::OcTreeNode {
 // tree is destroyed. Nodes are placed in the order they are created (depth first),
 // so siblings lie together, which the descent of later scans reads.
 struct MapTree::Pools {
-  boost::pool<boost::default_user_allocator_malloc_free> nodes{sizeof(octomap::OcTreeNode), 4096};
-  boost::pool<boost::default_user_allocator_malloc_free> arrays{
-      8 * sizeof(octomap::AbstractOcTreeNode*), 1024};
+  // Blocks after the reserve hold kStep chunks (256 KB of nodes): the pool's pages
+  // are touched when a block is added, so a fixed step keeps that cost per scan
+  // small instead of doubling it with each block.
+  static constexpr std::size_t kStep = 1u << 14;
+  using Pool = boost::pool<boost::default_user_allocator_malloc_free>;
+  Pool nodes, arrays;
+  explicit Pools(std::size_t reserve_nodes)
+      : nodes(sizeof(octomap::OcTreeNode), std::max(reserve_nodes, kStep), kStep),
+        arrays(8 * sizeof(octomap::AbstractOcTreeNode*), std::max(reserve_nodes / 4, kStep), kStep) {
+    if (reserve_nodes == 0) return;
+    // One allocation adds the first block and threads its free list through every
+    // chunk, which faults its pages in now rather than during a scan.
+    for (Pool* p : {&nodes, &arrays}) {
+      void* c = p->malloc();
+      if (c == nullptr) throw std::bad_alloc();
+      p->free(c);
+      p->set_next_size(kStep);
+    }
+  }
 };
 
-MapTree::MapTree(double resolution_m)
-    : octomap::OcTree(resolution_m), pools_(std::make_unique<Pools>()) {}
+MapTree::MapTree(double resolution_m, std::size_t reserve_nodes)
+    : octomap::OcTree(resolution_m), pools_(std::make_unique<Pools>(reserve_nodes)) {
+  // The change log of a first scan lists every new cell: room for as many as the
+  // reserve, written once so that its pages are in too (clear() keeps the capacity).
+  change_log_.resize(reserve_nodes);
+  change_log_.clear();
+}
 
 MapTree::~MapTree() {
   // The pools free every node; OcTree's destructor must not delete them again.

@@ -30,7 +30,10 @@ struct ChangedCell {
 /// OcTree is a private base: outside code gets it read-only through octree().
 class MapTree : private octomap::OcTree {
  public:
-  explicit MapTree(double resolution_m);
+  /// reserve_nodes: nodes (16 bytes; child arrays of 64 bytes for a quarter as many)
+  /// allocated and faulted in now, so that scans into unmapped space do not pay the
+  /// page faults (measured ~12 us each on this loaded VM); 0 reserves nothing.
+  explicit MapTree(double resolution_m, std::size_t reserve_nodes = 0);
   ~MapTree();
   MapTree(const MapTree&) = delete;
   MapTree& operator=(const MapTree&) = delete;

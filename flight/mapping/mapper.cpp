@@ -27,7 +27,7 @@ void MapperConfig::validate() const {
 Mapper::Mapper(const Config& config)
     : config_((config.validate(), config)),
       tracer_(config.resolution_m, 32768u) {
-  tree_ = std::make_unique<MapTree>(config_.resolution_m);
+  tree_ = std::make_unique<MapTree>(config_.resolution_m, config_.reserve_nodes);
   tree_->setProbHit(config_.prob_hit);
   tree_->setProbMiss(config_.prob_miss);
   tree_->setClampingThresMin(config_.clamping_min);

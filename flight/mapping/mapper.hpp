@@ -45,6 +45,12 @@ struct MapperConfig {
   bool octomap_change_map = false;
   /// Points closer than this to the origin (the vehicle itself) are ignored.
   double min_range_m = 0.0;
+  /// Octree nodes allocated and faulted in at construction (16 bytes each, plus
+  /// child arrays of 64 bytes for a quarter as many, and as many change-log entries
+  /// of 8 bytes: 20 MB at the default), so that the first scans, which create
+  /// ~200-300k nodes, do not pay page faults; beyond the reserve the tree grows in
+  /// blocks of 16k nodes. 0 reserves nothing.
+  std::size_t reserve_nodes = std::size_t{1} << 19;
 
   /// Throws ConfigError naming the first invalid field.
   void validate() const;
