@@ -287,6 +287,105 @@ TEST(MapTree, BatchUpdateEqualsSequentialUpdateNode) {
   }
 }
 
+// Every cell of a 16^3 block free, an 8^3 sub-block of another occupied, and scattered
+// cells: the batch makes uniform new blocks one pruned leaf directly (fillFresh).
+std::vector<std::pair<octomap::OcTreeKey, bool>> blockBatch(std::mt19937_64& rng) {
+  std::vector<std::pair<octomap::OcTreeKey, bool>> u;
+  for (unsigned x = 0; x < 16; ++x)
+    for (unsigned y = 0; y < 16; ++y)
+      for (unsigned z = 0; z < 16; ++z) {
+        u.push_back({octomap::OcTreeKey(32768 + x, 32768 + y, 32768 + z), false});
+        if (x < 8 && y < 8 && z < 8)
+          u.push_back({octomap::OcTreeKey(32800 + x, 32768 + y, 32768 + z), true});
+      }
+  std::uniform_int_distribution<int> off(0, 15);
+  std::set<std::uint64_t> seen;
+  for (const auto& e : u) seen.insert(packKey(e.first));
+  for (int i = 0; i < 500; ++i) {
+    const octomap::OcTreeKey k(static_cast<octomap::key_type>(32784 + off(rng)),
+                               static_cast<octomap::key_type>(32768 + off(rng)),
+                               static_cast<octomap::key_type>(32768 + off(rng)));
+    if (seen.insert(packKey(k)).second) u.push_back({k, (rng() % 4) == 0});
+  }
+  return u;
+}
+
+void expectSameTree(const MapTree& batch, const octomap::OcTree& seq) {
+  ASSERT_EQ(batch.size(), seq.size());
+  ASSERT_EQ(batch.getNumLeafNodes(), seq.getNumLeafNodes());
+  for (auto it = seq.begin_leafs(), end = seq.end_leafs(); it != end; ++it) {
+    const octomap::OcTreeNode* n = batch.search(it.getKey(), it.getDepth());
+    ASSERT_NE(n, nullptr);
+    ASSERT_FLOAT_EQ(n->getLogOdds(), it->getLogOdds());
+  }
+}
+
+TEST(MapTree, UniformNewBlocksEqualSequentialUpdateNodeAndLogEveryCell) {
+  for (const bool clamp_at_once : {false, true}) {
+    SCOPED_TRACE(clamp_at_once ? "one miss reaches the lower clamp" : "default clamping");
+    std::mt19937_64 rng(5);
+    MapTree batch(0.2, 1000);
+    octomap::OcTree seq(0.2);
+    if (clamp_at_once) {  // the block's one update lands on the clamp: later misses drop
+      batch.setProbMiss(0.05);
+      seq.setProbMiss(0.05);
+    }
+    batch.enableChangeDetection(true);
+    seq.enableChangeDetection(true);
+    const auto updates = blockBatch(rng);
+    std::vector<std::uint64_t> codes;
+    for (const auto& [k, occ] : updates) {
+      seq.updateNode(k, occ, false);
+      codes.push_back(mortonCode(k) | (occ ? kOccupiedBit : 0u));
+    }
+    const MapTree::BatchStats st = batch.applySortedUpdates(codes);
+    EXPECT_EQ(st.leaves_created, updates.size());
+    expectSameTree(batch, seq);
+    EXPECT_LT(seq.size(), updates.size() / 4) << "the uniform blocks are pruned leaves";
+    // The change log lists every new cell once, as newly known; OctoMap's map too.
+    std::set<std::uint64_t> logged;
+    for (const ChangedCell& c : batch.changeLog()) {
+      EXPECT_TRUE(c.newly_known);
+      EXPECT_TRUE(logged.insert(packKey(c.key)).second) << "listed twice";
+    }
+    EXPECT_EQ(logged.size(), updates.size());
+    for (const auto& [k, occ] : updates) EXPECT_EQ(logged.count(packKey(k)), 1u);
+    EXPECT_EQ(batch.numChangesDetected(), seq.numChangesDetected());
+    // The same updates again: with the clamp reached at once, every miss of the
+    // uniform free block is dropped as clamped; either way the trees stay equal.
+    batch.clearChangeLog();
+    for (const auto& [k, occ] : updates) seq.updateNode(k, occ, false);
+    const MapTree::BatchStats again = batch.applySortedUpdates(codes);
+    if (clamp_at_once) {
+      EXPECT_LE(again.leaves_updated + 4096u, updates.size());
+    }
+    expectSameTree(batch, seq);
+  }
+}
+
+TEST(Mapper, AUniformNewBlockAtTheClampIsSkippedAsClampedNextTime) {
+  // One miss with prob_miss 0.05 lands on the lower clamp: the 16^3 block made one
+  // pruned leaf must still enter the clamped-cell bitmaps, cell by cell.
+  Mapper::Config cfg;
+  cfg.prob_miss = 0.05;
+  Mapper m(cfg);
+  std::vector<octomap::OcTreeKey> block;
+  for (unsigned x = 0; x < 16; ++x)
+    for (unsigned y = 0; y < 16; ++y)
+      for (unsigned z = 0; z < 16; ++z) block.emplace_back(32768 + x, 32768 + y, 32768 + z);
+  const InsertStats first = m.insertCells(block, {});
+  EXPECT_EQ(first.cells_created, 4096u);
+  EXPECT_EQ(first.changed_cells, 4096u);
+  EXPECT_EQ(m.knownCellCount(), 4096u);
+  m.resetChangeDetection();
+  const InsertStats again = m.insertCells(block, {});
+  EXPECT_EQ(again.clamped_skipped, 4096u);
+  EXPECT_EQ(again.changed_cells, 0u);
+  const octomap::OcTreeNode* n = m.tree().search(octomap::OcTreeKey(32770, 32770, 32770));
+  ASSERT_NE(n, nullptr);
+  EXPECT_FLOAT_EQ(n->getLogOdds(), m.tree().getClampingThresMinLog());
+}
+
 TEST(MapTree, ClampedCellsSkippedByTheBatchStillEqualSequentialUpdateNode) {
   // A block is hit until clamped occupied, then missed until clamped free, then hit
   // again: every clamp transition of the skip bitmaps, against updateNode.
