@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cassert>
+#include <limits>
 #include <new>
 
 #include <boost/pool/pool.hpp>
@@ -120,22 +121,6 @@ octomap::OcTreeNode* MapTree::newChild(octomap::OcTreeNode* node, unsigned idx) 
 void MapTree::expand(octomap::OcTreeNode* node) {
   // As OcTreeBaseImpl::expandNode: eight children holding the node's value.
   for (unsigned k = 0; k < 8; ++k) newChild(node, k)->copyData(*node);
-}
-
-bool MapTree::prune(octomap::OcTreeNode* node) {
-  // As OcTreeBaseImpl::pruneNode, returning the memory to the pools.
-  if (!isNodeCollapsible(node)) return false;
-  node->copyData(*getNodeChild(node, 0));
-  octomap::AbstractOcTreeNode**& children = node->*ChildrenOf::member();
-  for (unsigned i = 0; i < 8; ++i) {
-    auto* child = static_cast<octomap::OcTreeNode*>(children[i]);
-    child->~OcTreeNode();
-    pools_->nodes.free(child);
-  }
-  tree_size -= 8;
-  pools_->arrays.free(children);
-  children = nullptr;
-  return true;
 }
 
 // Asks for the existing children among mask before they are visited, so that their
@@ -294,7 +279,38 @@ bool MapTree::applyTop(octomap::OcTreeNode* node, bool just_created, unsigned de
 void MapTree::finishNode(octomap::OcTreeNode* node, bool changed) {
   // As on updateNode's way up. A subtree where no leaf changed and no node was
   // created or expanded is as it was: its root is already pruned or up to date.
-  if (changed && !prune(node)) node->updateOccupancyChildren();
+  if (!changed) return;
+  // One pass over the children for both of updateNode's steps: pruneNode when all
+  // eight are leaves of one value, else updateOccupancyChildren (the largest
+  // log-odds of the existing children).
+  octomap::AbstractOcTreeNode** children = node->*ChildrenOf::member();
+  if (children == nullptr) return;
+  float max_l = -std::numeric_limits<float>::max();
+  bool collapsible = true;
+  const auto* first = static_cast<const octomap::OcTreeNode*>(children[0]);
+  for (unsigned i = 0; i < 8; ++i) {
+    const auto* c = static_cast<const octomap::OcTreeNode*>(children[i]);
+    if (c == nullptr) {
+      collapsible = false;
+      continue;
+    }
+    const float l = c->getLogOdds();
+    if (l > max_l) max_l = l;
+    if (collapsible && (nodeHasChildren(c) || !(*c == *first))) collapsible = false;
+  }
+  if (collapsible) {
+    node->copyData(*first);
+    for (unsigned i = 0; i < 8; ++i) {
+      auto* c = static_cast<octomap::OcTreeNode*>(children[i]);
+      c->~OcTreeNode();
+      pools_->nodes.free(c);
+    }
+    tree_size -= 8;
+    pools_->arrays.free(children);
+    node->*ChildrenOf::member() = nullptr;
+    return;
+  }
+  node->setLogOdds(max_l);
 }
 
 bool MapTree::applyInBrick(octomap::OcTreeNode* node, bool just_created, unsigned depth,

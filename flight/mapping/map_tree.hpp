@@ -104,7 +104,6 @@ class MapTree : private octomap::OcTree {
   octomap::OcTreeNode* newNode();
   octomap::OcTreeNode* newChild(octomap::OcTreeNode* node, unsigned idx);
   void expand(octomap::OcTreeNode* node);
-  bool prune(octomap::OcTreeNode* node);
   std::unique_ptr<Pools> pools_;
 
   std::vector<ChangedCell> change_log_;

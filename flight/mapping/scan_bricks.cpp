@@ -7,6 +7,17 @@
 
 namespace mcq::mapping {
 
+namespace {
+// Bits set in a word. Inline SWAR: without -mpopcnt (the build targets baseline
+// x86-64) bitCount is a libgcc call, 2-3 % of a scan's instructions.
+inline unsigned bitCount(std::uint64_t v) {
+  v = v - ((v >> 1) & 0x5555555555555555ull);
+  v = (v & 0x3333333333333333ull) + ((v >> 2) & 0x3333333333333333ull);
+  v = (v + (v >> 4)) & 0x0F0F0F0F0F0F0F0Full;
+  return static_cast<unsigned>((v * 0x0101010101010101ull) >> 56);
+}
+}  // namespace
+
 ScanBricks::ScanBricks() {
   table_keys_.assign(1u << 12, kEmpty);
   table_slots_.assign(1u << 12, 0u);
@@ -101,8 +112,8 @@ std::size_t ScanBricks::removeKnown(const ScanBricks& known) {
       Brick& b = *bricks_[e.slot];
       std::uint64_t any_free = 0, any_occ = 0;
       for (unsigned w = 0; w < kWords; ++w) {
-        removed += static_cast<std::size_t>(__builtin_popcountll(b.free[w] & k->free[w]) +
-                                            __builtin_popcountll(b.occupied[w] & k->occupied[w]));
+        removed += static_cast<std::size_t>(bitCount(b.free[w] & k->free[w]) +
+                                            bitCount(b.occupied[w] & k->occupied[w]));
         b.free[w] &= ~k->free[w];
         b.occupied[w] &= ~k->occupied[w];
         any_free |= b.free[w];
@@ -140,7 +151,7 @@ std::size_t ScanBricks::finalize() {
       b.free[w] &= ~b.occupied[w];
       any_free |= b.free[w];
       any_occ |= b.occupied[w];
-      free_cells += static_cast<std::size_t>(__builtin_popcountll(b.free[w]));
+      free_cells += static_cast<std::size_t>(bitCount(b.free[w]));
     }
     // A truncated ray's end brick may hold no cell (its end cell is not free).
     if (any_free == 0 && any_occ == 0) continue;

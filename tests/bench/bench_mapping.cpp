@@ -11,6 +11,8 @@
 #include <ctime>
 #include <vector>
 
+#include <sys/resource.h>
+
 #include <octomap/OcTree.h>
 
 #include "../flight/mapping/synthetic_tube_scan.hpp"
@@ -47,6 +49,14 @@ double threadCpuMs() {
   return 1e3 * static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_nsec);
 }
 
+// Minor page faults of this thread so far: a scan that grows the tree into memory
+// not yet touched pays them (~12 us each on this loaded VM), see docs/mapping.md.
+double minorFaults() {
+  rusage u{};
+  getrusage(RUSAGE_THREAD, &u);
+  return static_cast<double>(u.ru_minflt);
+}
+
 double median(std::vector<double> v) {
   if (v.empty()) return 0.0;
   std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
@@ -67,17 +77,27 @@ mt::TubeScanConfig flightScanConfig(int i) {
 }
 
 void BM_InsertScanFast(benchmark::State& state) {
+  // Arguments: range (m), reserve (1 = the default reserve_nodes, faulted in by the
+  // untimed constructor; 0 = none: the scan allocates and faults in its memory).
   const double range = static_cast<double>(state.range(0));
   Mapper::Config cfg;
   cfg.max_range_m = range;
+  if (state.range(1) == 0) cfg.reserve_nodes = 0;
   mcq::mapping::InsertStats st;
+  double faults = 0.0;
   for (auto _ : state) {
     state.PauseTiming();
     Mapper m(cfg);
+    const double f0 = minorFaults();
     state.ResumeTiming();
     st = m.insertScan(scan(), kOrigin);
     benchmark::DoNotOptimize(st);
+    state.PauseTiming();
+    faults += minorFaults() - f0;
+    state.ResumeTiming();
   }
+  state.counters["page_faults"] =
+      benchmark::Counter(faults, benchmark::Counter::kAvgIterations);
   state.counters["rays"] = static_cast<double>(st.end_voxels + st.maxrange_rays);
   state.counters["free_cells"] = static_cast<double>(st.free_cells);
   state.counters["known_cells"] = static_cast<double>(st.cells_created);
@@ -115,16 +135,18 @@ void BM_InsertScanFastFlight(benchmark::State& state) {
     m.insertScan(mt::tubeScan(flightPose(i), flightScanConfig(i)), flightPose(i));
     m.resetChangeDetection();
   }
-  double created = 0.0;
+  double created = 0.0, faults = 0.0;
   std::int64_t n = 0;
   std::vector<double> scan_cpu_ms;  // per scan, for the median the issue asks for
   for (auto _ : state) {
     state.PauseTiming();
     const auto pts = mt::tubeScan(flightPose(i), flightScanConfig(i));
     state.ResumeTiming();
+    const double f0 = minorFaults();
     const double t0 = threadCpuMs();
     const auto st = m.insertScan(pts, flightPose(i));
     scan_cpu_ms.push_back(threadCpuMs() - t0);
+    faults += minorFaults() - f0;
     benchmark::DoNotOptimize(st);
     state.PauseTiming();
     m.resetChangeDetection();
@@ -134,6 +156,7 @@ void BM_InsertScanFastFlight(benchmark::State& state) {
     state.ResumeTiming();
   }
   state.counters["new_cells"] = n ? created / static_cast<double>(n) : 0.0;
+  state.counters["page_faults"] = n ? faults / static_cast<double>(n) : 0.0;
   state.counters["scan_median_cpu_ms"] = median(scan_cpu_ms);
   // Agreement with the plain call after the same sequence of scans.
   Mapper a(cfg);
@@ -188,7 +211,8 @@ void BM_InsertPointCloudPlainFlight(benchmark::State& state) {
 
 }  // namespace
 
-BENCHMARK(BM_InsertScanFast)->Arg(30)->Arg(100)->Unit(benchmark::kMillisecond)->MinTime(1.0);
+BENCHMARK(BM_InsertScanFast)->Args({30, 1})->Args({100, 1})->Args({30, 0})->Args({100, 0})
+    ->Unit(benchmark::kMillisecond)->MinTime(1.0);
 BENCHMARK(BM_InsertScanFastSteady)->Arg(30)->Arg(100)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_InsertScanFastFlight)->Args({30, 0})->Args({100, 0})->Args({30, 20})->Args({30, 30})
     ->Unit(benchmark::kMillisecond)->Iterations(40);
