@@ -23,7 +23,8 @@ FlightStack::FlightStack(const FlightStackConfig& config)
       supervisor_(config.supervisor),
       controller_(config.controller),
       apf_(config.apf),
-      follower_(config.follower) {}
+      follower_(config.follower),
+      return_energy_(config.energy) {}
 
 mission::PlanDecision FlightStack::offerPlan(const mission::MissionPlan& plan, double t_s) {
   auto d = supervisor_.offerPlan(plan, t_s);
@@ -31,6 +32,7 @@ mission::PlanDecision FlightStack::offerPlan(const mission::MissionPlan& plan, d
     controller_.setMaxSpeed(plan.max_speed_m_s);
     gate_ = ExecutionGate({plan.exploration.stop_and_plan, plan.exploration.stop_planning_s,
                            plan.exploration.stop_segment_m});
+    return_energy_.setPlanSpeed(plan.max_speed_m_s);  // the way home is flown under this limit
   }
   return d;
 }
@@ -132,9 +134,12 @@ Eigen::Vector3d FlightStack::referenceFor(const VehicleEstimate& est, double dt_
   if (ph == Phase::Explore && flyingTrajectory() && trajectory_tau_s_ >= 0.0) {
     // A control test manoeuvre is flown as given, without the APF (which would
     // turn it into a 1 m carrot): the plan is for known free space, inside the
-    // geofence; the heading is held (yaw costs energy on a coaxial vehicle).
+    // geofence; the heading is the plan's, else held (yaw costs energy on a
+    // coaxial vehicle).
     const Eigen::Vector3d origin = start_W_ + Eigen::Vector3d(0, 0, supervisor_.plan().takeoff_height_m);
-    const TrajectorySample r = sampleTrajectory(supervisor_.plan().trajectory, origin, trajectory_tau_s_);
+    const TrajectorySample r =
+        sampleTrajectory(supervisor_.plan().trajectory, origin, trajectory_tau_s_, &trajectory_yaw_rad_);
+    yaw_ref = r.yaw_rad;
     v_ref = r.v_W;
     return r.p_W;
   }
@@ -184,10 +189,12 @@ void FlightStack::updateStatistics(const VehicleEstimate& est, double dt_s) {
     prev_v_W_ = est.v_W;
     accel_t_s_ = est.t_s;
   }
-  if (mission::isAirborne(ph) && battery_.power_W > 0) {
-    // Low-passed electrical power (tau 10 s): prices the way home.
-    const double a = std::min(1.0, dt_s / 10.0);
-    hover_power_W_ = hover_power_W_ <= 0 ? battery_.power_W : hover_power_W_ + a * (battery_.power_W - hover_power_W_);
+  if (mission::isAirborne(ph)) {
+    // What the way home will cost per metre: low-passed power, and the speed
+    // while a path is followed (as it will be home); not during a trajectory
+    // plan's manoeuvre.
+    const bool on_path = following(ph) && follower_.hasPath() && !holding_ && !flyingTrajectory();
+    return_energy_.update(est.t_s, battery_.power_W, est.v_W.norm(), on_path);
   }
 }
 
@@ -231,7 +238,11 @@ std::array<double, 8> FlightStack::step(const VehicleEstimate& est) {
   const double home_len = has_exploration_ && last_exploration_.home_path_length_m >= 0
                               ? last_exploration_.home_path_length_m
                               : 1.5 * (est.p_W - supervisor_.home_W()).norm();
-  in.energy_to_home_J = mission::energyToHome_J(home_len, std::max(hover_power_W_, battery_.power_W), config_.energy);
+  // Priced at the low-passed power (an instantaneous sample at a climb or yaw
+  // manoeuvre, 340 W against 205 W on average in the demo, made it 2.1x too
+  // high); the present sample only until the average exists.
+  const double cruise_power_W = return_energy_.power_W() > 0 ? return_energy_.power_W() : battery_.power_W;
+  in.energy_to_home_J = mission::energyToHome_J(home_len, cruise_power_W, return_energy_.model());
   in.power_W = battery_.power_W;
   in.estimate_ok = true;
   in.scans_ok = !mission::isAirborne(before) || (last_scan_t_s_ >= 0 && est.t_s - last_scan_t_s_ < config_.scan_timeout_s);
@@ -258,8 +269,15 @@ std::array<double, 8> FlightStack::step(const VehicleEstimate& est) {
   }
   // Trajectory time runs while the trajectory is flown (a pause or failsafe
   // hold stops it), from 0 when take-off height is first reached.
-  if (ph == Phase::Explore && flyingTrajectory())
-    trajectory_tau_s_ = trajectory_tau_s_ < 0.0 ? 0.0 : trajectory_tau_s_ + dt_s;
+  if (ph == Phase::Explore && flyingTrajectory()) {
+    if (trajectory_tau_s_ < 0.0) {
+      trajectory_tau_s_ = 0.0;
+      // Points without a heading keep the one held when the trajectory began.
+      trajectory_yaw_rad_ = resolveTrajectoryYaw(supervisor_.plan().trajectory, yaw_hold_);
+    } else {
+      trajectory_tau_s_ += dt_s;
+    }
+  }
   if (mission::isAirborne(ph)) airborne_seen_ = true;
 
   if (descends(ph) && !landed_ && detectLanded(est)) landed_ = true;

@@ -31,7 +31,7 @@ struct FlightStackConfig {
   control::PotentialFieldConfig apf;
   PathFollowerConfig follower;
   mission::SupervisorConfig supervisor;
-  mission::EnergyModelConfig energy;
+  mission::ReturnEnergyConfig energy;  // energy to home: model, power and speed averaging
   double state_timeout_s = 0.25;     // no estimate this long: estimate lost
   double scan_timeout_s = 0.6;       // no scan this long: scans lost
   double takeoff_tolerance_m = 0.3;  // take-off height reached within this
@@ -174,13 +174,14 @@ class FlightStack {
   Eigen::Vector3d last_reposition_goal_W_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d p_prev_scan_W_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d v_fwd_W_ = Eigen::Vector3d::UnitX();
-  double hover_power_W_ = 0.0;
+  mission::ReturnEnergyEstimator return_energy_;  // measured cruise power and speed
   mission::Phase prev_phase_ = mission::Phase::Idle;
   double accel_t_s_ = -1.0;
   double last_energy_to_home_J_ = 0.0;
 
   // trajectory plan
   double trajectory_tau_s_ = -1.0;   // s since take-off height reached; -1 before
+  std::vector<double> trajectory_yaw_rad_;  // each point's heading (resolveTrajectoryYaw)
   Eigen::Vector3d p_ref_W_ = Eigen::Vector3d::Zero();
 
   // control record

@@ -1,24 +1,67 @@
 #pragma once
-// Energy needed to fly home: a per-metre model from hover power. A small
-// multirotor in slow forward flight needs about hover power (induced power
-// falls a little with speed, profile/parasitic power grows), so
-//   E_home = P_hover * (L / v) * (1 + margin) + P_hover * t_land
-// with L the path length home and v the return speed. The margin covers
-// detours of the replanned path, wind-free but imperfect tracking and model error.
+// Energy needed to fly home (the energy-aware return, docs/mission.md
+// "Energy to home"):
+//   E_home = P * (L / v) * (1 + margin) + P * t_land
+// with L the planner's path length home, P the electrical power the vehicle
+// draws in cruise and v the speed it flies home. Slow forward flight of a
+// multirotor costs about hover power (induced power falls a little with
+// speed, profile and parasitic power grow; the simulator's model,
+// docs/vehicle.md section 6), so P and v are measured in flight by
+// ReturnEnergyEstimator (the power low-passed, the speed while following a
+// path) rather than assumed: the demo's fixed 0.8 m/s, 30 % margin and
+// instantaneous power sample made the estimate 2.1x what the way home cost.
+// The margin covers what the measured averages miss: detours of the replanned
+// path, slower tracking on the way home, model error.
 namespace mcq::mission {
 
 struct EnergyModelConfig {
-  double return_speed_m_s = 0.8;  // speed flown home (plan max speed is typical), m/s
-  double margin_frac = 0.3;       // multiplicative margin on the cruise energy
-  double landing_time_s = 15.0;   // descent + touchdown at about hover power, s
+  double return_speed_m_s = 0.8;  // v: speed flown home, m/s (ReturnEnergyEstimator sets it)
+  double margin_frac = 0.15;      // stated safety margin on the cruise energy
+  double landing_time_s = 10.0;   // descent + touchdown at about cruise power, s (demo: 4.6 s)
 };
 
 // Energy to fly a path of path_length_m home and land, J. Negative or
 // non-finite inputs give +infinity (unknown => assume we cannot make it).
-double energyToHome_J(double path_length_m, double hover_power_W,
-                      const EnergyModelConfig& config = {});
+double energyToHome_J(double path_length_m, double power_W, const EnergyModelConfig& config = {});
 
 // Energy per metre of return flight at the configured speed, J/m.
-double energyPerMetre_J_m(double hover_power_W, const EnergyModelConfig& config = {});
+double energyPerMetre_J_m(double power_W, const EnergyModelConfig& config = {});
+
+// Measures P and v of the model in flight. Time is an argument (no clock).
+struct ReturnEnergyConfig {
+  EnergyModelConfig model;        // margin and landing time (return_speed_m_s is replaced)
+  double power_tau_s = 20.0;      // low-pass of the electrical power: a 2 s climb or yaw
+                                  // manoeuvre (demo: 338 W at the trigger, 205 W mean) must not price the way home
+  double speed_tau_s = 30.0;      // low-pass of the speed while following a path
+  double initial_speed_frac = 0.85;  // v before any path was followed, of the plan speed
+                                     // (measured: 0.79 of 0.8 m/s in the demo, 0.84 of 1.0 in the long tube)
+  double min_speed_frac = 0.5;    // v is kept in [min_speed_frac, 1] x plan speed
+};
+
+class ReturnEnergyEstimator {
+ public:
+  explicit ReturnEnergyEstimator(ReturnEnergyConfig config = {});
+  // The plan's speed limit (what the controller flies at most), m/s.
+  void setPlanSpeed(double max_speed_m_s);
+  // One sample: battery power, W; the vehicle's speed, m/s; following: it is
+  // flying a planned path (explore, re-position, homing), so the speed
+  // sample is what the way home will be flown at. Bad samples are skipped.
+  void update(double t_s, double power_W, double speed_m_s, bool following);
+  void reset();
+
+  double power_W() const { return power_W_; }        // low-passed; <= 0 before any sample
+  double returnSpeed_m_s() const;                    // v used by energyToHome_J
+  EnergyModelConfig model() const;                   // with v set
+  // E_home for the path length; +infinity before any power sample.
+  double energyToHome_J(double path_length_m) const;
+
+ private:
+  ReturnEnergyConfig config_;
+  double plan_speed_m_s_ = 0.8;
+  double power_W_ = -1.0;
+  double speed_m_s_ = -1.0;
+  double power_t_s_ = -1.0;
+  double speed_t_s_ = -1.0;
+};
 
 }  // namespace mcq::mission

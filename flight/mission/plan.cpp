@@ -13,7 +13,9 @@ bool sameParams(const ExplorationParams& a, const ExplorationParams& b) {
 bool sameTrajectory(const std::vector<TrajectoryPoint>& a, const std::vector<TrajectoryPoint>& b) {
   if (a.size() != b.size()) return false;
   for (std::size_t i = 0; i < a.size(); ++i)
-    if (a[i].t_s != b[i].t_s || a[i].p_H != b[i].p_H) return false;
+    if (a[i].t_s != b[i].t_s || a[i].p_H != b[i].p_H || a[i].has_yaw != b[i].has_yaw ||
+        (a[i].has_yaw && a[i].yaw_rad != b[i].yaw_rad))
+      return false;
   return true;
 }
 }  // namespace

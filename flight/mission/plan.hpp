@@ -41,10 +41,15 @@ struct Geofence {
 };
 
 // A point of a trajectory plan: the reference is linear between points and
-// two points at the same time make a step (docs/mission.md).
+// two points at the same time make a step (docs/mission.md). The heading is
+// optional per point: a point without one keeps the previous point's (the
+// first ones the heading held when the trajectory began); between two
+// headings it turns the shorter way round.
 struct TrajectoryPoint {
   double t_s = 0.0;                                // since take-off height was reached, s
   Eigen::Vector3d p_H = Eigen::Vector3d::Zero();   // offset from the hover point (home + take-off height), m
+  bool has_yaw = false;
+  double yaw_rad = 0.0;                            // world heading (x axis = 0, counter-clockwise), rad
 };
 
 struct MissionPlan {

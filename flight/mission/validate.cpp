@@ -68,6 +68,10 @@ void validateTrajectory(const MissionPlan& p, Checker& c) {
       c.add(f + ".p_H", "must be within " + num(kMaxTrajectoryOffset_m) + " m of the hover point");
       continue;
     }
+    if (tr[i].has_yaw && !std::isfinite(tr[i].yaw_rad)) {
+      c.add(f + ".yaw_rad", "must be a finite number, got " + num(tr[i].yaw_rad));
+      continue;
+    }
     if (i == 0 || !std::isfinite(tr[i - 1].t_s) || !tr[i - 1].p_H.allFinite()) continue;
     const double dt = tr[i].t_s - tr[i - 1].t_s;
     if (dt < 0.0) {
@@ -77,6 +81,14 @@ void validateTrajectory(const MissionPlan& p, Checker& c) {
       if (std::isfinite(p.max_speed_m_s) && v > p.max_speed_m_s * (1.0 + 1e-9))
         c.add(f, "segment from the previous point needs " + num(v) + " m/s, above max_speed_m_s " +
                      num(p.max_speed_m_s));
+      // Heading turned the shorter way round between two points that give one.
+      if (tr[i].has_yaw && tr[i - 1].has_yaw && std::isfinite(tr[i - 1].yaw_rad)) {
+        const double d = std::remainder(tr[i].yaw_rad - tr[i - 1].yaw_rad, 2.0 * 3.14159265358979323846);
+        const double w = std::fabs(d) / dt;
+        if (w > kMaxTrajectoryYawRate_rad_s * (1.0 + 1e-9))
+          c.add(f + ".yaw_rad", "heading change from the previous point needs " + num(w) +
+                                    " rad/s, above the yaw rate limit " + num(kMaxTrajectoryYawRate_rad_s) + " rad/s");
+      }
     }
   }
 }

@@ -22,6 +22,9 @@ constexpr double kMaxTakeoffHeight_m = 50.0;
 constexpr double kMaxStopPlanning_s = 60.0;  // stop-and-plan baseline: planning time, s
 constexpr std::size_t kMaxTrajectoryPoints = 20000;  // 1000 s at 20 Hz
 constexpr double kMaxTrajectoryOffset_m = 1000.0;
+// A timed heading change no faster than the flight stack's yaw reference turns
+// (control::YawReferenceConfig::max_rate_rad_s): faster, the heading lags the plan.
+constexpr double kMaxTrajectoryYawRate_rad_s = 0.5;
 
 // Empty result = valid plan.
 std::vector<PlanIssue> validatePlan(const MissionPlan& plan);

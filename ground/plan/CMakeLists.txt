@@ -4,6 +4,7 @@ mcq_library(mcq_ground_plan
   SOURCES
     yaml_fields.cpp
     plan_yaml.cpp
+    trajectory_yaml.cpp
     scenario_yaml.cpp
     path_resolve.cpp
     campaign_yaml.cpp

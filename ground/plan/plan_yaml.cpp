@@ -2,10 +2,12 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <limits>
 #include <sstream>
 
 #include "mission/validate.hpp"
+#include "plan/trajectory_yaml.hpp"
 #include "plan/yaml_fields.hpp"
 
 namespace mcq::ground {
@@ -69,9 +71,14 @@ std::string quoted(const std::string& s) {
 
 }  // namespace
 
-mission::MissionPlan parsePlanYaml(const std::string& text, const std::string& source) {
+mission::MissionPlan parsePlanYaml(const std::string& text, const std::string& source, const std::string& base_dir) {
   detail::Report report;
   mission::MissionPlan plan;
+  std::vector<detail::PointOrigin> origins;  // of each trajectory point
+  int trajectory_line = -1;
+  const std::string dir = !base_dir.empty()       ? base_dir
+                          : source == "<text>"    ? std::string(".")
+                                                  : std::filesystem::path(source).parent_path().string();
   try {
     const auto root = detail::parseDocument(text, report);
     if (root) {
@@ -95,6 +102,11 @@ mission::MissionPlan parsePlanYaml(const std::string& text, const std::string& s
       if (auto e = top.child("exploration")) readExploration(*e, plan.exploration, report);
       top.text("world", plan.world);
       top.text("vehicle", plan.vehicle);
+      if (top.accept("trajectory")) {
+        trajectory_line = report.lines["trajectory"];
+        // After max_speed_m_s: the generated shapes check their own peak speed.
+        detail::readTrajectory((*root)["trajectory"], trajectory_line, dir, plan.max_speed_m_s, plan, origins, report);
+      }
       top.finish();
     }
   } catch (const std::exception& e) {
@@ -102,11 +114,18 @@ mission::MissionPlan parsePlanYaml(const std::string& text, const std::string& s
     report.add("yaml", std::string("cannot read document: ") + e.what(), -1);
   }
   if (report.issues.empty()) {
+    std::vector<Issue> trajectory_issues;
     for (auto& issue : mission::validatePlan(plan)) {
+      if (issue.field.rfind("trajectory", 0) == 0) {
+        trajectory_issues.push_back(issue);
+        continue;
+      }
       const auto it = report.lines.find(issue.field);
       if (it != report.lines.end()) issue.line = it->second;
       report.issues.push_back(issue);
     }
+    for (auto& issue : detail::mapTrajectoryIssues(trajectory_issues, origins, trajectory_line))
+      report.issues.push_back(issue);
   }
   if (!report.issues.empty()) throw PlanError(source, std::move(report.issues));
   return plan;
@@ -147,6 +166,14 @@ std::string planToYaml(const mission::MissionPlan& p) {
     << "  stop_segment_m: " << num(e.stop_segment_m) << "\n"
     << "world: " << quoted(p.world) << "\n"
     << "vehicle: " << quoted(p.vehicle) << "\n";
+  if (!p.trajectory.empty()) {
+    y << "trajectory:\n  - points:\n";
+    for (const auto& q : p.trajectory) {
+      y << "      - {t_s: " << num(q.t_s) << ", p_H: " << vec(q.p_H);
+      if (q.has_yaw) y << ", yaw_rad: " << num(q.yaw_rad);  // radians: exact round trip
+      y << "}\n";
+    }
+  }
   return y.str();
 }
 

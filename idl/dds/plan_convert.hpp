@@ -48,6 +48,8 @@ inline msg::MissionPlan planToMsg(const mission::MissionPlan& p, std::int64_t st
     msg::TrajectoryPoint t;
     t.t_s(q.t_s);
     t.p_H(vec3ToMsg(q.p_H));
+    t.has_yaw(q.has_yaw);
+    t.yaw_rad(q.yaw_rad);
     m.trajectory().push_back(t);
   }
   return m;
@@ -80,7 +82,7 @@ inline mission::MissionPlan planFromMsg(const msg::MissionPlan& m) {
   p.world = m.world();
   p.vehicle = m.vehicle();
   p.trajectory.reserve(m.trajectory().size());
-  for (const auto& t : m.trajectory()) p.trajectory.push_back({t.t_s(), vec3FromMsg(t.p_H())});
+  for (const auto& t : m.trajectory()) p.trajectory.push_back({t.t_s(), vec3FromMsg(t.p_H()), t.has_yaw(), t.yaw_rad()});
   return p;
 }
 

@@ -1,4 +1,6 @@
 // The trajectory plan's reference (flight/autonomy/trajectory.hpp).
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include "autonomy/trajectory.hpp"
@@ -38,6 +40,25 @@ TEST(Trajectory, EmptyIsDoneAtTheOrigin) {
   const auto s = sampleTrajectory({}, kOrigin, 1.0);
   EXPECT_TRUE(s.done);
   EXPECT_TRUE(s.p_W.isApprox(kOrigin));
+}
+
+
+TEST(Trajectory, HeadingCarriedForwardAndTurnedTheShorterWay) {
+  std::vector<mission::TrajectoryPoint> pts = {
+      {0.0, {0, 0, 0}}, {2.0, {0, 0, 0}, true, 3.0}, {4.0, {0, 0, 0}}, {6.0, {0, 0, 0}, true, -3.0}};
+  const auto yaw = resolveTrajectoryYaw(pts, 0.5);
+  ASSERT_EQ(yaw.size(), 4u);
+  EXPECT_DOUBLE_EQ(yaw[0], 0.5);   // before any heading: the one held
+  EXPECT_DOUBLE_EQ(yaw[1], 3.0);
+  EXPECT_DOUBLE_EQ(yaw[2], 3.0);   // carried forward
+  EXPECT_DOUBLE_EQ(yaw[3], -3.0);
+  EXPECT_NEAR(sampleTrajectory(pts, kOrigin, 1.0, &yaw).yaw_rad, 1.75, 1e-12);
+  EXPECT_NEAR(sampleTrajectory(pts, kOrigin, 3.0, &yaw).yaw_rad, 3.0, 1e-12);
+  // 3.0 -> -3.0 is 0.283 rad through pi, not 6 rad the other way.
+  const double mid = sampleTrajectory(pts, kOrigin, 5.0, &yaw).yaw_rad;
+  EXPECT_NEAR(mid, 3.0 + 0.5 * (2.0 * M_PI - 6.0), 1e-12);
+  EXPECT_NEAR(sampleTrajectory(pts, kOrigin, 9.0, &yaw).yaw_rad, -3.0, 1e-12);
+  EXPECT_DOUBLE_EQ(sampleTrajectory(pts, kOrigin, 5.0).yaw_rad, 0.0);  // without headings
 }
 
 }  // namespace
