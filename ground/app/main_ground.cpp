@@ -130,7 +130,11 @@ int main(int argc, char** argv) {
     if (validate->parsed()) {
       try {
         const auto plan = loadPlanYaml(plan_path);
-        std::printf("OK: plan '%s' version %u\n", plan.plan_id.c_str(), plan.version);
+        if (plan.trajectory.empty())
+          std::printf("OK: plan '%s' version %u\n", plan.plan_id.c_str(), plan.version);
+        else  // a trajectory plan: what its pieces expanded to
+          std::printf("OK: plan '%s' version %u, trajectory of %zu points over %.2f s\n", plan.plan_id.c_str(),
+                      plan.version, plan.trajectory.size(), plan.trajectory.back().t_s);
         return kExitOk;
       } catch (const PlanError& e) {
         printIssues(e);

@@ -1,5 +1,6 @@
 #include "plan/trajectory_yaml.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -366,8 +367,8 @@ void readFigureEight(MapReader& m, const std::string& f, double max_speed, Expan
   }
   const double duration = period * static_cast<double>(cycles);
   const double nd = std::ceil(duration / sample - 1e-9);
-  if (!(nd < static_cast<double>(mission::kMaxTrajectoryPoints)) || !x.room(static_cast<std::size_t>(nd) + 1, f, m.line()))
-    return;
+  // Counted before anything is generated.
+  if (!x.room(static_cast<std::size_t>(std::min(nd, 1e9)) + 1, f, m.line())) return;
   const auto n = static_cast<std::size_t>(nd);
   const double t0 = x.t();
   const Eigen::Vector3d c = x.p();

@@ -53,6 +53,31 @@ TEST(TrajectoryPlan, BadPointsNameTheirField) {
   EXPECT_NE(fields(validatePlan(p)).find("trajectory[1].p_H"), std::string::npos);
 }
 
+TEST(TrajectoryPlan, HeadingsAreCheckedWhereGiven) {
+  auto p = trajectoryPlan();
+    p.trajectory[0].has_yaw = true;
+  p.trajectory[0].yaw_rad = 3.0;
+  p.trajectory[1].has_yaw = true;
+  p.trajectory[1].yaw_rad = -3.0;  // 0.28 rad the shorter way in 5 s: fine
+  EXPECT_TRUE(validatePlan(p).empty()) << formatIssues(validatePlan(p));
+  p.trajectory[1].yaw_rad = 0.0;   // 3 rad in 5 s = 0.6 rad/s
+  auto issues = validatePlan(p);
+  ASSERT_EQ(fields(issues), "trajectory[1].yaw_rad ");
+  EXPECT_NE(issues[0].message.find("above the yaw rate limit 0.5 rad/s"), std::string::npos) << issues[0].message;
+  p.trajectory[1].has_yaw = false;  // not given: not checked (the flight keeps the previous heading)
+  EXPECT_TRUE(validatePlan(p).empty());
+  p.trajectory[2].has_yaw = true;   // a heading step at one time is allowed
+  p.trajectory[2].yaw_rad = 1.0;
+  p.trajectory[1].has_yaw = true;
+  p.trajectory[1].yaw_rad = 3.0;
+  EXPECT_TRUE(validatePlan(p).empty()) << formatIssues(validatePlan(p));
+  p.trajectory[3].has_yaw = true;
+  p.trajectory[3].yaw_rad = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(fields(validatePlan(p)), "trajectory[3].yaw_rad ");
+  p.trajectory[3].has_yaw = false;  // an unused value is not looked at
+  EXPECT_TRUE(validatePlan(p).empty());
+}
+
 TEST(TrajectoryPlan, EqualityCoversThePoints) {
   auto a = trajectoryPlan(), b = trajectoryPlan();
   EXPECT_TRUE(samePlanContent(a, b));
@@ -60,6 +85,11 @@ TEST(TrajectoryPlan, EqualityCoversThePoints) {
   EXPECT_FALSE(samePlanContent(a, b));
   b = trajectoryPlan();
   b.trajectory.pop_back();
+  EXPECT_FALSE(samePlanContent(a, b));
+  b = trajectoryPlan();
+  b.trajectory[2].yaw_rad = 1.0;  // not given: not compared
+  EXPECT_TRUE(samePlanContent(a, b));
+  b.trajectory[2].has_yaw = true;
   EXPECT_FALSE(samePlanContent(a, b));
 }
 
