@@ -72,8 +72,10 @@ TEST_F(GroundCliTrajectory, UploadDeliversTheExpandedPointsAndTheFlightAccepts) 
   const auto expected = ground::loadPlanYaml(file);
   EXPECT_TRUE(mission::samePlanContent(got.back(), expected));
   const auto& tr = got.back().trajectory;
-  // hover 2 + step 3 + figure-eight 100 + csv 2 points, times 0 .. 43 s.
-  ASSERT_EQ(tr.size(), 2u + 3u + 100u + 2u);
+  // hover 2 + step 3 (its start repeats the hover's end with the heading) +
+  // figure-eight 1 + 100 (its start, without heading, repeats the step's end)
+  // + csv 2 points, times 0 .. 43 s.
+  ASSERT_EQ(tr.size(), 2u + 3u + 101u + 2u);
   EXPECT_DOUBLE_EQ(tr.back().t_s, 5.0 + 8.0 + 25.0 + 5.0);
   EXPECT_TRUE(tr[2].has_yaw);  // the heading crossed DDS
   EXPECT_NEAR(tr[2].yaw_rad, M_PI / 2.0, 1e-15);
