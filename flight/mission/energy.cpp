@@ -27,7 +27,7 @@ double energyToHome_J(double path_length_m, double power_W, const EnergyModelCon
   if (!std::isfinite(path_length_m) || path_length_m < 0.0) return kInf;
   const double per_m = energyPerMetre_J_m(power_W, c);
   if (!std::isfinite(per_m)) return per_m;
-  return per_m * path_length_m + power_W * c.landing_time_s;
+  return per_m * path_length_m + power_W * (c.turn_time_s + c.landing_time_s);
 }
 
 ReturnEnergyEstimator::ReturnEnergyEstimator(ReturnEnergyConfig config) : config_(config) {}

@@ -1,7 +1,7 @@
 #pragma once
 // Energy needed to fly home (the energy-aware return, docs/mission.md
 // "Energy to home"):
-//   E_home = P * (L / v) * (1 + margin) + P * t_land
+//   E_home = P * (L / v) * (1 + margin) + P * (t_turn + t_land)
 // with L the planner's path length home, P the electrical power the vehicle
 // draws in cruise and v the speed it flies home. Slow forward flight of a
 // multirotor costs about hover power (induced power falls a little with
@@ -17,7 +17,11 @@ namespace mcq::mission {
 struct EnergyModelConfig {
   double return_speed_m_s = 0.8;  // v: speed flown home, m/s (ReturnEnergyEstimator sets it)
   double margin_frac = 0.15;      // stated safety margin on the cruise energy
-  double landing_time_s = 10.0;   // descent + touchdown at about cruise power, s (demo: 4.6 s)
+  double landing_time_s = 10.0;   // descent + touchdown at about cruise power, s (measured 4.5-5.1 s)
+  // Stopping and turning round to fly home: a half turn at the yaw reference's
+  // 0.5 rad/s is 6.3 s at about cruise power with no progress home (measured:
+  // 5 s of the 14 s way home in the battery-cell-loss scenario).
+  double turn_time_s = 6.5;
 };
 
 // Energy to fly a path of path_length_m home and land, J. Negative or

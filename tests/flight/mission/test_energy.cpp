@@ -12,16 +12,18 @@ TEST(Energy, KnownAnswer) {
   c.return_speed_m_s = 0.8;
   c.margin_frac = 0.25;
   c.landing_time_s = 10.0;
-  // 400 W, 100 m at 0.8 m/s = 125 s -> 50 kJ, *1.25 = 62.5 kJ, + 4 kJ landing.
-  EXPECT_NEAR(energyToHome_J(100.0, 400.0, c), 66500.0, 1e-6);
+  c.turn_time_s = 5.0;
+  // 400 W, 100 m at 0.8 m/s = 125 s -> 50 kJ, *1.25 = 62.5 kJ, + 2 kJ turn + 4 kJ landing.
+  EXPECT_NEAR(energyToHome_J(100.0, 400.0, c), 68500.0, 1e-6);
   EXPECT_NEAR(energyPerMetre_J_m(400.0, c), 625.0, 1e-9);
-  EXPECT_NEAR(energyToHome_J(0.0, 400.0, c), 4000.0, 1e-9);
+  EXPECT_NEAR(energyToHome_J(0.0, 400.0, c), 6000.0, 1e-9);
 }
 
 TEST(Energy, StatedDefaults) {
   const EnergyModelConfig c;
   EXPECT_DOUBLE_EQ(c.margin_frac, 0.15);
   EXPECT_DOUBLE_EQ(c.landing_time_s, 10.0);
+  EXPECT_DOUBLE_EQ(c.turn_time_s, 6.5);
 }
 
 TEST(Energy, BadInputMeansCannotMakeIt) {
@@ -83,6 +85,7 @@ TEST(ReturnEnergy, EstimateAgainstTheCostOfTheWayHome) {
   old.return_speed_m_s = 0.8;
   old.margin_frac = 0.3;
   old.landing_time_s = 15.0;
+  old.turn_time_s = 0.0;
   EXPECT_GT(energyToHome_J(L, 340.0, old), 2.0 * cost_J);
 }
 

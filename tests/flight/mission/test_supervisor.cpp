@@ -122,14 +122,14 @@ TEST_F(SupervisorTest, EnergyAwareReturnBeforeBatteryRunsOut) {
   ASSERT_EQ(sup.phase(), Phase::Homing);
   EXPECT_NE(sup.lastReason().find("energy"), std::string::npos) << sup.lastReason();
   // Flight starts at t = 1 s; with s = t - 1 the crossover is
-  // E0 - P s - P t_lookahead = k v s + P t_land + reserve, k = P/v (1+m).
+  // E0 - P s - P t_lookahead = k v s + P (t_turn + t_land) + reserve, k = P/v (1+m).
   const double k = energyPerMetre_J_m(P, em);
   const double t_star =
-      1.0 + (E0 - P * cfg.energy_lookahead_s - P * em.landing_time_s - reserve) / (P + k * v);
+      1.0 + (E0 - P * cfg.energy_lookahead_s - P * (em.turn_time_s + em.landing_time_s) - reserve) / (P + k * v);
   EXPECT_NEAR(t, t_star, 2 * dt);
   EXPECT_GT(t, 450.0);  // with energy left it kept exploring for a long time
   // Fly home at v with the same power, then land.
-  const double E_arrive = E - P * (x / v) - P * em.landing_time_s;
+  const double E_arrive = E - P * (x / v) - P * (em.turn_time_s + em.landing_time_s);
   EXPECT_GE(E_arrive, reserve) << "stranded: arrived with " << E_arrive << " J";
 }
 
