@@ -8,14 +8,14 @@ namespace mcq::mission {
 
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
-
-// First-order low-pass on irregular samples: weight 1 - exp(-dt / tau).
-double lowPass(double prev, double x, double dt_s, double tau_s) {
-  if (prev < 0.0) return x;
-  const double a = tau_s > 0.0 ? 1.0 - std::exp(-std::max(0.0, dt_s) / tau_s) : 1.0;
-  return prev + a * (x - prev);
-}
 }  // namespace
+
+void TimeAverage::add(double x, double dt_s) {
+  if (!(dt_s > 0.0) || !std::isfinite(dt_s) || !std::isfinite(x)) return;
+  const double a = tau_s_ > 0.0 ? 1.0 - std::exp(-dt_s / tau_s_) : 1.0;
+  sum_ += a * (x - sum_);
+  weight_ += a * (1.0 - weight_);
+}
 
 double energyPerMetre_J_m(double power_W, const EnergyModelConfig& c) {
   if (!std::isfinite(power_W) || power_W < 0.0 || !(c.return_speed_m_s > 0.0) || !std::isfinite(c.return_speed_m_s))
@@ -30,32 +30,38 @@ double energyToHome_J(double path_length_m, double power_W, const EnergyModelCon
   return per_m * path_length_m + power_W * (c.turn_time_s + c.landing_time_s);
 }
 
-ReturnEnergyEstimator::ReturnEnergyEstimator(ReturnEnergyConfig config) : config_(config) {}
+ReturnEnergyEstimator::ReturnEnergyEstimator(ReturnEnergyConfig config)
+    : config_(config), power_(config.power_tau_s), speed_(config.speed_tau_s) {}
 
 void ReturnEnergyEstimator::setPlanSpeed(double max_speed_m_s) {
   if (std::isfinite(max_speed_m_s) && max_speed_m_s > 0.0) plan_speed_m_s_ = max_speed_m_s;
 }
 
 void ReturnEnergyEstimator::reset() {
-  power_W_ = speed_m_s_ = power_t_s_ = speed_t_s_ = -1.0;
+  power_.reset();
+  speed_.reset();
+  has_power_t_ = has_speed_t_ = false;
 }
 
 void ReturnEnergyEstimator::update(double t_s, double power_W, double speed_m_s, bool following) {
   if (!std::isfinite(t_s)) return;
+  // A sample stands for the time since the previous one (the first for none).
   if (std::isfinite(power_W) && power_W > 0.0) {
-    power_W_ = lowPass(power_W_, power_W, power_t_s_ < 0.0 ? 0.0 : t_s - power_t_s_, config_.power_tau_s);
+    if (has_power_t_) power_.add(power_W, t_s - power_t_s_);
     power_t_s_ = t_s;
+    has_power_t_ = true;
   }
   if (following && std::isfinite(speed_m_s) && speed_m_s >= 0.0) {
-    speed_m_s_ = lowPass(speed_m_s_, speed_m_s, speed_t_s_ < 0.0 ? 0.0 : t_s - speed_t_s_, config_.speed_tau_s);
+    if (has_speed_t_) speed_.add(speed_m_s, t_s - speed_t_s_);
     speed_t_s_ = t_s;
+    has_speed_t_ = true;
   } else {
-    speed_t_s_ = -1.0;  // a hold is not averaged in, nor bridged by the next dt
+    has_speed_t_ = false;  // a hold is not averaged in, nor bridged by the next sample
   }
 }
 
 double ReturnEnergyEstimator::returnSpeed_m_s() const {
-  const double v = speed_m_s_ < 0.0 ? config_.initial_speed_frac * plan_speed_m_s_ : speed_m_s_;
+  const double v = speed_.valid() ? speed_.value() : config_.initial_speed_frac * plan_speed_m_s_;
   return std::clamp(v, config_.min_speed_frac * plan_speed_m_s_, plan_speed_m_s_);
 }
 
@@ -66,8 +72,8 @@ EnergyModelConfig ReturnEnergyEstimator::model() const {
 }
 
 double ReturnEnergyEstimator::energyToHome_J(double path_length_m) const {
-  if (power_W_ <= 0.0) return kInf;
-  return mission::energyToHome_J(path_length_m, power_W_, model());
+  if (!power_.valid()) return kInf;
+  return mission::energyToHome_J(path_length_m, power_.value(), model());
 }
 
 }  // namespace mcq::mission

@@ -42,6 +42,26 @@ struct ReturnEnergyConfig {
   double min_speed_frac = 0.5;    // v is kept in [min_speed_frac, 1] x plan speed
 };
 
+// Exponentially weighted time average with its start-up bias removed: each
+// sample weighs by the time since the previous one (weight 1 - exp(-dt/tau)),
+// normalised by the total weight, so the first sample (e.g. 10 W of
+// avionics before the rotors spin up) does not stand for the first tau
+// seconds. Time is an argument.
+class TimeAverage {
+ public:
+  explicit TimeAverage(double tau_s) : tau_s_(tau_s) {}
+  // dt_s: the time the sample stands for (since the previous one), s.
+  void add(double x, double dt_s);
+  bool valid() const { return weight_ > 1e-9; }
+  double value() const { return valid() ? sum_ / weight_ : -1.0; }
+  void reset() { sum_ = weight_ = 0.0; }
+
+ private:
+  double tau_s_;
+  double sum_ = 0.0;     // weighted sum (decayed)
+  double weight_ = 0.0;  // total weight (decayed), -> 1 after a few tau
+};
+
 class ReturnEnergyEstimator {
  public:
   explicit ReturnEnergyEstimator(ReturnEnergyConfig config = {});
@@ -53,7 +73,7 @@ class ReturnEnergyEstimator {
   void update(double t_s, double power_W, double speed_m_s, bool following);
   void reset();
 
-  double power_W() const { return power_W_; }        // low-passed; <= 0 before any sample
+  double power_W() const { return power_.value(); }  // low-passed; < 0 before any sample
   double returnSpeed_m_s() const;                    // v used by energyToHome_J
   EnergyModelConfig model() const;                   // with v set
   // E_home for the path length; +infinity before any power sample.
@@ -62,10 +82,12 @@ class ReturnEnergyEstimator {
  private:
   ReturnEnergyConfig config_;
   double plan_speed_m_s_ = 0.8;
-  double power_W_ = -1.0;
-  double speed_m_s_ = -1.0;
-  double power_t_s_ = -1.0;
-  double speed_t_s_ = -1.0;
+  TimeAverage power_;
+  TimeAverage speed_;
+  double power_t_s_ = 0.0;   // time of the last power sample
+  double speed_t_s_ = 0.0;   // time of the last speed sample while following
+  bool has_power_t_ = false;
+  bool has_speed_t_ = false;  // false also after a break in following
 };
 
 }  // namespace mcq::mission

@@ -69,7 +69,8 @@ TEST(ReturnEnergy, EstimateAgainstTheCostOfTheWayHome) {
   // The way home of the demo: 189.6 m of planned path (the planner's length at
   // the trigger). What it costs at the cruise's true mean power and speed,
   // against what the estimator says after 300 s of that cruise: above the
-  // cost (it must never strand), by the stated margin and the landing, not 2x.
+  // cost (it must never strand), by the stated 15 % margin and the 16.5 s of
+  // turn and landing (7 % here), not 2x.
   ReturnEnergyEstimator e;
   e.setPlanSpeed(0.8);
   const Cruise c;
@@ -78,7 +79,7 @@ TEST(ReturnEnergy, EstimateAgainstTheCostOfTheWayHome) {
   const double cost_J = c.mean_power_W * L / c.speed_m_s;
   const double est_J = e.energyToHome_J(L);
   EXPECT_GT(est_J, 1.05 * cost_J);
-  EXPECT_LT(est_J, 1.25 * cost_J);
+  EXPECT_LT(est_J, 1.3 * cost_J);
   // The old model priced it at the instantaneous 340 W, 0.8 m/s, 30 % margin
   // and 15 s landing: 2.1x.
   EnergyModelConfig old;
@@ -108,9 +109,29 @@ TEST(ReturnEnergy, SpeedFromPathFollowingOnlyAndBounded) {
   EXPECT_DOUBLE_EQ(e.model().margin_frac, 0.15);
 }
 
+TEST(ReturnEnergy, AStartAtIdlePowerDoesNotDragTheAverage) {
+  // Take-off: the first sample is the 10 W of avionics before the rotors spin
+  // up; 15 s later the average must be the ~200 W flown since (a plain
+  // low-pass started at 10 W said 118 W in the battery-cell-loss scenario,
+  // and the way home cost more than estimated).
+  ReturnEnergyEstimator e;
+  e.update(0.0, 10.0, 0.0, false);
+  EXPECT_LT(e.power_W(), 0.0);  // one sample stands for no time yet
+  for (int i = 1; i <= 3000; ++i) e.update(i * 0.005, 200.0, 0.8, true);
+  EXPECT_NEAR(e.power_W(), 200.0, 0.5);
+  TimeAverage a(20.0);
+  a.add(10.0, 0.005);
+  a.add(200.0, 15.0);
+  EXPECT_NEAR(a.value(), 200.0, 0.1);
+  a.add(400.0, 20.0);  // then weighted by time with the 20 s time constant
+  const double w_old = std::exp(-1.0) * (1.0 - std::exp(-15.0 / 20.0)), w_new = 1.0 - std::exp(-1.0);
+  EXPECT_NEAR(a.value(), (200.0 * w_old + 400.0 * w_new) / (w_old + w_new), 1.0);
+}
+
 TEST(ReturnEnergy, BadSamplesAreSkipped) {
   ReturnEnergyEstimator e;
   e.setPlanSpeed(0.8);
+  e.update(-0.05, 200.0, 0.8, true);
   e.update(0.0, 200.0, 0.8, true);
   e.update(0.05, NAN, NAN, true);
   e.update(0.1, -5.0, -1.0, true);
