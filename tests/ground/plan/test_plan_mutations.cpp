@@ -28,13 +28,20 @@ std::string mutate(std::string s, std::mt19937_64& rng) {
   return s;
 }
 
-TEST(PlanMutations, NeverCrashOnlyPlanError) {
-  std::ifstream f(std::string(MCQ_SOURCE_DIR) + "/ground/plans/default.yaml");
+void mutationsOf(const std::string& plan_file, std::uint64_t seed);
+
+TEST(PlanMutations, NeverCrashOnlyPlanError) { mutationsOf("default.yaml", 12345); }
+
+// The trajectory plan: pieces, shapes and their numbers mutated the same way.
+TEST(PlanMutations, TrajectoryPlanNeverCrashOnlyPlanError) { mutationsOf("control-test.yaml", 54321); }
+
+void mutationsOf(const std::string& plan_file, std::uint64_t seed) {
+  std::ifstream f(std::string(MCQ_SOURCE_DIR) + "/ground/plans/" + plan_file);
   std::stringstream ss;
   ss << f.rdbuf();
   const std::string base = ss.str();
   ASSERT_FALSE(base.empty());
-  std::mt19937_64 rng(12345);
+  std::mt19937_64 rng(seed);
   int accepted = 0, rejected = 0;
   for (int i = 0; i < 1500; ++i) {
     const std::string text = mutate(base, rng);
