@@ -86,8 +86,13 @@ void ExplorationPipeline::updateHomePath(const ExplorationInput& in, bool force)
   } else {
     ++counters_.home_repairs;
     ok = home_planner_->replan(in.p_W, path);
-    home_planned_ = ok;  // a failed or capped repair: a fresh search next time
+    home_planned_ = ok;  // a failed repair: a fresh search next time
   }
+  // A search that hit the work bound goes on where it stopped at the next
+  // call (its queue stays valid): the search home spans the whole explored
+  // tube, and starting it afresh after each capped call never finished it
+  // (20 capped fresh searches in a row during homing in the default tube).
+  if (home_planner_->lastStats().result == planner::PlanResult::kExpansionCap) home_planned_ = true;
   countCap(*home_planner_, false);
   if (ok) {
     home_path_W_ = path.waypoints_W;

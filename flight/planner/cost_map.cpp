@@ -305,8 +305,9 @@ bool CostMap::update(const std::vector<octomap::OcTreeKey>& changed,
   return bound_grew;
 }
 
-double CostMap::costFromState(const CellIndex& c, CellState s, int d2) const {
-  if (!inBound(c)) return kInf;
+double CostMap::costFromState(CellState s, int d2) const {
+  // Not the bound: cost() applies it, so that the cache never holds an inf
+  // that a later bound growth would make stale.
   if (d2 >= 0 && d2 < blocked_dist_sq_) return kInf;  // no clearance for the vehicle
   double cost = s == CellState::kFree       ? 1.0
                 : s == CellState::kOccupied ? config_.cost_occupied
@@ -364,14 +365,10 @@ void CostMap::fillBlock(CacheBlock& b, std::uint64_t key, const CellIndex& origi
   }
   const std::uint32_t* bi = block_of_.find(key);
   const Block* dist = bi ? &blocks_[*bi] : nullptr;
-  for (int x = 0; x < 8; ++x)
-    for (int y = 0; y < 8; ++y)
-      for (int z = 0; z < 8; ++z) {
-        const CellIndex c{origin.x + x, origin.y + y, origin.z + z};
-        const std::size_t li = localIndex(c);
-        const std::uint16_t d = dist ? (*dist)[li] : kNoDist;
-        b.cost[li] = static_cast<float>(costFromState(c, states[li], d == kNoDist ? -1 : int(d)));
-      }
+  for (std::size_t li = 0; li < kBlockCells; ++li) {
+    const std::uint16_t d = dist ? (*dist)[li] : kNoDist;
+    b.cost[li] = static_cast<float>(costFromState(states[li], d == kNoDist ? -1 : int(d)));
+  }
 }
 
 CostMap::CacheBlock& CostMap::cacheBlock(const CellIndex& c) {
@@ -388,7 +385,7 @@ double CostMap::cost(const CellIndex& c) {
   float& v = b.cost[li];
   if (v == kUncached) {
     b.state[li] = state(c);
-    v = static_cast<float>(costFromState(c, b.state[li], distanceSq(c)));
+    v = static_cast<float>(costFromState(b.state[li], distanceSq(c)));
   }
   return v;
 }

@@ -140,7 +140,7 @@ class CostMap {
   std::uint16_t* distSlot(const CellIndex& c, bool create);
   void recomputeAround(const CellIndex& c, std::vector<CellIndex>& touched);
   void growBoundTo(const CellIndex& c);
-  double costFromState(const CellIndex& c, CellState s, int d2) const;
+  double costFromState(CellState s, int d2) const;  // without the bound
   CacheBlock& cacheBlock(const CellIndex& c);
   std::size_t slotOf(std::uint64_t block_key) const {
     return static_cast<std::size_t>((block_key * 0x9E3779B97F4A7C15ull) >> 40) & (cache_.size() - 1);

@@ -15,7 +15,8 @@ DStarPlus::DStarPlus(const Config& config, std::shared_ptr<CostMap> layer)
     : config_(config),
       costs_(layer ? std::move(layer) : std::make_shared<CostMap>(config.cost)),
       nodes_(kInitialNodes),
-      touched_(1 << 10) {
+      touched_(1 << 10),
+      outside_(1 << 8) {
   open_.reserve(std::size_t{1} << 15);
   const auto& nbs = neighbours26();
   for (std::size_t i = 0; i < 26; ++i) {
@@ -128,6 +129,7 @@ void DStarPlus::startSearch() {
   else
     nodes_.clear();
   open_.clear();
+  outside_.clear();
   km_ = 0.0;
   last_ = start_;
   Node* g = nodeAt(goal_);
@@ -193,7 +195,10 @@ bool DStarPlus::computeShortestPath() {
           cs = n->cost;
         } else {
           cs = costs_->cost(s);
-          if (cs == CostMap::kInf) continue;  // blocked: rhs stays inf, keep the map small
+          if (cs == CostMap::kInf) {  // blocked: rhs stays inf, keep the map small
+            if (!costs_->inBound(s)) outside_.insert(sk, 1);  // a bound growth may open it
+            continue;
+          }
         }
         if (cs == CostMap::kInf) continue;
         const double c = edge_half_[i] * (cs + cu) + gu;
@@ -267,9 +272,11 @@ void DStarPlus::costsChanged(const std::vector<CellIndex>& cells) {
   stats_.vertex_updates = 0;
   stats_.change_near_goal = false;
   // Exactly one layer update since this planner last looked, and no
-  // rebuild or bound growth: repair; otherwise search afresh.
-  if (costs_->builds() != seen_builds_ || costs_->boundVersion() != seen_bound_ ||
-      costs_->version() != seen_version_ + 1)
+  // rebuild: repair; otherwise search afresh. A bound growth is repaired too
+  // (below): the map grows at the frontier with most scans, and a restart
+  // each time made every home search a fresh one over the whole tube.
+  const bool grown = costs_->boundVersion() != seen_bound_;
+  if (costs_->builds() != seen_builds_ || costs_->version() != seen_version_ + 1)
     restart_ = true;
   seen_builds_ = costs_->builds();
   seen_bound_ = costs_->boundVersion();
@@ -308,6 +315,34 @@ void DStarPlus::costsChanged(const std::vector<CellIndex>& cells) {
     if (restart_) return;  // the tree is dropped anyway
     visit(c, true);
     for (const Neighbour& nb : neighbours26()) visit(c + nb.d, false);
+  }
+  if (!grown) return;
+  // Bound growth: a cell that was outside the bound cost inf and now has its
+  // own cost. Its edges to the tree are new; edges between two cells that
+  // were both outside lead to inf-g vertices only and change no rhs. So the
+  // vertices to re-evaluate are the recorded outside neighbours of settled
+  // vertices that are now inside (their rhs can only fall: no near-goal rule).
+  grown_.clear();
+  std::size_t still_outside = 0;
+  outside_.forEach([&](std::uint64_t k, std::uint8_t& v) {
+    if (v == 0) return;
+    const CellIndex c = unpackCell(k);
+    if (costs_->inBound(c)) {
+      grown_.push_back(c);
+      v = 0;  // handled (FlatMap has no erase)
+    } else {
+      ++still_outside;
+    }
+  });
+  for (const CellIndex& c : grown_) visit(c, true);
+  if (outside_.size() > 4 * still_outside + 1024) {  // drop the handled entries
+    std::vector<std::uint64_t> keep;
+    keep.reserve(still_outside);
+    outside_.forEach([&](std::uint64_t k, std::uint8_t v) {
+      if (v) keep.push_back(k);
+    });
+    outside_.clear();
+    for (std::uint64_t k : keep) outside_.insert(k, 1);
   }
 }
 

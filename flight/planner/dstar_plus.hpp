@@ -89,7 +89,7 @@ class DStarPlus {
   // Heap bytes of the search (nodes, queue, scratch), without the layer.
   std::size_t searchBytes() const {
     return nodes_.memoryBytes() + open_.capacity() * sizeof(Entry) + touched_.memoryBytes() +
-           changed_cells_.capacity() * sizeof(CellIndex);
+           changed_cells_.capacity() * sizeof(CellIndex) + outside_.memoryBytes();
   }
 
  private:
@@ -146,6 +146,12 @@ class DStarPlus {
   QuadHeap<Entry, EntryLess> open_;
   std::vector<CellIndex> changed_cells_;  // scratch, kept to avoid reallocation
   FlatMap<std::uint8_t> touched_;  // de-duplicates vertex updates within one update
+  // Cells outside the layer's search bound next to a settled vertex: the
+  // only cells whose edges to the search tree a bound growth can open
+  // (their cost goes from inf to finite). A growth re-evaluates those now
+  // inside instead of restarting the search.
+  FlatMap<std::uint8_t> outside_;
+  std::vector<CellIndex> grown_;  // scratch of costsChanged()
   PlanStats stats_;
   Node* top_node_ = nullptr;    // node of the live top entry (topKey)
   std::int64_t key_delta_[26];  // packCell(c + d_i) - packCell(c)

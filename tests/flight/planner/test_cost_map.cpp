@@ -143,5 +143,31 @@ TEST(PlannerCostMap, IncrementalUpdateMatchesFreshBuild) {
   }
 }
 
+// The cost cache holds whole 8^3 blocks; a block across the search bound
+// must not keep "outside: inf" for cells that a later bound growth brings
+// inside (they would stay untraversable until the block is evicted).
+TEST(PlannerCostMap, BoundGrowthLeavesNoStaleCachedCost) {
+  octomap::OcTree tree(0.2);
+  fillBox(tree, Vector3d(-4, -3, 0), Vector3d(4, 3, 2.4), false);  // unknown around
+  CostConfig c = riskOnly();
+  c.bound_margin_m = 0.8;  // bound x <= 4.8 m: cell 11 inside, cell 13 outside
+  CostMap m(c);
+  m.build(tree);
+  const CellIndex inside{11, 0, 3}, outside{13, 0, 3};  // one cache block (cells 8..15)
+  EXPECT_EQ(m.cost(inside), c.cost_unknown);
+  EXPECT_EQ(m.cost(outside), CostMap::kInf);
+  // Free space seen far beyond the bound: the bound grows past cell 13.
+  std::vector<octomap::OcTreeKey> keys;
+  fillBox(tree, Vector3d(10, -1, 0.4), Vector3d(12, 1, 2.0), false, &keys);
+  std::vector<CellIndex> changed;
+  EXPECT_TRUE(m.update(keys, changed));
+  CostMap fresh(c);
+  fresh.build(tree);
+  ASSERT_TRUE(m.inBound(outside));
+  EXPECT_EQ(m.cost(outside), c.cost_unknown);
+  EXPECT_EQ(m.cost(outside), fresh.cost(outside));
+  for (int x = 10; x < 24; ++x) EXPECT_EQ(m.cost({x, 0, 3}), fresh.cost({x, 0, 3})) << "cell x " << x;
+}
+
 }  // namespace
 }  // namespace mcq::planner

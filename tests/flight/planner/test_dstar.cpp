@@ -180,7 +180,7 @@ TEST(PlannerDStar, GoalCellBecomingBlockedMovesOrInvalidatesTheGoal) {
   EXPECT_EQ(ds.lastStats().result, PlanResult::kGoalInvalid);
 }
 
-TEST(PlannerDStar, GrowingMapRestartsTheSearchAndStaysOptimal) {
+TEST(PlannerDStar, GrowingMapIsRepairedAndStaysOptimal) {
   octomap::OcTree tree(0.2);
   test::makeRoom(tree, Vector3d(-4, -3, 0), Vector3d(4, 3, 2.4));
   DStarPlus::Config dc;
@@ -196,9 +196,42 @@ TEST(PlannerDStar, GrowingMapRestartsTheSearchAndStaysOptimal) {
   fillBox(tree, Vector3d(8, -2, 0), Vector3d(10, 2, 2), false, &keys);
   ds.updateCells(tree, keys);
   ASSERT_TRUE(ds.replan(Vector3d(-3, 0, 1.2), p));
-  EXPECT_TRUE(ds.lastStats().full_search);
+  EXPECT_FALSE(ds.lastStats().full_search);  // a bound growth is repaired
   ASSERT_TRUE(as.plan(tree, Vector3d(-3, 0, 1.2), Vector3d(3, 0, 1.2), pa));
   EXPECT_NEAR(p.cost, pa.cost, 1e-9 * pa.cost);
+}
+
+// A bound growth opens edges between the search tree and cells that were
+// outside the bound (unknown, now traversable at C_u) and that no scan
+// reported. Here the only way from the goal to the moved start runs through
+// them: the repair must re-evaluate them to find A*'s path.
+TEST(PlannerDStar, BoundGrowthOpensUnreportedCellsToTheRepair) {
+  octomap::OcTree tree(0.2);
+  fillBox(tree, Vector3d(-4, -3, 0), Vector3d(4, 3, 2.4), false);  // free, unknown around
+  // A sealed pocket inside it holds the first start: the backward search from
+  // the goal floods all it can reach, out to the bound, and finds no path.
+  test::makeRoom(tree, Vector3d(-3.2, -0.8, 0.4), Vector3d(-1.6, 0.8, 2.0));
+  DStarPlus::Config dc;
+  dc.cost = cost();
+  DStarPlus ds(dc);
+  AStarPlanner::Config ac;
+  ac.cost = cost();
+  AStarPlanner as(ac);
+  Path p, pa;
+  const Vector3d goal(3, 0, 1.2), pocket(-2.4, 0, 1.2);
+  EXPECT_FALSE(ds.plan(tree, pocket, goal, p));
+  EXPECT_EQ(ds.lastStats().result, PlanResult::kUnreachable) << ds.lastStats().reason;
+  EXPECT_FALSE(as.plan(tree, pocket, goal, pa));
+  // Free space seen 6 m beyond the bound (x <= 4.8 m); the vehicle is there.
+  std::vector<octomap::OcTreeKey> keys;
+  fillBox(tree, Vector3d(10, -1, 0.4), Vector3d(12, 1, 2.0), false, &keys);
+  ds.updateCells(tree, keys);
+  const Vector3d there(11, 0, 1.2);
+  ASSERT_TRUE(ds.replan(there, p)) << ds.lastStats().reason;
+  EXPECT_FALSE(ds.lastStats().full_search);
+  ASSERT_TRUE(as.plan(tree, there, goal, pa)) << as.lastStats().reason;
+  EXPECT_NEAR(p.cost, pa.cost, 1e-9 * pa.cost);
+  EXPECT_GT(p.cost, 5.0 * 5.0);  // >= 5 m of unknown space at C_u = 5
 }
 
 }  // namespace
