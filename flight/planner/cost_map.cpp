@@ -103,11 +103,6 @@ Eigen::Vector3d CostMap::centreOf(const CellIndex& c) const {
   return {(c.x + 0.5) * r, (c.y + 0.5) * r, (c.z + 0.5) * r};
 }
 
-bool CostMap::inBound(const CellIndex& c) const {
-  return c.x >= bound_min_.x && c.y >= bound_min_.y && c.z >= bound_min_.z &&
-         c.x <= bound_max_.x && c.y <= bound_max_.y && c.z <= bound_max_.z;
-}
-
 CellState CostMap::state(const CellIndex& c) const {
   if (map_ == nullptr) return CellState::kUnknown;
   // Planning cell c is octree node (key >> shift_) at depth (tree depth - shift_).
@@ -378,8 +373,7 @@ CostMap::CacheBlock& CostMap::cacheBlock(const CellIndex& c) {
   return b;
 }
 
-double CostMap::cost(const CellIndex& c) {
-  if (map_ == nullptr || !inBound(c)) return kInf;  // not cached: the bound may grow
+double CostMap::costSlow(const CellIndex& c) {
   CacheBlock& b = cacheBlock(c);
   const std::size_t li = localIndex(c);
   float& v = b.cost[li];

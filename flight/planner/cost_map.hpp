@@ -82,11 +82,25 @@ class CostMap {
   const CostConfig& config() const { return config_; }
 
   // Traversal cost of a cell; kInf if outside the bound or without clearance.
-  double cost(const CellIndex& c);
+  // Inline fast path (the searches call it for every new neighbour): a
+  // resident cache block with the cell's cost filled in.
+  double cost(const CellIndex& c) {
+    if (map_ == nullptr || !inBound(c)) return kInf;  // not cached: the bound may grow
+    const std::uint64_t bk = packCell({c.x >> 3, c.y >> 3, c.z >> 3});
+    const CacheBlock& b = cache_[slotOf(bk)];
+    if (b.key == bk) {
+      const float v = b.cost[static_cast<std::size_t>((c.x & 7) | ((c.y & 7) << 3) | ((c.z & 7) << 6))];
+      if (v >= 0.0f) return v;  // kUncached is negative
+    }
+    return costSlow(c);
+  }
   bool traversable(const CellIndex& c) { return cost(c) < kInf; }
   CellState state(const CellIndex& c) const;  // read from the octree
   CellState cachedState(const CellIndex& c);  // the same through the cost cache
-  bool inBound(const CellIndex& c) const;
+  bool inBound(const CellIndex& c) const {
+    return c.x >= bound_min_.x && c.y >= bound_min_.y && c.z >= bound_min_.z &&
+           c.x <= bound_max_.x && c.y <= bound_max_.y && c.z <= bound_max_.z;
+  }
   // Squared distance (cells^2) to the closest occupied cell, or -1 if beyond
   // the layer radius.
   int distanceSq(const CellIndex& c) const;
@@ -142,6 +156,7 @@ class CostMap {
   void growBoundTo(const CellIndex& c);
   double costFromState(CellState s, int d2) const;  // without the bound
   CacheBlock& cacheBlock(const CellIndex& c);
+  double costSlow(const CellIndex& c);  // fills the block or the cell
   std::size_t slotOf(std::uint64_t block_key) const {
     return static_cast<std::size_t>((block_key * 0x9E3779B97F4A7C15ull) >> 40) & (cache_.size() - 1);
   }

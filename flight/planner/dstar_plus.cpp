@@ -148,6 +148,9 @@ bool DStarPlus::computeShortestPath() {
   // again only then (one probe less per expansion).
   const Node* ns = nodes_.find(start_key);
   std::size_t ns_capacity = nodes_.capacity();
+  // k_start changes only with g or rhs of the start (start and km are fixed here).
+  double ks_g = -1.0, ks_rhs = -1.0;
+  Key k_start;
   while (true) {
     Key top;
     const bool have = topKey(top);
@@ -155,7 +158,11 @@ bool DStarPlus::computeShortestPath() {
       ns = nodes_.find(start_key);
       ns_capacity = nodes_.capacity();
     }
-    const Key k_start = calculateKey(start_, *ns);
+    if (ns->g != ks_g || ns->rhs != ks_rhs) {
+      k_start = calculateKey(start_, *ns);
+      ks_g = ns->g;
+      ks_rhs = ns->rhs;
+    }
     if (!have) return true;  // queue exhausted: g(start) is final (maybe inf)
     // Stop once the start is consistent (rhs == g, not only rhs <= g) and
     // every queued key is strictly above k_start. Ties are expanded too
@@ -189,28 +196,27 @@ bool DStarPlus::computeShortestPath() {
         const std::uint64_t sk = e.cell + static_cast<std::uint64_t>(key_delta_[i]);
         if (sk == goal_key) continue;
         Node* n = nodes_.find(sk);
-        const CellIndex s = u + nbs[i].d;
-        double cs;
         if (n != nullptr) {
-          cs = n->cost;
-        } else {
-          cs = costs_->cost(s);
-          if (cs == CostMap::kInf) {  // blocked: rhs stays inf, keep the map small
-            if (!costs_->inBound(s)) outside_.insert(sk, 1);  // a bound growth may open it
-            continue;
+          const double cs = n->cost;
+          if (cs == CostMap::kInf) continue;
+          const double c = edge_half_[i] * (cs + cu) + gu;
+          if (c < n->rhs) {
+            n->rhs = c;
+            updateVertex(u + nbs[i].d, sk, n);
           }
+          continue;
         }
-        if (cs == CostMap::kInf) continue;
-        const double c = edge_half_[i] * (cs + cu) + gu;
-        if (n == nullptr) {
-          if (!(c < CostMap::kInf)) continue;
-          n = nodes_.insert(sk, Node{}).first;
-          n->cost = static_cast<float>(cs);
+        // A cell the search has not reached: its rhs is this edge's.
+        const CellIndex s = u + nbs[i].d;
+        const double cs = costs_->cost(s);
+        if (cs == CostMap::kInf) {  // blocked: rhs stays inf, keep the map small
+          if (!costs_->inBound(s)) outside_.insert(sk, 1);  // a bound growth may open it
+          continue;
         }
-        if (c < n->rhs) {
-          n->rhs = c;
-          updateVertex(s, sk, n);
-        }
+        n = nodes_.insert(sk, Node{}).first;
+        n->cost = static_cast<float>(cs);
+        n->rhs = edge_half_[i] * (cs + cu) + gu;
+        updateVertex(s, sk, n);
       }
     } else {  // underconsistent: raise and re-evaluate dependants
       const double g_old = nu->g;
