@@ -2,4 +2,5 @@ mcq_test(test_planner_cost_map SOURCES test_cost_map.cpp LIBS mcq_planner LABELS
 mcq_test(test_planner_paths SOURCES test_paths.cpp LIBS mcq_planner LABELS planner)
 mcq_test(test_planner_dstar SOURCES test_dstar.cpp LIBS mcq_planner LABELS planner)
 mcq_test(test_planner_shared_layer SOURCES test_shared_layer.cpp LIBS mcq_planner LABELS planner)
+mcq_test(test_planner_quad_heap SOURCES test_quad_heap.cpp LIBS mcq_planner LABELS planner)
 mcq_bench(bench_dstar SOURCES ../../bench/bench_dstar.cpp LIBS mcq_planner)
