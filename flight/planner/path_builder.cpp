@@ -28,8 +28,10 @@ bool lineOfSight(CostMap& costs, const CellIndex& a, const CellIndex& b, double 
     const CellIndex c = costs.cellOf(pa + (pb - pa) * (double(i) / n));
     if (c == last) continue;
     last = c;
+    // The cost first (inline, one cache read): it rejects blocked cells
+    // (kInf) and most unknown ones before the state is looked at.
+    if (costs.cost(c) > max_cost) return false;
     if (costs.cachedState(c) != CellState::kFree) return false;
-    if (costs.cost(c) > max_cost) return false;  // also rejects kInf
   }
   return true;
 }
