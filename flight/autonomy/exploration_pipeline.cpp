@@ -91,7 +91,7 @@ void ExplorationPipeline::updateHomePath(const ExplorationInput& in, bool force)
   // A search that hit the work bound goes on where it stopped at the next
   // call (its queue stays valid): the search home spans the whole explored
   // tube, and starting it afresh after each capped call never finished it
-  // (20 capped fresh searches in a row during homing in the default tube).
+  // (44 capped fresh searches in a row at the start of homing in the default tube).
   if (home_planner_->lastStats().result == planner::PlanResult::kExpansionCap) home_planned_ = true;
   countCap(*home_planner_, false);
   if (ok) {
