@@ -16,6 +16,7 @@
 #include "mcq_vehicle.h"
 
 #include "autonomy/flight_stack.hpp"
+#include "control/inertial_navigator.hpp"
 #include "dds/plan_convert.hpp"
 #include "mission/command.hpp"
 #include "mission/plan.hpp"
@@ -50,6 +51,24 @@ inline std::optional<std::string> toEstimate(const msg::VehicleState& m, autonom
   out.v_W = v;
   out.q_WB = Eigen::Quaterniond(q.w(), q.x(), q.y(), q.z()).normalized();
   out.w_B = w;
+  return std::nullopt;
+}
+
+// IMU sample: finite, unit quaternion, plausible rate and specific force.
+inline std::optional<std::string> toImu(const msg::ImuSample& m, control::ImuReading& out) {
+  if (!m.valid()) return "IMU sample flagged invalid";
+  if (!finite(m.w_B()) || !finite(m.f_B())) return "non-finite rate or specific force";
+  const auto& q = m.q_WB();
+  const double qn = std::sqrt(q.w() * q.w() + q.x() * q.x() + q.y() * q.y() + q.z() * q.z());
+  if (!std::isfinite(qn) || std::abs(qn - 1.0) > 1e-3) return "attitude quaternion not unit";
+  const Eigen::Vector3d w = toEigen(m.w_B()), f = toEigen(m.f_B());
+  if (w.norm() > 50.0) return "angular rate above 50 rad/s";
+  // Generous: a touchdown is a shock (the simulated floor stops the legs within one 5 ms step).
+  if (f.norm() > 1000.0) return "specific force above 1000 m/s^2";
+  out.t_s = toSeconds(m.stamp());
+  out.q_WB = Eigen::Quaterniond(q.w(), q.x(), q.y(), q.z()).normalized();
+  out.w_B = w;
+  out.f_B = f;
   return std::nullopt;
 }
 

@@ -43,6 +43,7 @@ struct FlightNode::Impl {
 
   dds::Reader<msg::SimClock> clock_r;
   dds::Reader<msg::VehicleState> state_r;
+  dds::Reader<msg::ImuSample> imu_r;
   std::optional<dds::Reader<msg::LidarScan>> scan_r;
   dds::Reader<msg::BatteryState> battery_r;
   dds::Reader<msg::MissionPlan> plan_r;
@@ -63,8 +64,19 @@ struct FlightNode::Impl {
   bool have_state = false;
   std::uint64_t state_step = 0;
   long long last_state_ns = std::numeric_limits<long long>::min();
+  // IMU samples drive the control steps; the navigator turns them and the
+  // navigation fixes into the state flown (dead reckoning between and
+  // without fixes).
+  control::InertialNavigator nav;
+  bool have_imu = false;
+  std::uint64_t imu_step = 0;
+  long long last_imu_ns = std::numeric_limits<long long>::min();
+  long long answered_ns = std::numeric_limits<long long>::min();
+  double last_imu_wall_s = 0.0;
+  bool imu_lost = false;
+  double dead_reckoning_since_t_s = 0.0;
+  std::uint64_t scans_not_mapped = 0;
   autonomy::VehicleEstimate est;
-  std::uint64_t answered_step = std::numeric_limits<std::uint64_t>::max();
   std::uint32_t last_scan_seq = 0;
   long long last_battery_ns = -1;
   msg::LidarScan scan_msg;
@@ -77,14 +89,14 @@ struct FlightNode::Impl {
   autonomy::PlannerCounters last_planner;  // D*+ work and memory (pipeline counters)
   bool end_reported = false;
   bool stack_stepped = false;
-  double last_state_wall_s = 0.0;
-  bool estimate_lost = false;   // the stack has seen a state (commands are decided from then on)
+  bool estimate_lost = false;   // flying on dead reckoning (no fresh navigation fix)
   std::uint64_t held_step = std::numeric_limits<std::uint64_t>::max();
   double last_held_status_wall_s = 0.0;
 
   // Scratch samples.
   msg::SimClock clock_in;
   msg::VehicleState state_in;
+  msg::ImuSample imu_in;
   msg::BatteryState battery_in;
   msg::MissionPlan plan_in;
   msg::MissionCommand command_in;
@@ -102,6 +114,7 @@ struct FlightNode::Impl {
         node("mcq_flight", c.domain_id),
         clock_r(node.reader<msg::SimClockPubSubType>(topics::kClock)),
         state_r(node.reader<msg::VehicleStatePubSubType>(topics::kVehicleState)),
+        imu_r(node.reader<msg::ImuSamplePubSubType>(topics::kImu)),
         battery_r(node.reader<msg::BatteryStatePubSubType>(topics::kBattery)),
         plan_r(node.reader<msg::MissionPlanPubSubType>(topics::kPlan)),
         command_r(node.reader<msg::MissionCommandPubSubType>(topics::kCommand)),
@@ -111,9 +124,17 @@ struct FlightNode::Impl {
         event_w(node.writer<msg::EventPubSubType>(topics::kFlightEvent)),
         plan_ack_w(node.writer<msg::PlanAckPubSubType>(topics::kPlanAck)),
         command_ack_w(node.writer<msg::CommandAckPubSubType>(topics::kCommandAck)),
-        map_chunk_w(node.writer<msg::MapChunkPubSubType>(topics::kMapChunk)) {
+        map_chunk_w(node.writer<msg::MapChunkPubSubType>(topics::kMapChunk)),
+        nav(navigatorConfig(c, sc)) {
     if (!config.log_dir.empty()) log = std::make_unique<autonomy::MissionLog>(config.log_dir);
     if (clock->known()) makeScanReader();
+  }
+
+  static control::InertialNavigatorConfig navigatorConfig(const FlightNodeConfig& c,
+                                                           const autonomy::FlightStackConfig& sc) {
+    control::InertialNavigatorConfig n = c.navigator;
+    n.gravity_m_s2 = sc.controller.vehicle.gravity_m_s2;
+    return n;
   }
 
   // Mission time. Before the clock is known (nothing heard yet) events and
@@ -264,19 +285,45 @@ struct FlightNode::Impl {
         rejectSample("vehicle state", "stamp goes backwards");
         continue;
       }
-      if (auto why = stateTimeProblem(state_in)) {
+      if (auto why = stepTimeProblem(state_in.step(), state_in.stamp().t_ns())) {
         rejectSample("vehicle state", *why);
         continue;
       }
       last_state_ns = state_in.stamp().t_ns();
-      last_state_wall_s = Clock::wall_s();
-      if (estimate_lost) {
-        estimate_lost = false;
-        event("estimate_restored", "state estimate back: closed-loop control resumes");
+      // Never fly on old data: a fix older than the deadline at the IMU's
+      // time is refused (the navigator keeps dead reckoning).
+      if (!nav.onFix({e.t_s, e.p_W, e.v_W})) {
+        rejectSample("vehicle state", "older than the " + std::to_string(nav.config().fix_deadline_s) +
+                                          " s estimate deadline");
+        continue;
       }
-      est = e;
       state_step = state_in.step();
       have_state = true;
+    }
+    while (imu_r.take(imu_in)) {
+      control::ImuReading r;
+      if (auto why = toImu(imu_in, r)) {
+        rejectSample("imu", *why);
+        continue;
+      }
+      if (imu_in.stamp().t_ns() == last_imu_ns) continue;  // a repeat of the same step
+      if (imu_in.stamp().t_ns() < last_imu_ns) {
+        rejectSample("imu", "stamp goes backwards");
+        continue;
+      }
+      if (auto why = stepTimeProblem(imu_in.step(), imu_in.stamp().t_ns())) {
+        rejectSample("imu", *why);
+        continue;
+      }
+      last_imu_ns = imu_in.stamp().t_ns();
+      last_imu_wall_s = Clock::wall_s();
+      imu_step = imu_in.step();
+      have_imu = true;
+      nav.onImu(r);
+      if (imu_lost) {
+        imu_lost = false;
+        event("imu_restored", "IMU samples back: the attitude loop resumes");
+      }
     }
     if (scan_r) {
       while (scan_r->take(state_scan_scratch)) {
@@ -325,12 +372,11 @@ struct FlightNode::Impl {
     return std::nullopt;
   }
 
-  // Out-of-order or future state stamps: in lockstep the stamp is the step's
-  // time and at most two steps ahead of the clock; paced, at most 1 s.
-  std::optional<std::string> stateTimeProblem(const msg::VehicleState& m) const {
+  // Future state or IMU stamps: in lockstep the stamp is the step's time and
+  // at most two steps ahead of the clock; paced, at most 1 s.
+  std::optional<std::string> stepTimeProblem(unsigned long long step, long long t) const {
     if (!have_tick) return std::nullopt;
-    const long long t = m.stamp().t_ns();
-    if (lockstep() && static_cast<long long>(m.step()) * tick.dt_ns() != t)
+    if (lockstep() && static_cast<long long>(step) * tick.dt_ns() != t)
       return std::string("stamp does not match its step");
     const long long tol = lockstep() ? 2 * tick.dt_ns() : 1000000000LL;
     if (t > tick.stamp().t_ns() + tol)
@@ -356,14 +402,47 @@ struct FlightNode::Impl {
     return std::nullopt;
   }
 
+  // A step is answered on a new IMU sample, once a navigation fix has ever
+  // been had (nothing to dead-reckon from before).
   bool readyToAnswer() const {
-    if (!have_state || state_step == answered_step) return false;
+    if (!have_imu || last_imu_ns == answered_ns || !nav.valid()) return false;
     if (!lockstep()) return true;
     // Lockstep: everything the simulator published for this step must be in
-    // (state, the announced scan and battery sample), or a run would depend
-    // on which topic's sample happened to arrive first.
-    return have_tick && tick.step() == state_step && last_scan_seq >= tick.scan_seq() &&
+    // (the IMU sample, the state if the clock says one was published, the
+    // announced scan and battery sample), or a run would depend on which
+    // topic's sample happened to arrive first.
+    const bool state_there = !tick.state_published() || (have_state && state_step == imu_step);
+    return have_tick && tick.step() == imu_step && state_there && last_scan_seq >= tick.scan_seq() &&
            last_battery_ns >= tick.battery_t_ns();
+  }
+
+  // The state flown this step, and the estimate_lost / estimate_restored
+  // events when dead reckoning starts and ends.
+  void updateEstimate() {
+    const control::NavigationState n = nav.state();
+    est.t_s = n.t_s;
+    est.p_W = n.p_W;
+    est.v_W = n.v_W;
+    est.q_WB = n.q_WB;
+    est.w_B = n.w_B;
+    est.dead_reckoned = n.dead_reckoned;
+    if (n.dead_reckoned && !estimate_lost) {
+      estimate_lost = true;
+      dead_reckoning_since_t_s = n.t_s - n.fix_age_s;
+      event("estimate_lost", "no navigation fix for " + fmt2(n.fix_age_s) +
+                                 " s: attitude on the IMU, position and velocity by dead reckoning", true);
+    } else if (!n.dead_reckoned && estimate_lost) {
+      estimate_lost = false;
+      const Eigen::Vector3d c = nav.lastCorrection_W();
+      event("estimate_restored", "navigation fix back after " + fmt2(n.t_s - dead_reckoning_since_t_s) +
+                                     " s: dead-reckoning error " + fmt2(c.norm()) + " m (" + fmt2(c.x()) + ", " + fmt2(c.y()) +
+                                     ", " + fmt2(c.z()) + ") faded out over " + fmt2(nav.config().blend_time_s) + " s");
+    }
+  }
+  static std::string fmt2(double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.2f", v);
+    return buf;
   }
 
   void applyResult(const autonomy::ExplorationOutput& out) {
@@ -384,9 +463,10 @@ struct FlightNode::Impl {
 
   // Returns false when the step is held (not answered yet).
   bool controlStep() {
-    // The stack runs on the estimate's stamp (the time its data describes);
+    // The stack runs on the IMU sample's stamp (the time its data describes);
     // in lockstep that is the clock's time exactly (readyToAnswer), paced it
-    // is the newest state, and staleness is watched on the clock.
+    // is the newest sample, and staleness is watched on the clock.
+    updateEstimate();
     const double t = est.t_s;
     // Lockstep: the simulation waits at its first step until the mission is
     // started, so every run starts its mission at the same simulated instant
@@ -395,10 +475,10 @@ struct FlightNode::Impl {
       // The held step is re-announced twice a (wall) second so the ground
       // sees a live vehicle while the simulation waits.
       const double now = Clock::wall_s();
-      if (held_step != state_step || now - last_held_status_wall_s > 0.5) {
+      if (held_step != imu_step || now - last_held_status_wall_s > 0.5) {
         stack.step(est);  // Idle: the supervisor sees the state, the rotors stay off
         stack_stepped = true;
-        held_step = state_step;
+        held_step = imu_step;
         last_held_status_wall_s = now;
         fillStatus(stack.status(), ++status_seq, status_out);
         status_w.write(status_out);
@@ -422,18 +502,25 @@ struct FlightNode::Impl {
       scanToWorld(scan_msg, est, in.points_W, in.origin_W, dropped);
       if (dropped > 0) rejectSample("lidar scan", std::to_string(dropped) + " non-finite or out-of-range points dropped");
       stack.onScan(in.t_s, in.points_W, in.origin_W);
-      stack.fillExplorationRequest(in);
-      worker.submit(std::move(in));
+      // On a dead-reckoned pose a scan still feeds the avoidance (its points
+      // are placed consistently with the state flown) but is not mapped: the
+      // map is built on navigation fixes only.
+      if (est.dead_reckoned) {
+        ++scans_not_mapped;
+      } else {
+        stack.fillExplorationRequest(in);
+        worker.submit(std::move(in));
+      }
       scan_pending = false;
     }
 
     const auto omega = stack.step(est);
     stack_stepped = true;
-    command_out.step(state_step);
+    command_out.step(imu_step);
     command_out.stamp(stampOf(t));
     for (int i = 0; i < 8; ++i) command_out.omega_rad_s()[i] = omega[i];
     actuators_w.write(command_out);
-    answered_step = state_step;
+    answered_ns = last_imu_ns;
 
     for (const auto& tr : stack.takeTransitions())
       event("phase", std::string(mission::toString(tr.from)) + " -> " + mission::toString(tr.to) + ": " + tr.reason);
@@ -467,16 +554,18 @@ struct FlightNode::Impl {
     return true;
   }
 
-  // Real time: without a state estimate the control loop cannot run. Never
-  // fly on old data: command a gentle open-loop descent (all rotors a little
-  // below hover, level) until the estimate returns.
+  // Last resort, real time: without IMU samples (or without any state to
+  // dead-reckon from) the control loop cannot run, not even the attitude
+  // loop. Never fly on old data: command a gentle open-loop descent (all
+  // rotors a little below hover) until they return.
   void watchEstimate() {
-    if (!clock->paced() || !have_state || !mission::isAirborne(stack.phase())) return;
-    const double since = Clock::wall_s() - last_state_wall_s;
-    if (since < config.state_timeout_s) return;
-    if (!estimate_lost) {
-      estimate_lost = true;
-      event("estimate_lost", "no state estimate for " + std::to_string(since) + " s: open-loop descent", true);
+    if (!clock->paced() || !have_imu || !mission::isAirborne(stack.phase())) return;
+    const double since = Clock::wall_s() - last_imu_wall_s;
+    if (since < config.state_timeout_s && nav.valid()) return;
+    if (!imu_lost) {
+      imu_lost = true;
+      event("imu_lost", "no IMU sample for " + fmt2(since) + " s (or no state to dead-reckon from): "
+                        "open-loop descent, the last resort", true);
     }
     const auto& v = stack.controller().config().vehicle;
     const double hover = std::sqrt(v.mass_kg * v.gravity_m_s2 / (8.0 * v.thrust_coeff_N_s2));
@@ -511,6 +600,8 @@ struct FlightNode::Impl {
           << (stack.executionGate().config().stop_and_plan ? "stop_and_plan" : "plan_while_flying") << "\n"
           << "exploration_results_deferred: " << stack.executionGate().deferred() << "\n"
           << "late_exploration_results: " << late_results << "\n"
+          << "scans_not_mapped_dead_reckoning: " << scans_not_mapped << "\n"
+          << "navigation_fixes_ignored: " << nav.ignoredFixes() << "\n"
           << "nmpc_time_capped: " << stack.controller().nmpcStatistics().time_capped << "\n"
           << "planner_goal_searches: " << last_planner.goal_searches << "\n"
           << "planner_goal_repairs: " << last_planner.goal_repairs << "\n"

@@ -1,7 +1,7 @@
 #pragma once
 // The flight process's DDS layer: takes the simulator's (or the vehicle's)
-// clock, state, scans and battery, and the ground's plans, commands and map
-// requests; runs the FlightStack at every state step and the exploration
+// clock, IMU samples, navigation estimate, scans and battery, and the ground's plans, commands and map
+// requests; runs the FlightStack at every IMU step and the exploration
 // pipeline on its worker; publishes rotor commands, status, events and map
 // chunks; writes the mission log.
 
@@ -12,6 +12,7 @@
 #include "app/clock.hpp"
 #include "autonomy/exploration_pipeline.hpp"
 #include "autonomy/flight_stack.hpp"
+#include "control/inertial_navigator.hpp"
 
 namespace mcq::flight {
 
@@ -25,8 +26,13 @@ struct FlightNodeConfig {
   // Lockstep: do not answer the first step until the mission is started, so
   // the mission begins at simulated t = 0 in every run (determinism).
   bool hold_until_start = true;
-  // Real time: no state estimate this long (wall s) -> open-loop descent at
-  // this fraction of the hover rotor speed until it returns.
+  // Position and velocity from the navigation fixes, carried by dead
+  // reckoning on the IMU when they are missing (its gravity is set from the
+  // controller's vehicle).
+  control::InertialNavigatorConfig navigator;
+  // Last resort, real time: no IMU sample this long (wall s), so no attitude
+  // loop either -> open-loop descent at this fraction of the hover rotor
+  // speed until it returns.
   double state_timeout_s = 0.3;
   double failsafe_descent_frac = 0.97;
 };

@@ -244,7 +244,7 @@ std::array<double, 8> FlightStack::step(const VehicleEstimate& est) {
   const double cruise_power_W = return_energy_.power_W() > 0 ? return_energy_.power_W() : battery_.power_W;
   in.energy_to_home_J = mission::energyToHome_J(home_len, cruise_power_W, return_energy_.model());
   in.power_W = battery_.power_W;
-  in.estimate_ok = true;
+  in.estimate_ok = !est.dead_reckoned;
   in.scans_ok = !mission::isAirborne(before) || (last_scan_t_s_ >= 0 && est.t_s - last_scan_t_s_ < config_.scan_timeout_s);
   supervisor_.update(in);
   last_energy_to_home_J_ = in.energy_to_home_J;

@@ -32,7 +32,6 @@ struct FlightStackConfig {
   PathFollowerConfig follower;
   mission::SupervisorConfig supervisor;
   mission::ReturnEnergyConfig energy;  // energy to home: model, power and speed averaging
-  double state_timeout_s = 0.25;     // no estimate this long: estimate lost
   double scan_timeout_s = 0.6;       // no scan this long: scans lost
   double takeoff_tolerance_m = 0.3;  // take-off height reached within this
   double landing_descent_m = 0.5;    // landing reference this far below the vehicle
@@ -50,6 +49,9 @@ struct VehicleEstimate {
   Eigen::Vector3d v_W = Eigen::Vector3d::Zero();
   Eigen::Quaterniond q_WB = Eigen::Quaterniond::Identity();
   Eigen::Vector3d w_B = Eigen::Vector3d::Zero();
+  // Position and velocity carried by inertial dead reckoning: no fresh
+  // navigation fix (control::InertialNavigator). The supervisor's failsafe.
+  bool dead_reckoned = false;
 };
 
 struct BatteryReading {

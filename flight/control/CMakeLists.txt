@@ -1,4 +1,5 @@
-# flight/control: NMPC (PANOC), attitude loop, yaw reference, mixer, potential field.
+# flight/control: NMPC (PANOC), attitude loop, yaw reference, mixer, potential field,
+# inertial navigation (dead reckoning on the IMU when the estimate is lost).
 mcq_library(mcq_control
   SOURCES
     vehicle_config.cpp
@@ -11,4 +12,5 @@ mcq_library(mcq_control
     mixer.cpp
     potential_field.cpp
     flight_controller.cpp
+    inertial_navigator.cpp
   PUBLIC_LIBS Eigen3::Eigen)

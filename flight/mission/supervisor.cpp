@@ -199,7 +199,8 @@ void MissionSupervisor::update(const SupervisorInput& in) {
     case Phase::Failsafe:
       if (ok) {
         transition(failsafe_from_, in.t_s, "failsafe cleared: estimate and scans restored");
-      } else if (in.t_s - last_transition_t_s_ >= config_.failsafe_land_after_s) {
+      } else if (in.t_s - last_transition_t_s_ >= (in.estimate_ok ? config_.failsafe_land_after_s
+                                                                  : config_.failsafe_estimate_land_after_s)) {
         transition(Phase::Landing, in.t_s,
                    std::string("failsafe: ") + health_why + " for " + fmt("%.1f", unhealthy_for_s) +
                        " s, landing in place");

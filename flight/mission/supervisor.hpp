@@ -11,6 +11,7 @@
 //   any airborne --abort--> Aborted (land in place, stay down)
 //   any airborne --estimate/scans lost--> Failsafe (hold) --restored--> previous
 //                                                    --lasts--> Landing (in place)
+//   (estimate lost: 5 s by default, the hold is dead-reckoned; scans lost: 10 s)
 #include <string>
 #include <vector>
 
@@ -29,6 +30,9 @@ struct SupervisorConfig {
   double no_frontier_confirm_s = 2.0; // "no reachable frontier" must persist this long, s
   double failsafe_enter_after_s = 0.5;  // estimate/scans lost this long -> Failsafe, s
   double failsafe_land_after_s = 10.0;  // still lost this long in Failsafe -> land in place, s
+  // The state estimate lost: the hold is flown on dead reckoning, which drifts
+  // (docs/control.md), so it lands sooner than on a scan loss.
+  double failsafe_estimate_land_after_s = 5.0;
   double link_loss_home_after_s = 0.0;  // > 0: ground link lost this long -> homing; <= 0: ignore
                                         // (Mars: the mission is autonomous by design)
 };
@@ -46,7 +50,7 @@ struct SupervisorInput {
   double energy_to_home_J = 0.0;       // e.g. energyToHome_J(path length home, hover power)
   double power_W = 0.0;                // present electrical power, for the look-ahead
   double energy_capacity_J = 0.0;      // > 0: battery capacity (overrides Config), for the reserve
-  bool estimate_ok = true;
+  bool estimate_ok = true;  // false: position and velocity are dead-reckoned (no fresh fix)
   bool scans_ok = true;
   bool link_ok = true;
 };

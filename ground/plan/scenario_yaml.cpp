@@ -40,9 +40,6 @@ Scenario parseScenarioYaml(const std::string& text, const std::string& scenario_
         try {
           const auto faults = sim::parseFaultsYaml(text, source);
           s.fault_count = faults.faults().size();
-          if (faults.hasStateDropout() && s.lockstep)
-            report.add("faults", "a state_dropout fault needs 'lockstep: false' (in lockstep the flight stack "
-                       "cannot answer a step without its state)", line("faults"));
           s.faults_file = source;
         } catch (const sim::FaultError& e) {
           report.add("faults", e.what(), line("faults"));

@@ -14,6 +14,7 @@ namespace topics {
 // simulator -> flight (and anyone)
 inline constexpr TopicSpec kClock{"mcq/sim/clock", "mcq.control"};                 // SimClock
 inline constexpr TopicSpec kVehicleState{"mcq/vehicle/state", "mcq.control"};      // VehicleState
+inline constexpr TopicSpec kImu{"mcq/vehicle/imu", "mcq.imu"};                      // ImuSample
 inline constexpr TopicSpec kLidar{"mcq/sensors/lidar", "mcq.scan"};                 // LidarScan (real time)
 inline constexpr const char* kLidarLockstepProfile = "mcq.scan.lockstep";           // LidarScan (lockstep)
 inline constexpr TopicSpec kBattery{"mcq/vehicle/battery", "mcq.telemetry"};        // BatteryState

@@ -53,6 +53,27 @@
       <topic><historyQos><kind>KEEP_LAST</kind><depth>8</depth></historyQos></topic>
     </data_reader>
 
+    <!-- IMU samples, one per control step: reliable (lockstep waits for each
+         step's sample) and a deeper history than mcq.control, because dead
+         reckoning integrates every sample, not only the newest: 32 samples
+         (160 ms at 200 Hz) cover a paced flight loop's longest wait. -->
+    <data_writer profile_name="mcq.imu">
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+        <deadline><period><sec>1</sec></period></deadline>
+      </qos>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>32</depth></historyQos></topic>
+    </data_writer>
+    <data_reader profile_name="mcq.imu">
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+        <deadline><period><sec>1</sec></period></deadline>
+      </qos>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>32</depth></historyQos></topic>
+    </data_reader>
+
     <!-- Lidar scans in real time: best effort, newest wins. -->
     <data_writer profile_name="mcq.scan">
       <qos>

@@ -43,6 +43,16 @@ inline void fillState(const Simulation& sim, msg::VehicleState& m) {
   m.valid(true);
 }
 
+inline void fillImu(const Simulation& sim, msg::ImuSample& m) {
+  const auto& s = sim.imu();
+  m.stamp(stampNs(sim.time_ns()));
+  m.step(sim.step());
+  m.q_WB(toMsg(s.q_WB));
+  m.w_B(toMsg(s.w_B));
+  m.f_B(toMsg(s.f_B));
+  m.valid(true);
+}
+
 // Points in the lidar frame; the time offset in units of 10 us (see idl).
 inline void fillScan(const Simulation& sim, msg::LidarScan& m) {
   const auto& pts = sim.scan();

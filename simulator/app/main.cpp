@@ -100,6 +100,7 @@ int main(int argc, char** argv) {
                                                : mcq::dynamics::VehicleParams::fromYaml(vehicle_path);
     cfg.lidar.seed = seed;
     cfg.estimator.seed = seed + 1;
+    cfg.imu.seed = seed + 2;
     if (range_noise >= 0) cfg.lidar.range_noise_std_m = range_noise;
     if (pos_noise >= 0) cfg.estimator.pos_std_m = pos_noise;
     if (vel_noise >= 0) cfg.estimator.vel_std_m_s = vel_noise;
@@ -107,9 +108,6 @@ int main(int argc, char** argv) {
     if (rate_noise >= 0) cfg.estimator.rate_std_rad_s = rate_noise;
     if (!faults_path.empty()) {
       cfg.faults = mcq::sim::loadFaultsYaml(faults_path);
-      if (!realtime && cfg.faults.hasStateDropout())
-        throw std::runtime_error(faults_path + ": a state_dropout fault needs --realtime (in lockstep the flight "
-                                 "stack cannot answer a step without its state)");
       for (const auto& f : cfg.faults.faults()) spdlog::info("fault scheduled: {}", mcq::sim::describe(f));
     }
 

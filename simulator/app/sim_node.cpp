@@ -24,6 +24,7 @@ struct SimNode::Impl {
   std::unique_ptr<Simulation> sim;
   dds::Node node;
   dds::Writer<msg::SimClock> clock_w;
+  dds::Writer<msg::ImuSample> imu_w;
   dds::Writer<msg::VehicleState> state_w;
   dds::Writer<msg::LidarScan> scan_w;
   dds::Writer<msg::BatteryState> battery_w;
@@ -31,6 +32,7 @@ struct SimNode::Impl {
   dds::Reader<msg::ActuatorCommand> command_r;
 
   msg::SimClock clock_msg;
+  msg::ImuSample imu_msg;
   msg::VehicleState state_msg;
   msg::LidarScan scan_msg;
   msg::BatteryState battery_msg;
@@ -45,6 +47,7 @@ struct SimNode::Impl {
         sim(std::move(s)),
         node("mcq_sim", c.domain_id),
         clock_w(node.writer<msg::SimClockPubSubType>(topics::kClock)),
+        imu_w(node.writer<msg::ImuSamplePubSubType>(topics::kImu)),
         state_w(node.writer<msg::VehicleStatePubSubType>(topics::kVehicleState)),
         scan_w(node.writer<msg::LidarScanPubSubType>(
             topics::kLidar, c.lockstep ? topics::kLidarLockstepProfile : nullptr)),
@@ -69,6 +72,10 @@ struct SimNode::Impl {
   }
 
   void publishStep() {
+    // The IMU every step; the navigation estimate unless a fault withholds
+    // it (the clock says which, so lockstep never waits for a missing one).
+    fillImu(*sim, imu_msg);
+    imu_w.write(imu_msg);
     if (sim->estimateAvailable()) {
       fillState(*sim, state_msg);
       state_w.write(state_msg);
@@ -94,6 +101,7 @@ struct SimNode::Impl {
     clock_msg.lockstep(config.lockstep);
     clock_msg.scan_seq(sim->scanSeq());
     clock_msg.battery_t_ns(last_battery_ns);
+    clock_msg.state_published(sim->estimateAvailable());
     clock_msg.running(running);
     clock_w.write(clock_msg);
   }

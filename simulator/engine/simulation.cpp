@@ -19,7 +19,8 @@ Simulation::Simulation(const SimulationConfig& config, std::shared_ptr<const wor
       world_(std::move(world)),
       vehicle_(config.vehicle),
       lidar_(config.lidar, world_->mesh()),
-      estimator_(config.estimator) {
+      estimator_(config.estimator),
+      imu_(config.imu) {
   steps_per_scan_ = stepsPer(config_.scan_period_s, config_.dt_s);
   steps_per_battery_ = stepsPer(config_.battery_period_s, config_.dt_s);
 
@@ -37,6 +38,7 @@ Simulation::Simulation(const SimulationConfig& config, std::shared_ptr<const wor
     vehicle_.setSupportHeight(*floor + gear_m);
   }
   vehicle_.reset(s0);
+  v_prev_W_ = s0.v_W;
   commanded_ = vehicle_.rotorCommand();
   energy_ = vehicle_.energy();
   remaining_J_ = energy_.soc * energy_.battery_capacity_J;
@@ -76,6 +78,7 @@ bool Simulation::commandRotors() {
 void Simulation::advance() {
   const double t_prev = time_s();
   updateSupport();
+  v_prev_W_ = vehicle_.state().v_W;
   vehicle_.step(config_.dt_s);
   ++step_;
   checkContact();
@@ -122,6 +125,12 @@ void Simulation::updateBattery() {
 void Simulation::produceOutputs() {
   const auto& s = vehicle_.state();
   estimate_ = estimator_.estimate(s.p_W, s.v_W, s.q_WB, s.w_B);
+  // The accelerometer's mean over the last step: dead reckoning that adds
+  // (q f + g) dt to the velocity then recovers it step by step, up to noise.
+  const Eigen::Vector3d a_W = (s.v_W - v_prev_W_) / config_.dt_s;
+  imu_out_.q_WB = estimate_.q_WB;
+  imu_out_.w_B = estimate_.w_B;
+  imu_out_.f_B = imu_.specificForce(a_W, s.q_WB, config_.vehicle.vehicle.atmosphere.g_m_s2);
   updateBattery();
   // A pulled lidar takes no scan: the scan sequence (and the clock's
   // announcement of it) does not advance, so the flight is never waited for.

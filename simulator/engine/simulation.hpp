@@ -16,6 +16,7 @@
 
 #include "dynamics/vehicle_simulator.hpp"
 #include "faults/fault_schedule.hpp"
+#include "sensors/imu.hpp"
 #include "sensors/lidar.hpp"
 #include "sensors/state_estimator.hpp"
 #include "world/world.hpp"
@@ -34,8 +35,18 @@ struct SimulationConfig {
   dynamics::VehicleSimulator::Config vehicle;
   sensors::LidarConfig lidar;
   sensors::StateEstimator::Config estimator;
+  sensors::ImuConfig imu;
   // Test-bench faults on simulated time (empty: a healthy vehicle).
   FaultSchedule faults;
+};
+
+// The step's IMU sample: the AHRS's attitude and rate (the estimator's noisy
+// ones) and the accelerometer's specific force, the mean over the step that
+// ended now (what an IMU's integrated delta-velocity gives).
+struct ImuOutput {
+  Eigen::Quaterniond q_WB{Eigen::Quaterniond::Identity()};
+  Eigen::Vector3d w_B{Eigen::Vector3d::Zero()};
+  Eigen::Vector3d f_B{Eigen::Vector3d::Zero()};
 };
 
 // Something the simulator reports (collision, rejected command, ...).
@@ -55,9 +66,12 @@ class Simulation {
   double time_s() const { return static_cast<double>(step_) * config_.dt_s; }
   std::int64_t time_ns() const;
   const sensors::Estimate& estimate() const { return estimate_; }
+  // Every step, whatever the faults: the flight's attitude loop runs on it.
+  const ImuOutput& imu() const { return imu_out_; }
   // True on the step at which a new scan was taken (scan() and scanSeq() updated).
   bool scanDue() const { return scan_due_; }
-  // False while a state_dropout fault holds the estimate back (not published).
+  // False while a state_dropout fault holds the navigation estimate back (not
+  // published; the IMU sample still is, and the clock says so).
   bool estimateAvailable() const { return !config_.faults.stateDropped(time_s()); }
   const std::vector<sensors::LidarPoint>& scan() const { return scan_; }
   std::uint32_t scanSeq() const { return scan_seq_; }
@@ -98,11 +112,14 @@ class Simulation {
   dynamics::VehicleSimulator vehicle_;
   sensors::Lidar lidar_;
   sensors::StateEstimator estimator_;
+  sensors::Imu imu_;
 
   std::uint64_t step_ = 0;
   std::uint64_t steps_per_scan_ = 20;
   std::uint64_t steps_per_battery_ = 20;
   sensors::Estimate estimate_;
+  ImuOutput imu_out_;
+  Eigen::Vector3d v_prev_W_ = Eigen::Vector3d::Zero();  // true velocity one step ago
   std::vector<sensors::LidarPoint> scan_;
   std::uint32_t scan_seq_ = 0;
   bool scan_due_ = false;

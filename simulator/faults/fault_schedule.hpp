@@ -16,8 +16,8 @@ enum class FaultKind {
   LidarDropout,      // no scan is taken or published (connector pulled)
   RotorDegradation,  // one motor reaches only speed_factor of its commanded speed
   BatteryCellLoss,   // capacity_fraction of the pack's capacity is lost at once
-  StateDropout,      // no state estimate is published (real time only: in lockstep the
-                     // flight cannot answer a step without its state)
+  StateDropout,      // no navigation estimate (VehicleState) is published; the IMU sample
+                     // still is, and the clock says the state is missing (lockstep too)
 };
 
 struct Fault {

@@ -1,6 +1,7 @@
-# mcq_sensors: Embree lidar and the noisy state estimate.
+# mcq_sensors: Embree lidar, the noisy state estimate and the accelerometer.
 mcq_library(mcq_sensors
   SOURCES
+    imu.cpp
     lidar.cpp
     state_estimator.cpp
   PUBLIC_LIBS mcq_world Eigen3::Eigen

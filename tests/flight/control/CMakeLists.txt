@@ -24,3 +24,9 @@ if(TARGET mcq_dynamics)
   target_include_directories(bench_nmpc PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 endif()
 mcq_test(test_control_flight_controller SOURCES test_flight_controller.cpp LIBS mcq_control LABELS control)
+mcq_test(test_control_inertial_navigator SOURCES test_inertial_navigator.cpp LIBS mcq_control LABELS control)
+# Dead reckoning against the simulator's model (engine: dynamics, noise models).
+if(TARGET mcq_sim_engine)
+  mcq_test(test_control_inertial_navigator_sim SOURCES test_inertial_navigator_sim.cpp
+           LIBS mcq_control mcq_sim_engine LABELS control)
+endif()

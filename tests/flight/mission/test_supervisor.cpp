@@ -266,6 +266,58 @@ TEST_F(SupervisorTest, FailsafeHoldsThenRecoversOrLands) {
   EXPECT_NE(sup.lastReason().find("lidar scans lost"), std::string::npos) << sup.lastReason();
 }
 
+// A lost state estimate: hold on dead reckoning, land after
+// failsafe_estimate_land_after_s (5 s, sooner than a scan loss: the hold
+// drifts); a landing is not undone when the estimate comes back; from
+// homing the failsafe returns to homing.
+TEST_F(SupervisorTest, EstimateLossHoldsThenLandsSoonerThanAScanLoss) {
+  toExplore();
+  in.estimate_ok = false;
+  step(10.0);
+  step(10.5);
+  ASSERT_EQ(sup.phase(), Phase::Failsafe);
+  step(15.4);
+  EXPECT_EQ(sup.phase(), Phase::Failsafe) << "4.9 s in failsafe";
+  step(15.5);
+  ASSERT_EQ(sup.phase(), Phase::Landing);
+  EXPECT_EQ(sup.lastReason(), "failsafe: state estimate lost for 5.5 s, landing in place");
+  in.estimate_ok = true;
+  step(16.0);
+  EXPECT_EQ(sup.phase(), Phase::Landing) << "the landing goes on when the estimate returns";
+  in.landed = true;
+  step(20.0);
+  EXPECT_EQ(sup.phase(), Phase::Landed);
+}
+
+TEST_F(SupervisorTest, EstimateLossWhileHomingReturnsToHoming) {
+  toExplore();
+  ASSERT_TRUE(sup.command(CommandKind::Home, 5.0).accepted);
+  in.p_W = {10, 0, 1.5};  // far from home
+  in.estimate_ok = false;
+  step(6.0);
+  step(6.5);
+  ASSERT_EQ(sup.phase(), Phase::Failsafe);
+  in.estimate_ok = true;
+  step(8.0);
+  EXPECT_EQ(sup.phase(), Phase::Homing);
+  EXPECT_EQ(sup.lastReason(), "failsafe cleared: estimate and scans restored");
+}
+
+TEST_F(SupervisorTest, EstimateLostDuringAScanLossLandsOnTheEstimateTime) {
+  toExplore();
+  in.scans_ok = false;
+  step(10.0);
+  step(10.5);
+  ASSERT_EQ(sup.phase(), Phase::Failsafe);
+  step(14.0);
+  EXPECT_EQ(sup.phase(), Phase::Failsafe);
+  in.estimate_ok = false;  // 3.5 s into the failsafe
+  step(15.4);
+  EXPECT_EQ(sup.phase(), Phase::Failsafe);
+  step(15.5);  // 5 s into the failsafe, both lost
+  EXPECT_EQ(sup.phase(), Phase::Landing);
+}
+
 TEST_F(SupervisorTest, GeofenceBreachSendsHome) {
   plan.geofence.enabled = true;
   plan.geofence.min_W = {-10, -10, -5};

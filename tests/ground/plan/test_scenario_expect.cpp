@@ -80,9 +80,11 @@ TEST(ScenarioFaults, CountedAndTheScenarioIsTheFaultFile) {
   EXPECT_EQ(s.faults_file, "t.yaml");
 }
 
-TEST(ScenarioFaults, StateDropoutNeedsRealTime) {
+// The clock announces whether a step's state was published, so a state
+// dropout is a lockstep case as well as a real-time one.
+TEST(ScenarioFaults, StateDropoutInLockstepAndRealTime) {
   const std::string f = "faults:\n  - {kind: state_dropout, at_s: 20, duration_s: 1}\n";
-  EXPECT_NE(errorOf(f).find("needs 'lockstep: false'"), std::string::npos) << errorOf(f);
+  EXPECT_EQ(parse("lockstep: true\n" + f).fault_count, 1u);
   EXPECT_EQ(parse("lockstep: false\n" + f).fault_count, 1u);
 }
 

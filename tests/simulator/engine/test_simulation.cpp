@@ -117,6 +117,40 @@ TEST(SimulationFaults, StateDropoutHoldsTheEstimateBack) {
   EXPECT_EQ(missing, (std::vector<std::uint64_t>{21, 22, 23, 24, 25, 26, 27, 28, 29, 30}));
 }
 
+// The IMU sample is there every step, through a state dropout too, and with
+// the noise off its specific force is the true one: adding (q f + g) dt to the
+// velocity step by step gives the true velocity back, on the floor (the floor
+// holds the vehicle up: f = +g) and in a climb.
+TEST(SimulationImu, SpecificForceIntegratesToTheTrueVelocity) {
+  SimulationConfig cfg;
+  cfg.estimator = {0, 0, 0, 0, 1};
+  cfg.imu.accel_bias_std_m_s2 = 0.0;
+  cfg.imu.accel_std_m_s2 = 0.0;
+  auto f = makeFault(mcq::sim::FaultKind::StateDropout, 0.5);
+  f.duration_s = 1.0;
+  cfg.faults = mcq::sim::FaultSchedule({f});
+  Simulation sim(cfg, straightWorld());
+  const double g = cfg.vehicle.vehicle.atmosphere.g_m_s2;
+  EXPECT_LT((sim.imu().f_B - Eigen::Vector3d(0, 0, g)).norm(), 1e-9) << "landed: the floor carries the weight";
+  std::array<double, 8> cmd;
+  cmd.fill(0.0);
+  Eigen::Vector3d v = sim.truth().v_W;
+  double max_err = 0.0;
+  int dropped = 0;
+  for (int i = 0; i < 300; ++i) {
+    if (i == 20) cmd.fill(1.06 * cfg.vehicle.vehicle.hoverOmega_rad_s());
+    sim.applyCommand(cmd);
+    sim.advance();
+    if (!sim.estimateAvailable()) ++dropped;
+    const auto& m = sim.imu();
+    v += (m.q_WB * m.f_B + Eigen::Vector3d(0, 0, -g)) * cfg.dt_s;
+    max_err = std::max(max_err, (v - sim.truth().v_W).norm());
+  }
+  EXPECT_EQ(dropped, 200);
+  EXPECT_GT(sim.truth().v_W.z(), 0.2) << "the vehicle climbed: the test saw acceleration";
+  EXPECT_LT(max_err, 1e-9);
+}
+
 TEST(SimulationFaults, DegradedRotorReachesItsFractionOfTheCommand) {
   SimulationConfig cfg;
   auto f = makeFault(mcq::sim::FaultKind::RotorDegradation, 0.5);
