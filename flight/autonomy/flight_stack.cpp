@@ -117,7 +117,9 @@ void FlightStack::applyExploration(const ExplorationOutput& out) {
 }
 
 bool FlightStack::detectLanded(const VehicleEstimate& est) {
-  if (est.v_W.norm() < config_.landed_speed_m_s) {
+  const bool still = est.dead_reckoned ? std::abs(est.v_W.z()) < config_.landed_vertical_speed_dead_reckoned_m_s
+                                       : est.v_W.norm() < config_.landed_speed_m_s;
+  if (still) {
     if (slow_since_t_s_ < 0) slow_since_t_s_ = est.t_s;
     return est.t_s - slow_since_t_s_ >= config_.landed_confirm_s;
   }

@@ -37,6 +37,11 @@ struct FlightStackConfig {
   double landing_descent_m = 0.5;    // landing reference this far below the vehicle
   double landed_speed_m_s = 0.08;    // below this while descending ...
   double landed_confirm_s = 1.0;     // ... for this long: landed
+  // On dead reckoning the velocity has the drift's error (0.08 m/s after 11 s
+  // in the state-loss-lands case, docs/control.md), but the touchdown itself is
+  // in it exactly (the accelerometer feels it): landed when the vertical speed
+  // stays below half the ~0.5 m/s landing descent.
+  double landed_vertical_speed_dead_reckoned_m_s = 0.25;
   double near_hover_speed_m_s = 0.15;  // "near hover" for the plan-while-flying statistic
   double apf_crop_m = 4.0;           // scan points kept for the APF (around the sensor)
   double explore_speed_floor_m_s = 0.2;  // direction of travel needs this much speed

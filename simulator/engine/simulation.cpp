@@ -78,7 +78,6 @@ bool Simulation::commandRotors() {
 void Simulation::advance() {
   const double t_prev = time_s();
   updateSupport();
-  v_prev_W_ = vehicle_.state().v_W;
   vehicle_.step(config_.dt_s);
   ++step_;
   checkContact();
@@ -131,6 +130,9 @@ void Simulation::produceOutputs() {
   imu_out_.q_WB = estimate_.q_WB;
   imu_out_.w_B = estimate_.w_B;
   imu_out_.f_B = imu_.specificForce(a_W, s.q_WB, config_.vehicle.vehicle.atmosphere.g_m_s2);
+  // From the velocity this step reported, so a change between steps (the
+  // floor's support settling the landed vehicle) is in the next sample too.
+  v_prev_W_ = s.v_W;
   updateBattery();
   // A pulled lidar takes no scan: the scan sequence (and the clock's
   // announcement of it) does not advance, so the flight is never waited for.

@@ -119,7 +119,7 @@ class Simulation {
   std::uint64_t steps_per_battery_ = 20;
   sensors::Estimate estimate_;
   ImuOutput imu_out_;
-  Eigen::Vector3d v_prev_W_ = Eigen::Vector3d::Zero();  // true velocity one step ago
+  Eigen::Vector3d v_prev_W_ = Eigen::Vector3d::Zero();  // true velocity output one step ago
   std::vector<sensors::LidarPoint> scan_;
   std::uint32_t scan_seq_ = 0;
   bool scan_due_ = false;

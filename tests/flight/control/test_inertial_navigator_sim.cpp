@@ -91,7 +91,7 @@ TEST(InertialNavigatorSim, DriftOverFiveSecondsIsWithinTheNoiseModel) {
     std::printf("seed %lu: position drift at 1..5 s: %.3f %.3f %.3f %.3f %.3f m; velocity %.3f %.3f %.3f %.3f %.3f m/s\n",
                 static_cast<unsigned long>(seed), d.p_m[1], d.p_m[2], d.p_m[3], d.p_m[4], d.p_m[5], d.v_m_s[1],
                 d.v_m_s[2], d.v_m_s[3], d.v_m_s[4], d.v_m_s[5]);
-    EXPECT_LT(d.p_m[0], 0.01) << "seed " << seed << ": the last fix itself";
+    EXPECT_LT(d.p_m[0], 0.1) << "seed " << seed << ": the last fix itself (its noise, 0.02 m per axis)";
     EXPECT_LT(d.p_m[1], 0.1) << "seed " << seed;
     EXPECT_LT(d.p_m[5], 0.6) << "seed " << seed;
     EXPECT_LT(d.v_m_s[1], 0.06) << "seed " << seed;
