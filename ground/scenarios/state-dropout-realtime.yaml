@@ -1,16 +1,16 @@
-# HIL-style case, real time: the state estimate stops for 1 s in mid-flight.
-# The flight never flies on old data: 0.3 s without an estimate it commands an
-# open-loop descent (all rotors a little below hover), and closed-loop control
-# resumes when the estimate returns. Real time only: in lockstep the flight
-# cannot answer a step without its state.
+# HIL-style case, real time: the navigation estimate (VehicleState) stops for
+# 1 s in mid-flight; the IMU samples go on. The flight keeps its attitude loop
+# on the IMU and dead-reckons position and velocity (estimate_lost 0.05 s after
+# the last fix), holds position from 0.5 s (failsafe), and resumes exploring
+# when the estimate returns (estimate_restored, the dead-reckoning error faded
+# out over 1 s). The same fault in lockstep is tests/scenarios/state-dropout
+# (2 s) and state-loss-lands (15 s); this file stays out of tests/scenarios
+# because a real-time run depends on the machine's load.
 #
-# KNOWN FAILURE (not in tests/scenarios for that reason): measured on
-# 2026-12-13, the verdict is FAIL on max_collisions. VehicleState carries the
-# attitude and body rates too, so losing it leaves no attitude loop: in the
-# open-loop second the vehicle drifts to 1.5 m/s sideways and 1.1 m/s down,
-# and after the estimate returns it still hits the floor at 4 m/s. A
-# position-only loss (attitude from an IMU kept) and a controller restart
-# after a gap are the work left (issue 3).
+# Measured on 2026-12-13 (load average ~17 from the other engineers' builds):
+# PASS, landed 0.71 m from the start, no collision; dead-reckoning error at
+# the return 0.05 m. (Before the IMU topic, the same case ended in a floor
+# contact at 4 m/s: VehicleState carried the attitude too.)
 #   build/bin/mcq_scenario ground/scenarios/state-dropout-realtime.yaml
 name: state-dropout-realtime
 world: simulator/worlds/straight.yaml
@@ -23,6 +23,8 @@ faults:
   - {kind: state_dropout, at_s: 20, duration_s: 1}
 expect:
   outcome: landed
+  phases: [explore, failsafe, homing, landed]
   events: [fault_start, fault_end, estimate_lost, estimate_restored]
+  event_texts: ["failsafe: state estimate lost, holding position", "failsafe cleared"]
   max_collisions: 0
   max_final_distance_from_base_m: 1.5
