@@ -87,7 +87,8 @@ void FlightStack::fillExplorationRequest(ExplorationInput& in) {
 void FlightStack::applyExploration(const ExplorationOutput& out) {
   // Stop-and-plan baseline: a result is not taken while a goal is flown, nor
   // before the vehicle has stopped for the planning time (execution_gate.hpp).
-  if (!gate_.admit(out.kind == GoalKind::Home || supervisor_.phase() == Phase::Homing, out.t_s)) return;
+  const bool homing = out.kind == GoalKind::Home || supervisor_.phase() == Phase::Homing;
+  if (!gate_.admit(homing, out.t_s)) return;
   const bool was_reposition = has_exploration_ && last_exploration_.kind == GoalKind::Reposition;
   last_exploration_ = out;
   has_exploration_ = true;
@@ -101,7 +102,7 @@ void FlightStack::applyExploration(const ExplorationOutput& out) {
     return;
   }
   if (!out.path_W.empty()) {
-    const bool truncate = gate_.config().stop_and_plan && out.kind != GoalKind::Home && supervisor_.phase() != Phase::Homing;
+    const bool truncate = gate_.config().stop_and_plan && !homing;
     follower_.setPath(truncate ? firstSegment(out.path_W, gate_.config().segment_m) : out.path_W, last_est_.p_W);
     holding_ = false;
     following_ = out.kind;

@@ -8,7 +8,7 @@
 
 #include "plan/campaign_yaml.hpp"
 #include "report/comparison.hpp"
-#include "report/run_files.hpp"
+#include "report/run_metrics.hpp"
 
 namespace mcq::ground::app {
 
@@ -25,11 +25,7 @@ std::string summaryValue(const std::string& path, const std::string& key) {
 
 namespace {
 
-bool hasRecord(const fs::path& run_dir) {
-  std::error_code ec;
-  return fs::is_regular_file(run_dir / "flight" / "flight_log.csv", ec) ||
-         fs::is_regular_file(run_dir / kTelemetryCsv, ec);
-}
+bool hasRecord(const fs::path& run_dir) { return !runRecordFile(run_dir.string()).empty(); }
 
 }  // namespace
 

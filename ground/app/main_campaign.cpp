@@ -36,7 +36,6 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   if (*domain_opt) o.scenario.domain = domain;
   if (*wall_opt) o.scenario.wall_limit_s = wall;
-  if (o.scenario.bin_dir.empty()) o.scenario.bin_dir = app::selfBinDir();
 
   std::signal(SIGINT, onSignal);
   std::signal(SIGTERM, onSignal);

@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -111,13 +112,9 @@ std::string seriesCsv(const RunSeries& s) {
   o.precision(9);
   o << "t_s,exploring,x_m,y_m,z_m,forward_speed_m_s,accel_m_s2,explored_volume_m3,distance_from_base_m,"
        "energy_used_J\n";
-  const auto nan = std::string("nan");
-  auto at = [&](const std::vector<double>& v, std::size_t i) {
-    std::ostringstream f;
-    f.precision(9);
-    if (i < v.size()) f << v[i];
-    else f << nan;
-    return f.str();
+  // A column the run does not record (an empty series) is written as nan.
+  auto at = [](const std::vector<double>& v, std::size_t i) {
+    return i < v.size() ? v[i] : std::numeric_limits<double>::quiet_NaN();
   };
   for (std::size_t i = 0; i < s.t_s.size(); ++i)
     o << s.t_s[i] << ',' << (s.exploring[i] ? 1 : 0) << ',' << at(s.x_m, i) << ',' << at(s.y_m, i) << ','

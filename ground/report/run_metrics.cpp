@@ -149,17 +149,21 @@ RunSeries seriesFromTable(const CsvTable& t, const std::string& label, const std
   return r;
 }
 
+std::string runRecordFile(const std::string& run_dir) {
+  // The onboard record (10 Hz, written as it flies) is the finer one; the
+  // ground's telemetry (what the link delivered) is the fallback.
+  std::error_code ec;
+  for (const fs::path f : {fs::path(run_dir) / "flight" / "flight_log.csv", fs::path(run_dir) / kTelemetryCsv})
+    if (fs::is_regular_file(f, ec)) return f.string();
+  return "";
+}
+
 RunSeries loadRun(const std::string& path, const std::string& label) {
   std::error_code ec;
   fs::path file(path);
   if (fs::is_directory(file, ec)) {
-    // The onboard record (10 Hz, written as it flies) is the finer one; the
-    // ground's telemetry (what the link delivered) is the fallback.
-    const fs::path onboard = file / "flight" / "flight_log.csv";
-    const fs::path ground = file / kTelemetryCsv;
-    if (fs::is_regular_file(onboard, ec)) file = onboard;
-    else if (fs::is_regular_file(ground, ec)) file = ground;
-    else
+    file = runRecordFile(path);
+    if (file.empty())
       throw std::runtime_error("run directory '" + path + "' holds neither flight/flight_log.csv nor " +
                                kTelemetryCsv);
   } else if (!fs::is_regular_file(file, ec)) {

@@ -33,6 +33,8 @@ struct RunSeries {
 // other column is optional (docs/comparison.md). Throws std::runtime_error
 // naming the file and what is wrong.
 RunSeries loadRun(const std::string& path, const std::string& label);
+// The record loadRun reads from a run directory ("" if it holds none).
+std::string runRecordFile(const std::string& run_dir);
 RunSeries seriesFromTable(const CsvTable& table, const std::string& label, const std::string& source);
 
 struct SampleStats {
