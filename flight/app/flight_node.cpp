@@ -74,6 +74,11 @@ struct FlightNode::Impl {
   long long answered_ns = std::numeric_limits<long long>::min();
   double last_imu_wall_s = 0.0;
   bool imu_lost = false;
+  // Lockstep: the newest step whose IMU sample was rejected for its content
+  // (a failed sensor behind a live driver). The simulator still waits for
+  // that step's answer; answerWithoutImu() gives it.
+  std::uint64_t failed_imu_step = 0;
+  long long failed_imu_ns = std::numeric_limits<long long>::min();
   double dead_reckoning_since_t_s = 0.0;
   std::uint64_t scans_not_mapped = 0;
   autonomy::VehicleEstimate est;
@@ -304,6 +309,13 @@ struct FlightNode::Impl {
       control::ImuReading r;
       if (auto why = toImu(imu_in, r)) {
         rejectSample("imu", *why);
+        // Its step and stamp still say a step happened (when they are sound).
+        const long long t_ns = imu_in.stamp().t_ns();
+        if (lockstep() && have_tick && t_ns > last_imu_ns && t_ns > failed_imu_ns &&
+            !stepTimeProblem(imu_in.step(), t_ns)) {
+          failed_imu_step = imu_in.step();
+          failed_imu_ns = t_ns;
+        }
         continue;
       }
       if (imu_in.stamp().t_ns() == last_imu_ns) continue;  // a repeat of the same step
@@ -405,7 +417,7 @@ struct FlightNode::Impl {
   // A step is answered on a new IMU sample, once a navigation fix has ever
   // been had (nothing to dead-reckon from before).
   bool readyToAnswer() const {
-    if (!have_imu || last_imu_ns == answered_ns || !nav.valid()) return false;
+    if (!have_imu || last_imu_ns <= answered_ns || !nav.valid()) return false;
     if (!lockstep()) return true;
     // Lockstep: everything the simulator published for this step must be in
     // (the IMU sample, the state if the clock says one was published, the
@@ -415,6 +427,44 @@ struct FlightNode::Impl {
     return have_tick && tick.step() == imu_step && state_there && last_scan_seq >= tick.scan_seq() &&
            last_battery_ns >= tick.battery_t_ns();
   }
+
+  // Lockstep: this step's IMU sample came but was rejected, and everything
+  // else the simulator published for the step is in (as readyToAnswer).
+  bool imuFailedStepDue() const {
+    if (!lockstep() || !have_tick || failed_imu_ns <= answered_ns || failed_imu_ns <= last_imu_ns) return false;
+    if (tick.step() != failed_imu_step) return false;
+    if (config.hold_until_start && stack.phase() == Phase::Idle) return false;  // the start is waited for
+    const bool state_there = !tick.state_published() || (have_state && state_step == failed_imu_step);
+    return state_there && last_scan_seq >= tick.scan_seq() && last_battery_ns >= tick.battery_t_ns();
+  }
+
+  // A step without a usable IMU sample cannot run the control loop, not even
+  // the attitude loop. It is answered the way the simulator's zero-order hold
+  // answers it in real time: the last command stays, and once no good IMU
+  // sample has come for state_timeout_s (simulated), the last-resort
+  // open-loop descent of watchEstimate(). So a lockstep run neither stalls on
+  // a failed IMU nor flies differently from a real-time one.
+  void answerWithoutImu() {
+    const double t = static_cast<double>(failed_imu_ns) * 1e-9;
+    const double since = have_imu ? t - static_cast<double>(last_imu_ns) * 1e-9 : t;
+    if (since >= config.state_timeout_s || !nav.valid()) {
+      if (!imu_lost) {
+        imu_lost = true;
+        event("imu_lost", "no usable IMU sample for " + fmt2(since) + " s (simulated): open-loop descent, the last resort",
+              true);
+      }
+      const auto& v = stack.controller().config().vehicle;
+      const double hover = std::sqrt(v.mass_kg * v.gravity_m_s2 / (8.0 * v.thrust_coeff_N_s2));
+      const bool airborne = mission::isAirborne(stack.phase());
+      for (int i = 0; i < 8; ++i) command_out.omega_rad_s()[i] = airborne ? config.failsafe_descent_frac * hover : 0.0;
+    }
+    command_out.step(failed_imu_step);
+    command_out.stamp(stampOf(t));
+    actuators_w.write(command_out);
+    answered_ns = failed_imu_ns;
+    ++steps_without_imu;
+  }
+  std::uint64_t steps_without_imu = 0;
 
   // The state flown this step, and the estimate_lost / estimate_restored
   // events when dead reckoning starts and ends.
@@ -602,6 +652,7 @@ struct FlightNode::Impl {
           << "late_exploration_results: " << late_results << "\n"
           << "scans_not_mapped_dead_reckoning: " << scans_not_mapped << "\n"
           << "navigation_fixes_ignored: " << nav.ignoredFixes() << "\n"
+          << "steps_answered_without_imu: " << steps_without_imu << "\n"
           << "nmpc_time_capped: " << stack.controller().nmpcStatistics().time_capped << "\n"
           << "planner_goal_searches: " << last_planner.goal_searches << "\n"
           << "planner_goal_repairs: " << last_planner.goal_repairs << "\n"
@@ -621,8 +672,14 @@ struct FlightNode::Impl {
       node.wait(std::chrono::milliseconds(20));
       handleGround();
       takeVehicleSamples();
-      while (readyToAnswer()) {
-        if (!controlStep()) break;
+      for (;;) {
+        if (readyToAnswer()) {
+          if (!controlStep()) break;
+        } else if (imuFailedStepDue()) {
+          answerWithoutImu();
+        } else {
+          break;
+        }
         takeVehicleSamples();
       }
       if (sim_stopped) {

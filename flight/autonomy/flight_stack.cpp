@@ -151,6 +151,13 @@ Eigen::Vector3d FlightStack::referenceFor(const VehicleEstimate& est, double dt_
     return start_W_ + Eigen::Vector3d(0, 0, supervisor_.plan().takeoff_height_m);
   }
   if (descends(ph)) {
+    if (landing_align_) {
+      const bool over_home = (est.p_W - hold_W_).head<2>().norm() <= config_.landing_align_m;
+      const bool timed_out = est.t_s - landing_align_since_t_s_ >= config_.landing_align_timeout_s;
+      if (!over_home && !timed_out) return hold_W_;  // at the height homing ended, over home
+      if (!over_home) hold_W_.head<2>() = est.p_W.head<2>();
+      landing_align_ = false;
+    }
     return Eigen::Vector3d(hold_W_.x(), hold_W_.y(), est.p_W.z() - config_.landing_descent_m);
   }
   Eigen::Vector3d target = hold_W_;
@@ -268,6 +275,11 @@ std::array<double, 8> FlightStack::step(const VehicleEstimate& est) {
       trajectory_tau_s_ = -1.0;
     }
     if (ph == Phase::Homing) follower_.clear();  // the next plan is the way home
+    landing_align_ = supervisor_.landingAtHome();
+    if (landing_align_) {
+      hold_W_.head<2>() = supervisor_.home_W().head<2>();
+      landing_align_since_t_s_ = est.t_s;
+    }
     prev_phase_ = ph;
   }
   // Trajectory time runs while the trajectory is flown (a pause or failsafe
@@ -283,7 +295,10 @@ std::array<double, 8> FlightStack::step(const VehicleEstimate& est) {
   }
   if (mission::isAirborne(ph)) airborne_seen_ = true;
 
-  if (descends(ph) && !landed_ && detectLanded(est)) landed_ = true;
+  if (landing_align_)
+    slow_since_t_s_ = -1.0;  // hovering still over home is not standing on the floor
+  else if (descends(ph) && !landed_ && detectLanded(est))
+    landed_ = true;
   if (ph == Phase::Idle || ph == Phase::Landed || (descends(ph) && landed_)) {
     controller_.reset();
     has_u_prev_ = false;

@@ -35,6 +35,13 @@ struct FlightStackConfig {
   double scan_timeout_s = 0.6;       // no scan this long: scans lost
   double takeoff_tolerance_m = 0.3;  // take-off height reached within this
   double landing_descent_m = 0.5;    // landing reference this far below the vehicle
+  // Landing at home: first over home itself, within this horizontal distance
+  // (homing ends within the supervisor's home_radius_m, 0.75 m, and the floor
+  // beside the take-off point may be anything: in the demo world the vehicle
+  // starts on a boulder whose edge is 0.65 m away), then down. If it cannot
+  // get there within the timeout it descends where it is, as before.
+  double landing_align_m = 0.15;
+  double landing_align_timeout_s = 15.0;
   double landed_speed_m_s = 0.08;    // below this while descending ...
   double landed_confirm_s = 1.0;     // ... for this long: landed
   // On dead reckoning the velocity has the drift's error (0.08 m/s after 11 s
@@ -172,6 +179,8 @@ class FlightStack {
   double yaw_hold_ = 0.0;
   double slow_since_t_s_ = -1.0;
   bool landed_ = true;
+  bool landing_align_ = false;       // landing at home: still moving over home
+  double landing_align_since_t_s_ = 0.0;
 
   ExplorationOutput last_exploration_;
   bool has_exploration_ = false;

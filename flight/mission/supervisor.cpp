@@ -35,6 +35,7 @@ std::vector<Transition> MissionSupervisor::takeTransitions() {
 
 void MissionSupervisor::transition(Phase to, double t_s, const std::string& reason) {
   transitions_.push_back({t_s, phase_, to, reason});
+  landing_at_home_ = false;
   phase_ = to;
   last_reason_ = reason;
   last_transition_t_s_ = t_s;
@@ -241,7 +242,10 @@ void MissionSupervisor::update(const SupervisorInput& in) {
       return;
     case Phase::Homing: {
       const Eigen::Vector2d d = (in.p_W - home_W_).head<2>();
-      if (d.norm() <= config_.home_radius_m) transition(Phase::Landing, in.t_s, "at home: landing");
+      if (d.norm() <= config_.home_radius_m) {
+        transition(Phase::Landing, in.t_s, "at home: landing");
+        landing_at_home_ = true;
+      }
       return;
     }
     default:

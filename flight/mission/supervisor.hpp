@@ -94,6 +94,10 @@ class MissionSupervisor {
   bool hasPlan() const { return has_plan_; }
   const MissionPlan& plan() const { return plan_; }  // meaningful if hasPlan()
   const Eigen::Vector3d& home_W() const { return home_W_; }
+  // Landing because the vehicle reached home (not in place after a command or
+  // a failsafe): the descent belongs over home itself, the take-off point when
+  // home_at_start, whose column the vehicle has already flown through.
+  bool landingAtHome() const { return phase_ == Phase::Landing && landing_at_home_; }
   double reserve_J() const;  // battery_reserve_frac * capacity (input's if given, else Config's)
   const Config& config() const { return config_; }
 
@@ -125,6 +129,7 @@ class MissionSupervisor {
   double no_frontier_since_t_s_ = -1.0;
   double link_lost_since_t_s_ = -1.0;
   bool aborted_down_ = false;
+  bool landing_at_home_ = false;  // the last transition was Homing -> Landing at home
   double capacity_J_ = 0.0;  // from the input; <= 0: use config_.battery_capacity_J
   std::vector<Transition> transitions_;
 };

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <cstdlib>
 
@@ -133,6 +134,12 @@ void Simulation::produceOutputs() {
   // From the velocity this step reported, so a change between steps (the
   // floor's support settling the landed vehicle) is in the next sample too.
   v_prev_W_ = s.v_W;
+  if (config_.faults.imuFailed(time_s())) {
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    imu_out_.q_WB = Eigen::Quaterniond(nan, nan, nan, nan);
+    imu_out_.w_B.setConstant(nan);
+    imu_out_.f_B.setConstant(nan);
+  }
   updateBattery();
   // A pulled lidar takes no scan: the scan sequence (and the clock's
   // announcement of it) does not advance, so the flight is never waited for.

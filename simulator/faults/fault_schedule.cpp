@@ -12,6 +12,7 @@ const char* toString(FaultKind kind) {
     case FaultKind::RotorDegradation: return "rotor_degradation";
     case FaultKind::BatteryCellLoss: return "battery_cell_loss";
     case FaultKind::StateDropout: return "state_dropout";
+    case FaultKind::ImuFailure: return "imu_failure";
   }
   return "?";
 }
@@ -24,6 +25,9 @@ std::string describe(const Fault& f) {
       break;
     case FaultKind::StateDropout:
       std::snprintf(buf, sizeof buf, "state_dropout from %.2f s", f.at_s);
+      break;
+    case FaultKind::ImuFailure:
+      std::snprintf(buf, sizeof buf, "imu_failure (NaN samples) from %.2f s", f.at_s);
       break;
     case FaultKind::RotorDegradation:
       std::snprintf(buf, sizeof buf, "rotor_degradation: rotor %d at %.0f %% of its commanded speed from %.2f s",
@@ -63,6 +67,12 @@ bool FaultSchedule::lidarDropped(double t) const {
 bool FaultSchedule::stateDropped(double t) const {
   for (const auto& f : faults_)
     if (f.kind == FaultKind::StateDropout && f.activeAt(t)) return true;
+  return false;
+}
+
+bool FaultSchedule::imuFailed(double t) const {
+  for (const auto& f : faults_)
+    if (f.kind == FaultKind::ImuFailure && f.activeAt(t)) return true;
   return false;
 }
 

@@ -18,6 +18,9 @@ enum class FaultKind {
   BatteryCellLoss,   // capacity_fraction of the pack's capacity is lost at once
   StateDropout,      // no navigation estimate (VehicleState) is published; the IMU sample
                      // still is, and the clock says the state is missing (lockstep too)
+  ImuFailure,        // the IMU's samples still come every step but carry no valid data
+                     // (NaN attitude, rate and specific force): a failed sensor behind a
+                     // live driver. The flight stack must reject them and stay safe.
 };
 
 struct Fault {
@@ -46,6 +49,7 @@ class FaultSchedule {
   bool lidarDropped(double t_s) const;
   bool stateDropped(double t_s) const;
   bool hasStateDropout() const;
+  bool imuFailed(double t_s) const;
   // Per rotor, the fraction of the commanded speed it reaches at t (1 = healthy).
   std::array<double, 8> rotorSpeedFactors(double t_s) const;
   // Fraction of the battery capacity lost by t (battery cell losses add up, < 1).

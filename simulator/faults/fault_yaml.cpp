@@ -42,6 +42,8 @@ class Parser {
       out.kind = FaultKind::LidarDropout;
     } else if (k == "state_dropout") {
       out.kind = FaultKind::StateDropout;
+    } else if (k == "imu_failure") {
+      out.kind = FaultKind::ImuFailure;
     } else if (k == "rotor_degradation") {
       out.kind = FaultKind::RotorDegradation;
       allowed.insert({"rotor", "speed_factor"});
@@ -50,7 +52,7 @@ class Parser {
       allowed = {"kind", "at_s", "capacity_fraction"};
     } else {
       fail("field '" + f + ".kind': unknown fault '" + k +
-               "' (known: lidar_dropout, state_dropout, rotor_degradation, battery_cell_loss)", kind);
+               "' (known: lidar_dropout, state_dropout, imu_failure, rotor_degradation, battery_cell_loss)", kind);
     }
     for (const auto& kv : n) {
       const std::string key = kv.first.as<std::string>();

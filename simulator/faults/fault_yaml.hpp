@@ -5,6 +5,7 @@
 //   faults:
 //     - {kind: lidar_dropout, at_s: 30, duration_s: 3}
 //     - {kind: state_dropout, at_s: 20, duration_s: 1}   # VehicleState withheld, IMU kept
+//     - {kind: imu_failure, at_s: 30, duration_s: 0.5}   # ImuSample carries NaN
 //     - {kind: rotor_degradation, at_s: 20, rotor: 3, speed_factor: 0.9}   # duration_s optional
 //     - {kind: battery_cell_loss, at_s: 60, capacity_fraction: 0.25}
 //

@@ -1,3 +1,4 @@
 mcq_test(test_autonomy_trajectory SOURCES test_trajectory.cpp LIBS mcq_autonomy LABELS unit)
 mcq_test(test_autonomy_execution_gate SOURCES test_execution_gate.cpp LIBS mcq_autonomy LABELS unit)
 mcq_test(test_autonomy_estimate_loss SOURCES test_flight_stack_estimate_loss.cpp LIBS mcq_autonomy LABELS unit)
+mcq_test(test_autonomy_landing SOURCES test_flight_stack_landing.cpp LIBS mcq_autonomy LABELS unit)

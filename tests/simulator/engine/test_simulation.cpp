@@ -117,6 +117,26 @@ TEST(SimulationFaults, StateDropoutHoldsTheEstimateBack) {
   EXPECT_EQ(missing, (std::vector<std::uint64_t>{21, 22, 23, 24, 25, 26, 27, 28, 29, 30}));
 }
 
+TEST(SimulationFaults, ImuFailureSendsNanSamplesForItsSpanOnly) {
+  SimulationConfig cfg;
+  auto f = makeFault(mcq::sim::FaultKind::ImuFailure, 0.1025);
+  f.duration_s = 0.05;
+  cfg.faults = mcq::sim::FaultSchedule({f});
+  Simulation sim(cfg, straightWorld());
+  std::vector<std::uint64_t> failed;
+  for (int i = 0; i < 40; ++i) {
+    const auto& m = sim.imu();
+    const bool nan = !m.f_B.allFinite() && !m.w_B.allFinite() && !m.q_WB.coeffs().allFinite();
+    const bool finite = m.f_B.allFinite() && m.w_B.allFinite() && m.q_WB.coeffs().allFinite();
+    EXPECT_TRUE(nan || finite) << "a sample is wholly failed or wholly valid, step " << sim.step();
+    if (nan) failed.push_back(sim.step());
+    EXPECT_TRUE(sim.estimateAvailable()) << "the navigation estimate is not affected";
+    sim.applyCommand({});
+    sim.advance();
+  }
+  EXPECT_EQ(failed, (std::vector<std::uint64_t>{21, 22, 23, 24, 25, 26, 27, 28, 29, 30}));
+}
+
 // The IMU sample is there every step, through a state dropout too, and with
 // the noise off its specific force is the true one: adding (q f + g) dt to the
 // velocity step by step gives the true velocity back, on the floor (the floor

@@ -18,8 +18,13 @@ faults:
   - {kind: rotor_degradation, at_s: 20, rotor: 3, speed_factor: 0.9}
   - {kind: battery_cell_loss, at_s: 60, capacity_fraction: 0.25}
   - {kind: state_dropout, at_s: 15, duration_s: 1}
+  - {kind: imu_failure, at_s: 40, duration_s: 0.5}
 )");
-  ASSERT_EQ(s.faults().size(), 4u);
+  ASSERT_EQ(s.faults().size(), 5u);
+  EXPECT_EQ(s.faults()[4].kind, FaultKind::ImuFailure);
+  EXPECT_TRUE(s.imuFailed(40.2));
+  EXPECT_FALSE(s.imuFailed(40.5)) << "0.5 s from 40 s";
+  EXPECT_FALSE(s.imuFailed(39.9));
   EXPECT_EQ(s.faults()[3].kind, FaultKind::StateDropout);
   EXPECT_TRUE(s.hasStateDropout());
   EXPECT_EQ(s.faults()[0].kind, FaultKind::LidarDropout);
