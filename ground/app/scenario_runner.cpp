@@ -16,6 +16,7 @@
 
 #include "app/container_spec.hpp"
 #include "dds/domain_lock.hpp"
+#include "plan/plan_yaml.hpp"
 #include "app/process.hpp"
 #include "report/expectations.hpp"
 #include "report/run_files.hpp"
@@ -196,6 +197,16 @@ int runScenario(const ScenarioOptions& options, std::FILE* out, std::FILE* log,
   copyInput(options.scenario_path, L.inputs_dir, "scenario", log);
   copyInput(sc.plan, L.inputs_dir, "plan", log);
   copyInput(sc.world, L.inputs_dir, "world", log);
+  // The plan as flown, self-contained: a trajectory's CSV pieces are files
+  // beside the plan, so the copy alone would not reproduce the run; this one
+  // has every point expanded (and the defaults filled in) and loads as is.
+  try {
+    std::ofstream(fs::path(L.inputs_dir) / "plan-expanded.yaml")
+        << "# " << sc.plan << " as uploaded (planToYaml: trajectory pieces expanded)\n"
+        << planToYaml(loadPlanYaml(sc.plan));
+  } catch (const std::exception& e) {
+    std::fprintf(log, "[scenario] warning: plan-expanded.yaml not written: %s\n", e.what());
+  }
 
   const std::string bin = options.bin_dir.empty() ? selfBinDir() : options.bin_dir;
   const std::string sim_exe = (fs::path(bin) / "mcq_sim").string();

@@ -16,7 +16,7 @@ mcq_test(test_ground_cli_units
 # mcq_scenario's orchestration with stand-in sim/flight scripts (not a mission).
 mcq_test(test_ground_cli_scenario
   SOURCES test_scenario_runner.cpp
-  LIBS mcq_ground_app_core
+  LIBS mcq_ground_app_core mcq_ground_plan
   LABELS integration TIMEOUT 120)
 target_compile_definitions(test_ground_cli_scenario PRIVATE
   MCQ_GROUND_EXE="$<TARGET_FILE:mcq_ground>" MCQ_SCENARIO_EXE="$<TARGET_FILE:mcq_scenario>")

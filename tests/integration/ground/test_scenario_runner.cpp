@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "app/process.hpp"
+#include "plan/plan_yaml.hpp"
 #include "test_domain.hpp"
 #include "test_files.hpp"
 
@@ -36,7 +37,10 @@ TEST(ScenarioRunner, UnansweredUploadStillLeavesACompleteRunDir) {
   fs::create_symlink(MCQ_GROUND_EXE, bin / "mcq_ground");
 
   std::ofstream(dir / "world.yaml") << "name: stand-in\n";
-  std::ofstream(dir / "plan.yaml") << "plan_id: runner-test\nversion: 1\n";
+  // A trajectory from a CSV file beside the plan: the run records the plan
+  // expanded too, since the copy of plan.yaml alone lacks legs.csv.
+  std::ofstream(dir / "plan.yaml") << "plan_id: runner-test\nversion: 1\ntrajectory:\n  - csv: legs.csv\n";
+  std::ofstream(dir / "legs.csv") << "t_s,x_m,y_m,z_m\n0,0,0,0\n10,2,0,0\n";
   std::ofstream(dir / "scenario.yaml") << "name: runner-test\nworld: world.yaml\nplan: plan.yaml\n"
                                           "seed: 7\nlockstep: false\nsim_time_limit_s: 50\n"
                                           "wall_time_limit_s: 60\n";
@@ -63,6 +67,12 @@ TEST(ScenarioRunner, UnansweredUploadStillLeavesACompleteRunDir) {
   EXPECT_NE(summary.find("clean_end: no\n"), std::string::npos) << summary;
   EXPECT_NE(summary.find("dds_domain: " + std::to_string(testDomain()) + "\n"), std::string::npos) << summary;
 
+  const std::string expanded = readAll((run / "inputs/plan-expanded.yaml").string());
+  EXPECT_EQ(expanded.find("legs.csv"), std::string::npos) << "self-contained: " << expanded;
+  const auto flown = ground::parsePlanYaml(expanded, "plan-expanded.yaml");
+  ASSERT_EQ(flown.trajectory.size(), 2u);
+  EXPECT_DOUBLE_EQ(flown.trajectory[1].t_s, 10.0);
+  EXPECT_DOUBLE_EQ(flown.trajectory[1].p_H.x(), 2.0);
   for (const char* f : {"inputs/scenario-scenario.yaml", "inputs/plan-plan.yaml", "inputs/world-world.yaml", "telemetry.csv",
                         "events.csv", "logs/ground.log", "logs/flight.log", "sim", "flight"})
     EXPECT_TRUE(fs::exists(run / f)) << f;
