@@ -92,6 +92,10 @@ void FlightStack::applyExploration(const ExplorationOutput& out) {
   const bool was_reposition = has_exploration_ && last_exploration_.kind == GoalKind::Reposition;
   last_exploration_ = out;
   has_exploration_ = true;
+  // Landing (at home or in place): no plan steers the vehicle any more; a
+  // "no goal" result arriving now must not move the hold to where the
+  // vehicle happens to be (the demo's landing went 0.7 m off home that way).
+  if (descends(supervisor_.phase())) return;
   if (out.kind == GoalKind::None) {
     if (!holding_) {
       hold_W_ = last_est_.p_W;

@@ -56,8 +56,16 @@ TEST_F(LandingAtHome, MovesOverHomeBeforeDescending) {
   EXPECT_NEAR(r.x(), 0.0, 1e-9);
   EXPECT_NEAR(r.y(), 0.0, 1e-9);
   EXPECT_NEAR(r.z(), 1.8, 1e-9) << "no descent while off home";
+  // An exploration result that comes in now (no goal: homing is over) does
+  // not move the hold to where the vehicle is.
+  mcq::autonomy::ExplorationOutput none;
+  none.t_s = 1.1;
+  none.kind = mcq::autonomy::GoalKind::None;
+  stack.applyExploration(none);
   // Hovering still while aligning is not landed (the landed check is speed).
   fly(1.1, 4.0);
+  EXPECT_NEAR(stack.status().p_ref_W.x(), 0.0, 1e-9);
+  EXPECT_NEAR(stack.status().p_ref_W.y(), 0.0, 1e-9);
   EXPECT_EQ(stack.phase(), Phase::Landing);
   EXPECT_NEAR(stack.status().p_ref_W.z(), 1.8, 1e-9);
   // Over home (within 0.15 m): down, over home.
@@ -90,6 +98,13 @@ TEST_F(LandingAtHome, ALandCommandLandsInPlace) {
   ASSERT_TRUE(stack.command(CommandKind::Land, 1.1).accepted);
   fly(1.1, 1.2);
   ASSERT_EQ(stack.phase(), Phase::Landing);
+  mcq::autonomy::ExplorationOutput none;
+  none.t_s = 1.15;
+  none.kind = mcq::autonomy::GoalKind::None;
+  est.p_W = {3.2, 1.0, 1.8};  // drifted a little since the command
+  step(1.2);
+  stack.applyExploration(none);
+  fly(1.2, 1.25);
   const auto r = stack.status().p_ref_W;
   EXPECT_NEAR(r.x(), 3.0, 1e-9);
   EXPECT_NEAR(r.y(), 1.0, 1e-9);
