@@ -7,43 +7,14 @@
 
 #include <algorithm>
 
-#include "autonomy/flight_stack.hpp"
+#include "airborne_stack.hpp"
 
 namespace {
 
-using mcq::autonomy::FlightStack;
-using mcq::autonomy::VehicleEstimate;
 using mcq::mission::CommandKind;
 using mcq::mission::Phase;
 
-class EstimateLoss : public ::testing::Test {
- protected:
-  void SetUp() override {
-    mcq::mission::MissionPlan plan;
-    plan.plan_id = "estimate-loss";
-    plan.time_budget_s = 600.0;
-    ASSERT_TRUE(stack.offerPlan(plan, 0.0).accepted);
-    est.p_W = {0, 0, 0.3};
-    step(0.0);
-    ASSERT_TRUE(stack.command(CommandKind::Start, 0.0).accepted);
-    step(0.005);
-    ASSERT_EQ(stack.phase(), Phase::TakeOff);
-    est.p_W = {0, 0, 1.8};  // at take-off height
-    step(1.0);
-    ASSERT_EQ(stack.phase(), Phase::Explore);
-  }
-  // One control step at t (scans keep coming: only the estimate is lost).
-  std::array<double, 8> step(double t) {
-    est.t_s = t;
-    stack.noteScan(t);
-    return stack.step(est);
-  }
-  // Steps every 5 ms in [t0, t1).
-  void fly(double t0, double t1) {
-    for (double t = t0; t < t1 - 1e-9; t += 0.005) step(t);
-  }
-  FlightStack stack;
-  VehicleEstimate est;
+class EstimateLoss : public mcq::testing::AirborneStack {
 };
 
 TEST_F(EstimateLoss, HoldsThenLandsAndTheTouchdownIsSeenOnTheVerticalSpeed) {

@@ -6,39 +6,15 @@
 // estimates are given, the phase and the position reference are checked.
 #include <gtest/gtest.h>
 
-#include "autonomy/flight_stack.hpp"
+#include "airborne_stack.hpp"
 
 namespace {
 
-using mcq::autonomy::FlightStack;
-using mcq::autonomy::VehicleEstimate;
 using mcq::mission::CommandKind;
 using mcq::mission::Phase;
 
-class LandingAtHome : public ::testing::Test {
+class LandingAtHome : public mcq::testing::AirborneStack {
  protected:
-  void SetUp() override {
-    mcq::mission::MissionPlan plan;
-    plan.plan_id = "landing";
-    plan.time_budget_s = 600.0;
-    ASSERT_TRUE(stack.offerPlan(plan, 0.0).accepted);
-    est.p_W = {0, 0, 0.3};  // home: the take-off point
-    step(0.0);
-    ASSERT_TRUE(stack.command(CommandKind::Start, 0.0).accepted);
-    step(0.005);
-    ASSERT_EQ(stack.phase(), Phase::TakeOff);
-    est.p_W = {0, 0, 1.8};
-    step(1.0);
-    ASSERT_EQ(stack.phase(), Phase::Explore);
-  }
-  void step(double t) {
-    est.t_s = t;
-    stack.noteScan(t);
-    stack.step(est);
-  }
-  void fly(double t0, double t1) {
-    for (double t = t0; t < t1 - 1e-9; t += 0.005) step(t);
-  }
   // Homing, ending 0.58 m from home (inside the 0.75 m home radius).
   void homeAndArriveOffset() {
     ASSERT_TRUE(stack.command(CommandKind::Home, 1.0).accepted);
@@ -46,8 +22,6 @@ class LandingAtHome : public ::testing::Test {
     fly(1.005, 1.1);
     ASSERT_EQ(stack.phase(), Phase::Landing);
   }
-  FlightStack stack;
-  VehicleEstimate est;
 };
 
 TEST_F(LandingAtHome, MovesOverHomeBeforeDescending) {
