@@ -165,11 +165,17 @@ void Simulation::checkContact() {
   const double d = world_->distanceToSurface(s.p_W, 2.0 * r + 1.0);
   bool contact = d < r || !world_->isFree(s.p_W);
   if (contact && world_->isFree(s.p_W)) {
-    // The nearest surface is the floor right below, and the vehicle climbs
-    // away from it or descends onto it gently (take-off, landing): the legs
-    // touch it by design.
+    // The nearest surface is the ground under the vehicle (within the
+    // touchdown cone around straight down), and the vehicle climbs away from
+    // it or descends onto it gently (take-off, landing): the legs touch it by
+    // design. Arms and rotors are in the horizontal plane, so a wall beside
+    // the vehicle is still a collision; a sloped or rounded patch of ground
+    // (the boulder the demo starts on) has its nearest point off the vertical.
     const auto floor = world_->floorHeightBelow(s.p_W);
-    const bool floor_is_nearest = floor && (s.p_W.z() - *floor) <= d + 0.05;
+    const auto q = world_->closestSurfacePoint(s.p_W, 2.0 * r + 1.0);
+    const Eigen::Vector3d to_q = q ? Eigen::Vector3d(*q - s.p_W) : Eigen::Vector3d::Zero();
+    const bool floor_is_nearest =
+        floor && q && to_q.z() < 0.0 && -to_q.z() >= std::cos(config_.touchdown_cone_deg * M_PI / 180.0) * to_q.norm();
     const bool gentle = s.v_W.z() > -config_.touchdown_max_vz_m_s &&
                         s.v_W.head<2>().norm() < config_.touchdown_max_vxy_m_s;
     if (floor_is_nearest && gentle && s.p_W.z() - *floor >= config_.landing_gear_height_m - 0.05)

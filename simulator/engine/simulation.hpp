@@ -32,6 +32,9 @@ struct SimulationConfig {
   // Touching the floor right below at take-off/landing speeds is not a collision.
   double touchdown_max_vz_m_s = 1.0;   // descent speed onto the floor still counted as landing
   double touchdown_max_vxy_m_s = 0.5;
+  // Ground contact within this angle of straight down is the landing gear's
+  // (take-off, landing); outside it, the arms' and rotors': a collision.
+  double touchdown_cone_deg = 45.0;
   dynamics::VehicleSimulator::Config vehicle;
   sensors::LidarConfig lidar;
   sensors::StateEstimator::Config estimator;

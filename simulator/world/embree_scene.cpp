@@ -34,6 +34,7 @@ Eigen::Vector3f closestOnTriangle(const Eigen::Vector3f& p, const Eigen::Vector3
 struct QueryData {
   const TriangleMesh* mesh;
   float best_sq;
+  Eigen::Vector3f best{Eigen::Vector3f::Zero()};
 };
 
 bool pointQueryCallback(RTCPointQueryFunctionArguments* args) {
@@ -46,6 +47,7 @@ bool pointQueryCallback(RTCPointQueryFunctionArguments* args) {
   const float d_sq = (q - p).squaredNorm();
   if (d_sq < data->best_sq) {
     data->best_sq = d_sq;
+    data->best = q;
     args->query->radius = std::sqrt(d_sq);  // shrink the search (Embree leaves it to us)
     return true;
   }
@@ -100,6 +102,11 @@ EmbreeScene::~EmbreeScene() {
 }
 
 double EmbreeScene::closestDistance(const Eigen::Vector3f& p, float max_radius_m) const {
+  return closestPoint(p, max_radius_m).first;
+}
+
+std::pair<double, std::optional<Eigen::Vector3f>> EmbreeScene::closestPoint(const Eigen::Vector3f& p,
+                                                                            float max_radius_m) const {
   RTCPointQuery q;
   q.x = p.x();
   q.y = p.y();
@@ -109,8 +116,10 @@ double EmbreeScene::closestDistance(const Eigen::Vector3f& p, float max_radius_m
   RTCPointQueryContext ctx;
   rtcInitPointQueryContext(&ctx);
   QueryData data{mesh_, max_radius_m * max_radius_m};
-  rtcPointQuery(scene_, &q, &ctx, &pointQueryCallback, &data);
-  return std::sqrt(static_cast<double>(data.best_sq));
+  const bool found = rtcPointQuery(scene_, &q, &ctx, &pointQueryCallback, &data);
+  const double d = std::sqrt(static_cast<double>(data.best_sq));
+  if (!found) return {d, std::nullopt};
+  return {d, data.best};
 }
 
 std::optional<float> EmbreeScene::firstHit(const Eigen::Vector3f& org, const Eigen::Vector3f& dir, float t_near,

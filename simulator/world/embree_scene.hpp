@@ -3,6 +3,7 @@
 // include it only from .cpp files (the world and sensors libraries), never from
 // a public header.
 #include <optional>
+#include <utility>
 
 #include <embree3/rtcore.h>
 
@@ -26,6 +27,8 @@ class EmbreeScene {
   // Euclidean distance from p to the closest triangle, or max_radius_m if none
   // is closer.
   double closestDistance(const Eigen::Vector3f& p, float max_radius_m) const;
+  // The same, with the closest surface point (none if nothing is that close).
+  std::pair<double, std::optional<Eigen::Vector3f>> closestPoint(const Eigen::Vector3f& p, float max_radius_m) const;
   // First hit distance along a unit direction in (t_near, t_far), if any.
   std::optional<float> firstHit(const Eigen::Vector3f& org, const Eigen::Vector3f& dir, float t_near,
                                 float t_far) const;

@@ -70,6 +70,12 @@ bool World::isFree(const Eigen::Vector3d& p_W) const {
   return inside >= 2;
 }
 
+std::optional<Eigen::Vector3d> World::closestSurfacePoint(const Eigen::Vector3d& p_W, double max_m) const {
+  const auto c = impl_->scene->closestPoint(p_W.cast<float>(), static_cast<float>(max_m));
+  if (!c.second) return std::nullopt;
+  return c.second->cast<double>();
+}
+
 double World::distanceToSurface(const Eigen::Vector3d& p_W, double max_m) const {
   return impl_->scene->closestDistance(p_W.cast<float>(), static_cast<float>(max_m));
 }

@@ -36,6 +36,8 @@ class World {
   // !isFree(p) || distanceToSurface(p) < r (see collides()).
   double distanceToSurface(const Eigen::Vector3d& p_W, double max_m = 50.0) const;
   bool collides(const Eigen::Vector3d& p_W, double radius_m) const;
+  // The closest surface point within max_m, if any (what distanceToSurface measures to).
+  std::optional<Eigen::Vector3d> closestSurfacePoint(const Eigen::Vector3d& p_W, double max_m) const;
   // z of the first surface straight below p, if any.
   std::optional<double> floorHeightBelow(const Eigen::Vector3d& p_W) const;
   // First surface hit along a unit direction within max_range_m (metres).

@@ -53,6 +53,39 @@ TEST(Simulation, FlyingIntoTheCeilingIsACollisionEvent) {
   EXPECT_GT(sim.truth().p_W.z(), 3.0 - cfg.vehicle.vehicle.bounding_radius_m - 0.2);
 }
 
+// The straight test tube (smooth, radius 3 m) with the start moved sideways
+// onto the curved floor: at y = 1.3 m the floor slopes 26 deg, at 2.2 m 47 deg.
+std::shared_ptr<const mcq::world::World> tubeStartingAt(double y_m) {
+  auto spec = mcq::world::parseWorldYaml(
+      "name: side\nseed: 1\nroughness: 0.0\nboulders: 0\n"
+      "nodes:\n  - {id: skylight, pos: [0, 0, 0]}\n  - {id: end, pos: [40, 0, 0]}\n"
+      "tubes:\n  - {from: skylight, to: end, radius: [3.0, 3.0]}\nskylight: skylight\n"
+      "start: {pos: [10, " + std::to_string(y_m) + ", 0], yaw: 0}\n");
+  return std::make_shared<const mcq::world::World>(mcq::world::World::fromSpec(spec));
+}
+
+// Take-off straight up, a short climb, then a gentle descent back onto the
+// floor; returns the collision events.
+std::uint64_t hopOn(const std::shared_ptr<const mcq::world::World>& world) {
+  SimulationConfig cfg;
+  Simulation sim(cfg, world);
+  std::array<double, 8> cmd;
+  const double hover = cfg.vehicle.vehicle.hoverOmega_rad_s();
+  for (int i = 0; i < 1400; ++i) {
+    cmd.fill(i < 400 ? 1.04 * hover : 0.985 * hover);  // 2 s up, then down at < 1 m/s
+    sim.applyCommand(cmd);
+    sim.advance();
+  }
+  return sim.collisions();
+}
+
+// Landing gear on a sloped floor is touchdown, not a collision; a surface
+// beside the vehicle (more than 45 deg off straight down) is one.
+TEST(Simulation, TouchdownOnASlopeIsNotACollisionButASteepWallIs) {
+  EXPECT_EQ(hopOn(tubeStartingAt(1.3)), 0u) << "26 deg floor: within the touchdown cone";
+  EXPECT_GE(hopOn(tubeStartingAt(2.2)), 1u) << "47 deg: the tube wall is beside the vehicle";
+}
+
 TEST(Simulation, NonFiniteCommandIsRejectedAndReported) {
   SimulationConfig cfg;
   Simulation sim(cfg, straightWorld());
