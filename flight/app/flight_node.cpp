@@ -72,7 +72,6 @@ struct FlightNode::Impl {
   std::uint64_t imu_step = 0;
   long long last_imu_ns = std::numeric_limits<long long>::min();
   long long answered_ns = std::numeric_limits<long long>::min();
-  double last_imu_wall_s = 0.0;
   bool imu_lost = false;
   // Lockstep: the newest step whose IMU sample was rejected for its content
   // (a failed sensor behind a live driver). The simulator still waits for
@@ -91,6 +90,8 @@ struct FlightNode::Impl {
   double next_status_t = 0.0, next_log_t = 0.0, next_map_t = 0.0;
   std::uint32_t status_seq = 0, event_seq = 0;
   std::uint64_t late_results = 0;
+  double control_gap_max_s = 0.0;  // paced: longest mission time between control steps
+  std::uint64_t control_gaps = 0;  // paced: gaps above config.control_gap_report_s
   autonomy::PlannerCounters last_planner;  // D*+ work and memory (pipeline counters)
   bool end_reported = false;
   bool stack_stepped = false;
@@ -328,7 +329,6 @@ struct FlightNode::Impl {
         continue;
       }
       last_imu_ns = imu_in.stamp().t_ns();
-      last_imu_wall_s = Clock::wall_s();
       imu_step = imu_in.step();
       have_imu = true;
       nav.onImu(r);
@@ -570,6 +570,20 @@ struct FlightNode::Impl {
     command_out.stamp(stampOf(t));
     for (int i = 0; i < 8; ++i) command_out.omega_rad_s()[i] = omega[i];
     actuators_w.write(command_out);
+    // Paced: how late the control loop ran. It answers the newest IMU sample,
+    // so a flight process starved of CPU (a loaded test machine) shows as a
+    // gap between answered stamps, during which the simulator held the last
+    // rotor command, as ESCs do: a real-time run is only as good as this.
+    if (clock->paced() && answered_ns != std::numeric_limits<long long>::min()) {
+      const double gap_s = static_cast<double>(last_imu_ns - answered_ns) * 1e-9;
+      control_gap_max_s = std::max(control_gap_max_s, gap_s);
+      if (gap_s > config.control_gap_report_s) {
+        ++control_gaps;
+        if (control_gaps <= 3 || control_gaps % 100 == 0)
+          event("control_late", "no control step for " + fmt2(gap_s) + " s of mission time (" +
+                                    std::to_string(control_gaps) + " such gaps): the last rotor command was held", true);
+      }
+    }
     answered_ns = last_imu_ns;
 
     for (const auto& tr : stack.takeTransitions())
@@ -607,10 +621,17 @@ struct FlightNode::Impl {
   // Last resort, real time: without IMU samples (or without any state to
   // dead-reckon from) the control loop cannot run, not even the attitude
   // loop. Never fly on old data: command a gentle open-loop descent (all
-  // rotors a little below hover) until they return.
+  // rotors a little below hover) until they return. The outage is measured on
+  // mission time, the clock the samples are stamped with: on the vehicle that
+  // is the flight computer's own clock, so it is wall time; against a
+  // simulator it is the simulator's clock, so a simulator that stalls (a
+  // loaded test machine) stalls the outage with it instead of making the
+  // vehicle fly open loop, which flipped it in a loaded real-time test.
   void watchEstimate() {
     if (!clock->paced() || !have_imu || !mission::isAirborne(stack.phase())) return;
-    const double since = Clock::wall_s() - last_imu_wall_s;
+    const auto now_s = clock->now_s();
+    if (!now_s) return;
+    const double since = *now_s - static_cast<double>(last_imu_ns) * 1e-9;
     if (since < config.state_timeout_s && nav.valid()) return;
     if (!imu_lost) {
       imu_lost = true;
@@ -650,6 +671,9 @@ struct FlightNode::Impl {
           << (stack.executionGate().config().stop_and_plan ? "stop_and_plan" : "plan_while_flying") << "\n"
           << "exploration_results_deferred: " << stack.executionGate().deferred() << "\n"
           << "late_exploration_results: " << late_results << "\n"
+          << "control_gap_max_s: " << control_gap_max_s << "\n"
+          << "control_gaps_over_" << static_cast<int>(std::lround(config.control_gap_report_s * 1000)) << "ms: "
+          << control_gaps << "\n"
           << "scans_not_mapped_dead_reckoning: " << scans_not_mapped << "\n"
           << "navigation_fixes_ignored: " << nav.ignoredFixes() << "\n"
           << "steps_answered_without_imu: " << steps_without_imu << "\n"

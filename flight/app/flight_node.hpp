@@ -34,6 +34,9 @@ struct FlightNodeConfig {
   // loop either -> open-loop descent at this fraction of the hover rotor
   // speed until it returns.
   double state_timeout_s = 0.3;
+  // Paced: a control step later than this after the previous one is reported
+  // (event control_late, summary.txt): the machine did not keep up.
+  double control_gap_report_s = 0.05;
   double failsafe_descent_frac = 0.97;
 };
 
