@@ -5,6 +5,11 @@
 # no imu_lost at all and no collision. The lockstep case with a 1 s failure
 # (which does reach the last resort) is tests/scenarios/imu-failure; this file
 # stays out of tests/scenarios because a real-time run depends on the load.
+#
+# Measured on 2026-12-13: at load ~5, PASS (no imu_lost, no collision, landed
+# 0.007 m from the start, longest control gap 0.205 s); at load ~15 the same
+# run had 3 collisions with no imu_lost: the flight process was starved
+# (control_gap_max_s in flight/summary.txt), not the IMU rule.
 #   build/bin/mcq_scenario ground/scenarios/imu-failure-realtime.yaml
 name: imu-failure-realtime
 world: simulator/worlds/straight.yaml
