@@ -19,9 +19,13 @@ std::vector<Eigen::Vector3d> firstSegment(const std::vector<Eigen::Vector3d>& pa
   return out;
 }
 
-void ExecutionGate::onStep(double t_s, bool en_route) {
-  if (en_route) stopped_since_s_ = -1.0;
-  else if (stopped_since_s_ < 0.0) stopped_since_s_ = t_s;
+void ExecutionGate::onStep(double t_s, bool en_route, double speed_m_s) {
+  if (en_route) {
+    arrived_since_s_ = stopped_since_s_ = -1.0;
+    return;
+  }
+  if (arrived_since_s_ < 0.0) arrived_since_s_ = t_s;
+  if (stopped_since_s_ < 0.0 && speed_m_s < config_.stop_speed_m_s) stopped_since_s_ = t_s;
 }
 
 bool ExecutionGate::admit(bool homing, double scan_t_s) {

@@ -223,7 +223,7 @@ std::array<double, 8> FlightStack::step(const VehicleEstimate& est) {
   if (before == Phase::Explore || before == Phase::Reposition) {
     const bool exploring_goal = following_ == GoalKind::Direct || following_ == GoalKind::Reposition;
     const bool en_route = exploring_goal && follower_.hasPath() && !holding_ && !follower_.arrived(est.p_W);
-    gate_.onStep(est.t_s, en_route);
+    gate_.onStep(est.t_s, en_route, est.v_W.norm());
     // Stop-and-plan: at the end of its path the vehicle stops where it is
     // and hovers until the next plan is taken.
     if (gate_.holdsPosition() && exploring_goal && !holding_) {
