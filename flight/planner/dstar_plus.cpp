@@ -16,7 +16,8 @@ DStarPlus::DStarPlus(const Config& config, std::shared_ptr<CostMap> layer)
       costs_(layer ? std::move(layer) : std::make_shared<CostMap>(config.cost)),
       nodes_(kInitialNodes),
       touched_(1 << 10),
-      outside_(1 << 8) {
+      outside_(1 << 8),
+      settled_blocks_(1 << 8) {
   open_.reserve(std::size_t{1} << 15);
   const auto& nbs = neighbours26();
   for (std::size_t i = 0; i < 26; ++i) {
@@ -130,6 +131,8 @@ void DStarPlus::startSearch() {
     nodes_.clear();
   open_.clear();
   outside_.clear();
+  settled_blocks_.clear();
+  last_settled_block_ = FlatMap<std::uint8_t>::kEmpty;
   km_ = 0.0;
   last_ = start_;
   Node* g = nodeAt(goal_);
@@ -188,6 +191,11 @@ bool DStarPlus::computeShortestPath() {
     const double cu = nu->cost;
     if (nu->g > nu->rhs) {  // overconsistent: settle and relax predecessors
       nu->g = nu->rhs;
+      const std::uint64_t bk = packCell({u.x >> 3, u.y >> 3, u.z >> 3});
+      if (bk != last_settled_block_) {
+        settled_blocks_.insert(bk, 1);
+        last_settled_block_ = bk;
+      }
       const double gu = nu->g;
       // The hot loop of every search: neighbour keys and edge lengths come
       // from tables (packed-key deltas) instead of pack / edgeCost per edge.
@@ -300,10 +308,16 @@ void DStarPlus::costsChanged(const std::vector<CellIndex>& cells) {
   auto visit = [&](const CellIndex& s, bool create) {
     const std::uint64_t sk = packCell(s);
     if (sk == goal_key) return;
+    Node* n = nodes_.find(sk);
+    // Not marked as done before it is evaluated: a changed cell without a
+    // node seen first as a neighbour must still get its own evaluation.
+    if (n == nullptr && !create) return;
     if (!touched_.insert(sk, 1).second) return;
-    Node* n = create ? nodeAt(s) : nodes_.find(sk);
-    if (n == nullptr) return;
     const double rhs = minSuccessor(s);
+    if (n == nullptr) {
+      if (rhs == CostMap::kInf) return;  // no finite successor: stays an inf-rhs non-node
+      nodeAt(s);
+    }
     n = nodes_.find(sk);
     if (rhs > n->rhs && n->g < near_goal_g) {
       stats_.change_near_goal = true;  // raised close to the goal: search afresh
@@ -319,7 +333,14 @@ void DStarPlus::costsChanged(const std::vector<CellIndex>& cells) {
     if (Node* n = nodes_.find(packCell(c))) n->cost = static_cast<float>(costs_->cost(c));
   for (const CellIndex& c : cells) {
     if (restart_) return;  // the tree is dropped anyway
+    // The cost of c enters rhs(c) (through successors with finite g) and
+    // rhs of each neighbour (through g(c)): with no settled cell around c,
+    // every g there is inf and nothing changes.
+    if (!nearSettled(c)) continue;
+    const Node* n = nodes_.find(packCell(c));
+    const bool finite_g = n != nullptr && n->g < CostMap::kInf;
     visit(c, true);
+    if (!finite_g) continue;  // edges into c carry g(c) = inf: no neighbour's rhs moves
     for (const Neighbour& nb : neighbours26()) visit(c + nb.d, false);
   }
   if (!grown) return;
@@ -350,6 +371,17 @@ void DStarPlus::costsChanged(const std::vector<CellIndex>& cells) {
     outside_.clear();
     for (std::uint64_t k : keep) outside_.insert(k, 1);
   }
+}
+
+bool DStarPlus::nearSettled(const CellIndex& c) const {
+  // The blocks covering c and its 26 neighbours: one lookup for most cells.
+  const int x0 = (c.x - 1) >> 3, x1 = (c.x + 1) >> 3, y0 = (c.y - 1) >> 3, y1 = (c.y + 1) >> 3,
+            z0 = (c.z - 1) >> 3, z1 = (c.z + 1) >> 3;
+  for (int x = x0; x <= x1; ++x)
+    for (int y = y0; y <= y1; ++y)
+      for (int z = z0; z <= z1; ++z)
+        if (settled_blocks_.find(packCell({x, y, z})) != nullptr) return true;
+  return false;
 }
 
 bool DStarPlus::replan(const Eigen::Vector3d& start_W, Path& out) {

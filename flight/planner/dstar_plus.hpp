@@ -89,7 +89,8 @@ class DStarPlus {
   // Heap bytes of the search (nodes, queue, scratch), without the layer.
   std::size_t searchBytes() const {
     return nodes_.memoryBytes() + open_.capacity() * sizeof(Entry) + touched_.memoryBytes() +
-           changed_cells_.capacity() * sizeof(CellIndex) + outside_.memoryBytes();
+           changed_cells_.capacity() * sizeof(CellIndex) + outside_.memoryBytes() +
+           settled_blocks_.memoryBytes();
   }
 
  private:
@@ -152,6 +153,14 @@ class DStarPlus {
   // inside instead of restarting the search.
   FlatMap<std::uint8_t> outside_;
   std::vector<CellIndex> grown_;  // scratch of costsChanged()
+  // 8^3-cell blocks holding a cell this search has settled (the only cells
+  // whose g can be finite). A changed cell none of whose 26 neighbours lies
+  // in such a block touches no finite g, so costsChanged() skips it: most
+  // cells a scan changes are far from a search (in a flight step they were
+  // three quarters of the cost layer's time, bench_cost_layer).
+  FlatMap<std::uint8_t> settled_blocks_;
+  std::uint64_t last_settled_block_ = FlatMap<std::uint8_t>::kEmpty;
+  bool nearSettled(const CellIndex& c) const;
   PlanStats stats_;
   Node* top_node_ = nullptr;    // node of the live top entry (topKey)
   std::int64_t key_delta_[26];  // packCell(c + d_i) - packCell(c)

@@ -4,3 +4,4 @@ mcq_test(test_planner_dstar SOURCES test_dstar.cpp LIBS mcq_planner LABELS plann
 mcq_test(test_planner_shared_layer SOURCES test_shared_layer.cpp LIBS mcq_planner LABELS planner)
 mcq_test(test_planner_quad_heap SOURCES test_quad_heap.cpp LIBS mcq_planner LABELS planner)
 mcq_bench(bench_dstar SOURCES ../../bench/bench_dstar.cpp LIBS mcq_planner)
+mcq_bench(bench_cost_layer SOURCES ../../bench/bench_cost_layer.cpp LIBS mcq_planner mcq_mapping)
