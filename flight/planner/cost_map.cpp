@@ -61,6 +61,10 @@ CostMap::CostMap(const CostConfig& config) : config_(config), stamp_(256), proce
     risk_by_d2_[static_cast<std::size_t>(d2)] = config_.cost_unknown / (std::sqrt(double(d2)) + 1.0);
   std::stable_sort(offsets_.begin(), offsets_.end(),
                    [](const Offset& a, const Offset& b) { return a.dist_sq < b.dist_sq; });
+  first_at_d2_.assign(static_cast<std::size_t>(layer_radius_sq_) + 1, offsets_.size());
+  for (std::size_t i = offsets_.size(); i-- > 0;)
+    for (int d2 = offsets_[i].dist_sq; d2 >= 0 && first_at_d2_[static_cast<std::size_t>(d2)] > i; --d2)
+      first_at_d2_[static_cast<std::size_t>(d2)] = i;
 }
 
 namespace {
@@ -223,19 +227,31 @@ void CostMap::addOccupied(const CellIndex& c, std::vector<CellIndex>* touched) {
 void CostMap::recomputeAround(const CellIndex& c, std::vector<CellIndex>& touched) {
   // c stopped being occupied: every cell whose nearest occupied cell may have
   // been c (stored distance equals its distance to c) is recomputed by a
-  // nearest-first scan of its neighbourhood.
-  for (const Offset& o : offsets_) {
+  // nearest-first scan of its neighbourhood. No occupied cell is nearer to
+  // such a cell than c was (its stored distance is the minimum), so the
+  // scan starts at that distance. Offsets in x, y, z order: the distance
+  // block is looked up once per run of cells (as in addOccupied).
+  std::uint64_t last = FlatMap<int>::kEmpty;
+  std::uint16_t* base = nullptr;
+  for (const Offset& o : offsets_xyz_) {
     const CellIndex n = c + o.d;
-    std::uint16_t* v = distSlot(n, false);
-    if (v == nullptr || *v == kNoDist || static_cast<int>(*v) != o.dist_sq) continue;
+    const std::uint64_t bk = blockKey(n);
+    if (bk != last) {
+      base = distSlot({n.x & ~7, n.y & ~7, n.z & ~7}, false);
+      last = bk;
+    }
+    if (base == nullptr) continue;
+    std::uint16_t& v = base[localIndex(n)];
+    if (v == kNoDist || static_cast<int>(v) != o.dist_sq) continue;
     std::uint16_t best = kNoDist;
-    for (const Offset& q : offsets_) {
+    for (std::size_t i = first_at_d2_[v]; i < offsets_.size(); ++i) {
+      const Offset& q = offsets_[i];
       if (isOccupiedCell(n + q.d)) {
         best = static_cast<std::uint16_t>(q.dist_sq);
         break;  // offsets sorted by distance
       }
     }
-    *v = best;  // isOccupiedCell() does not touch the blocks: v stays valid
+    v = best;  // isOccupiedCell() does not touch the blocks: v stays valid
     touched.push_back(n);
   }
 }

@@ -169,6 +169,8 @@ class CostMap {
   unsigned shift_ = 0;   // planning depth = tree depth - shift_
   std::vector<Offset> offsets_;      // within the layer radius, sorted by distance
   std::vector<Offset> offsets_xyz_;  // the same sorted by x, y, z (block locality)
+  // first_at_d2_[d2]: index in offsets_ of the first offset with dist_sq >= d2.
+  std::vector<std::size_t> first_at_d2_;
   double half_len_[4] = {0, 0, 0, 0};  // 0.5 * resolution * {0, 1, sqrt2, sqrt3}
   std::vector<double> risk_by_d2_;  // C_u / (d + 1) for d^2 < r^2, else 0 (d^2 < layer radius^2)
   int layer_radius_sq_ = 0;      // strict upper bound of stored dist_sq
