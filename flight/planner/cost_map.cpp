@@ -123,6 +123,35 @@ CellState CostMap::state(const CellIndex& c) const {
   return map_->isNodeOccupied(node) ? CellState::kOccupied : CellState::kFree;
 }
 
+CellState CostMap::stateVia(const CellIndex& c, BlockNodeMemo& memo) const {
+  const unsigned depth = map_->getTreeDepth() - shift_;
+  const std::int64_t half = 32768 >> shift_;
+  if (depth < 3 || half % 8 != 0) return state(c);  // blocks not aligned with octree nodes
+  const std::uint64_t bk = blockKey(c);
+  if (bk != memo.block) {
+    memo.block = bk;
+    memo.node = nullptr;
+    const std::int64_t jx = (c.x & ~7) + half, jy = (c.y & ~7) + half, jz = (c.z & ~7) + half;
+    const std::int64_t jmax = 65536 >> shift_;
+    if (jx >= 0 && jy >= 0 && jz >= 0 && jx < jmax && jy < jmax && jz < jmax)
+      memo.node = map_->search(octomap::OcTreeKey(static_cast<octomap::key_type>(jx << shift_),
+                                                  static_cast<octomap::key_type>(jy << shift_),
+                                                  static_cast<octomap::key_type>(jz << shift_)),
+                               depth - 3);
+  }
+  // As OcTree::search at the planning depth: a missing child is unknown, a
+  // leaf above the planning depth (pruned) gives its own state.
+  const octomap::OcTreeNode* n = memo.node;
+  if (n == nullptr) return CellState::kUnknown;
+  const int lx = c.x & 7, ly = c.y & 7, lz = c.z & 7;
+  for (int b = 2; b >= 0 && map_->nodeHasChildren(n); --b) {
+    const unsigned ci = static_cast<unsigned>(((lx >> b) & 1) | (((ly >> b) & 1) << 1) | (((lz >> b) & 1) << 2));
+    if (!map_->nodeChildExists(n, ci)) return CellState::kUnknown;
+    n = map_->getNodeChild(n, ci);
+  }
+  return map_->isNodeOccupied(n) ? CellState::kOccupied : CellState::kFree;
+}
+
 bool CostMap::isOccupiedCell(const CellIndex& c) const {
   const std::uint8_t* v = occupied_.find(packCell(c));
   return v != nullptr && *v == 1;
@@ -285,6 +314,7 @@ bool CostMap::update(const std::vector<octomap::OcTreeKey>& changed,
     cost_changed.push_back(c);
   };
   const std::int32_t half = 32768 >> shift_;
+  BlockNodeMemo memo;
   for (const octomap::OcTreeKey& k : changed) {
     const CellIndex c{static_cast<std::int32_t>(k[0] >> shift_) - half,
                       static_cast<std::int32_t>(k[1] >> shift_) - half,
@@ -295,7 +325,7 @@ bool CostMap::update(const std::vector<octomap::OcTreeKey>& changed,
       growBoundTo(c);
       bound_grew = true;
     }
-    const bool now_occ = state(c) == CellState::kOccupied;
+    const bool now_occ = stateVia(c, memo) == CellState::kOccupied;
     const bool was_occ = isOccupiedCell(c);
     if (now_occ && !was_occ) {
       auto [v, inserted] = occupied_.insert(packCell(c), 1);

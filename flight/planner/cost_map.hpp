@@ -150,6 +150,16 @@ class CostMap {
   };
 
   bool isOccupiedCell(const CellIndex& c) const;
+  // state(c) through the octree node of c's 8^3 block, remembered from the
+  // previous call: the mapper reports its changes brick by brick, so most
+  // changed cells of a scan share a block with the one before (one full
+  // octree search per block instead of one per cell). Valid while the tree
+  // does not change (one update()).
+  struct BlockNodeMemo {
+    std::uint64_t block = ~std::uint64_t{0};
+    const octomap::OcTreeNode* node = nullptr;
+  };
+  CellState stateVia(const CellIndex& c, BlockNodeMemo& memo) const;
   void addOccupied(const CellIndex& c, std::vector<CellIndex>* touched);
   std::uint16_t* distSlot(const CellIndex& c, bool create);
   void recomputeAround(const CellIndex& c, std::vector<CellIndex>& touched);
