@@ -2,6 +2,8 @@
 // map edits (many seeds), start moves, and the work saved by repairing.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <memory>
 #include <random>
 
 #include "planner/astar.hpp"
@@ -295,6 +297,86 @@ TEST(PlannerDStar, ChangeNearTheGoalSearchesAfresh) {
     ASSERT_TRUE(as.plan(tree, s, g, pa));
     EXPECT_NEAR(p.cost, pa.cost, 1e-9 * pa.cost) << "fraction " << fraction;
   }
+}
+// Cells a scan changes far from the search touch no vertex: no node is made
+// for them and nothing is re-evaluated (the flight case: most changed cells
+// of a scan lie at the frontier, away from both searches).
+TEST(PlannerDStar, ChangesFarFromTheSearchTouchNoVertex) {
+  octomap::OcTree tree(0.2);
+  test::makeRoom(tree, Eigen::Vector3d(-10, -2.8, 0), Eigen::Vector3d(10, 2.8, 2.4));
+  DStarPlus::Config dc;
+  dc.cost = cost();
+  DStarPlus ds(dc);
+  Path p;
+  const Eigen::Vector3d s(-8, 0, 1.2), g(-5, 0, 1.2);
+  ASSERT_TRUE(ds.plan(tree, s, g, p));
+  const double cost_before = p.cost;
+  const std::size_t nodes = ds.nodeCount();
+  std::vector<octomap::OcTreeKey> keys;  // a boulder 10 m east of the search
+  test::fillBox(tree, Eigen::Vector3d(5, -0.8, 0.4), Eigen::Vector3d(6.2, 0.8, 2.0), true, &keys);
+  ds.updateCells(tree, keys);
+  EXPECT_GT(ds.lastStats().cells_changed, 100u);
+  EXPECT_EQ(ds.lastStats().vertex_updates, 0u);
+  EXPECT_EQ(ds.nodeCount(), nodes);
+  ASSERT_TRUE(ds.replan(s, p));
+  EXPECT_FALSE(ds.lastStats().full_search);
+  EXPECT_EQ(ds.lastStats().expanded, 0u);
+  EXPECT_EQ(p.cost, cost_before);
+}
+
+// A hole opens in a wall that closed the way (its cells were blocked and
+// had no vertex). The repair must evaluate each opened cell itself even when
+// the changed-cell list names it only after a neighbour of it that the
+// search had settled (the order CostMap::update gives is not promised).
+TEST(PlannerDStar, OpenedCellsAreEvaluatedWhateverTheOrderOfTheChangedCells) {
+  octomap::OcTree tree(0.2);
+  test::makeRoom(tree, Eigen::Vector3d(-6, -2.8, 0), Eigen::Vector3d(6, 2.8, 2.4));
+  fillBox(tree, Eigen::Vector3d(-0.4, -2.8, 0), Eigen::Vector3d(0.4, 2.8, 2.4), true);
+  // No risk layer: the settled cells next to the hole keep their cost, so
+  // no re-expansion of theirs would find the opened cells by chance.
+  CostConfig cc = cost();
+  cc.risk_radius_vox = 0;
+  auto layer = std::make_shared<CostMap>(cc);
+  DStarPlus::Config dc;
+  dc.cost = cc;
+  DStarPlus ds(dc, layer);
+  Path p, pa;
+  const Eigen::Vector3d s(-4, 0, 1.2), g(4, 0, 1.2);
+  EXPECT_FALSE(ds.plan(tree, s, g, p));
+  EXPECT_EQ(ds.lastStats().result, PlanResult::kUnreachable);
+  const CostMap before = *layer;
+  std::vector<octomap::OcTreeKey> keys;
+  fillBox(tree, Eigen::Vector3d(-0.4, -1.2, 0.4), Eigen::Vector3d(0.4, 1.2, 2.0), false, &keys);
+  std::vector<CellIndex> cells;
+  layer->update(keys, cells);
+  // Cells that were traversable (those settled on the goal side) first,
+  // the opened ones after them. The list may name more cells than changed
+  // (CostMap::update's contract: cells whose cost *may* have changed), so
+  // every traversable cell around the hole is named before the hole.
+  CostMap old_costs = before;
+  std::vector<CellIndex> order;
+  for (int x = -6; x <= 5; ++x)
+    for (int y = -5; y <= 4; ++y)
+      for (int z = 0; z <= 5; ++z)
+        if (old_costs.cost({x, y, z}) < CostMap::kInf) order.push_back({x, y, z});
+  std::size_t opened = 0;
+  for (const CellIndex& c : cells) {
+    if (old_costs.cost(c) < CostMap::kInf) {
+      order.insert(order.begin(), c);
+    } else {
+      order.push_back(c);
+      if (layer->cost(c) < CostMap::kInf) ++opened;
+    }
+  }
+  ASSERT_GT(opened, 0u);
+  ds.costsChanged(order);
+  ASSERT_TRUE(ds.replan(s, p)) << ds.lastStats().reason;
+  EXPECT_FALSE(ds.lastStats().full_search);
+  AStarPlanner::Config ac;
+  ac.cost = cc;
+  AStarPlanner as(ac);
+  ASSERT_TRUE(as.plan(tree, s, g, pa));
+  EXPECT_NEAR(p.cost, pa.cost, 1e-9 * pa.cost);
 }
 }  // namespace
 }  // namespace mcq::planner
