@@ -17,9 +17,14 @@ octomap::OcTreeKey unpackKey(std::uint64_t p) {
                             static_cast<octomap::key_type>((p >> 16) & 0xFFFFu),
                             static_cast<octomap::key_type>((p >> 32) & 0xFFFFu));
 }
+// A cell's centre: OcTree::keyToCoord's formula in double, without its
+// narrowing to float. GCC 12's SLP vectoriser drops that narrowing in some
+// inlined copies of keyToCoord and keeps it in others, so the float values (and
+// the cluster centroids summed from them) depended on code generation.
 Eigen::Vector3d centre(const octomap::OcTree& t, const octomap::OcTreeKey& k) {
-  const octomap::point3d p = t.keyToCoord(k);
-  return Eigen::Vector3d(p.x(), p.y(), p.z());
+  const double r = t.getResolution();
+  const auto c = [r](octomap::key_type v) { return (static_cast<double>(static_cast<int>(v) - 32768) + 0.5) * r; };
+  return Eigen::Vector3d(c(k[0]), c(k[1]), c(k[2]));
 }
 }  // namespace
 

@@ -63,7 +63,7 @@ bool FrontierStore::add(const octomap::OcTreeKey& key, const Eigen::Vector3d& p_
     b.info.inaccessible = inaccessible_.count(id) > 0;
   }
   b.cells.insert(pk);
-  b.sum_W += p_W;
+  for (int a = 0; a < 3; ++a) b.sum_key[a] += static_cast<int>(key[a]) - 32768;
   b.dirty = true;
   return true;
 }
@@ -139,7 +139,7 @@ bool FrontierStore::remove(const octomap::OcTreeKey& key) {
   const auto bit = buckets_.find(e->cluster);
   Bucket& b = bit->second;
   b.cells.erase(pk);
-  b.sum_W -= e->p_W;
+  for (int a = 0; a < 3; ++a) b.sum_key[a] -= static_cast<int>(key[a]) - 32768;
   b.dirty = true;
   if (b.cells.empty()) buckets_.erase(bit);
   cells_.erase(pk);
@@ -207,7 +207,10 @@ void FrontierStore::refresh(CellStateReader& reader) {
     if (!b.dirty) continue;
     b.dirty = false;
     b.info.num_cells = b.cells.size();
-    b.info.centroid_W = b.sum_W / static_cast<double>(b.cells.size());
+    // Centroid of the members' centres, from the exact key sums.
+    for (int a = 0; a < 3; ++a)
+      b.info.centroid_W[a] = (static_cast<double>(b.sum_key[a]) / static_cast<double>(b.cells.size()) + 0.5) *
+                             tree.getResolution();
     // View point: the centroid's cell if free, else the free cell of its 3x3x3
     // neighbourhood nearest the centroid, else the member nearest the centroid
     // (members are free cells by definition).
@@ -232,12 +235,17 @@ void FrontierStore::refresh(CellStateReader& reader) {
       }
       if (best_nb < std::numeric_limits<double>::infinity()) continue;
     }
+    // Ties (common on the grid) go to the least key, x major, not to the hash
+    // set's order.
     double best = std::numeric_limits<double>::infinity();
+    std::uint64_t best_key = 0;
     for (std::uint64_t pk : b.cells) {
       const Eigen::Vector3d& p = cells_.find(pk)->p_W;
       const double d2 = (p - c).squaredNorm();
-      if (d2 < best) {
+      const std::uint64_t xyz = ((pk & 0xFFFFu) << 32) | (((pk >> 16) & 0xFFFFu) << 16) | ((pk >> 32) & 0xFFFFu);
+      if (d2 < best || (d2 == best && xyz < best_key)) {
         best = d2;
+        best_key = xyz;
         b.info.view_point_W = p;
       }
     }

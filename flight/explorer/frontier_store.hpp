@@ -73,7 +73,9 @@ class FrontierStore {
   struct Bucket {
     FrontierCluster info;
     std::unordered_set<std::uint64_t> cells;  // packed keys
-    Eigen::Vector3d sum_W = Eigen::Vector3d::Zero();
+    // Sum of the members' keys (offset from the map centre): exact, so the
+    // centroid does not depend on the order cells came and went.
+    std::int64_t sum_key[3] = {0, 0, 0};
     bool dirty = true;
   };
   ClusterId bucketOf(const Eigen::Vector3d& p_W) const;
