@@ -4,42 +4,39 @@
 
 namespace mcq::explorer {
 
-namespace {
-std::uint64_t blockKeyOf(const octomap::OcTreeKey& k, unsigned bits) {
-  return static_cast<std::uint64_t>(k[0] >> bits) | (static_cast<std::uint64_t>(k[1] >> bits) << 16) |
-         (static_cast<std::uint64_t>(k[2] >> bits) << 32);
-}
-}  // namespace
-
 CellStateReader::CellStateReader(const octomap::OcTree& tree) : tree_(tree) {}
 
 void CellStateReader::invalidate() {
   index_.clear();
-  blocks_.clear();
+  used_ = 0;  // the chunks are kept and reused
   last_key_ = ~0ull;
+  last_block_ = nullptr;
 }
 
-const CellState* CellStateReader::block(const octomap::OcTreeKey& key) {
-  const std::uint64_t bk = blockKeyOf(key, kBlockBits);
-  if (bk == last_key_) return blocks_.data() + last_offset_;
+const CellState* CellStateReader::lookup(std::uint64_t bk, const octomap::OcTreeKey& key) {
+  if (const std::uint32_t* slot = index_.find(bk)) {
+    last_key_ = bk;
+    last_block_ = slotData(*slot);
+    return last_block_;
+  }
+  // Bounded memory: start afresh. Callers that hold block pointers make room
+  // first (neighbourhoodAcross), so none is held here.
+  if (used_ >= kMaxBlocks) invalidate();
+  const auto slot = static_cast<std::uint32_t>(used_++);
+  if (slot / kChunkBlocks >= chunks_.size())
+    chunks_.push_back(std::make_unique<CellState[]>(kChunkBlocks * kBlockCells));
   bool inserted = false;
-  std::uint32_t& slot = index_.emplace(bk, 0, inserted);
-  if (inserted && blocks_.size() >= kMaxBlocks * kBlockCells) {
-    invalidate();  // bounded memory: start afresh (no pointer into blocks_ is held)
-    return block(key);
-  }
-  if (inserted) {
-    ++fills_;
-    slot = static_cast<std::uint32_t>(blocks_.size() / kBlockCells);
-    blocks_.resize(blocks_.size() + kBlockCells, CellState::Unknown);
-    const octomap::OcTreeKey base(static_cast<octomap::key_type>(key[0] & ~kMask),
-                                  static_cast<octomap::key_type>(key[1] & ~kMask),
-                                  static_cast<octomap::key_type>(key[2] & ~kMask));
-    fill(blocks_.data() + static_cast<std::size_t>(slot) * kBlockCells, base);
-  }
+  index_.emplace(bk, slot, inserted);
+  ++fills_;
+  CellState* data = slotData(slot);
+  std::fill(data, data + kBlockCells, CellState::Unknown);
+  const octomap::OcTreeKey base(static_cast<octomap::key_type>(key[0] & ~kMask),
+                                static_cast<octomap::key_type>(key[1] & ~kMask),
+                                static_cast<octomap::key_type>(key[2] & ~kMask));
+  fill(data, base);
   last_key_ = bk;
-  last_offset_ = static_cast<std::size_t>(slot) * kBlockCells;
-  return blocks_.data() + last_offset_;
+  last_block_ = data;
+  return data;
 }
 
 void CellStateReader::fillBox(CellState* out, CellState s, unsigned x0, unsigned y0, unsigned z0,
@@ -91,7 +88,7 @@ void CellStateReader::fillRecurs(CellState* out, const octomap::OcTreeNode* node
 }
 
 void CellStateReader::patchOne(const octomap::OcTreeKey& key) {
-  const std::uint32_t* slot = index_.find(blockKeyOf(key, kBlockBits));
+  const std::uint32_t* slot = index_.find(blockKeyOf(key));
   if (slot == nullptr) return;
   const unsigned max_depth = tree_.getTreeDepth();
   // Levels shared with the previous key's descent: above the highest differing bit.
@@ -125,12 +122,7 @@ void CellStateReader::patchOne(const octomap::OcTreeKey& key) {
     }
   }
   path_depth_ = depth;
-  blocks_[static_cast<std::size_t>(*slot) * kBlockCells +
-          inBlock(key[0] & kMask, key[1] & kMask, key[2] & kMask)] = st;
-}
-
-CellState CellStateReader::state(const octomap::OcTreeKey& key) {
-  return block(key)[inBlock(key[0] & kMask, key[1] & kMask, key[2] & kMask)];
+  slotData(*slot)[inBlock(key[0] & kMask, key[1] & kMask, key[2] & kMask)] = st;
 }
 
 void CellStateReader::neighbourhood(const octomap::OcTreeKey& key, CellState out[27]) {
@@ -138,52 +130,67 @@ void CellStateReader::neighbourhood(const octomap::OcTreeKey& key, CellState out
   if (lx - 1u < kEdge - 2u && ly - 1u < kEdge - 2u && lz - 1u < kEdge - 2u) {
     // The 3x3x3 cells lie in the key's own block.
     const CellState* b = block(key) + inBlock(lx, ly, lz);
+    constexpr int sx = static_cast<int>(kEdge * kEdge), sy = static_cast<int>(kEdge);
     int i = 0;
-    for (int dx = -1; dx <= 1; ++dx)
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dz = -1; dz <= 1; ++dz) out[i++] = b[dx * static_cast<int>(kEdge * kEdge) + dy * static_cast<int>(kEdge) + dz];
+    for (int dx = -sx; dx <= sx; dx += sx)
+      for (int dy = -sy; dy <= sy; dy += sy) {
+        const CellState* row = b + dx + dy;
+        out[i++] = row[-1];
+        out[i++] = row[0];
+        out[i++] = row[1];
+      }
     return;
   }
-  // Across block borders: at most 2 blocks an axis (bit a of a block's number:
-  // the upper one on axis a). Find each block once, by offset (block() may move
-  // blocks_), then read the cells.
-  bool ok[3][3];
-  int sel[3][3];
-  unsigned loc[3][3];
-  for (int a = 0; a < 3; ++a) {
-    const int lo = (static_cast<int>(key[a]) - 1) >> kBlockBits;
-    for (int j = 0; j < 3; ++j) {
-      const int c = static_cast<int>(key[a]) + j - 1;
-      ok[a][j] = c >= 0 && c <= 65535;
-      sel[a][j] = ok[a][j] ? (c >> kBlockBits) - lo : 0;
-      loc[a][j] = static_cast<unsigned>(c) & kMask;
-    }
+  neighbourhoodAcross(key, out);
+}
+
+void CellStateReader::neighbourhoodAcross(const octomap::OcTreeKey& key, CellState out[27]) {
+  if (key[0] == 0 || key[1] == 0 || key[2] == 0 || key[0] == 0xFFFF || key[1] == 0xFFFF ||
+      key[2] == 0xFFFF) {
+    neighbourhoodAtKeyLimit(key, out);
+    return;
   }
-  std::size_t offset[8];
-  bool have[8] = {};
-  for (int jx = 0; jx < 3; ++jx)
-    for (int jy = 0; jy < 3; ++jy)
-      for (int jz = 0; jz < 3; ++jz) {
-        if (!ok[0][jx] || !ok[1][jy] || !ok[2][jz]) continue;
-        const int b = sel[0][jx] | (sel[1][jy] << 1) | (sel[2][jz] << 2);
-        if (have[b]) continue;
-        const octomap::OcTreeKey k(static_cast<octomap::key_type>(key[0] + jx - 1),
-                                   static_cast<octomap::key_type>(key[1] + jy - 1),
-                                   static_cast<octomap::key_type>(key[2] + jz - 1));
-        offset[b] = static_cast<std::size_t>(block(k) - blocks_.data());
-        have[b] = true;
-      }
-  const CellState* data = blocks_.data();
+  // Up to 2 blocks an axis: the one of key - 1 and the next. Make room first so
+  // that no block met below starts the cache afresh while others are held.
+  if (used_ + 8 > kMaxBlocks) invalidate();
+  unsigned sel[3][3], loc[3][3], nblk[3];
+  for (int a = 0; a < 3; ++a) {
+    const unsigned lo = key[a] - 1u;
+    for (unsigned j = 0; j < 3; ++j) {
+      sel[a][j] = ((lo + j) >> kBlockBits) - (lo >> kBlockBits);
+      loc[a][j] = (lo + j) & kMask;
+    }
+    nblk[a] = sel[a][2] + 1u;
+  }
+  const CellState* blk[8];
+  for (unsigned bx = 0; bx < nblk[0]; ++bx)
+    for (unsigned by = 0; by < nblk[1]; ++by)
+      for (unsigned bz = 0; bz < nblk[2]; ++bz)
+        blk[bx | (by << 1) | (bz << 2)] = block(octomap::OcTreeKey(
+            static_cast<octomap::key_type>(key[0] - 1u + bx * kEdge),
+            static_cast<octomap::key_type>(key[1] - 1u + by * kEdge),
+            static_cast<octomap::key_type>(key[2] - 1u + bz * kEdge)));
   int i = 0;
-  for (int jx = 0; jx < 3; ++jx)
-    for (int jy = 0; jy < 3; ++jy)
-      for (int jz = 0; jz < 3; ++jz, ++i) {
-        if (!ok[0][jx] || !ok[1][jy] || !ok[2][jz]) {
-          out[i] = CellState::Unknown;
-          continue;
-        }
-        const int b = sel[0][jx] | (sel[1][jy] << 1) | (sel[2][jz] << 2);
-        out[i] = data[offset[b] + inBlock(loc[0][jx], loc[1][jy], loc[2][jz])];
+  for (unsigned jx = 0; jx < 3; ++jx)
+    for (unsigned jy = 0; jy < 3; ++jy) {
+      const unsigned b = sel[0][jx] | (sel[1][jy] << 1);
+      const std::size_t row = inBlock(loc[0][jx], loc[1][jy], 0);
+      for (unsigned jz = 0; jz < 3; ++jz) out[i++] = blk[b | (sel[2][jz] << 2)][row | loc[2][jz]];
+    }
+}
+
+void CellStateReader::neighbourhoodAtKeyLimit(const octomap::OcTreeKey& key, CellState out[27]) {
+  // At the edge of the key range: neighbours off the range are unknown.
+  int i = 0;
+  for (int dx = -1; dx <= 1; ++dx)
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dz = -1; dz <= 1; ++dz, ++i) {
+        const int x = key[0] + dx, y = key[1] + dy, z = key[2] + dz;
+        out[i] = (x < 0 || y < 0 || z < 0 || x > 0xFFFF || y > 0xFFFF || z > 0xFFFF)
+                     ? CellState::Unknown
+                     : state(octomap::OcTreeKey(static_cast<octomap::key_type>(x),
+                                                static_cast<octomap::key_type>(y),
+                                                static_cast<octomap::key_type>(z)));
       }
 }
 

@@ -9,6 +9,7 @@
 // change log lists them all), so a scan re-reads only the blocks it reaches
 // first; else invalidate().
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include <octomap/OcTree.h>
@@ -23,7 +24,9 @@ class CellStateReader {
  public:
   explicit CellStateReader(const octomap::OcTree& tree);
 
-  CellState state(const octomap::OcTreeKey& key);
+  CellState state(const octomap::OcTreeKey& key) {
+    return block(key)[inBlock(key[0] & kMask, key[1] & kMask, key[2] & kMask)];
+  }
   /// States of the 3x3x3 cells around key (index (dx+1)*9 + (dy+1)*3 + (dz+1));
   /// cells off the key range are Unknown.
   void neighbourhood(const octomap::OcTreeKey& key, CellState out[27]);
@@ -39,7 +42,7 @@ class CellStateReader {
     for (It it = begin; it != end; ++it) patchOne(key_of(*it));
   }
   /// Blocks held; beyond kMaxBlocks (16 MB of states) the cache starts afresh.
-  std::size_t blocksCached() const { return blocks_.size() / kBlockCells; }
+  std::size_t blocksCached() const { return used_; }
   static constexpr std::size_t kMaxBlocks = 32768;
   const octomap::OcTree& tree() const { return tree_; }
   /// Blocks copied out of the tree so far (for benchmarks).
@@ -50,12 +53,30 @@ class CellStateReader {
   static constexpr unsigned kEdge = 1u << kBlockBits;
   static constexpr unsigned kMask = kEdge - 1u;
   static constexpr std::size_t kBlockCells = std::size_t{1} << (3 * kBlockBits);
+  // Blocks live in chunks that never move, so a pointer to a block stays valid
+  // until invalidate() (a neighbourhood holds up to 8 at once).
+  static constexpr std::size_t kChunkBlocks = 64;
   /// Cell index inside a block: x major, z minor (neighbourhood order).
   static std::size_t inBlock(unsigned x, unsigned y, unsigned z) {
     return (static_cast<std::size_t>(x) << (2 * kBlockBits)) | (y << kBlockBits) | z;
   }
-  /// The block's states (valid until the next block() call: blocks_ may grow).
-  const CellState* block(const octomap::OcTreeKey& key);
+  static std::uint64_t blockKeyOf(const octomap::OcTreeKey& k) {
+    return static_cast<std::uint64_t>(k[0] >> kBlockBits) |
+           (static_cast<std::uint64_t>(k[1] >> kBlockBits) << 16) |
+           (static_cast<std::uint64_t>(k[2] >> kBlockBits) << 32);
+  }
+  CellState* slotData(std::uint32_t slot) {
+    return chunks_[slot / kChunkBlocks].get() + (slot % kChunkBlocks) * kBlockCells;
+  }
+  /// The block's states, copied out of the tree on first use (valid until invalidate()).
+  const CellState* block(const octomap::OcTreeKey& key) {
+    const std::uint64_t bk = blockKeyOf(key);
+    if (bk == last_key_) return last_block_;
+    return lookup(bk, key);
+  }
+  const CellState* lookup(std::uint64_t bk, const octomap::OcTreeKey& key);
+  void neighbourhoodAcross(const octomap::OcTreeKey& key, CellState out[27]);
+  void neighbourhoodAtKeyLimit(const octomap::OcTreeKey& key, CellState out[27]);
   void fill(CellState* out, const octomap::OcTreeKey& base);
   void patchOne(const octomap::OcTreeKey& key);
   void fillRecurs(CellState* out, const octomap::OcTreeNode* node, unsigned depth,
@@ -64,10 +85,11 @@ class CellStateReader {
                       unsigned size);
 
   const octomap::OcTree& tree_;
-  FlatKeyMap<std::uint32_t> index_;   // block key -> offset into blocks_ / kBlockCells
-  std::vector<CellState> blocks_;     // the cached blocks, kBlockCells each
+  FlatKeyMap<std::uint32_t> index_;   // block key -> slot
+  std::vector<std::unique_ptr<CellState[]>> chunks_;  // kChunkBlocks blocks each, reused
+  std::size_t used_ = 0;              // slots handed out since the last invalidate()
   std::uint64_t last_key_ = ~0ull;    // the block of the previous query
-  std::size_t last_offset_ = 0;       // ... and its offset in blocks_ (blocks_ may move)
+  const CellState* last_block_ = nullptr;
   std::size_t fills_ = 0;
   // Descent of the previous patched key: path_[d] = its node at depth d, for
   // d <= path_depth_ (the deepest one that exists).

@@ -17,15 +17,6 @@ octomap::OcTreeKey unpackKey(std::uint64_t p) {
                             static_cast<octomap::key_type>((p >> 16) & 0xFFFFu),
                             static_cast<octomap::key_type>((p >> 32) & 0xFFFFu));
 }
-// A cell's centre: OcTree::keyToCoord's formula in double, without its
-// narrowing to float. GCC 12's SLP vectoriser drops that narrowing in some
-// inlined copies of keyToCoord and keeps it in others, so the float values (and
-// the cluster centroids summed from them) depended on code generation.
-Eigen::Vector3d centre(const octomap::OcTree& t, const octomap::OcTreeKey& k) {
-  const double r = t.getResolution();
-  const auto c = [r](octomap::key_type v) { return (static_cast<double>(static_cast<int>(v) - 32768) + 0.5) * r; };
-  return Eigen::Vector3d(c(k[0]), c(k[1]), c(k[2]));
-}
 }  // namespace
 
 void ExplorerConfig::validate() const {
@@ -46,11 +37,10 @@ void ExplorerConfig::validate() const {
 Explorer::Explorer(const Config& config)
     : config_((config.validate(), config)),
       store_(config.cluster_size_m, config.unmark_after_changes),
-      offsets_(neighbourOffsets(config.detector.use_26_neighbourhood)) {}
+      nb_index_(neighbourIndices(config.detector.use_26_neighbourhood)) {}
 
 void Explorer::processChanges(const mapping::Mapper& mapper, const Eigen::Vector3d& p_W,
                               ExplorationResult& r) {
-  const octomap::OcTree& tree = mapper.tree();
   CellStateReader& reader = *reader_;
   const auto& log = mapper.changedCells();
   // If the mapper was not reset since the last update, its log still holds the
@@ -81,12 +71,11 @@ void Explorer::processChanges(const mapping::Mapper& mapper, const Eigen::Vector
   // re-examined in pass 2 in full (rare: flips are few).
   candidates_.clear();
   deferred_.clear();
-  octomap::OcTreeKey nk;
   const double r2 = config_.detector.known_radius_m * config_.detector.known_radius_m;
   CellState nb[27];
-  bool stored[27];
+  std::int8_t* stored[27];
   for (const mapping::ChangedCell& c : changes) {
-    const Eigen::Vector3d p = centre(tree, c.key);
+    const Eigen::Vector3d p = store_.centreOf(c.key);
     store_.noteMapChange(p);
     const CellState s = reader.state(c.key);
     if (!c.newly_known) r.frontiers_removed += store_.remove(c.key) ? 1 : 0;
@@ -99,21 +88,20 @@ void Explorer::processChanges(const mapping::Mapper& mapper, const Eigen::Vector
     // One neighbourhood read serves pass 1 and the cell's own test; an occupied
     // cell with no stored frontier around it needs none.
     if (freed || any_stored || test_self) reader.neighbourhood(c.key, nb);
-    if (freed || any_stored) {
-      for (const auto& d : offsets_) {
-        const int i = (d[0] + 1) * 9 + (d[1] + 1) * 3 + (d[2] + 1);
-        // Only free cells can be frontiers (or stored ones).
+    if (freed) {
+      for (const int i : nb_index_) {
+        // Only free cells can be frontiers.
         if (nb[i] != CellState::Free) continue;
-        if (!freed && !stored[i]) continue;
-        if (!neighbourKey(c.key, d, nk)) continue;
-        if (freed) {
-          candidates_.insert(packKey(nk));
-          continue;
-        }
-        int* count = store_.unknownNeighbours(nk);
-        if (count == nullptr) continue;
-        if (s == CellState::Occupied || --*count < n) {
-          r.frontiers_removed += store_.remove(nk) ? 1 : 0;
+        octomap::OcTreeKey nk;
+        if (neighbourKey(c.key, i, nk)) candidates_.insert(packKey(nk));
+      }
+    } else if (any_stored) {
+      for (const int i : nb_index_) {
+        if (stored[i] == nullptr || nb[i] != CellState::Free) continue;
+        // Removing a cell leaves the other pointers valid (only add() moves them).
+        if (s == CellState::Occupied || --*stored[i] < n) {
+          octomap::OcTreeKey nk;
+          if (neighbourKey(c.key, i, nk)) r.frontiers_removed += store_.remove(nk) ? 1 : 0;
         }
       }
     }
@@ -121,15 +109,16 @@ void Explorer::processChanges(const mapping::Mapper& mapper, const Eigen::Vector
     ++r.cells_examined;
     int unknown = 0;
     const bool is_frontier =
-        test_self && frontierFromNeighbourhood(nb, config_.detector, offsets_, &unknown);
-    deferred_.push_back(Deferred{c.key, p, is_frontier, unknown});
+        test_self && frontierFromNeighbourhood(nb, config_.detector, nb_index_, &unknown);
+    deferred_.push_back(Deferred{c.key, is_frontier, unknown});
   }
+  store_.flushMapChanges();
   // Pass 2 -- apply the changed free cells' own results (after all of pass 1, so
   // their fresh counts are not decremented again), then the full Alg. 1 test of
   // the neighbours of freed cells.
   for (const Deferred& d : deferred_) {
     if (d.frontier) {
-      r.frontiers_added += store_.add(d.key, d.p_W, d.unknown) ? 1 : 0;
+      r.frontiers_added += store_.add(d.key, d.unknown) ? 1 : 0;
     } else {
       r.frontiers_removed += store_.remove(d.key) ? 1 : 0;
     }
@@ -138,8 +127,8 @@ void Explorer::processChanges(const mapping::Mapper& mapper, const Eigen::Vector
   int unknown = 0;
   for (std::uint64_t pk : candidates_.keys()) {
     const octomap::OcTreeKey k = unpackKey(pk);
-    if (isFrontierCell(reader, k, p_W, config_.detector, offsets_, &unknown)) {
-      r.frontiers_added += store_.add(k, centre(tree, k), unknown) ? 1 : 0;
+    if (isFrontierCell(reader, k, p_W, config_.detector, nb_index_, &unknown)) {
+      r.frontiers_added += store_.add(k, unknown) ? 1 : 0;
     } else {
       r.frontiers_removed += store_.remove(k) ? 1 : 0;
     }
@@ -162,6 +151,7 @@ void Explorer::updateFrontiers(const mapping::Mapper& mapper, const Eigen::Vecto
     reader_ = std::make_unique<CellStateReader>(tree);
     reader_tree_ = &tree;
   }
+  store_.setResolution(tree.getResolution());
   // Each scan's changes are examined once (update may be called more often).
   if (last_mapper_ != &mapper || last_scan_count_ != mapper.scanCount()) {
     // The reader's cached blocks stay valid if every cell changed since the last

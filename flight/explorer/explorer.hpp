@@ -108,7 +108,7 @@ class Explorer {
 
   Config config_;
   FrontierStore store_;
-  std::vector<std::array<int, 3>> offsets_;
+  std::vector<int> nb_index_;  // the neighbourhood's cells (index into a 3x3x3 read)
   std::unique_ptr<CellStateReader> reader_;
   const octomap::OcTree* reader_tree_ = nullptr;
   const mapping::Mapper* last_mapper_ = nullptr;
@@ -118,7 +118,6 @@ class Explorer {
   mapping::FlatKeySet candidates_;
   struct Deferred {
     octomap::OcTreeKey key;
-    Eigen::Vector3d p_W;
     bool frontier;
     int unknown;
   };

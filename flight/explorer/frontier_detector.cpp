@@ -29,6 +29,12 @@ std::vector<std::array<int, 3>> neighbourOffsets(bool use_26) {
   return out;
 }
 
+std::vector<int> neighbourIndices(bool use_26) {
+  std::vector<int> out;
+  for (const auto& d : neighbourOffsets(use_26)) out.push_back((d[0] + 1) * 9 + (d[1] + 1) * 3 + (d[2] + 1));
+  return out;
+}
+
 bool neighbourKey(const octomap::OcTreeKey& k, const std::array<int, 3>& d,
                   octomap::OcTreeKey& out) {
   for (int i = 0; i < 3; ++i) {
@@ -50,6 +56,19 @@ bool isFrontierCell(CellStateReader& reader, const octomap::OcTreeKey& key,
   CellState nb[27];
   reader.neighbourhood(key, nb);
   return frontierFromNeighbourhood(nb, cfg, offsets, unknown_out);
+}
+
+bool isFrontierCell(CellStateReader& reader, const octomap::OcTreeKey& key,
+                    const Eigen::Vector3d& p_vehicle_W, const FrontierDetectorConfig& cfg,
+                    const std::vector<int>& indices, int* unknown_out) {
+  if (reader.state(key) != CellState::Free) return false;
+  const octomap::point3d c = reader.tree().keyToCoord(key);
+  const Eigen::Vector3d p(c.x(), c.y(), c.z());
+  // Alg. 1: the sphere of radius r around the vehicle is treated as known.
+  if ((p - p_vehicle_W).squaredNorm() < cfg.known_radius_m * cfg.known_radius_m) return false;
+  CellState nb[27];
+  reader.neighbourhood(key, nb);
+  return frontierFromNeighbourhood(nb, cfg, indices, unknown_out);
 }
 
 bool frontierFromNeighbourhood(const CellState nb[27], const FrontierDetectorConfig& cfg,

@@ -26,9 +26,43 @@ struct FrontierDetectorConfig {
 /// Key offsets of the configured neighbourhood (26 or 6 entries).
 std::vector<std::array<int, 3>> neighbourOffsets(bool use_26);
 
+/// The same neighbourhood as indices into a 3x3x3 read ((dx+1)*9 + (dy+1)*3 + (dz+1)).
+std::vector<int> neighbourIndices(bool use_26);
+
 /// Neighbour key; false if it falls off the key range.
 bool neighbourKey(const octomap::OcTreeKey& k, const std::array<int, 3>& d,
                   octomap::OcTreeKey& out);
+/// The same for the neighbour at index i of a 3x3x3 read.
+inline bool neighbourKey(const octomap::OcTreeKey& k, int i, octomap::OcTreeKey& out) {
+  const int d[3] = {i / 9 - 1, (i / 3) % 3 - 1, i % 3 - 1};
+  for (int a = 0; a < 3; ++a) {
+    const int v = static_cast<int>(k[a]) + d[a];
+    if (v < 0 || v > 65535) return false;
+    out[a] = static_cast<octomap::key_type>(v);
+  }
+  return true;
+}
+
+/// Alg. 1's neighbour part on a 3x3x3 read (index 13 is the cell itself), for the
+/// neighbourhood given by its indices (neighbourIndices): no occupied neighbour,
+/// at least n unknown ones. unknown_out receives the count when it is a frontier.
+inline bool frontierFromNeighbourhood(const CellState nb[27], const FrontierDetectorConfig& cfg,
+                                      const std::vector<int>& indices, int* unknown_out) {
+  int unknown = 0;
+  bool occupied = false;
+  for (const int i : indices) {
+    occupied = occupied || nb[i] == CellState::Occupied;  // Alg. 1: any occupied neighbour rejects
+    unknown += nb[i] == CellState::Unknown ? 1 : 0;
+  }
+  if (occupied) return false;
+  if (unknown_out) *unknown_out = unknown;
+  return unknown >= cfg.min_unknown_neighbours;
+}
+
+/// Alg. 1 for one cell with the neighbourhood given by its indices.
+bool isFrontierCell(CellStateReader& reader, const octomap::OcTreeKey& key,
+                    const Eigen::Vector3d& p_vehicle_W, const FrontierDetectorConfig& cfg,
+                    const std::vector<int>& indices, int* unknown_out = nullptr);
 
 /// Alg. 1's neighbour part on a neighbourhood read by CellStateReader::neighbourhood
 /// (index 13 is the cell itself): no occupied neighbour, at least n unknown ones.

@@ -8,27 +8,30 @@ namespace mcq::explorer {
 
 namespace {
 constexpr long kBucketOffset = 1L << 20;  // 21 bits a coordinate
-std::uint64_t packKey(const octomap::OcTreeKey& k) {
-  return static_cast<std::uint64_t>(k[0]) | (static_cast<std::uint64_t>(k[1]) << 16) |
-         (static_cast<std::uint64_t>(k[2]) << 32);
-}
-std::uint64_t blockOf(const octomap::OcTreeKey& k) {
+std::uint64_t blockKey(const octomap::OcTreeKey& k) {
   return static_cast<std::uint64_t>(k[0] >> 3) | (static_cast<std::uint64_t>(k[1] >> 3) << 16) |
          (static_cast<std::uint64_t>(k[2] >> 3) << 32);
 }
-unsigned wordOf(const octomap::OcTreeKey& k) { return k[0] & 7u; }
-std::uint64_t bitOf(const octomap::OcTreeKey& k) {
-  return std::uint64_t{1} << (((k[1] & 7u) << 3) | (k[2] & 7u));
+unsigned cellIndex(const octomap::OcTreeKey& k) {
+  return ((k[0] & 7u) << 6) | ((k[1] & 7u) << 3) | (k[2] & 7u);
 }
-octomap::OcTreeKey unpackKey(std::uint64_t p) {
-  return octomap::OcTreeKey(static_cast<octomap::key_type>(p & 0xFFFFu),
-                            static_cast<octomap::key_type>((p >> 16) & 0xFFFFu),
-                            static_cast<octomap::key_type>((p >> 32) & 0xFFFFu));
+octomap::key_type keyOf(double coord_m, double res_m) {
+  // OcTree::coordToKey at full depth, clamped to the key range.
+  const double k = std::floor(coord_m / res_m) + 32768.0;
+  return static_cast<octomap::key_type>(std::clamp(k, 0.0, 65535.0));
 }
 }  // namespace
 
 FrontierStore::FrontierStore(double cluster_size_m, int unmark_after_changes)
     : cluster_size_m_(cluster_size_m), unmark_after_changes_(unmark_after_changes) {}
+
+Eigen::Vector3d FrontierStore::centreOf(const octomap::OcTreeKey& k) const {
+  // OcTreeBaseImpl::keyToCoord: (key - tree_max_val + 0.5) * resolution.
+  const auto c = [this](octomap::key_type v) {
+    return (static_cast<double>(static_cast<int>(v) - 32768) + 0.5) * resolution_m_;
+  };
+  return {c(k[0]), c(k[1]), c(k[2])};
+}
 
 ClusterId FrontierStore::bucketOf(long ix, long iy, long iz) const {
   return static_cast<ClusterId>(ix + kBucketOffset) |
@@ -44,173 +47,281 @@ ClusterId FrontierStore::bucketOf(const Eigen::Vector3d& p_W) const {
 
 ClusterId FrontierStore::clusterIdOf(const Eigen::Vector3d& p_W) const { return bucketOf(p_W); }
 
-bool FrontierStore::add(const octomap::OcTreeKey& key, const Eigen::Vector3d& p_W,
-                        int unknown_neighbours) {
-  const std::uint64_t pk = packKey(key);
-  const ClusterId id = bucketOf(p_W);
-  bool inserted = false;
-  CellEntry& e = cells_.emplace(pk, CellEntry{id, p_W, unknown_neighbours}, inserted);
-  if (!inserted) {
-    e.unknown = unknown_neighbours;
-    return false;
-  }
+FrontierStore::Bucket* FrontierStore::bucket(ClusterId id) {
+  const std::uint32_t* i = bucket_index_.find(id);
+  return i ? &buckets_[*i] : nullptr;
+}
+
+FrontierStore::Block* FrontierStore::blockOf(const octomap::OcTreeKey& key) {
+  const std::uint32_t* i = block_index_.find(blockKey(key));
+  return i ? &blocks_[*i] : nullptr;
+}
+
+const FrontierStore::Block* FrontierStore::blockOf(const octomap::OcTreeKey& key) const {
+  return const_cast<FrontierStore*>(this)->blockOf(key);
+}
+
+bool FrontierStore::add(const octomap::OcTreeKey& key, int unknown_neighbours) {
   bool new_block = false;
-  bits_.emplace(blockOf(key), BlockBits{}, new_block).w[wordOf(key)] |= bitOf(key);
-  auto [it, created] = buckets_.try_emplace(id);
-  Bucket& b = it->second;
-  if (created) {
-    b.info.id = id;
-    b.info.inaccessible = inaccessible_.count(id) > 0;
+  std::uint32_t& bi = block_index_.emplace(blockKey(key), 0, new_block);
+  if (new_block) {
+    if (free_blocks_.empty()) {
+      bi = static_cast<std::uint32_t>(blocks_.size());
+      blocks_.emplace_back();
+    } else {
+      bi = free_blocks_.back();
+      free_blocks_.pop_back();
+      blocks_[bi] = Block{};
+    }
   }
-  b.cells.insert(pk);
+  Block& blk = blocks_[bi];
+  const unsigned c = cellIndex(key);
+  blk.unknown[c] = static_cast<std::int8_t>(unknown_neighbours);
+  const std::uint64_t bit = std::uint64_t{1} << (c & 63u);
+  if (blk.bits[c >> 6] & bit) return false;  // merged back: count refreshed
+  blk.bits[c >> 6] |= bit;
+  ++blk.members;
+  ++num_cells_;
+  const Eigen::Vector3d p = centreOf(key);
+  const ClusterId id = bucketOf(p);
+  bool new_bucket = false;
+  std::uint32_t& ui = bucket_index_.emplace(id, 0, new_bucket);
+  if (new_bucket) {
+    if (free_buckets_.empty()) {
+      ui = static_cast<std::uint32_t>(buckets_.size());
+      buckets_.emplace_back();
+    } else {
+      ui = free_buckets_.back();
+      free_buckets_.pop_back();
+      buckets_[ui] = Bucket{};
+    }
+    buckets_[ui].info.id = id;
+    buckets_[ui].info.inaccessible = inaccessible_.count(id) > 0;
+  }
+  Bucket& b = buckets_[ui];
+  ++b.cells;
   for (int a = 0; a < 3; ++a) b.sum_key[a] += static_cast<int>(key[a]) - 32768;
   b.dirty = true;
   return true;
 }
 
-bool FrontierStore::stored(const octomap::OcTreeKey& key) const {
-  const BlockBits* b = bits_.find(blockOf(key));
-  return b != nullptr && (b->w[wordOf(key)] & bitOf(key)) != 0;
+bool FrontierStore::contains(const octomap::OcTreeKey& key) const {
+  const Block* b = blockOf(key);
+  const unsigned c = cellIndex(key);
+  return b != nullptr && ((b->bits[c >> 6] >> (c & 63u)) & 1u) != 0;
 }
 
-bool FrontierStore::storedNeighbourhood(const octomap::OcTreeKey& key, bool out[27]) const {
+std::int8_t* FrontierStore::unknownNeighbours(const octomap::OcTreeKey& key) {
+  Block* b = blockOf(key);
+  const unsigned c = cellIndex(key);
+  if (b == nullptr || ((b->bits[c >> 6] >> (c & 63u)) & 1u) == 0) return nullptr;
+  return &b->unknown[c];
+}
+
+bool FrontierStore::storedNeighbourhood(const octomap::OcTreeKey& key, std::int8_t* out[27]) {
   const unsigned lx = key[0] & 7u, ly = key[1] & 7u, lz = key[2] & 7u;
-  bool any = false;
   if (lx - 1u < 6u && ly - 1u < 6u && lz - 1u < 6u) {  // all 27 in the key's block
-    const BlockBits* b = bits_.find(blockOf(key));
+    Block* b = blockOf(key);
     if (b == nullptr) return false;
+    bool any = false;
     int i = 0;
     for (unsigned x = lx - 1; x <= lx + 1; ++x)
-      for (unsigned y = ly - 1; y <= ly + 1; ++y)
-        for (unsigned z = lz - 1; z <= lz + 1; ++z) {
-          out[i] = ((b->w[x] >> ((y << 3) | z)) & 1u) != 0;
-          any = any || out[i];
-          ++i;
+      for (unsigned y = ly - 1; y <= ly + 1; ++y) {
+        const unsigned row = (x << 6) | (y << 3);
+        for (unsigned z = lz - 1; z <= lz + 1; ++z, ++i) {
+          const unsigned c = row | z;
+          const bool s = ((b->bits[c >> 6] >> (c & 63u)) & 1u) != 0;
+          out[i] = s ? &b->unknown[c] : nullptr;
+          any = any || s;
         }
+      }
     return any;
   }
-  // Across block borders: at most 2 blocks an axis (bit a of a block's number:
-  // the upper one on axis a), each looked up once.
-  bool ok[3][3];
+  // Across block borders: at most 2 blocks an axis (the one of key - 1 and the
+  // next; a neighbour off the key range is never stored), each looked up once.
   int sel[3][3];
   unsigned loc[3][3];
+  bool ok[3][3];
+  int nblk[3];
   for (int a = 0; a < 3; ++a) {
-    const int lo = (static_cast<int>(key[a]) - 1) >> 3;
+    const int lo = static_cast<int>(key[a]) - 1;
     for (int j = 0; j < 3; ++j) {
-      const int c = static_cast<int>(key[a]) + j - 1;
-      ok[a][j] = c >= 0 && c <= 65535;
-      sel[a][j] = ok[a][j] ? (c >> 3) - lo : 0;
+      const int c = lo + j;
+      ok[a][j] = c >= 0 && c <= 0xFFFF;
+      sel[a][j] = (c >> 3) - (lo >> 3);
       loc[a][j] = static_cast<unsigned>(c) & 7u;
     }
+    nblk[a] = sel[a][2] + 1;
   }
-  const BlockBits* blocks[8];
-  bool have[8] = {};
+  Block* blk[8] = {};
+  bool any_block = false;
+  for (int bx = 0; bx < nblk[0]; ++bx)
+    for (int by = 0; by < nblk[1]; ++by)
+      for (int bz = 0; bz < nblk[2]; ++bz) {
+        const int x = key[0] - 1 + 8 * bx, y = key[1] - 1 + 8 * by, z = key[2] - 1 + 8 * bz;
+        if (x < 0 || y < 0 || z < 0 || x > 0xFFFF || y > 0xFFFF || z > 0xFFFF) continue;
+        Block* b = blockOf(octomap::OcTreeKey(static_cast<octomap::key_type>(x),
+                                              static_cast<octomap::key_type>(y),
+                                              static_cast<octomap::key_type>(z)));
+        blk[bx | (by << 1) | (bz << 2)] = b;
+        any_block = any_block || b != nullptr;
+      }
+  if (!any_block) return false;
+  bool any = false;
   int i = 0;
   for (int jx = 0; jx < 3; ++jx)
     for (int jy = 0; jy < 3; ++jy)
       for (int jz = 0; jz < 3; ++jz, ++i) {
-        out[i] = false;
+        out[i] = nullptr;
         if (!ok[0][jx] || !ok[1][jy] || !ok[2][jz]) continue;
-        const int b = sel[0][jx] | (sel[1][jy] << 1) | (sel[2][jz] << 2);
-        if (!have[b]) {
-          blocks[b] = bits_.find(blockOf(octomap::OcTreeKey(
-              static_cast<octomap::key_type>(key[0] + jx - 1),
-              static_cast<octomap::key_type>(key[1] + jy - 1),
-              static_cast<octomap::key_type>(key[2] + jz - 1))));
-          have[b] = true;
-        }
-        out[i] = blocks[b] != nullptr &&
-                 ((blocks[b]->w[loc[0][jx]] >> ((loc[1][jy] << 3) | loc[2][jz])) & 1u) != 0;
-        any = any || out[i];
+        Block* b = blk[sel[0][jx] | (sel[1][jy] << 1) | (sel[2][jz] << 2)];
+        if (b == nullptr) continue;
+        const unsigned c = (loc[0][jx] << 6) | (loc[1][jy] << 3) | loc[2][jz];
+        if (((b->bits[c >> 6] >> (c & 63u)) & 1u) == 0) continue;
+        out[i] = &b->unknown[c];
+        any = true;
       }
   return any;
 }
 
 bool FrontierStore::remove(const octomap::OcTreeKey& key) {
-  if (!stored(key)) return false;  // the common case, without probing cells_
-  const std::uint64_t pk = packKey(key);
-  const CellEntry* e = cells_.find(pk);
-  if (e == nullptr) return false;
-  BlockBits* bits = bits_.find(blockOf(key));
-  bits->w[wordOf(key)] &= ~bitOf(key);
-  bool empty = true;
-  for (std::uint64_t w : bits->w) empty = empty && w == 0;
-  if (empty) bits_.erase(blockOf(key));
-  const auto bit = buckets_.find(e->cluster);
-  Bucket& b = bit->second;
-  b.cells.erase(pk);
+  const std::uint32_t* bi = block_index_.find(blockKey(key));
+  if (bi == nullptr) return false;
+  Block& blk = blocks_[*bi];
+  const unsigned c = cellIndex(key);
+  const std::uint64_t bit = std::uint64_t{1} << (c & 63u);
+  if ((blk.bits[c >> 6] & bit) == 0) return false;
+  blk.bits[c >> 6] &= ~bit;
+  --num_cells_;
+  if (--blk.members == 0) {
+    free_blocks_.push_back(*bi);
+    block_index_.erase(blockKey(key));
+  }
+  const Eigen::Vector3d p = centreOf(key);
+  const ClusterId id = bucketOf(p);
+  const std::uint32_t ui = *bucket_index_.find(id);
+  Bucket& b = buckets_[ui];
+  --b.cells;
   for (int a = 0; a < 3; ++a) b.sum_key[a] -= static_cast<int>(key[a]) - 32768;
   b.dirty = true;
-  if (b.cells.empty()) buckets_.erase(bit);
-  cells_.erase(pk);
+  if (b.cells == 0) {
+    free_buckets_.push_back(ui);
+    bucket_index_.erase(id);
+  }
   return true;
 }
 
-bool FrontierStore::contains(const octomap::OcTreeKey& key) const { return stored(key); }
-
-int* FrontierStore::unknownNeighbours(const octomap::OcTreeKey& key) {
-  if (!stored(key)) return nullptr;
-  CellEntry* e = cells_.find(packKey(key));
-  return e ? &e->unknown : nullptr;
+template <class F>
+void FrontierStore::forEachIn(const octomap::OcTreeKey& lo, const octomap::OcTreeKey& hi,
+                              F&& f) const {
+  for (unsigned bx = lo[0] >> 3; bx <= static_cast<unsigned>(hi[0] >> 3); ++bx)
+    for (unsigned by = lo[1] >> 3; by <= static_cast<unsigned>(hi[1] >> 3); ++by)
+      for (unsigned bz = lo[2] >> 3; bz <= static_cast<unsigned>(hi[2] >> 3); ++bz) {
+        const std::uint32_t* bi = block_index_.find(
+            static_cast<std::uint64_t>(bx) | (static_cast<std::uint64_t>(by) << 16) |
+            (static_cast<std::uint64_t>(bz) << 32));
+        if (bi == nullptr) continue;
+        const Block& b = blocks_[*bi];
+        for (unsigned w = 0; w < 8; ++w) {
+          const unsigned x = bx * 8u + w;
+          if (x < lo[0] || x > hi[0]) continue;
+          for (std::uint64_t bits = b.bits[w]; bits != 0; bits &= bits - 1) {
+            const unsigned yz = static_cast<unsigned>(__builtin_ctzll(bits));
+            const unsigned y = by * 8u + (yz >> 3), z = bz * 8u + (yz & 7u);
+            if (y < lo[1] || y > hi[1] || z < lo[2] || z > hi[2]) continue;
+            f(octomap::OcTreeKey(static_cast<octomap::key_type>(x), static_cast<octomap::key_type>(y),
+                                 static_cast<octomap::key_type>(z)));
+          }
+        }
+      }
 }
 
 std::size_t FrontierStore::removeWithin(const Eigen::Vector3d& p_W, double radius_m) {
-  if (radius_m <= 0.0) return 0;
-  std::size_t removed = 0;
+  if (radius_m <= 0.0 || num_cells_ == 0) return 0;
   const double r2 = radius_m * radius_m;
-  const auto lo = [&](double v) { return static_cast<long>(std::floor((v - radius_m) / cluster_size_m_)); };
-  const auto hi = [&](double v) { return static_cast<long>(std::floor((v + radius_m) / cluster_size_m_)); };
-  std::vector<std::uint64_t> doomed;
-  for (long ix = lo(p_W.x()); ix <= hi(p_W.x()); ++ix)
-    for (long iy = lo(p_W.y()); iy <= hi(p_W.y()); ++iy)
-      for (long iz = lo(p_W.z()); iz <= hi(p_W.z()); ++iz) {
-        const auto bit = buckets_.find(bucketOf(ix, iy, iz));
-        if (bit == buckets_.end()) continue;
-        doomed.clear();
-        for (std::uint64_t pk : bit->second.cells)
-          if ((cells_.find(pk)->p_W - p_W).squaredNorm() < r2) doomed.push_back(pk);
-        for (std::uint64_t pk : doomed) removed += remove(unpackKey(pk)) ? 1 : 0;
-      }
+  const octomap::OcTreeKey lo(keyOf(p_W.x() - radius_m, resolution_m_),
+                              keyOf(p_W.y() - radius_m, resolution_m_),
+                              keyOf(p_W.z() - radius_m, resolution_m_));
+  const octomap::OcTreeKey hi(keyOf(p_W.x() + radius_m, resolution_m_),
+                              keyOf(p_W.y() + radius_m, resolution_m_),
+                              keyOf(p_W.z() + radius_m, resolution_m_));
+  std::vector<octomap::OcTreeKey> doomed;
+  forEachIn(lo, hi, [&](const octomap::OcTreeKey& k) {
+    if ((centreOf(k) - p_W).squaredNorm() < r2) doomed.push_back(k);
+  });
+  std::size_t removed = 0;
+  for (const auto& k : doomed) removed += remove(k) ? 1 : 0;
   return removed;
 }
 
 void FrontierStore::noteMapChange(const Eigen::Vector3d& p_W) {
   if (inaccessible_.empty()) return;
-  // A change in the cluster's cube or in one of the 26 cubes around it counts.
-  const long cx = static_cast<long>(std::floor(p_W.x() / cluster_size_m_));
-  const long cy = static_cast<long>(std::floor(p_W.y() / cluster_size_m_));
-  const long cz = static_cast<long>(std::floor(p_W.z() / cluster_size_m_));
-  for (long dx = -1; dx <= 1; ++dx)
-    for (long dy = -1; dy <= 1; ++dy)
-      for (long dz = -1; dz <= 1; ++dz) {
-        const ClusterId id = bucketOf(cx + dx, cy + dy, cz + dz);
-        const auto it = inaccessible_.find(id);
-        if (it == inaccessible_.end()) continue;
-        if (--it->second > 0) continue;
-        inaccessible_.erase(it);
-        const auto bit = buckets_.find(id);
-        if (bit != buckets_.end()) bit->second.info.inaccessible = false;
-      }
+  // Changes come in runs within one cube (the mapper logs them in Morton
+  // order): count a run, then add it to the cube's total.
+  const ClusterId id = bucketOf(p_W);
+  if (id == last_cube_) {
+    ++last_cube_pending_;
+    return;
+  }
+  if (last_cube_pending_ > 0) {
+    bool ins = false;
+    cube_changes_.emplace(last_cube_, 0, ins) += last_cube_pending_;
+  }
+  last_cube_ = id;
+  last_cube_pending_ = 1;
+}
+
+void FrontierStore::flushMapChanges() {
+  if (last_cube_pending_ > 0) {
+    bool ins = false;
+    cube_changes_.emplace(last_cube_, 0, ins) += last_cube_pending_;
+  }
+  last_cube_ = ~0ull;
+  last_cube_pending_ = 0;
+  if (cube_changes_.size() == 0) return;
+  // A change in the cluster's cube or in one of the 26 cubes around it counts;
+  // a mark is lifted once its count is used up (the same as counting change by
+  // change: nothing reads the marks between two flushes).
+  for (auto it = inaccessible_.begin(); it != inaccessible_.end();) {
+    const ClusterId id = it->first;
+    const long cx = static_cast<long>(id & 0x1FFFFF) - kBucketOffset;
+    const long cy = static_cast<long>((id >> 21) & 0x1FFFFF) - kBucketOffset;
+    const long cz = static_cast<long>((id >> 42) & 0x1FFFFF) - kBucketOffset;
+    long n = 0;
+    for (long dx = -1; dx <= 1; ++dx)
+      for (long dy = -1; dy <= 1; ++dy)
+        for (long dz = -1; dz <= 1; ++dz)
+          if (const int* c = cube_changes_.find(bucketOf(cx + dx, cy + dy, cz + dz))) n += *c;
+    if (n < it->second) {
+      it->second -= static_cast<int>(n);
+      ++it;
+      continue;
+    }
+    if (Bucket* b = bucket(id)) b->info.inaccessible = false;
+    it = inaccessible_.erase(it);
+  }
+  cube_changes_.clear();
 }
 
 bool FrontierStore::markInaccessible(ClusterId id) {
-  const auto bit = buckets_.find(id);
-  if (bit == buckets_.end()) return false;
-  bit->second.info.inaccessible = true;
+  Bucket* b = bucket(id);
+  if (b == nullptr) return false;
+  b->info.inaccessible = true;
   inaccessible_[id] = unmark_after_changes_;
   return true;
 }
 
 void FrontierStore::refresh(CellStateReader& reader) {
   const octomap::OcTree& tree = reader.tree();
-  for (auto& [id, b] : buckets_) {
-    if (!b.dirty) continue;
+  bucket_index_.forEach([&](std::uint64_t, std::uint32_t ui) {
+    Bucket& b = buckets_[ui];
+    if (!b.dirty) return;
     b.dirty = false;
-    b.info.num_cells = b.cells.size();
+    b.info.num_cells = b.cells;
     // Centroid of the members' centres, from the exact key sums.
     for (int a = 0; a < 3; ++a)
-      b.info.centroid_W[a] = (static_cast<double>(b.sum_key[a]) / static_cast<double>(b.cells.size()) + 0.5) *
-                             tree.getResolution();
+      b.info.centroid_W[a] =
+          (static_cast<double>(b.sum_key[a]) / static_cast<double>(b.cells) + 0.5) * resolution_m_;
     // View point: the centroid's cell if free, else the free cell of its 3x3x3
     // neighbourhood nearest the centroid, else the member nearest the centroid
     // (members are free cells by definition).
@@ -233,29 +344,38 @@ void FrontierStore::refresh(CellStateReader& reader) {
           b.info.view_point_W = q;
         }
       }
-      if (best_nb < std::numeric_limits<double>::infinity()) continue;
+      if (best_nb < std::numeric_limits<double>::infinity()) return;
     }
-    // Ties (common on the grid) go to the least key, x major, not to the hash
-    // set's order.
+    // The members: the stored cells of the cluster's cube (ties, common on the
+    // grid: the least key, x major).
+    const long ix = static_cast<long>(b.info.id & 0x1FFFFF) - kBucketOffset;
+    const long iy = static_cast<long>((b.info.id >> 21) & 0x1FFFFF) - kBucketOffset;
+    const long iz = static_cast<long>((b.info.id >> 42) & 0x1FFFFF) - kBucketOffset;
+    const double s = cluster_size_m_, e = resolution_m_;  // one cell of slack each side
+    const octomap::OcTreeKey lo(keyOf(ix * s - e, e), keyOf(iy * s - e, e), keyOf(iz * s - e, e));
+    const octomap::OcTreeKey hi(keyOf((ix + 1) * s + e, e), keyOf((iy + 1) * s + e, e),
+                                keyOf((iz + 1) * s + e, e));
     double best = std::numeric_limits<double>::infinity();
     std::uint64_t best_key = 0;
-    for (std::uint64_t pk : b.cells) {
-      const Eigen::Vector3d& p = cells_.find(pk)->p_W;
+    forEachIn(lo, hi, [&](const octomap::OcTreeKey& k) {
+      const Eigen::Vector3d p = centreOf(k);
+      if (bucketOf(p) != b.info.id) return;
       const double d2 = (p - c).squaredNorm();
-      const std::uint64_t xyz = ((pk & 0xFFFFu) << 32) | (((pk >> 16) & 0xFFFFu) << 16) | ((pk >> 32) & 0xFFFFu);
-      if (d2 < best || (d2 == best && xyz < best_key)) {
+      const std::uint64_t pk = (static_cast<std::uint64_t>(k[0]) << 32) |
+                               (static_cast<std::uint64_t>(k[1]) << 16) | k[2];
+      if (d2 < best || (d2 == best && pk < best_key)) {
         best = d2;
-        best_key = xyz;
+        best_key = pk;
         b.info.view_point_W = p;
       }
-    }
-  }
+    });
+  });
 }
 
 std::vector<FrontierCluster> FrontierStore::clusters() const {
   std::vector<FrontierCluster> out;
-  out.reserve(buckets_.size());
-  for (const auto& kv : buckets_) out.push_back(kv.second.info);
+  out.reserve(bucket_index_.size());
+  bucket_index_.forEach([&](std::uint64_t, std::uint32_t ui) { out.push_back(buckets_[ui].info); });
   // Hash-map order is not stable across runs; ids are.
   std::sort(out.begin(), out.end(),
             [](const FrontierCluster& a, const FrontierCluster& b) { return a.id < b.id; });
@@ -263,8 +383,8 @@ std::vector<FrontierCluster> FrontierStore::clusters() const {
 }
 
 const FrontierCluster* FrontierStore::cluster(ClusterId id) const {
-  const auto it = buckets_.find(id);
-  return it == buckets_.end() ? nullptr : &it->second.info;
+  const std::uint32_t* i = bucket_index_.find(id);
+  return i ? &buckets_[*i].info : nullptr;
 }
 
 }  // namespace mcq::explorer

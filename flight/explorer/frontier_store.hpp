@@ -3,10 +3,16 @@
 // frontier (leftovers of areas the vehicle left are kept), grouped into clusters.
 // A cluster is the set of frontier cells in one cube of a coarse grid; its goal is a
 // view point, a free cell near the cluster centroid, not a lone voxel.
+//
+// Layout (issue 4, profiled): the cells are kept per 8x8x8-cell block (the
+// CellStateReader's blocks) as a bitmap plus each cell's count of unknown
+// neighbours, so the 26 neighbours of a changed cell are found in one or a few
+// block lookups instead of 26 probes of a large hash table (random cache misses).
+// A cell's centre and cluster follow from its key, so nothing else is stored per
+// cell; a cluster keeps its size and the sum of its cells' centres.
 #include <cstddef>
 #include <cstdint>
 #include <unordered_map>
-#include <unordered_set>
 #include <vector>
 
 #include <Eigen/Core>
@@ -34,29 +40,39 @@ class FrontierStore {
   /// inaccessible mark.
   FrontierStore(double cluster_size_m, int unmark_after_changes);
 
+  /// The keys are cells of an OcTree of this resolution (default 0.2 m). Set it
+  /// before adding cells (changing it with cells stored moves them).
+  void setResolution(double resolution_m) { resolution_m_ = resolution_m; }
+  /// Centre of a cell: OcTree::keyToCoord's formula in double, without its
+  /// narrowing to float (which GCC 12's vectoriser drops in some inlined
+  /// copies and keeps in others, so the float values were not reproducible).
+  Eigen::Vector3d centreOf(const octomap::OcTreeKey& key) const;
+
   /// Adds a frontier cell with its number of unknown neighbours; a re-detected
   /// cell (a leftover seen again) merges back: only its count is refreshed.
   /// Returns true when it was new.
-  bool add(const octomap::OcTreeKey& key, const Eigen::Vector3d& p_W, int unknown_neighbours);
+  bool add(const octomap::OcTreeKey& key, int unknown_neighbours);
   /// The stored unknown-neighbour count of a cell, nullptr if not stored.
-  int* unknownNeighbours(const octomap::OcTreeKey& key);
+  std::int8_t* unknownNeighbours(const octomap::OcTreeKey& key);
   /// Removes a cell that is no longer a frontier; true if it was stored.
   bool remove(const octomap::OcTreeKey& key);
   bool contains(const octomap::OcTreeKey& key) const;
-  /// Which of the 3x3x3 cells around key are stored (index (dx+1)*9 + (dy+1)*3 +
-  /// (dz+1), as CellStateReader::neighbourhood); false when none is. Reads a
-  /// bitmap of the stored cells per 8x8x8 block: most changed cells have no stored
-  /// frontier near them, and one lookup in that small map then replaces 26 in the
-  /// store (random probes of a large table were the cost, issue 4).
-  bool storedNeighbourhood(const octomap::OcTreeKey& key, bool out[27]) const;
+  /// For the 3x3x3 cells around key (index (dx+1)*9 + (dy+1)*3 + (dz+1), as
+  /// CellStateReader::neighbourhood): the stored unknown-neighbour count, nullptr
+  /// where no frontier is stored; false when none is. Most changed cells have no
+  /// stored frontier near them and cost one or a few lookups of a small map. The
+  /// pointers stay valid until the next add().
+  bool storedNeighbourhood(const octomap::OcTreeKey& key, std::int8_t* out[27]);
 
   /// Removes the stored cells within radius_m of p_W (Alg. 1's known sphere).
   std::size_t removeWithin(const Eigen::Vector3d& p_W, double radius_m);
 
   /// A map cell at p_W changed: it counts towards lifting the inaccessible mark of
   /// the clusters in its cube and the 26 cubes around it (the planner may now find
-  /// a way there).
+  /// a way there). Counted per cube; takes effect at flushMapChanges().
   void noteMapChange(const Eigen::Vector3d& p_W);
+  /// Applies the changes noted since the last flush to the inaccessible marks.
+  void flushMapChanges();
   /// Marks a cluster inaccessible; false if no such cluster.
   bool markInaccessible(ClusterId id);
   ClusterId clusterIdOf(const Eigen::Vector3d& p_W) const;
@@ -66,37 +82,49 @@ class FrontierStore {
 
   std::vector<FrontierCluster> clusters() const;
   const FrontierCluster* cluster(ClusterId id) const;
-  std::size_t numCells() const { return cells_.size(); }
-  std::size_t numClusters() const { return buckets_.size(); }
+  std::size_t numCells() const { return num_cells_; }
+  std::size_t numClusters() const { return bucket_index_.size(); }
 
  private:
   struct Bucket {
     FrontierCluster info;
-    std::unordered_set<std::uint64_t> cells;  // packed keys
+    std::size_t cells = 0;
     // Sum of the members' keys (offset from the map centre): exact, so the
     // centroid does not depend on the order cells came and went.
     std::int64_t sum_key[3] = {0, 0, 0};
     bool dirty = true;
   };
+  struct Block {
+    std::uint64_t bits[8] = {};         // bit (y << 3 | z) of word x: cell (x, y, z) stored
+    std::int8_t unknown[512] = {};      // its count of unknown neighbours (x major, z minor)
+    std::uint32_t members = 0;
+  };
   ClusterId bucketOf(const Eigen::Vector3d& p_W) const;
   ClusterId bucketOf(long ix, long iy, long iz) const;
-  struct CellEntry {
-    ClusterId cluster = 0;
-    Eigen::Vector3d p_W = Eigen::Vector3d::Zero();
-    int unknown = 0;
-  };
-  struct BlockBits {
-    std::uint64_t w[8] = {};  // bit (y << 3 | z) of word x: cell (x, y, z) of the block
-  };
-  bool stored(const octomap::OcTreeKey& key) const;
+  Bucket* bucket(ClusterId id);
+  Block* blockOf(const octomap::OcTreeKey& key);
+  const Block* blockOf(const octomap::OcTreeKey& key) const;
+  /// Calls f(key) for each stored cell with key in [lo, hi] (inclusive, per axis).
+  template <class F>
+  void forEachIn(const octomap::OcTreeKey& lo, const octomap::OcTreeKey& hi, F&& f) const;
+
   double cluster_size_m_;
   int unmark_after_changes_;
-  FlatKeyMap<CellEntry> cells_;  // packed key -> entry
-  FlatKeyMap<BlockBits> bits_;   // block (key >> 3) -> which of its cells are in cells_
-  std::unordered_map<ClusterId, Bucket> buckets_;
+  double resolution_m_ = 0.2;
+  std::size_t num_cells_ = 0;
+  FlatKeyMap<std::uint32_t> block_index_;  // block (key >> 3) -> index into blocks_
+  std::vector<Block> blocks_;
+  std::vector<std::uint32_t> free_blocks_;
+  FlatKeyMap<std::uint32_t> bucket_index_;  // cluster id -> index into buckets_
+  std::vector<Bucket> buckets_;
+  std::vector<std::uint32_t> free_buckets_;
   // Inaccessible marks -> changes still needed to lift them; kept while a cluster
   // is empty too, so a cluster that reappears in the same cube stays marked.
   std::unordered_map<ClusterId, int> inaccessible_;
+  // Changed cells per cube since the last flushMapChanges() (only while marks exist).
+  FlatKeyMap<int> cube_changes_;
+  ClusterId last_cube_ = ~0ull;  // consecutive changes in one cube are counted here first
+  int last_cube_pending_ = 0;
 };
 
 }  // namespace mcq::explorer

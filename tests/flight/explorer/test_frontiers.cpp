@@ -1,7 +1,10 @@
 // Alg. 1 on hand-built maps with counted answers, incremental against brute force.
 #include <gtest/gtest.h>
 
+#include <map>
+#include <random>
 #include <set>
+#include <tuple>
 
 #include "../mapping/synthetic_tube_scan.hpp"
 #include "explorer/explorer.hpp"
@@ -285,6 +288,123 @@ TEST(FrontierDetection, IncrementalStoreEqualsBruteForceWithResetOrSkippedUpdate
     }
     EXPECT_EQ(missing, 0u) << "pattern " << pattern;
   }
+}
+
+// The reader holds at most kMaxBlocks blocks and then starts afresh; a
+// neighbourhood spanning 8 blocks must not lose the ones it already holds.
+TEST(CellStateReader, CacheBoundKeepsStatesRight) {
+  mapping::Mapper m;
+  std::vector<octomap::OcTreeKey> free, occ;
+  constexpr int kSide = 34;  // 34^3 = 39,304 blocks > kMaxBlocks
+  for (int bx = 0; bx < kSide; ++bx)
+    for (int by = 0; by < kSide; ++by)
+      for (int bz = 0; bz < kSide; ++bz) {
+        if ((bx + by + bz) % 5 != 0) continue;
+        auto& out = (bx + by) % 2 ? free : occ;
+        out.push_back(testing::cellKey(8 * bx, 8 * by, 8 * bz));
+        out.push_back(testing::cellKey(8 * bx - 1, 8 * by - 1, 8 * bz - 1));
+      }
+  m.insertCells(free, occ);
+  CellStateReader reader(m.tree());
+  CellState nb[27];
+  std::size_t wrong = 0, known = 0;
+  for (int bx = 0; bx < kSide; ++bx)
+    for (int by = 0; by < kSide; ++by)
+      for (int bz = 0; bz < kSide; ++bz) {
+        const octomap::OcTreeKey k = testing::cellKey(8 * bx, 8 * by, 8 * bz);  // a block corner
+        reader.neighbourhood(k, nb);
+        for (int i = 0; i < 27; ++i) {
+          const octomap::OcTreeKey q(static_cast<octomap::key_type>(k[0] + i / 9 - 1),
+                                     static_cast<octomap::key_type>(k[1] + (i / 3) % 3 - 1),
+                                     static_cast<octomap::key_type>(k[2] + i % 3 - 1));
+          const CellState want = searchState(m.tree(), q);
+          wrong += nb[i] == want ? 0 : 1;
+          known += want == CellState::Unknown ? 0 : 1;
+        }
+      }
+  EXPECT_GT(reader.blocksFilled(), CellStateReader::kMaxBlocks);
+  EXPECT_LE(reader.blocksCached(), CellStateReader::kMaxBlocks);
+  EXPECT_EQ(known, free.size() + occ.size());  // each cell is in one corner's 3x3x3
+  EXPECT_EQ(wrong, 0u);
+}
+
+// The store's per-block layout against a plain set: membership, counts, the
+// 3x3x3 view a changed cell gets, and the known-sphere removal, for cells
+// scattered across block borders.
+TEST(FrontierStore, BlockLayoutAgreesWithAPlainSet) {
+  FrontierStore store(2.0, 10);
+  store.setResolution(0.2);
+  std::map<std::tuple<int, int, int>, int> plain;
+  std::mt19937 rng(5);
+  std::uniform_int_distribution<int> coord(-12, 12), count(1, 26);
+  for (int step = 0; step < 4000; ++step) {
+    const int x = coord(rng), y = coord(rng), z = coord(rng);
+    const auto k = testing::cellKey(x, y, z);
+    if (step % 3 == 2) {
+      EXPECT_EQ(store.remove(k), plain.erase({x, y, z}) == 1);
+    } else {
+      const int c = count(rng);
+      EXPECT_EQ(store.add(k, c), plain.count({x, y, z}) == 0);
+      plain[{x, y, z}] = c;
+    }
+  }
+  ASSERT_GT(plain.size(), 500u);
+  EXPECT_EQ(store.numCells(), plain.size());
+  std::size_t wrong = 0;
+  std::int8_t* around[27];
+  for (int x = -13; x <= 13; ++x)
+    for (int y = -13; y <= 13; ++y)
+      for (int z = -13; z <= 13; ++z) {
+        const auto k = testing::cellKey(x, y, z);
+        const auto it = plain.find({x, y, z});
+        const std::int8_t* c = store.unknownNeighbours(k);
+        wrong += (it == plain.end()) != (c == nullptr) ? 1 : 0;
+        if (c && *c != it->second) ++wrong;
+        const bool any = store.storedNeighbourhood(k, around);
+        bool any_plain = false;
+        for (int i = 0; i < 27; ++i) {
+          const auto q = plain.find({x + i / 9 - 1, y + (i / 3) % 3 - 1, z + i % 3 - 1});
+          any_plain = any_plain || q != plain.end();
+          if (!any) continue;
+          wrong += (q == plain.end()) != (around[i] == nullptr) ? 1 : 0;
+          if (around[i] && *around[i] != q->second) ++wrong;
+        }
+        wrong += any == any_plain ? 0 : 1;
+      }
+  EXPECT_EQ(wrong, 0u);
+  // The sphere: every stored centre closer than 1.1 m to p goes, nothing else.
+  const Eigen::Vector3d p(0.05, -0.3, 0.4);
+  std::size_t inside = 0;
+  for (const auto& [xyz, c] : plain) {
+    const auto [x, y, z] = xyz;
+    inside += (testing::cellCentre(x, y, z) - p).squaredNorm() < 1.1 * 1.1 ? 1 : 0;
+  }
+  ASSERT_GT(inside, 10u);
+  EXPECT_EQ(store.removeWithin(p, 1.1), inside);
+  EXPECT_EQ(store.numCells(), plain.size() - inside);
+}
+
+// A cluster whose centroid has no free cell near it takes the member nearest
+// the centroid as its view point; equal distances go to the least key.
+TEST(FrontierStore, ViewPointFallbackTakesTheNearestMemberLeastKeyOnTies) {
+  octomap::OcTree empty(0.2);  // all unknown: the centroid's neighbourhood has no free cell
+  CellStateReader reader(empty);
+  FrontierStore store(2.0, 10);
+  store.setResolution(0.2);
+  store.add(testing::cellKey(7, 1, 1), 9);
+  store.add(testing::cellKey(1, 1, 1), 9);  // same cube (cells 0-9), 1.2 m apart
+  store.refresh(reader);
+  ASSERT_EQ(store.clusters().size(), 1u);
+  FrontierCluster c = store.clusters()[0];
+  EXPECT_EQ(c.num_cells, 2u);
+  EXPECT_NEAR((c.centroid_W - testing::cellCentre(4, 1, 1)).norm(), 0.0, 1e-12);
+  EXPECT_NEAR((c.view_point_W - testing::cellCentre(1, 1, 1)).norm(), 0.0, 1e-12);
+  store.remove(testing::cellKey(1, 1, 1));
+  store.refresh(reader);
+  c = store.clusters()[0];
+  EXPECT_NEAR((c.view_point_W - testing::cellCentre(7, 1, 1)).norm(), 0.0, 1e-12);
+  store.remove(testing::cellKey(7, 1, 1));
+  EXPECT_EQ(store.numClusters(), 0u);
 }
 
 TEST(FrontierDetection, BadConfigIsRejectedByName) {
