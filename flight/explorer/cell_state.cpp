@@ -16,6 +16,7 @@ void CellStateReader::invalidate() {
 const CellState* CellStateReader::lookup(std::uint64_t bk, const octomap::OcTreeKey& key) {
   if (const std::uint32_t* slot = index_.find(bk)) {
     last_key_ = bk;
+    last_slot_ = *slot;
     last_block_ = slotData(*slot);
     return last_block_;
   }
@@ -34,7 +35,19 @@ const CellState* CellStateReader::lookup(std::uint64_t bk, const octomap::OcTree
                                 static_cast<octomap::key_type>(key[1] & ~kMask),
                                 static_cast<octomap::key_type>(key[2] & ~kMask));
   fill(data, base);
+  if (occupied_.size() <= slot) {
+    occupied_.resize(slot + 1);
+    unknown_.resize(slot + 1);
+  }
+  std::uint16_t occ = 0, unk = 0;
+  for (std::size_t i = 0; i < kBlockCells; ++i) {
+    occ = static_cast<std::uint16_t>(occ + (data[i] == CellState::Occupied));
+    unk = static_cast<std::uint16_t>(unk + (data[i] == CellState::Unknown));
+  }
+  occupied_[slot] = occ;
+  unknown_[slot] = unk;
   last_key_ = bk;
+  last_slot_ = slot;
   last_block_ = data;
   return data;
 }
@@ -122,7 +135,14 @@ void CellStateReader::patchOne(const octomap::OcTreeKey& key) {
     }
   }
   path_depth_ = depth;
-  slotData(*slot)[inBlock(key[0] & kMask, key[1] & kMask, key[2] & kMask)] = st;
+  CellState& cell = slotData(*slot)[inBlock(key[0] & kMask, key[1] & kMask, key[2] & kMask)];
+  const auto count = [&](CellState s, int by) {
+    if (s == CellState::Occupied) occupied_[*slot] = static_cast<std::uint16_t>(occupied_[*slot] + by);
+    if (s == CellState::Unknown) unknown_[*slot] = static_cast<std::uint16_t>(unknown_[*slot] + by);
+  };
+  count(cell, -1);
+  count(st, +1);
+  cell = st;
 }
 
 void CellStateReader::neighbourhood(const octomap::OcTreeKey& key, CellState out[27]) {

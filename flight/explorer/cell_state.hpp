@@ -30,6 +30,14 @@ class CellStateReader {
   /// States of the 3x3x3 cells around key (index (dx+1)*9 + (dy+1)*3 + (dz+1));
   /// cells off the key range are Unknown.
   void neighbourhood(const octomap::OcTreeKey& key, CellState out[27]);
+  /// True if key's 8^3 block holds no occupied cell (and, unless allow_unknown,
+  /// no unknown one): every cell of it passes a clearance probe.
+  bool blockClear(const octomap::OcTreeKey& key, bool allow_unknown) {
+    block(key);
+    return occupied_[last_slot_] == 0 && (allow_unknown || unknown_[last_slot_] == 0);
+  }
+  /// Cells a block spans per axis (blocks are aligned to multiples of it).
+  static constexpr unsigned kBlockEdge = 8;
   /// Forget the cached blocks (after a tree change not given cell by cell).
   void invalidate();
   /// The cells at keys may have changed in the tree: re-read those whose block is
@@ -51,6 +59,7 @@ class CellStateReader {
  private:
   static constexpr unsigned kBlockBits = 3;  // 8 cells a side (4 and 16 measured no better)
   static constexpr unsigned kEdge = 1u << kBlockBits;
+  static_assert(kEdge == kBlockEdge, "kBlockEdge is the block edge");
   static constexpr unsigned kMask = kEdge - 1u;
   static constexpr std::size_t kBlockCells = std::size_t{1} << (3 * kBlockBits);
   // Blocks live in chunks that never move, so a pointer to a block stays valid
@@ -71,7 +80,7 @@ class CellStateReader {
   /// The block's states, copied out of the tree on first use (valid until invalidate()).
   const CellState* block(const octomap::OcTreeKey& key) {
     const std::uint64_t bk = blockKeyOf(key);
-    if (bk == last_key_) return last_block_;
+    if (bk == last_key_) return last_block_;  // last_slot_ is its slot
     return lookup(bk, key);
   }
   const CellState* lookup(std::uint64_t bk, const octomap::OcTreeKey& key);
@@ -90,6 +99,9 @@ class CellStateReader {
   std::size_t used_ = 0;              // slots handed out since the last invalidate()
   std::uint64_t last_key_ = ~0ull;    // the block of the previous query
   const CellState* last_block_ = nullptr;
+  std::uint32_t last_slot_ = 0;
+  // Per slot: occupied and unknown cells of the block (kept through patches).
+  std::vector<std::uint16_t> occupied_, unknown_;
   std::size_t fills_ = 0;
   // Descent of the previous patched key: path_[d] = its node at depth d, for
   // d <= path_depth_ (the deepest one that exists).
