@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <condition_variable>
+#include <ctime>
 #include <vector>
 #include <functional>
 #include <mutex>
@@ -65,6 +66,25 @@ class ExplorationWorker {
     std::lock_guard<std::mutex> lock(m_);
     return durations_ms_;
   }
+  // The worker thread's CPU time of each step (ms): under load, wall minus CPU
+  // is the time the step waited for a core.
+  std::vector<double> cpu_ms() const {
+    std::lock_guard<std::mutex> lock(m_);
+    return cpu_ms_;
+  }
+  // CPU time of the calling thread, s.
+  static double threadCpu_s() {
+    timespec ts{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+  }
+
+  // Each step's parts, in the pipeline stopwatch's time (the flight node gives
+  // it this thread's CPU clock).
+  std::vector<autonomy::StepTiming> timings() const {
+    std::lock_guard<std::mutex> lock(m_);
+    return timings_;
+  }
   // Runs fn on the pipeline while no job is running (e.g. writing the map).
   template <typename Fn>
   auto withIdlePipeline(Fn&& fn) {
@@ -91,10 +111,14 @@ class ExplorationWorker {
       lock.unlock();
       // Wall time of the step, for the performance record only (never a decision).
       const double t0 = Clock::wall_s();
+      const double c0 = threadCpu_s();
       autonomy::ExplorationOutput out = pipeline_.run(in);
       const double ms = 1e3 * (Clock::wall_s() - t0);
+      const double cpu = 1e3 * (threadCpu_s() - c0);
       lock.lock();
       durations_ms_.push_back(ms);
+      cpu_ms_.push_back(cpu);
+      timings_.push_back(out.timing);
       running_ = false;
       result_ = std::move(out);
       cv_.notify_all();
@@ -108,6 +132,8 @@ class ExplorationWorker {
   std::optional<autonomy::ExplorationOutput> result_;
   double stamp_ = 0.0;
   std::vector<double> durations_ms_;
+  std::vector<double> cpu_ms_;
+  std::vector<autonomy::StepTiming> timings_;
   bool running_ = false;
   bool quit_ = false;
   std::thread thread_;

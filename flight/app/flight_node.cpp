@@ -115,7 +115,7 @@ struct FlightNode::Impl {
       : config(c),
         clock(std::move(clk)),
         stack(sc),
-        pipeline(pc),
+        pipeline(timed(pc)),
         worker(pipeline),
         node("mcq_flight", c.domain_id),
         clock_r(node.reader<msg::SimClockPubSubType>(topics::kClock)),
@@ -495,6 +495,13 @@ struct FlightNode::Impl {
     return buf;
   }
 
+  // The pipeline times its parts with the worker thread's CPU clock (record
+  // only): on a loaded machine wall time mostly measures waiting for a core.
+  static autonomy::ExplorationPipelineConfig timed(autonomy::ExplorationPipelineConfig pc) {
+    pc.stopwatch_s = [] { return ExplorationWorker::threadCpu_s(); };
+    return pc;
+  }
+
   void applyResult(const autonomy::ExplorationOutput& out) {
     last_planner = out.planner;
     const auto before = stack.status();
@@ -666,6 +673,27 @@ struct FlightNode::Impl {
             << "exploration_step_ms_median: " << d[d.size() / 2] << "\n"
             << "exploration_step_ms_p95: " << d[d.size() * 95 / 100] << "\n"
             << "exploration_step_ms_max: " << d.back() << "\n";
+      // Where the time went: the worker thread's CPU time of the step and of
+      // each part (median, p95; the parts' medians need not add up to the step's).
+      const auto stat = [&extra](const std::string& name, std::vector<double> v) {
+        if (v.empty()) return;
+        std::sort(v.begin(), v.end());
+        extra << name << "_median: " << v[v.size() / 2] << "\n"
+              << name << "_p95: " << v[v.size() * 95 / 100] << "\n";
+      };
+      stat("exploration_step_cpu_ms", worker.cpu_ms());
+      const auto parts = worker.timings();
+      const auto part = [&parts](double autonomy::StepTiming::*field) {
+        std::vector<double> v;
+        for (const auto& t : parts) v.push_back(t.*field);
+        return v;
+      };
+      stat("exploration_map_cpu_ms", part(&autonomy::StepTiming::map_ms));
+      stat("exploration_cost_layer_cpu_ms", part(&autonomy::StepTiming::cost_layer_ms));
+      stat("exploration_frontiers_cpu_ms", part(&autonomy::StepTiming::frontiers_ms));
+      stat("exploration_classify_cpu_ms", part(&autonomy::StepTiming::classify_ms));
+      stat("exploration_home_plan_cpu_ms", part(&autonomy::StepTiming::home_ms));
+      stat("exploration_goal_plan_cpu_ms", part(&autonomy::StepTiming::goal_ms));
     }
     extra << "exploration_execution: "
           << (stack.executionGate().config().stop_and_plan ? "stop_and_plan" : "plan_while_flying") << "\n"

@@ -241,7 +241,17 @@ ExplorationOutput ExplorationPipeline::run(const ExplorationInput& in) {
   out.t_s = in.t_s;
   ++scans_;
 
+  // Part timing for the record only (config_.stopwatch_s from the process layer).
+  const auto& watch = config_.stopwatch_s;
+  double t_mark = watch ? watch() : 0.0;
+  const auto lap_ms = [&](double& part_ms) {
+    if (!watch) return;
+    const double t = watch();
+    part_ms += 1e3 * (t - t_mark);
+    t_mark = t;
+  };
   mapper_->insertScan(in.points_W, in.origin_W);
+  lap_ms(out.timing.map_ms);
   // Algorithm 1 runs on the changed cells only; the planners repair the same cells.
   changed_.clear();
   for (const auto& c : mapper_->changedCells()) changed_.push_back(c.key);
@@ -254,7 +264,14 @@ ExplorationOutput ExplorationPipeline::run(const ExplorationInput& in) {
     goal_planner_->costsChanged(cost_changed_);
     home_planner_->costsChanged(cost_changed_);
   }
-  explorer::ExplorationResult r = explorer_ptr_->update(*mapper_, in.p_W, in.v_fwd_W, in.t_s);
+  lap_ms(out.timing.cost_layer_ms);
+  // Explorer::update in its two halves, timed apart.
+  explorer::ExplorationResult r;
+  r.t_s = in.t_s;
+  explorer_ptr_->updateFrontiers(*mapper_, in.p_W, r);
+  lap_ms(out.timing.frontiers_ms);
+  explorer_ptr_->classifyAndSelect(*mapper_, in.p_W, in.v_fwd_W, r);
+  lap_ms(out.timing.classify_ms);
   mapper_->resetChangeDetection();
 
   out.frontiers_direct = r.num_direct;
@@ -262,6 +279,7 @@ ExplorationOutput ExplorationPipeline::run(const ExplorationInput& in) {
   out.explored_volume_m3 = mapper_->knownVolume_m3();
 
   updateHomePath(in, in.plan_home);
+  lap_ms(out.timing.home_ms);
   counters_.layer_bytes = cost_layer_->memoryBytes();
   counters_.search_bytes = goal_planner_->searchBytes() + home_planner_->searchBytes();
   counters_.max_layer_bytes = std::max(counters_.max_layer_bytes, counters_.layer_bytes);
@@ -286,6 +304,7 @@ ExplorationOutput ExplorationPipeline::run(const ExplorationInput& in) {
     return out;
   }
   explore(in, r, out);
+  lap_ms(out.timing.goal_ms);
   goal_kind_ = out.kind;
   return out;
 }

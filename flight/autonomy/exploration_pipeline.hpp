@@ -11,6 +11,7 @@
 // never touches these objects, it only receives the Output.
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -42,6 +43,21 @@ struct ExplorationPipelineConfig {
   // re-position replaces the current direct goal, s (0 = at the first empty D).
   double dead_end_confirm_s = 1.0;
   double geofence_margin_m = 1.0;     // goals stay this far inside the geofence
+  // Optional: the process layer supplies a clock (s; wall or thread CPU) to time the
+  // step's parts for the performance record (ExplorationOutput::timing);
+  // never a decision. The library reads no clock itself.
+  std::function<double()> stopwatch_s;
+};
+
+// Time of each part of one step in the stopwatch's time, ms (all 0 without a
+// stopwatch; the flight process gives the worker thread's CPU clock).
+struct StepTiming {
+  double map_ms = 0.0;         // scan insertion into the OctoMap
+  double cost_layer_ms = 0.0;  // D*+ cost layer update and both planners' repair of changed costs
+  double frontiers_ms = 0.0;   // Alg. 1 on the changed cells + frontier store (Explorer::updateFrontiers)
+  double classify_ms = 0.0;    // Alg. 2 + selection (Explorer::classifyAndSelect)
+  double home_ms = 0.0;        // D*+ path home
+  double goal_ms = 0.0;        // D*+ path to the goal (with re-selections after refusals)
 };
 
 struct ExplorationInput {
@@ -87,6 +103,7 @@ struct ExplorationOutput {
   double explored_volume_m3 = 0.0;       // known volume of the map
   double home_path_length_m = -1.0;      // < 0: not known yet
   PlannerCounters planner;               // cumulative planner work, memory now (before this scan's goal search)
+  StepTiming timing;                     // where this step's time went (with a stopwatch)
   std::string note;                      // why there is no goal / path
 };
 
