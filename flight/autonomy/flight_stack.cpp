@@ -72,8 +72,15 @@ void FlightStack::fillExplorationRequest(ExplorationInput& in) {
   }
   in.p_W = last_est_.p_W;
   // Direction of travel (paper Eq. 2): the normalised displacement since the
-  // last scan; at (near) hover, the heading.
-  const Eigen::Vector3d d = last_est_.p_W - p_prev_scan_W_;
+  // last scan, in the horizontal plane; at (near) hover, the heading. The
+  // paper's theta is a 2D horizontal field of view and h_r bounds the height
+  // on its own: with the 3D displacement, the end of the take-off climb (and
+  // any climb) made "ahead" mean "up", so the first goal was the highest
+  // cluster within h_r in whatever direction, and a climbing vehicle kept
+  // choosing the clusters above it (the long tube: back to the skylight and
+  // up its shaft, out of the open top).
+  Eigen::Vector3d d = last_est_.p_W - p_prev_scan_W_;
+  d.z() = 0.0;
   if (d.norm() > config_.explore_speed_floor_m_s * 0.1) {
     v_fwd_W_ = d.normalized();
   } else {
