@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "autonomy/direction_of_travel.hpp"
 #include "mission/energy.hpp"
 
 namespace mcq::autonomy {
@@ -71,22 +72,10 @@ void FlightStack::fillExplorationRequest(ExplorationInput& in) {
     in.geofence = supervisor_.plan().geofence;
   }
   in.p_W = last_est_.p_W;
-  // Direction of travel (paper Eq. 2): the normalised displacement since the
-  // last scan, in the horizontal plane; at (near) hover, the heading. The
-  // paper's theta is a 2D horizontal field of view and h_r bounds the height
-  // on its own: with the 3D displacement, the end of the take-off climb (and
-  // any climb) made "ahead" mean "up", so the first goal was the highest
-  // cluster within h_r in whatever direction, and a climbing vehicle kept
-  // choosing the clusters above it (the long tube: back to the skylight and
-  // up its shaft, out of the open top).
-  Eigen::Vector3d d = last_est_.p_W - p_prev_scan_W_;
-  d.z() = 0.0;
-  if (d.norm() > config_.explore_speed_floor_m_s * 0.1) {
-    v_fwd_W_ = d.normalized();
-  } else {
-    const double yaw = yawOf(last_est_.q_WB);
-    v_fwd_W_ = Eigen::Vector3d(std::cos(yaw), std::sin(yaw), 0.0);
-  }
+  // Direction of travel (paper Eq. 2), horizontal; the heading at (near)
+  // hover or in a vertical climb (direction_of_travel.hpp says why).
+  v_fwd_W_ = directionOfTravel(last_est_.p_W - p_prev_scan_W_, yawOf(last_est_.q_WB),
+                               config_.explore_speed_floor_m_s * 0.1);
   p_prev_scan_W_ = last_est_.p_W;
   in.v_fwd_W = v_fwd_W_;
 }

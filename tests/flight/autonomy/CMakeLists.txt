@@ -2,3 +2,5 @@ mcq_test(test_autonomy_trajectory SOURCES test_trajectory.cpp LIBS mcq_autonomy 
 mcq_test(test_autonomy_execution_gate SOURCES test_execution_gate.cpp LIBS mcq_autonomy LABELS unit)
 mcq_test(test_autonomy_estimate_loss SOURCES test_flight_stack_estimate_loss.cpp LIBS mcq_autonomy LABELS unit)
 mcq_test(test_autonomy_landing SOURCES test_flight_stack_landing.cpp LIBS mcq_autonomy LABELS unit)
+mcq_test(test_autonomy_direction_of_travel SOURCES test_direction_of_travel.cpp LIBS mcq_autonomy LABELS unit)
+target_include_directories(test_autonomy_direction_of_travel PRIVATE ${PROJECT_SOURCE_DIR}/tests/flight/explorer)
