@@ -20,10 +20,19 @@ double pathLength_m(const std::vector<Eigen::Vector3d>& waypoints_W) {
   return len;
 }
 
+namespace {
+// A view point is a place for the vehicle: it gets the clearance the D*+ cost
+// layer asks of a traversable cell (explorer/view_point.hpp says why).
+ExplorationPipelineConfig withViewPointClearance(ExplorationPipelineConfig c) {
+  c.explorer.view_point_clearance_m = c.planner.cost.vehicle_radius_m;
+  return c;
+}
+}  // namespace
+
 ExplorationPipeline::ExplorationPipeline(const ExplorationPipelineConfig& config)
-    : config_(config),
-      mapper_(std::make_unique<mapping::Mapper>(config.mapper)),
-      explorer_ptr_(std::make_unique<explorer::Explorer>(config.explorer)) {
+    : config_(withViewPointClearance(config)),
+      mapper_(std::make_unique<mapping::Mapper>(config_.mapper)),
+      explorer_ptr_(std::make_unique<explorer::Explorer>(config_.explorer)) {
   makePlanners();
 }
 

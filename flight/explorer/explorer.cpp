@@ -32,11 +32,14 @@ void ExplorerConfig::validate() const {
   need(w_alpha >= 0.0 && w_height >= 0.0 && w_distance >= 0.0,
        "w_alpha, w_height, w_distance must be >= 0");
   need(unmark_after_changes >= 1, "unmark_after_changes must be >= 1");
+  need(view_point_clearance_m >= 0.0, "view_point_clearance_m must be >= 0");
+  need(view_point_max_shift_m >= 0.0, "view_point_max_shift_m must be >= 0");
 }
 
 Explorer::Explorer(const Config& config)
     : config_((config.validate(), config)),
-      store_(config.cluster_size_m, config.unmark_after_changes),
+      store_(config.cluster_size_m, config.unmark_after_changes, config.view_point_clearance_m,
+             config.view_point_max_shift_m),
       nb_index_(neighbourIndices(config.detector.use_26_neighbourhood)) {}
 
 void Explorer::processChanges(const mapping::Mapper& mapper, const Eigen::Vector3d& p_W,

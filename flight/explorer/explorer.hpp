@@ -34,6 +34,11 @@ struct ExplorerConfig {
   double w_distance = 0.1;          ///< W_d of Eq. 3 (per m)
   /// Changed cells in an inaccessible cluster's cube that make it eligible again.
   int unmark_after_changes = 10;
+  /// A view point needs this clearance from occupied cells (view_point.hpp):
+  /// it is moved up to view_point_max_shift_m away from the walls to get it.
+  /// 0 = off; the exploration pipeline sets the planner's vehicle radius.
+  double view_point_clearance_m = 0.0;
+  double view_point_max_shift_m = 1.0;
   /// Throws ConfigError naming the first invalid field.
   void validate() const;
 };

@@ -22,8 +22,22 @@ octomap::key_type keyOf(double coord_m, double res_m) {
 }
 }  // namespace
 
-FrontierStore::FrontierStore(double cluster_size_m, int unmark_after_changes)
-    : cluster_size_m_(cluster_size_m), unmark_after_changes_(unmark_after_changes) {}
+FrontierStore::FrontierStore(double cluster_size_m, int unmark_after_changes, double view_point_clearance_m,
+                             double view_point_max_shift_m)
+    : cluster_size_m_(cluster_size_m),
+      unmark_after_changes_(unmark_after_changes),
+      vp_clearance_m_(view_point_clearance_m),
+      vp_shift_m_(view_point_max_shift_m) {}
+
+void FrontierStore::clearViewPoint(CellStateReader& reader, Bucket& b) {
+  if (!vp_.enabled()) return;
+  const Eigen::Vector3d& v = b.info.view_point_W;
+  octomap::OcTreeKey k;
+  if (!reader.tree().coordToKeyChecked(v.x(), v.y(), v.z(), k)) return;
+  octomap::OcTreeKey clear;
+  // Unmoved: keep the point as it was (its cell's centre in float, from keyToCoord).
+  if (vp_.find(reader, k, clear) && !(clear == k)) b.info.view_point_W = centreOf(clear);
+}
 
 Eigen::Vector3d FrontierStore::centreOf(const octomap::OcTreeKey& k) const {
   // OcTreeBaseImpl::keyToCoord: (key - tree_max_val + 0.5) * resolution.
@@ -313,6 +327,10 @@ bool FrontierStore::markInaccessible(ClusterId id) {
 
 void FrontierStore::refresh(CellStateReader& reader) {
   const octomap::OcTree& tree = reader.tree();
+  if (vp_clearance_m_ > 0.0 && vp_resolution_m_ != resolution_m_) {
+    vp_ = ViewPointClearance(vp_clearance_m_, vp_shift_m_, resolution_m_);
+    vp_resolution_m_ = resolution_m_;
+  }
   bucket_index_.forEach([&](std::uint64_t, std::uint32_t ui) {
     Bucket& b = buckets_[ui];
     if (!b.dirty) return;
@@ -344,7 +362,10 @@ void FrontierStore::refresh(CellStateReader& reader) {
           b.info.view_point_W = q;
         }
       }
-      if (best_nb < std::numeric_limits<double>::infinity()) return;
+      if (best_nb < std::numeric_limits<double>::infinity()) {
+        clearViewPoint(reader, b);
+        return;
+      }
     }
     // The members: the stored cells of the cluster's cube (ties, common on the
     // grid: the least key, x major).
@@ -369,6 +390,7 @@ void FrontierStore::refresh(CellStateReader& reader) {
         b.info.view_point_W = p;
       }
     });
+    clearViewPoint(reader, b);
   });
 }
 

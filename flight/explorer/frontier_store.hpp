@@ -20,6 +20,7 @@
 
 #include "explorer/cell_state.hpp"
 #include "explorer/flat_key_map.hpp"
+#include "explorer/view_point.hpp"
 
 namespace mcq::explorer {
 
@@ -38,7 +39,9 @@ class FrontierStore {
   /// cluster_size_m: edge of the clustering grid cube.
   /// unmark_after_changes: changed cells in a cluster's cube that lift its
   /// inaccessible mark.
-  FrontierStore(double cluster_size_m, int unmark_after_changes);
+  /// view_point_clearance_m, view_point_max_shift_m: see ViewPointClearance (0: off).
+  FrontierStore(double cluster_size_m, int unmark_after_changes, double view_point_clearance_m = 0.0,
+                double view_point_max_shift_m = 0.0);
 
   /// The keys are cells of an OcTree of this resolution (default 0.2 m). Set it
   /// before adding cells (changing it with cells stored moves them).
@@ -108,8 +111,14 @@ class FrontierStore {
   template <class F>
   void forEachIn(const octomap::OcTreeKey& lo, const octomap::OcTreeKey& hi, F&& f) const;
 
+  /// Moves b's view point away from the walls if that gives it the clearance.
+  void clearViewPoint(CellStateReader& reader, Bucket& b);
+
   double cluster_size_m_;
   int unmark_after_changes_;
+  double vp_clearance_m_, vp_shift_m_;
+  ViewPointClearance vp_{0.0, 0.0, 0.2};  // rebuilt for the resolution in refresh()
+  double vp_resolution_m_ = 0.0;
   double resolution_m_ = 0.2;
   std::size_t num_cells_ = 0;
   FlatKeyMap<std::uint32_t> block_index_;  // block (key >> 3) -> index into blocks_

@@ -1,0 +1,46 @@
+#pragma once
+// A cluster's view point with the vehicle's clearance. The view point (the
+// free cell at the cluster centroid, docs/explorer.md) is often within a
+// vehicle radius of a wall: frontier clusters lie along the edge of the known
+// space, and in a tube that edge runs along the walls and the ceiling (the
+// lidar's vertical blind zone). Such a goal is not a place the vehicle can be:
+// D*+ snaps it to a traversable cell up to 2 m away, the APF holds the vehicle
+// off the wall, and the vehicle may then never come within Alg. 1's known
+// radius of the cluster's cells, so it circles under a frontier that does not
+// go away (straight tube: 14 s of a 40 s plan spent so, under the ceiling).
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include <octomap/OcTreeKey.h>
+
+#include "explorer/cell_state.hpp"
+
+namespace mcq::explorer {
+
+class ViewPointClearance {
+ public:
+  /// clearance_m: no occupied cell centre within clearance_m + resolution/2 (the
+  /// wall surface lies half a cell in front of it, as in the D*+ cost layer);
+  /// max_shift_m: how far the view point may move to find it. 0 = off.
+  ViewPointClearance(double clearance_m, double max_shift_m, double resolution_m);
+
+  bool enabled() const { return !sphere_.empty(); }
+  /// From start (a free cell), steps one cell at a time away from the occupied
+  /// cells within the clearance (their offsets weighted towards the nearest)
+  /// until a free cell has the clearance; false if none within max_shift_m
+  /// (the caller keeps start). Integer arithmetic only: the same map gives the
+  /// same view point in every build.
+  bool find(CellStateReader& reader, const octomap::OcTreeKey& start, octomap::OcTreeKey& out) const;
+
+ private:
+  struct Offset {
+    int dx, dy, dz, d2;
+  };
+  std::vector<Offset> sphere_;  // offsets closer than the clearance radius
+  int r2_ = 0;                  // clearance radius squared, in (half cells)^2 units
+  int reach_ = 0;               // max |offset| per axis, cells
+  int max_steps_ = 0;
+};
+
+}  // namespace mcq::explorer
