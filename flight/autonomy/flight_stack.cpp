@@ -72,11 +72,9 @@ void FlightStack::fillExplorationRequest(ExplorationInput& in) {
     in.geofence = supervisor_.plan().geofence;
   }
   in.p_W = last_est_.p_W;
-  // Direction of travel (paper Eq. 2), horizontal; the heading at (near)
-  // hover or in a vertical climb (direction_of_travel.hpp says why).
-  v_fwd_W_ = directionOfTravel(last_est_.p_W - p_prev_scan_W_, yawOf(last_est_.q_WB),
-                               config_.explore_speed_floor_m_s * 0.1);
-  p_prev_scan_W_ = last_est_.p_W;
+  // Direction of travel (paper Eq. 2): the estimated velocity, horizontal; the
+  // heading at (near) hover or in a vertical climb (direction_of_travel.hpp says why).
+  v_fwd_W_ = directionOfTravel(last_est_.v_W, yawOf(last_est_.q_WB), config_.explore_speed_floor_m_s);
   in.v_fwd_W = v_fwd_W_;
 }
 

@@ -188,7 +188,6 @@ class FlightStack {
   GoalKind following_ = GoalKind::None;
   bool has_reposition_goal_ = false;
   Eigen::Vector3d last_reposition_goal_W_ = Eigen::Vector3d::Zero();
-  Eigen::Vector3d p_prev_scan_W_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d v_fwd_W_ = Eigen::Vector3d::UnitX();
   mission::ReturnEnergyEstimator return_energy_;  // measured cruise power and speed
   mission::Phase prev_phase_ = mission::Phase::Idle;

@@ -1,10 +1,11 @@
-// The direction of travel of Alg. 2 (directionOfTravel, paper Eq. 2 in the
-// horizontal plane), and why: on a hand-built corridor whose ceiling opens into
-// a short shaft just behind the vehicle, the end of a vertical take-off climb
-// must pick the frontier ahead (heading), not the one up the shaft behind.
-// With the old rule, V_fwd = the normalised 3D displacement, it picked the
-// shaft: in the long tube that sent the vehicle back to the skylight, up its
-// shaft and out of the open top (test_integration_energy_return).
+// The direction of travel of Alg. 2 (directionOfTravel: paper Eq. 2 from the
+// estimated velocity, in the horizontal plane), and why: on a hand-built
+// corridor whose ceiling opens into a short shaft just behind the vehicle, the
+// end of a vertical take-off climb must pick the frontier ahead (heading), not
+// the one up the shaft behind. With the old rule, V_fwd = the normalised 3D
+// displacement since the last scan, it picked the shaft: in the long tube that
+// sent the vehicle back to the skylight, up its shaft and out of the open top
+// (test_integration_energy_return).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -20,16 +21,16 @@ using explorer::testing::addBox;
 using explorer::testing::addWalls;
 using explorer::testing::CellBox;
 
-constexpr double kFloor = 0.02;  // flight stack: 0.2 m/s over a 0.1 s scan
+constexpr double kFloor = 0.2;  // flight stack: explore_speed_floor_m_s
 
 TEST(DirectionOfTravel, IsTheHorizontalDisplacementOrTheHeading) {
   // Moving sideways: the horizontal part, normalised; its climb is ignored.
-  const Eigen::Vector3d a = directionOfTravel({0.06, 0.08, 0.5}, 0.0, kFloor);
+  const Eigen::Vector3d a = directionOfTravel({0.6, 0.8, 0.5}, 0.0, kFloor);
   EXPECT_NEAR(a.x(), 0.6, 1e-12);
   EXPECT_NEAR(a.y(), 0.8, 1e-12);
   EXPECT_EQ(a.z(), 0.0);
-  // A vertical climb (take-off at 0.5 m/s, a few mm of drift): the heading.
-  const Eigen::Vector3d b = directionOfTravel({0.004, -0.003, 0.05}, M_PI / 2, kFloor);
+  // A vertical climb (take-off at 0.5 m/s, a few cm/s of drift): the heading.
+  const Eigen::Vector3d b = directionOfTravel({0.04, -0.03, 0.5}, M_PI / 2, kFloor);
   EXPECT_NEAR(b.x(), 0.0, 1e-12);
   EXPECT_NEAR(b.y(), 1.0, 1e-12);
   EXPECT_EQ(b.z(), 0.0);
@@ -38,7 +39,7 @@ TEST(DirectionOfTravel, IsTheHorizontalDisplacementOrTheHeading) {
   EXPECT_NEAR(c.x(), -1.0, 1e-12);
   EXPECT_NEAR(c.y(), 0.0, 1e-12);
   // Just above the floor: the displacement.
-  const Eigen::Vector3d d = directionOfTravel({0.0, -0.021, 0.0}, 0.0, kFloor);
+  const Eigen::Vector3d d = directionOfTravel({0.0, -0.21, 0.0}, 0.0, kFloor);
   EXPECT_NEAR(d.y(), -1.0, 1e-12);
 }
 
@@ -75,8 +76,8 @@ explorer::Explorer::Config config() {
 }
 
 TEST(DirectionOfTravel, TakeOffClimbPicksTheFrontierAheadNotTheShaftAbove) {
-  // The last scan of the take-off climb: 5 cm up, a few mm of drift, heading +x.
-  const Eigen::Vector3d climb(-0.004, 0.003, 0.05);
+  // The last scan of the take-off climb: 0.5 m/s up, a few cm/s of drift, heading +x.
+  const Eigen::Vector3d climb(-0.04, 0.03, 0.5);
   {
     // Old rule: the 3D displacement is "up", the shaft top is within theta/2 of
     // it and within h_r: it is D and the least alpha.
