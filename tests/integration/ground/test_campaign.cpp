@@ -93,8 +93,13 @@ TEST(Campaign, FliesEveryRunAndComparesThemWithTheBaseline) {
   }
   // The baseline stops at every goal: it spends a larger share of its
   // exploring time near hover than the paper's way does (the paper's claim).
+  // Margin 3 points: measured 9.9 % vs 5.4 % once the direction of travel came
+  // from the velocity (autonomy/direction_of_travel.hpp). The 19.9 % vs 4.8 %
+  // before were inflated by that bug: at every stop the 0.1 s position
+  // difference was estimate noise, V_fwd a random direction, and the baseline
+  // dithered near the start (mean forward speed 0.00 m/s, 4.4 m from base).
   const auto hover = *table.column("near_hover_frac");
-  EXPECT_GT(std::stod(table.rows[2][hover]), std::stod(table.rows[0][hover]) + 0.05)
+  EXPECT_GT(std::stod(table.rows[2][hover]), std::stod(table.rows[0][hover]) + 0.03)
       << readAll((out / "comparison" / "comparison.md").string());
   EXPECT_NEAR(std::stod(table.rows[3][vol]), 3000.0, 1e-6);
   EXPECT_NEAR(std::stod(table.rows[3][fwd]), 0.4, 1e-3);
