@@ -6,11 +6,13 @@
 // along the tube at 1 m/s (a VLP-16 scan every 0.1 m, flight's 0.2 m cells and
 // 30 m range) with a gentle weave and fresh range noise every scan, into the map
 // of its previous scans (the flight case of bench_mapping). The update cost
-// should depend on those changes, not on L.
+// should depend on those changes, not on L. Second argument: the view-point
+// clearance in cm (0: off; 100: the flight's, the D*+ vehicle radius).
 #include <benchmark/benchmark.h>
 
 #include <cmath>
 #include <map>
+#include <utility>
 #include <memory>
 
 #include "../flight/mapping/synthetic_tube_scan.hpp"
@@ -81,15 +83,17 @@ struct Fixture {
   }
 };
 
-Fixture& fixture(std::size_t cells) {
-  static std::map<std::size_t, Fixture> cache;
-  Fixture& f = cache[cells];
+Fixture& fixture(std::size_t cells, long clearance_cm) {
+  static std::map<std::pair<std::size_t, long>, Fixture> cache;
+  Fixture& f = cache[{cells, clearance_cm}];
   if (!f.mapper) {
     Mapper::Config mc;
     mc.max_range_m = 30.0;
     f.mapper = std::make_unique<Mapper>(mc);
     buildTube(*f.mapper, cells);
-    f.explorer = std::make_unique<Explorer>();
+    mcq::explorer::ExplorerConfig ec;
+    ec.view_point_clearance_m = 0.01 * static_cast<double>(clearance_cm);
+    f.explorer = std::make_unique<Explorer>(ec);
     // First scans near the open end: their many new cells are processed untimed.
     for (int i = 0; i < 10; ++i) {
       Eigen::Vector3d v;
@@ -103,7 +107,7 @@ Fixture& fixture(std::size_t cells) {
 
 // Alg. 1 + store + clusters only (Explorer::updateFrontiers).
 void BM_FrontierUpdateAfterScan(benchmark::State& state) {
-  Fixture& f = fixture(static_cast<std::size_t>(state.range(0)));
+  Fixture& f = fixture(static_cast<std::size_t>(state.range(0)), static_cast<long>(state.range(1)));
   std::size_t changed = 0, examined = 0, clusters = 0, n = 0;
   for (auto _ : state) {
     state.PauseTiming();
@@ -130,7 +134,7 @@ void BM_FrontierUpdateAfterScan(benchmark::State& state) {
 
 // Alg. 2 + selection (Explorer::classifyAndSelect) on the same maps.
 void BM_ClassifyAndSelect(benchmark::State& state) {
-  Fixture& f = fixture(static_cast<std::size_t>(state.range(0)));
+  Fixture& f = fixture(static_cast<std::size_t>(state.range(0)), static_cast<long>(state.range(1)));
   std::size_t direct = 0, indirect = 0, n = 0;
   for (auto _ : state) {
     state.PauseTiming();
@@ -152,7 +156,7 @@ void BM_ClassifyAndSelect(benchmark::State& state) {
 
 // The whole Explorer::update (both halves), as the exploration step calls it.
 void BM_ExplorerUpdate(benchmark::State& state) {
-  Fixture& f = fixture(static_cast<std::size_t>(state.range(0)));
+  Fixture& f = fixture(static_cast<std::size_t>(state.range(0)), static_cast<long>(state.range(1)));
   std::size_t changed = 0, n = 0;
   for (auto _ : state) {
     state.PauseTiming();
@@ -174,21 +178,15 @@ void BM_ExplorerUpdate(benchmark::State& state) {
 }  // namespace
 
 BENCHMARK(BM_ExplorerUpdate)
-    ->Arg(100000)
-    ->Arg(1000000)
-    ->Arg(10000000)
+    ->ArgsProduct({{100000, 1000000, 10000000}, {0, 100}})
     ->Unit(benchmark::kMillisecond)
     ->Iterations(30);
 BENCHMARK(BM_ClassifyAndSelect)
-    ->Arg(100000)
-    ->Arg(1000000)
-    ->Arg(10000000)
+    ->ArgsProduct({{100000, 1000000, 10000000}, {0, 100}})
     ->Unit(benchmark::kMillisecond)
     ->Iterations(30);
 BENCHMARK(BM_FrontierUpdateAfterScan)
-    ->Arg(100000)
-    ->Arg(1000000)
-    ->Arg(10000000)
+    ->ArgsProduct({{100000, 1000000, 10000000}, {0, 100}})
     ->Unit(benchmark::kMillisecond)
     ->Iterations(30);
 BENCHMARK_MAIN();
