@@ -55,6 +55,15 @@ struct ChildrenOf : octomap::OcTreeNode {
     return &ChildrenOf::children;
   }
 };
+// A node's child array. In a MapTree it exists exactly when the node has a child:
+// newChild creates it with the first child, expand fills all eight, finishNode frees
+// it with the children, and nothing removes a single child. So "has children" is one
+// pointer test, not OctoMap's nodeHasChildren, which also reads the array (a cache
+// miss per inner child in finishNode).
+inline octomap::AbstractOcTreeNode** childArray(const octomap::OcTreeNode* node) {
+  return node->*ChildrenOf::member();
+}
+inline bool hasChildren(const octomap::OcTreeNode* node) { return childArray(node) != nullptr; }
 }  // namespace
 
 // Nodes (16 bytes) and child arrays (8 pointers) from boost pools: O(1) allocation
@@ -126,7 +135,7 @@ void MapTree::expand(octomap::OcTreeNode* node) {
 // Asks for the existing children among mask before they are visited, so that their
 // cache misses (nodes are scattered on the heap) overlap instead of queueing.
 void MapTree::prefetchChildren(const octomap::OcTreeNode* node, unsigned mask) const {
-  if (!nodeHasChildren(node)) return;
+  if (!hasChildren(node)) return;
   while (mask) {
     const unsigned idx = static_cast<unsigned>(__builtin_ctz(mask));
     mask &= mask - 1u;
@@ -147,6 +156,15 @@ MapTree::BatchStats MapTree::applyBricks(const ScanBricks& bricks) {
   const auto& list = bricks.sorted();
   if (list.empty()) return stats;
   assert(tree_depth == 16u);
+  // A new leaf's log-odds after its one update (OctoMap's arithmetic and clamping).
+  octomap::OcTreeNode probe;
+  updateNodeLogOdds(&probe, prob_hit_log);
+  fresh_hit_ = probe.getLogOdds();
+  fresh_hit_clamped_ = fresh_hit_ >= clamping_thres_max;
+  probe.setLogOdds(0.0f);
+  updateNodeLogOdds(&probe, prob_miss_log);
+  fresh_miss_ = probe.getLogOdds();
+  fresh_miss_clamped_ = fresh_miss_ <= clamping_thres_min;
   bool created_root = false;
   if (root == nullptr) {
     root = newNode();
@@ -233,6 +251,39 @@ void MapTree::fillFresh(octomap::OcTreeNode* node, const BrickView& b, unsigned 
   }
 }
 
+void MapTree::newLeaves(octomap::OcTreeNode* node, const BrickView& b, unsigned bit0,
+                        unsigned mask, unsigned occ, BatchStats& stats) {
+  // What newChild + updateLeaf + finishNode do for the children of a node created by
+  // this scan, without their tests: each new leaf's log-odds is its one update from
+  // 0 (fresh_hit_ / fresh_miss_, computed by updateNodeLogOdds in applyBricks), it
+  // is newly known, and the node holds the largest of its children's log-odds. It
+  // cannot be pruned: all eight children with one update would be a full range,
+  // which applyInBrick made one leaf (fillFresh) before getting here.
+  assert(mask != 0u && !(mask == 0xFFu && (occ == 0u || occ == 0xFFu)));
+  void* mem = pools_->arrays.malloc();
+  if (mem == nullptr) throw std::bad_alloc();
+  auto** children = static_cast<octomap::AbstractOcTreeNode**>(mem);
+  std::fill(children, children + 8, nullptr);
+  node->*ChildrenOf::member() = children;
+  unsigned count = 0;
+  while (mask) {
+    const unsigned idx = static_cast<unsigned>(__builtin_ctz(mask));
+    mask &= mask - 1u;
+    const bool o = (occ >> idx) & 1u;
+    octomap::OcTreeNode* leaf = newNode();
+    leaf->setLogOdds(o ? fresh_hit_ : fresh_miss_);
+    children[idx] = leaf;
+    ++count;
+    if (o ? fresh_hit_clamped_ : fresh_miss_clamped_) clamped_.set(b.base | (bit0 + idx), o);
+    const octomap::OcTreeKey key = unpackKey(b.base_key + b.local[bit0 + idx]);
+    change_log_.push_back(ChangedCell{key, true});
+    if (use_change_detection) changed_keys.insert(std::make_pair(key, true));
+  }
+  stats.leaves_created += count;
+  stats.leaves_updated += count;
+  node->setLogOdds(occ != 0u ? std::max(fresh_hit_, fresh_miss_) : fresh_miss_);
+}
+
 bool MapTree::applyTop(octomap::OcTreeNode* node, bool just_created, unsigned depth,
                        const ScanBricks::Entry* begin, const ScanBricks::Entry* end,
                        const ScanBricks& bricks, BatchStats& stats) {
@@ -245,7 +296,7 @@ bool MapTree::applyTop(octomap::OcTreeNode* node, bool just_created, unsigned de
                                   localKeys().packed},
                         0, stats);
   }
-  if (!just_created && !nodeHasChildren(node)) {
+  if (!just_created && !hasChildren(node)) {
     // An existing childless inner node is a pruned block of identical leaves.
     bool any_free = false, any_occ = false;
     for (const ScanBricks::Entry* e = begin; e != end; ++e) {
@@ -296,7 +347,7 @@ void MapTree::finishNode(octomap::OcTreeNode* node, bool changed) {
     }
     const float l = c->getLogOdds();
     if (l > max_l) max_l = l;
-    if (collapsible && (nodeHasChildren(c) || !(*c == *first))) collapsible = false;
+    if (collapsible && (hasChildren(c) || !(*c == *first))) collapsible = false;
   }
   if (collapsible) {
     node->copyData(*first);
@@ -318,6 +369,7 @@ bool MapTree::applyInBrick(octomap::OcTreeNode* node, bool just_created, unsigne
   // The node's cells are the bits [bit0, bit0 + n) of the brick, its children
   // eight consecutive ranges of n / 8.
   const unsigned n = 1u << (3u * (tree_depth - depth));
+  const bool fresh = just_created;  // created by this scan (not expanded below)
   if (just_created) {
     // A new node whose every cell gets the same update ends, after updateNode's
     // prune on the way up, as one leaf holding that update: make that leaf directly
@@ -328,7 +380,7 @@ bool MapTree::applyInBrick(octomap::OcTreeNode* node, bool just_created, unsigne
       fillFresh(node, b, bit0, n, !all_free, stats);
       return true;
     }
-  } else if (!nodeHasChildren(node)) {
+  } else if (!hasChildren(node)) {
     if (!wouldChange(node, rangeBits(b.free, bit0, n) != 0, rangeBits(b.occupied, bit0, n) != 0))
       return false;
     expand(node);
@@ -339,6 +391,10 @@ bool MapTree::applyInBrick(octomap::OcTreeNode* node, bool just_created, unsigne
     const unsigned w = bit0 >> 6, s = bit0 & 63u;
     const unsigned occ = static_cast<unsigned>((b.occupied[w] >> s) & 0xFFu);
     unsigned mask = static_cast<unsigned>(((b.free[w] | b.occupied[w]) >> s) & 0xFFu);
+    if (fresh) {  // every child is new (a uniform full node went to fillFresh)
+      newLeaves(node, b, bit0, mask, occ, stats);
+      return true;
+    }
     // An inner node holds the largest log-odds of its children: at the lower bound,
     // every existing child is clamped free and a miss leaves it as it is, so the
     // leaves need not be read (they are the cache misses of a steady-state scan).

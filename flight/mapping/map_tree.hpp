@@ -99,6 +99,11 @@ class MapTree : private octomap::OcTree {
   // A new node all of whose n cells get the same update: made one pruned leaf.
   void fillFresh(octomap::OcTreeNode* node, const BrickView& b, unsigned bit0, unsigned n,
                  bool occupied, BatchStats& stats);
+  // The leaves (mask, occupied ones in occ) under a node created by this scan.
+  void newLeaves(octomap::OcTreeNode* node, const BrickView& b, unsigned bit0, unsigned mask,
+                 unsigned occ, BatchStats& stats);
+  float fresh_hit_ = 0.0f, fresh_miss_ = 0.0f;  // a new leaf's log-odds (applyBricks)
+  bool fresh_hit_clamped_ = false, fresh_miss_clamped_ = false;
   // Node storage (map_tree.cpp): every node and child array of this tree.
   struct Pools;
   octomap::OcTreeNode* newNode();

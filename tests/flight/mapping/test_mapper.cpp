@@ -386,6 +386,36 @@ TEST(Mapper, AUniformNewBlockAtTheClampIsSkippedAsClampedNextTime) {
   EXPECT_FLOAT_EQ(n->getLogOdds(), m.tree().getClampingThresMinLog());
 }
 
+TEST(Mapper, ScatteredNewCellsAtTheClampAreSkippedAsClampedNextTime) {
+  // New cells that are not a full uniform block become single leaves under new nodes
+  // (MapTree::newLeaves); with prob_miss 0.05 one miss lands on the lower clamp and
+  // prob_hit 0.99 one hit on the upper one, so each must enter the clamped-cell
+  // bitmaps: the same cells again are all dropped as clamped.
+  Mapper::Config cfg;
+  cfg.prob_miss = 0.05;
+  cfg.prob_hit = 0.99;
+  Mapper m(cfg);
+  std::vector<octomap::OcTreeKey> free_cells, occupied_cells;
+  for (unsigned i = 0; i < 200; ++i) {
+    const auto x = static_cast<octomap::key_type>(32768 + (i * 7) % 61);
+    const auto y = static_cast<octomap::key_type>(32768 + (i * 13) % 37);
+    const auto z = static_cast<octomap::key_type>(32768 + (i * 3) % 11);
+    (i % 3 == 0 ? occupied_cells : free_cells).emplace_back(x, y, z);
+  }
+  const InsertStats first = m.insertCells(free_cells, occupied_cells);
+  EXPECT_EQ(first.cells_created, free_cells.size() + occupied_cells.size());
+  m.resetChangeDetection();
+  const InsertStats again = m.insertCells(free_cells, occupied_cells);
+  EXPECT_EQ(again.clamped_skipped, free_cells.size() + occupied_cells.size());
+  EXPECT_EQ(again.changed_cells, 0u);
+  const octomap::OcTreeNode* f = m.tree().search(free_cells.front());
+  const octomap::OcTreeNode* o = m.tree().search(occupied_cells.front());
+  ASSERT_NE(f, nullptr);
+  ASSERT_NE(o, nullptr);
+  EXPECT_FLOAT_EQ(f->getLogOdds(), m.tree().getClampingThresMinLog());
+  EXPECT_FLOAT_EQ(o->getLogOdds(), m.tree().getClampingThresMaxLog());
+}
+
 TEST(MapTree, ClampedCellsSkippedByTheBatchStillEqualSequentialUpdateNode) {
   // A block is hit until clamped occupied, then missed until clamped free, then hit
   // again: every clamp transition of the skip bitmaps, against updateNode.
