@@ -399,7 +399,10 @@ bool MapTree::applyInBrick(octomap::OcTreeNode* node, bool just_created, unsigne
     // every existing child is clamped free and a miss leaves it as it is, so the
     // leaves need not be read (they are the cache misses of a steady-state scan).
     const bool all_clamped_free = !just_created && node->getLogOdds() <= clamping_thres_min;
-    prefetchChildren(node, all_clamped_free ? (mask & occ) : mask);
+    // finishNode reads all eight children when something changed, so ask for all of
+    // them (siblings mostly share a cache line or two); none when every update is a
+    // miss on a clamped-free node, which is skipped without reading a leaf.
+    prefetchChildren(node, all_clamped_free && (mask & occ) == 0u ? 0u : 0xFFu);
     while (mask) {
       const unsigned idx = static_cast<unsigned>(__builtin_ctz(mask));
       mask &= mask - 1u;
@@ -426,7 +429,7 @@ bool MapTree::applyInBrick(octomap::OcTreeNode* node, bool just_created, unsigne
     const unsigned c0 = bit0 + idx * cn;
     if ((rangeBits(b.free, c0, cn) | rangeBits(b.occupied, c0, cn)) != 0) mask |= 1u << idx;
   }
-  prefetchChildren(node, mask);
+  prefetchChildren(node, 0xFFu);  // all: finishNode reads them
   while (mask) {
     const unsigned idx = static_cast<unsigned>(__builtin_ctz(mask));
     mask &= mask - 1u;
@@ -434,6 +437,12 @@ bool MapTree::applyInBrick(octomap::OcTreeNode* node, bool just_created, unsigne
     if (!nodeChildExists(node, idx)) {
       newChild(node, idx);
       created = true;
+    } else if (mask != 0u) {
+      // The next child's array is the next dependent miss: ask for it while this
+      // child's subtree is walked (its node was prefetched above).
+      const unsigned next = static_cast<unsigned>(__builtin_ctz(mask));
+      if (nodeChildExists(node, next))
+        if (const auto* arr = childArray(getNodeChild(node, next))) __builtin_prefetch(arr);
     }
     changed |= applyInBrick(getNodeChild(node, idx), created, depth + 1, b, bit0 + idx * cn, stats);
   }
