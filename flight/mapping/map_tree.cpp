@@ -25,6 +25,30 @@ std::uint64_t rangeBits(const std::uint64_t* w, unsigned bit0, unsigned n) {
   return (w[bit0 >> 6] >> (bit0 & 63u)) & ((1ull << n) - 1u);
 }
 
+// Which of the eight children of the node holding the bits [bit0, bit0 + n) of a brick
+// (n = 8^k >= 64) have a bit set in free or occupied: bit i of the result for child i.
+// One pass over the node's words instead of two range ORs per child.
+unsigned childMask(const std::uint64_t* free, const std::uint64_t* occ, unsigned bit0,
+                   unsigned n) {
+  const unsigned w0 = bit0 >> 6;
+  if (n == 64) {
+    // Child i is byte i of one word: the high bit of each byte of
+    // ((x & 0x7F..) + 0x7F..) | x is set when the byte is non-zero.
+    const std::uint64_t x = free[w0] | occ[w0];
+    constexpr std::uint64_t k7F = 0x7F7F7F7F7F7F7F7Full;
+    const std::uint64_t hi = (((x & k7F) + k7F) | x) & ~k7F;
+    return static_cast<unsigned>((hi * 0x0002040810204081ull) >> 56);  // gather the 8 bits
+  }
+  const unsigned words = n >> 9;  // per child: n / 8 bits, n / 512 words
+  unsigned mask = 0;
+  for (unsigned c = 0; c < 8; ++c) {
+    std::uint64_t any = 0;
+    for (unsigned i = w0 + c * words, e = i + words; i < e; ++i) any |= free[i] | occ[i];
+    mask |= static_cast<unsigned>(any != 0) << c;
+  }
+  return mask;
+}
+
 // True when every bit of [bit0, bit0 + n) is set (n = 8^k >= 8).
 bool rangeFull(const std::uint64_t* w, unsigned bit0, unsigned n) {
   if (n >= 64) {
@@ -424,11 +448,7 @@ bool MapTree::applyInBrick(octomap::OcTreeNode* node, bool just_created, unsigne
     return changed;
   }
   const unsigned cn = n / 8u;
-  unsigned mask = 0;
-  for (unsigned idx = 0; idx < 8; ++idx) {
-    const unsigned c0 = bit0 + idx * cn;
-    if ((rangeBits(b.free, c0, cn) | rangeBits(b.occupied, c0, cn)) != 0) mask |= 1u << idx;
-  }
+  unsigned mask = childMask(b.free, b.occupied, bit0, n);
   prefetchChildren(node, 0xFFu);  // all: finishNode reads them
   while (mask) {
     const unsigned idx = static_cast<unsigned>(__builtin_ctz(mask));
