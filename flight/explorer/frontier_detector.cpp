@@ -45,9 +45,13 @@ bool neighbourKey(const octomap::OcTreeKey& k, const std::array<int, 3>& d,
   return true;
 }
 
-bool isFrontierCell(CellStateReader& reader, const octomap::OcTreeKey& key,
-                    const Eigen::Vector3d& p_vehicle_W, const FrontierDetectorConfig& cfg,
-                    const std::vector<std::array<int, 3>>& offsets, int* unknown_out) {
+namespace {
+
+// Alg. 1's test on one cell, whatever form its neighbour list takes (offsets
+// or indices into the 27-cell neighbourhood).
+template <class Neighbours>
+bool isFrontierCellWith(CellStateReader& reader, const octomap::OcTreeKey& key, const Eigen::Vector3d& p_vehicle_W,
+                        const FrontierDetectorConfig& cfg, const Neighbours& neighbours, int* unknown_out) {
   if (reader.state(key) != CellState::Free) return false;
   const octomap::point3d c = reader.tree().keyToCoord(key);
   const Eigen::Vector3d p(c.x(), c.y(), c.z());
@@ -55,20 +59,21 @@ bool isFrontierCell(CellStateReader& reader, const octomap::OcTreeKey& key,
   if ((p - p_vehicle_W).squaredNorm() < cfg.known_radius_m * cfg.known_radius_m) return false;
   CellState nb[27];
   reader.neighbourhood(key, nb);
-  return frontierFromNeighbourhood(nb, cfg, offsets, unknown_out);
+  return frontierFromNeighbourhood(nb, cfg, neighbours, unknown_out);
+}
+
+}  // namespace
+
+bool isFrontierCell(CellStateReader& reader, const octomap::OcTreeKey& key,
+                    const Eigen::Vector3d& p_vehicle_W, const FrontierDetectorConfig& cfg,
+                    const std::vector<std::array<int, 3>>& offsets, int* unknown_out) {
+  return isFrontierCellWith(reader, key, p_vehicle_W, cfg, offsets, unknown_out);
 }
 
 bool isFrontierCell(CellStateReader& reader, const octomap::OcTreeKey& key,
                     const Eigen::Vector3d& p_vehicle_W, const FrontierDetectorConfig& cfg,
                     const std::vector<int>& indices, int* unknown_out) {
-  if (reader.state(key) != CellState::Free) return false;
-  const octomap::point3d c = reader.tree().keyToCoord(key);
-  const Eigen::Vector3d p(c.x(), c.y(), c.z());
-  // Alg. 1: the sphere of radius r around the vehicle is treated as known.
-  if ((p - p_vehicle_W).squaredNorm() < cfg.known_radius_m * cfg.known_radius_m) return false;
-  CellState nb[27];
-  reader.neighbourhood(key, nb);
-  return frontierFromNeighbourhood(nb, cfg, indices, unknown_out);
+  return isFrontierCellWith(reader, key, p_vehicle_W, cfg, indices, unknown_out);
 }
 
 bool frontierFromNeighbourhood(const CellState nb[27], const FrontierDetectorConfig& cfg,
