@@ -447,17 +447,7 @@ struct FlightNode::Impl {
   void answerWithoutImu() {
     const double t = static_cast<double>(failed_imu_ns) * 1e-9;
     const double since = have_imu ? t - static_cast<double>(last_imu_ns) * 1e-9 : t;
-    if (since >= config.state_timeout_s || !nav.valid()) {
-      if (!imu_lost) {
-        imu_lost = true;
-        event("imu_lost", "no usable IMU sample for " + fmt2(since) + " s (simulated): open-loop descent, the last resort",
-              true);
-      }
-      const auto& v = stack.controller().config().vehicle;
-      const double hover = std::sqrt(v.mass_kg * v.gravity_m_s2 / (8.0 * v.thrust_coeff_N_s2));
-      const bool airborne = mission::isAirborne(stack.phase());
-      for (int i = 0; i < 8; ++i) command_out.omega_rad_s()[i] = airborne ? config.failsafe_descent_frac * hover : 0.0;
-    }
+    if (since >= config.state_timeout_s || !nav.valid()) setLastResortDescent(since, mission::isAirborne(stack.phase()));
     command_out.step(failed_imu_step);
     command_out.stamp(stampOf(t));
     actuators_w.write(command_out);
@@ -465,6 +455,20 @@ struct FlightNode::Impl {
     ++steps_without_imu;
   }
   std::uint64_t steps_without_imu = 0;
+
+  // The last resort without an IMU (or without a state to dead-reckon from):
+  // the imu_lost event once, and all rotors a little below hover in
+  // command_out (off when not airborne). The caller stamps and writes it.
+  void setLastResortDescent(double since_s, bool airborne) {
+    if (!imu_lost) {
+      imu_lost = true;
+      event("imu_lost", "no usable IMU sample for " + fmt2(since_s) +
+                            " s (or no state to dead-reckon from): open-loop descent, the last resort", true);
+    }
+    const auto& v = stack.controller().config().vehicle;
+    const double hover = std::sqrt(v.mass_kg * v.gravity_m_s2 / (8.0 * v.thrust_coeff_N_s2));
+    for (int i = 0; i < 8; ++i) command_out.omega_rad_s()[i] = airborne ? config.failsafe_descent_frac * hover : 0.0;
+  }
 
   // The state flown this step, and the estimate_lost / estimate_restored
   // events when dead reckoning starts and ends.
@@ -640,16 +644,9 @@ struct FlightNode::Impl {
     if (!now_s) return;
     const double since = *now_s - static_cast<double>(last_imu_ns) * 1e-9;
     if (since < config.state_timeout_s && nav.valid()) return;
-    if (!imu_lost) {
-      imu_lost = true;
-      event("imu_lost", "no IMU sample for " + fmt2(since) + " s (or no state to dead-reckon from): "
-                        "open-loop descent, the last resort", true);
-    }
-    const auto& v = stack.controller().config().vehicle;
-    const double hover = std::sqrt(v.mass_kg * v.gravity_m_s2 / (8.0 * v.thrust_coeff_N_s2));
+    setLastResortDescent(since, true);  // airborne: checked above
     command_out.step(0);
     command_out.stamp(stampOf(est.t_s));
-    for (int i = 0; i < 8; ++i) command_out.omega_rad_s()[i] = config.failsafe_descent_frac * hover;
     actuators_w.write(command_out);
   }
 
