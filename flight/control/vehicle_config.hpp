@@ -15,6 +15,11 @@ struct VehicleConfig {
   double omega_max_rad_s = 420.0;
   double gravity_m_s2 = 3.721;                // Mars
   double linear_drag_N_per_m_s = 0.05;        // body linear drag (isotropic)
+  // Motors (docs/vehicle.md "Motors"): first-order speed response of motor + ESC,
+  // dOmega/dt = (Omega_cmd - Omega) / tau_m, and the spinning parts' inertia about
+  // the rotor axis (paper Table 1). Only the IMU-loss attitude predictor uses them.
+  double motor_tau_s = 0.05;
+  double rotor_inertia_kg_m2 = 4.24e-4;
 };
 
 using AllocationMatrix = Eigen::Matrix<double, 4, 8>;

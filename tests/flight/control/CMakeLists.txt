@@ -30,3 +30,8 @@ if(TARGET mcq_sim_engine)
   mcq_test(test_control_inertial_navigator_sim SOURCES test_inertial_navigator_sim.cpp
            LIBS mcq_control mcq_sim_engine LABELS control)
 endif()
+# The IMU-loss attitude predictor against the simulator's model.
+if(TARGET mcq_sim_engine)
+  mcq_test(test_control_attitude_predictor_sim SOURCES test_attitude_predictor_sim.cpp
+           LIBS mcq_control mcq_sim_engine LABELS control)
+endif()

@@ -23,6 +23,8 @@ inline VehicleConfig vehicleFromSim(const dynamics::VehicleParams& p) {
   v.omega_max_rad_s = p.omega_max_rad_s;
   v.gravity_m_s2 = p.atmosphere.g_m_s2;
   v.linear_drag_N_per_m_s = p.linear_drag_N_s_m.x();
+  v.motor_tau_s = p.motor_tau_s;
+  v.rotor_inertia_kg_m2 = p.rotor_inertia_kg_m2;
   return v;
 }
 

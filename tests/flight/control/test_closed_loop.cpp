@@ -137,6 +137,8 @@ TEST(ControlClosedLoop, VehicleCopiesAgree) {
   EXPECT_TRUE(mine.inertia_kg_m2.isApprox(sim.inertia_kg_m2));
   EXPECT_DOUBLE_EQ(mine.omega_max_rad_s, sim.omega_max_rad_s);
   EXPECT_DOUBLE_EQ(mine.gravity_m_s2, sim.gravity_m_s2);
+  EXPECT_DOUBLE_EQ(mine.motor_tau_s, sim.motor_tau_s);
+  EXPECT_DOUBLE_EQ(mine.rotor_inertia_kg_m2, sim.rotor_inertia_kg_m2);
 }
 
 TEST(ControlClosedLoop, TakeOffToTwoMetresAndHover) {
