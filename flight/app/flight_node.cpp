@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <filesystem>
 #include <fstream>
@@ -73,6 +74,13 @@ struct FlightNode::Impl {
   long long last_imu_ns = std::numeric_limits<long long>::min();
   long long answered_ns = std::numeric_limits<long long>::min();
   bool imu_lost = false;
+  // IMU loss: attitude and rate from the vehicle model, driven by the rotor
+  // commands sent, corrected by the fixes' velocity (docs/control.md).
+  control::AttitudePredictor predictor;
+  control::ImuReading last_imu_reading;  // the newest accepted IMU sample
+  control::NavigationFix last_fix;       // the newest accepted navigation fix
+  bool have_fix = false;
+  std::uint64_t steps_predicted = 0;
   // Lockstep: the newest step whose IMU sample was rejected for its content
   // (a failed sensor behind a live driver). The simulator still waits for
   // that step's answer; answerWithoutImu() gives it.
@@ -131,7 +139,8 @@ struct FlightNode::Impl {
         plan_ack_w(node.writer<msg::PlanAckPubSubType>(topics::kPlanAck)),
         command_ack_w(node.writer<msg::CommandAckPubSubType>(topics::kCommandAck)),
         map_chunk_w(node.writer<msg::MapChunkPubSubType>(topics::kMapChunk)),
-        nav(navigatorConfig(c, sc)) {
+        nav(navigatorConfig(c, sc)),
+        predictor(predictorConfig(c, sc)) {
     if (!config.log_dir.empty()) log = std::make_unique<autonomy::MissionLog>(config.log_dir);
     if (clock->known()) makeScanReader();
   }
@@ -141,6 +150,13 @@ struct FlightNode::Impl {
     control::InertialNavigatorConfig n = c.navigator;
     n.gravity_m_s2 = sc.controller.vehicle.gravity_m_s2;
     return n;
+  }
+
+  static control::AttitudePredictorConfig predictorConfig(const FlightNodeConfig& c,
+                                                          const autonomy::FlightStackConfig& sc) {
+    control::AttitudePredictorConfig p = c.predictor;
+    p.vehicle = sc.controller.vehicle;
+    return p;
   }
 
   // Mission time. Before the clock is known (nothing heard yet) events and
@@ -305,6 +321,8 @@ struct FlightNode::Impl {
       }
       state_step = state_in.step();
       have_state = true;
+      last_fix = {e.t_s, e.p_W, e.v_W};
+      have_fix = true;
     }
     while (imu_r.take(imu_in)) {
       control::ImuReading r;
@@ -328,13 +346,16 @@ struct FlightNode::Impl {
         rejectSample("imu", *why);
         continue;
       }
+      const double prev_imu_t_s = static_cast<double>(last_imu_ns) * 1e-9;
       last_imu_ns = imu_in.stamp().t_ns();
       imu_step = imu_in.step();
       have_imu = true;
       nav.onImu(r);
+      last_imu_reading = r;
       if (imu_lost) {
         imu_lost = false;
-        event("imu_restored", "IMU samples back: the attitude loop resumes");
+        event("imu_restored", "IMU samples back after " + fmt2(r.t_s - prev_imu_t_s) +
+                                  " s: attitude and rate measured again");
       }
     }
     if (scan_r) {
@@ -447,14 +468,54 @@ struct FlightNode::Impl {
   void answerWithoutImu() {
     const double t = static_cast<double>(failed_imu_ns) * 1e-9;
     const double since = have_imu ? t - static_cast<double>(last_imu_ns) * 1e-9 : t;
+    ++steps_without_imu;
+    if (flyOnPredictedAttitude(t, since)) {
+      flyStep(failed_imu_step, failed_imu_ns);
+      return;
+    }
     if (since >= config.state_timeout_s || !nav.valid()) setLastResortDescent(since, mission::isAirborne(stack.phase()));
     command_out.step(failed_imu_step);
     command_out.stamp(stampOf(t));
     actuators_w.write(command_out);
+    predictor.onCommand(t, toArray(command_out));
     answered_ns = failed_imu_ns;
-    ++steps_without_imu;
   }
   std::uint64_t steps_without_imu = 0;
+
+  static std::array<double, 8> toArray(const msg::ActuatorCommand& c) {
+    std::array<double, 8> a{};
+    for (std::size_t i = 0; i < 8; ++i) a[i] = c.omega_rad_s()[i];
+    return a;
+  }
+
+  // A step at t without a usable IMU sample: when there is something to
+  // predict from (an IMU sample and commands since) and a fresh navigation
+  // fix, the state flown is the fix's position and velocity with the
+  // predicted attitude and rate, flagged attitude_predicted (the supervisor's
+  // failsafe: hold, then land in place). Returns false when it cannot.
+  bool flyOnPredictedAttitude(double t, double since_imu_s) {
+    if (!predictor.valid() || !have_fix || !have_imu) return false;
+    const double fix_age = t - last_fix.t_s;
+    if (fix_age < -1e-9 || fix_age > nav.config().fix_deadline_s) return false;
+    predictor.onFix(last_fix);
+    const control::AttitudePrediction pr = predictor.predict(t);
+    est.t_s = t;
+    est.p_W = last_fix.p_W;
+    est.v_W = last_fix.v_W;
+    est.q_WB = pr.q_WB;
+    est.w_B = pr.w_B;
+    est.dead_reckoned = false;
+    est.attitude_predicted = true;
+    if (since_imu_s >= config.state_timeout_s && !imu_lost) {
+      imu_lost = true;
+      event("imu_lost", "no usable IMU sample for " + fmt2(since_imu_s) +
+                            " s: flying on the attitude predicted from the vehicle model and the rotor commands, "
+                            "tilt corrected by the navigation fixes' velocity",
+            true);
+    }
+    ++steps_predicted;
+    return true;
+  }
 
   // The last resort without an IMU (or without a state to dead-reckon from):
   // the imu_lost event once, and all rotors a little below hover in
@@ -480,6 +541,7 @@ struct FlightNode::Impl {
     est.q_WB = n.q_WB;
     est.w_B = n.w_B;
     est.dead_reckoned = n.dead_reckoned;
+    est.attitude_predicted = false;
     if (n.dead_reckoned && !estimate_lost) {
       estimate_lost = true;
       dead_reckoning_since_t_s = n.t_s - n.fix_age_s;
@@ -528,6 +590,14 @@ struct FlightNode::Impl {
     // in lockstep that is the clock's time exactly (readyToAnswer), paced it
     // is the newest sample, and staleness is watched on the clock.
     updateEstimate();
+    // The predictor follows the measured attitude while there is one.
+    predictor.onImu(last_imu_reading);
+    if (have_fix) predictor.onFix(last_fix);
+    return flyStep(imu_step, last_imu_ns);
+  }
+
+  // One control step on `est`, answering step `step` stamped `stamp_ns`.
+  bool flyStep(std::uint64_t step, long long stamp_ns) {
     const double t = est.t_s;
     // Lockstep: the simulation waits at its first step until the mission is
     // started, so every run starts its mission at the same simulated instant
@@ -536,10 +606,10 @@ struct FlightNode::Impl {
       // The held step is re-announced twice a (wall) second so the ground
       // sees a live vehicle while the simulation waits.
       const double now = Clock::wall_s();
-      if (held_step != imu_step || now - last_held_status_wall_s > 0.5) {
+      if (held_step != step || now - last_held_status_wall_s > 0.5) {
         stack.step(est);  // Idle: the supervisor sees the state, the rotors stay off
         stack_stepped = true;
-        held_step = imu_step;
+        held_step = step;
         last_held_status_wall_s = now;
         fillStatus(stack.status(), ++status_seq, status_out);
         status_w.write(status_out);
@@ -566,7 +636,7 @@ struct FlightNode::Impl {
       // On a dead-reckoned pose a scan still feeds the avoidance (its points
       // are placed consistently with the state flown) but is not mapped: the
       // map is built on navigation fixes only.
-      if (est.dead_reckoned) {
+      if (est.dead_reckoned || est.attitude_predicted) {
         ++scans_not_mapped;
       } else {
         stack.fillExplorationRequest(in);
@@ -577,16 +647,17 @@ struct FlightNode::Impl {
 
     const auto omega = stack.step(est);
     stack_stepped = true;
-    command_out.step(imu_step);
+    command_out.step(step);
     command_out.stamp(stampOf(t));
     for (int i = 0; i < 8; ++i) command_out.omega_rad_s()[i] = omega[i];
     actuators_w.write(command_out);
+    predictor.onCommand(t, omega);
     // Paced: how late the control loop ran. It answers the newest IMU sample,
     // so a flight process starved of CPU (a loaded test machine) shows as a
     // gap between answered stamps, during which the simulator held the last
     // rotor command, as ESCs do: a real-time run is only as good as this.
     if (clock->paced() && answered_ns != std::numeric_limits<long long>::min()) {
-      const double gap_s = static_cast<double>(last_imu_ns - answered_ns) * 1e-9;
+      const double gap_s = static_cast<double>(stamp_ns - answered_ns) * 1e-9;
       control_gap_max_s = std::max(control_gap_max_s, gap_s);
       if (gap_s > config.control_gap_report_s) {
         ++control_gaps;
@@ -595,7 +666,7 @@ struct FlightNode::Impl {
                                     std::to_string(control_gaps) + " such gaps): the last rotor command was held", true);
       }
     }
-    answered_ns = last_imu_ns;
+    answered_ns = stamp_ns;
 
     for (const auto& tr : stack.takeTransitions())
       event("phase", std::string(mission::toString(tr.from)) + " -> " + mission::toString(tr.to) + ": " + tr.reason);
@@ -648,6 +719,7 @@ struct FlightNode::Impl {
     command_out.step(0);
     command_out.stamp(stampOf(est.t_s));
     actuators_w.write(command_out);
+    predictor.onCommand(*now_s, toArray(command_out));
   }
 
   void saveMap() {
@@ -702,6 +774,7 @@ struct FlightNode::Impl {
           << "scans_not_mapped_dead_reckoning: " << scans_not_mapped << "\n"
           << "navigation_fixes_ignored: " << nav.ignoredFixes() << "\n"
           << "steps_answered_without_imu: " << steps_without_imu << "\n"
+          << "steps_flown_on_predicted_attitude: " << steps_predicted << "\n"
           << "nmpc_time_capped: " << stack.controller().nmpcStatistics().time_capped << "\n"
           << "planner_goal_searches: " << last_planner.goal_searches << "\n"
           << "planner_goal_repairs: " << last_planner.goal_repairs << "\n"

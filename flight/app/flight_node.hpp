@@ -12,6 +12,7 @@
 #include "app/clock.hpp"
 #include "autonomy/exploration_pipeline.hpp"
 #include "autonomy/flight_stack.hpp"
+#include "control/attitude_predictor.hpp"
 #include "control/inertial_navigator.hpp"
 
 namespace mcq::flight {
@@ -30,10 +31,14 @@ struct FlightNodeConfig {
   // reckoning on the IMU when they are missing (its gravity is set from the
   // controller's vehicle).
   control::InertialNavigatorConfig navigator;
-  // Last resort, real time: no IMU sample this long (wall s), so no attitude
-  // loop either -> open-loop descent at this fraction of the hover rotor
-  // speed until it returns.
+  // IMU loss: every step without a usable IMU sample is flown on the attitude
+  // and rate predicted from the vehicle model (control::AttitudePredictor) and
+  // the newest navigation fix; after this long without a sample (mission time)
+  // the IMU is declared lost (imu_lost). Without a fresh fix or anything to
+  // predict from, the old last resort: the held command, then an open-loop
+  // descent at failsafe_descent_frac of the hover rotor speed.
   double state_timeout_s = 0.3;
+  control::AttitudePredictorConfig predictor;  // its vehicle is set from the controller's
   // Paced: a control step later than this after the previous one is reported
   // (event control_late, summary.txt): the machine did not keep up.
   double control_gap_report_s = 0.05;

@@ -116,8 +116,9 @@ void FlightStack::applyExploration(const ExplorationOutput& out) {
 }
 
 bool FlightStack::detectLanded(const VehicleEstimate& est) {
-  const bool still = est.dead_reckoned ? std::abs(est.v_W.z()) < config_.landed_vertical_speed_dead_reckoned_m_s
-                                       : est.v_W.norm() < config_.landed_speed_m_s;
+  const bool vertical_only = est.dead_reckoned || est.attitude_predicted;
+  const bool still = vertical_only ? std::abs(est.v_W.z()) < config_.landed_vertical_speed_dead_reckoned_m_s
+                                   : est.v_W.norm() < config_.landed_speed_m_s;
   if (still) {
     if (slow_since_t_s_ < 0) slow_since_t_s_ = est.t_s;
     return est.t_s - slow_since_t_s_ >= config_.landed_confirm_s;
@@ -252,7 +253,7 @@ std::array<double, 8> FlightStack::step(const VehicleEstimate& est) {
   const double cruise_power_W = return_energy_.power_W() > 0 ? return_energy_.power_W() : battery_.power_W;
   in.energy_to_home_J = mission::energyToHome_J(home_len, cruise_power_W, return_energy_.model());
   in.power_W = battery_.power_W;
-  in.estimate_ok = !est.dead_reckoned;
+  in.estimate_ok = !est.dead_reckoned && !est.attitude_predicted;
   in.scans_ok = !mission::isAirborne(before) || (last_scan_t_s_ >= 0 && est.t_s - last_scan_t_s_ < config_.scan_timeout_s);
   supervisor_.update(in);
   last_energy_to_home_J_ = in.energy_to_home_J;

@@ -47,7 +47,8 @@ struct FlightStackConfig {
   // On dead reckoning the velocity has the drift's error (0.08 m/s after 11 s
   // in the state-loss-lands case, docs/control.md), but the touchdown itself is
   // in it exactly (the accelerometer feels it): landed when the vertical speed
-  // stays below half the ~0.5 m/s landing descent.
+  // stays below half the ~0.5 m/s landing descent. The same check on a
+  // predicted attitude (IMU lost): the fixes' vertical speed is all it needs.
   double landed_vertical_speed_dead_reckoned_m_s = 0.25;
   double near_hover_speed_m_s = 0.15;  // "near hover" for the plan-while-flying statistic
   double apf_crop_m = 4.0;           // scan points kept for the APF (around the sensor)
@@ -64,6 +65,10 @@ struct VehicleEstimate {
   // Position and velocity carried by inertial dead reckoning: no fresh
   // navigation fix (control::InertialNavigator). The supervisor's failsafe.
   bool dead_reckoned = false;
+  // Attitude and body rate predicted from the vehicle model, not measured: the
+  // IMU is lost (control::AttitudePredictor). Also the supervisor's failsafe,
+  // and the landed check is the vertical speed's, as on dead reckoning.
+  bool attitude_predicted = false;
 };
 
 struct BatteryReading {
