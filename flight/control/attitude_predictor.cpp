@@ -44,6 +44,9 @@ AttitudePredictor::AttitudePredictor(const Config& config) : config_(config) {
     throw ControlConfigError("AttitudePredictorConfig.vehicle.linear_drag_N_per_m_s: must be >= 0 and finite");
   if (!(config.observer_bandwidth_rad_s >= 0.0) || !std::isfinite(config.observer_bandwidth_rad_s))
     throw ControlConfigError("AttitudePredictorConfig.observer_bandwidth_rad_s: must be >= 0 and finite");
+  if (!(config.bias_time_s >= 0.0) || !std::isfinite(config.bias_time_s))
+    throw ControlConfigError("AttitudePredictorConfig.bias_time_s: must be >= 0 and finite");
+  checkPositive(config.max_bias_rad_s2, "max_bias_rad_s2");
   if (!(v.omega_max_rad_s > v.omega_min_rad_s) || !(v.omega_min_rad_s >= 0.0))
     throw ControlConfigError("AttitudePredictorConfig.vehicle.omega_min/max_rad_s: need 0 <= min < max");
   J_ = v.inertia_kg_m2;
@@ -70,7 +73,7 @@ AttitudePredictor::Body AttitudePredictor::derivative(const Body& b, const std::
   }
   const Eigen::Vector3d H = J_.cwiseProduct(b.w) + Eigen::Vector3d(0.0, 0.0, h_z);
   Body db;
-  db.w = J_inv_.cwiseProduct(tau - b.w.cross(H));
+  db.w = J_inv_.cwiseProduct(tau - b.w.cross(H)) + bias_B_;
   const Eigen::Quaterniond qn = b.q.normalized();
   const Eigen::Quaterniond qw(0.0, b.w.x(), b.w.y(), b.w.z());
   const Eigen::Quaterniond qd = qn * qw;
@@ -129,7 +132,15 @@ bool AttitudePredictor::onImu(const ImuReading& imu) {
   checkFinite(imu.q_WB.coeffs(), "imu.q_WB");
   checkFinite(imu.w_B, "imu.w_B");
   if ((have_imu_ || have_command_) && imu.t_s < t_s_) return false;
+  const bool learn = valid() && config_.bias_time_s > 0.0 && imu.t_s > imu_t_s_ && imu.t_s - imu_t_s_ <= 0.05 &&
+                     t_s_ >= imu_t_s_;
   advanceTo(imu.t_s);  // the motors' state moves on with the commands
+  if (learn) {
+    // The model carried the last sample's rate to now: what it missed.
+    const Eigen::Vector3d r = imu.w_B - body_.w;
+    const double lim = config_.max_bias_rad_s2;
+    bias_B_ = (bias_B_ + r / config_.bias_time_s).cwiseMax(-lim).cwiseMin(lim);
+  }
   t_s_ = imu.t_s;
   body_.q = imu.q_WB.normalized();
   body_.w = imu.w_B;

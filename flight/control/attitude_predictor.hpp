@@ -12,17 +12,27 @@
 //   wrench     [T, tau_x, tau_y]' = rows 1-3 of A(Omega^2)        (paper Eq. 1)
 //              tau_z = sum_i -s_i (K_D Omega_i^2 + J_r dOmega_i/dt)  (row 4 plus the rotors'
 //              reaction torque; s_i = -A(4,i) / K_D = +1 for odd rotors 1, 3, 5, 7)
-//   rotation   J dw/dt = tau - w x (J w + [0, 0, sum_i s_i J_r Omega_i])   (with the rotors' gyroscopic term)
+//   rotation   J dw/dt = tau - w x (J w + [0, 0, sum_i s_i J_r Omega_i]) + J d_B
+//              (the rotors' gyroscopic term; d_B an angular-acceleration bias, below)
 //              dq/dt = 1/2 q (x) (0, w)
 //   velocity   dv/dt = R(q) [0, 0, T/m] - (c/m) v - [0, 0, g]
 // integrated by RK4 in sub-steps of at most max_substep_s.
 //
+// Bias learnt while the IMU works: what the model misses of the vehicle's
+// angular acceleration (a weak rotor, a centre of mass off the axis). At each
+// good IMU sample the model has carried the previous sample's rate over the
+// step; the measured rate minus that, r, updates d_B += r / bias_time_s (a
+// low-pass of r/dt with time constant bias_time_s), |d_B| <= max_bias.
+//
 // Tilt observer (only while predicting, at each fix): the fix's velocity minus
 // the predicted one, e = v_fix - v, is what a tilt error makes (a tilt phi of
-// the thrust direction accelerates the vehicle by A phi x e_z, A = T/m):
-//   v += k1 e dt,   q <- exp(k2 dt (e_z x e)) q,   w_B += R(q)' (k3 dt (e_z x e))
-// with k1 = 3a, k2 = 3a^2/A, k3 = a^3/A: the horizontal error dynamics
+// the thrust direction accelerates the vehicle by A phi x e_z, A = T/m). With
+// c = e_z x e:
+//   v += k1 e dt,   q <- exp(k2 dt c) q,   w_B += R(q)' k3 dt c
+// k1 = 3a, k2 = 3a^2/A, k3 = a^3/A: the horizontal error dynamics
 // s^3 + k1 s^2 + A k2 s + A k3 = (s + a)^3, a = observer_bandwidth_rad_s.
+// (A fourth state for d_B, (s + a)^4, was tried: it diverged after 10-30 s in
+// the same test, so d_B is learnt from the IMU only.)
 // Yaw is not observable from velocity and is left to the model.
 //
 // Pure: time comes with every call (t_s), no clock. Samples must come in time
@@ -42,6 +52,12 @@ namespace mcq::control {
 struct AttitudePredictorConfig {
   VehicleConfig vehicle;                  // mass, K_T, K_D, d, J, tau_m, J_r, drag, g
   double observer_bandwidth_rad_s = 1.5;  // a above; 0 = prediction from the model only
+  // Learning d_B from the IMU; 0 = no bias. 1 s let the gyro's noise and the
+  // model's residual yaw error into it (yaw off by up to 1 rad after 30 s
+  // without an IMU); 5 s keeps that at 0.06 rad and still learns a 3 % weak
+  // rotor (test_control_attitude_predictor_sim).
+  double bias_time_s = 5.0;
+  double max_bias_rad_s2 = 5.0;           // |d_B| bound per axis
   double max_substep_s = 0.001;           // RK4 sub-step
 };
 
@@ -79,6 +95,8 @@ class AttitudePredictor {
   const Config& config() const { return config_; }
   // Tilt and rate corrections the observer applied (sums of |step|, rad and rad/s).
   double tiltCorrected_rad() const { return tilt_corrected_rad_; }
+  // The angular-acceleration bias d_B (rad/s^2, body axes).
+  const Eigen::Vector3d& bias_B() const { return bias_B_; }
 
  private:
   struct Body {
@@ -98,6 +116,7 @@ class AttitudePredictor {
   Body body_{Eigen::Quaterniond::Identity(), Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
   std::array<double, 8> omega_{}, cmd_{};
   double tilt_corrected_rad_ = 0.0;
+  Eigen::Vector3d bias_B_ = Eigen::Vector3d::Zero();
 };
 
 }  // namespace mcq::control

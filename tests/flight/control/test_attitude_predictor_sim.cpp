@@ -20,6 +20,7 @@
 #include <cstdio>
 #include <memory>
 #include <string>
+#include <utility>
 
 #include "control/attitude_predictor.hpp"
 #include "control/errors.hpp"
@@ -38,10 +39,11 @@ struct LossRun {
   double att_rad[kMarks] = {};   // attitude error at the marks
   double tilt_rad[kMarks] = {};  // tilt error at the marks
   double max_tilt_err_rad = 0.0;
-  double max_tilt_err_2s_rad = 0.0;
+  double max_tilt_err_2s_rad = 0.0, max_tilt_err_10s_rad = 0.0;
   double rate_at_loss_rad_s = 0.0, speed_at_loss_m_s = 0.0;
   double hold_err_5s_m = 0.0, speed_10s_m_s = 0.0, max_true_tilt_rad = 0.0;
   std::uint64_t collisions = 0;
+  double flown_s = 0.0;  // without the IMU
 };
 
 double angleBetween(const Eigen::Quaterniond& a, const Eigen::Quaterniond& b) {
@@ -52,15 +54,32 @@ double tiltBetween(const Eigen::Quaterniond& a, const Eigen::Quaterniond& b) {
   return std::acos(std::clamp(c, -1.0, 1.0));
 }
 
-LossRun flyWithImuLoss(std::uint64_t seed, double bandwidth_rad_s) {
+// What the simulated vehicle has that the flight's model does not know.
+struct Mismatch {
+  double inertia_factor = 1.0;  // the true inertia over the model's
+  int weak_rotor = 0;           // 1..8: this rotor reaches only weak_factor of its command
+  double weak_factor = 1.0;
+};
+
+LossRun flyWithImuLoss(std::uint64_t seed, double bandwidth_rad_s, const Mismatch& mismatch = {},
+                       double duration_s = 30.0) {
   mcq::sim::SimulationConfig sc;
   sc.scan_period_s = 1e6;  // no scans needed
   sc.estimator.seed = seed + 1;
   sc.imu.seed = seed + 2;
+  const VehicleConfig vehicle = testing_support::vehicleFromSim(sc.vehicle.vehicle);
+  sc.vehicle.vehicle.inertia_kg_m2 *= mismatch.inertia_factor;
+  if (mismatch.weak_rotor > 0) {
+    mcq::sim::Fault f;
+    f.kind = mcq::sim::FaultKind::RotorDegradation;
+    f.at_s = 0.0;
+    f.rotor = mismatch.weak_rotor;
+    f.speed_factor = mismatch.weak_factor;
+    sc.faults = mcq::sim::FaultSchedule({f});
+  }
   const auto world = std::make_shared<const mcq::world::World>(
       mcq::world::World::fromYaml(std::string(MCQ_SOURCE_DIR) + "/simulator/worlds/straight.yaml"));
   mcq::sim::Simulation sim(sc, world);
-  const VehicleConfig vehicle = testing_support::vehicleFromSim(sc.vehicle.vehicle);
   FlightController fc(makeFlightControllerConfig(vehicle));
   AttitudePredictorConfig pc;
   pc.vehicle = vehicle;
@@ -92,6 +111,7 @@ LossRun flyWithImuLoss(std::uint64_t seed, double bandwidth_rad_s) {
       const double tilt_err = tiltBetween(a.q_WB, truth.q_WB);
       r.max_tilt_err_rad = std::max(r.max_tilt_err_rad, tilt_err);
       if (since <= 2.0) r.max_tilt_err_2s_rad = std::max(r.max_tilt_err_2s_rad, tilt_err);
+      if (since <= 10.0) r.max_tilt_err_10s_rad = std::max(r.max_tilt_err_10s_rad, tilt_err);
       const Eigen::Vector3d e = eulerFromQuaternion(truth.q_WB);
       r.max_true_tilt_rad = std::max({r.max_true_tilt_rad, std::abs(e.x()), std::abs(e.y())});
       if (mark < kMarks && since >= kMark_s[mark] - 1e-9) {
@@ -101,7 +121,7 @@ LossRun flyWithImuLoss(std::uint64_t seed, double bandwidth_rad_s) {
         if (kMark_s[mark] == 10.0) r.speed_10s_m_s = truth.v_W.norm();
         ++mark;
       }
-      if (mark == kMarks) break;
+      if (mark == kMarks || since >= duration_s) break;
     }
     FlightController::Input in;
     in.t_s = t;
@@ -126,17 +146,19 @@ LossRun flyWithImuLoss(std::uint64_t seed, double bandwidth_rad_s) {
     sim.advance();
   }
   r.collisions = sim.collisions();
+  r.flown_s = t_loss >= 0 ? sim.time_s() - t_loss : 0.0;
   return r;
 }
 
 void print(const char* what, std::uint64_t seed, const LossRun& r) {
   std::printf("%s seed %lu: at the loss %.2f rad/s, %.2f m/s; attitude error at 0.5/1/2/5/10/30 s: "
               "%.4f %.4f %.4f %.4f %.4f %.4f rad; tilt error %.4f %.4f %.4f %.4f %.4f %.4f rad (max %.4f, "
-              "max in 2 s %.4f); hold error at 5 s %.3f m, speed at 10 s %.3f m/s, true tilt max %.3f rad\n",
+              "max in 2 s %.4f, in 10 s %.4f); hold error at 5 s %.3f m, speed at 10 s %.3f m/s, true tilt max %.3f rad, %lu collisions in %.1f s\n",
               what, static_cast<unsigned long>(seed), r.rate_at_loss_rad_s, r.speed_at_loss_m_s, r.att_rad[0],
               r.att_rad[1], r.att_rad[2], r.att_rad[3], r.att_rad[4], r.att_rad[5], r.tilt_rad[0], r.tilt_rad[1],
-              r.tilt_rad[2], r.tilt_rad[3], r.tilt_rad[4], r.tilt_rad[5], r.max_tilt_err_rad, r.max_tilt_err_2s_rad,
-              r.hold_err_5s_m, r.speed_10s_m_s, r.max_true_tilt_rad);
+              r.tilt_rad[2], r.tilt_rad[3], r.tilt_rad[4], r.tilt_rad[5], r.max_tilt_err_rad, r.max_tilt_err_2s_rad, r.max_tilt_err_10s_rad,
+              r.hold_err_5s_m, r.speed_10s_m_s, r.max_true_tilt_rad, static_cast<unsigned long>(r.collisions),
+              r.flown_s);
 }
 
 }  // namespace
@@ -160,6 +182,31 @@ TEST(AttitudePredictorSim, ModelAloneHoldsForTheFirstSeconds) {
     const LossRun r = flyWithImuLoss(seed, 0.0);
     print("model only", seed, r);
     EXPECT_LT(r.max_tilt_err_2s_rad, 0.05) << "seed " << seed;
+  }
+}
+
+// The model is the simulator's own above, so those runs show the noise of the
+// last IMU sample, not model error. Here the true vehicle differs from the
+// model: 15 % more inertia, or rotor 1 at 97 % of its command for the whole
+// flight (a constant torque the model does not have: the bias d_B learnt while
+// the IMU worked stands for it). Flown 10 s without the IMU (the failsafe's
+// 5 s hold and the start of the landing); printed for 30 s, where these cases
+// are no longer bounded (docs/control.md).
+TEST(AttitudePredictorSim, ObserverWithAModelError) {
+  Mismatch inertia;
+  inertia.inertia_factor = 1.15;
+  Mismatch rotor;
+  rotor.weak_rotor = 1;
+  rotor.weak_factor = 0.97;
+  for (const auto& [name, m] : {std::pair{"inertia +15 %", inertia}, std::pair{"rotor 1 at 97 %", rotor}}) {
+    const LossRun r = flyWithImuLoss(1, AttitudePredictorConfig{}.observer_bandwidth_rad_s, m, 10.0);
+    print(name, 1, r);
+    print((std::string(name) + ", 30 s").c_str(), 1,
+          flyWithImuLoss(1, AttitudePredictorConfig{}.observer_bandwidth_rad_s, m));
+    EXPECT_LT(r.max_tilt_err_10s_rad, 0.2) << name;
+    EXPECT_LT(r.hold_err_5s_m, 0.5) << name;
+    EXPECT_LT(r.speed_10s_m_s, 0.15) << name;
+    EXPECT_EQ(r.collisions, 0u) << name;
   }
 }
 
