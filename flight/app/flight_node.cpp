@@ -715,11 +715,28 @@ struct FlightNode::Impl {
     if (!now_s) return;
     const double since = *now_s - static_cast<double>(last_imu_ns) * 1e-9;
     if (since < config.state_timeout_s && nav.valid()) return;
+    // Fixes still coming: flyPacedWithoutImu() flies on the predicted attitude.
+    if (predictor.valid() && have_fix && *now_s - last_fix.t_s <= nav.config().fix_deadline_s) return;
     setLastResortDescent(since, true);  // airborne: checked above
     command_out.step(0);
     command_out.stamp(stampOf(est.t_s));
     actuators_w.write(command_out);
     predictor.onCommand(*now_s, toArray(command_out));
+  }
+
+  // Paced: without usable IMU samples (imu_predict_after_s of mission time)
+  // nothing drives the control steps, so each new navigation fix does, on
+  // the predicted attitude. Returns whether a step was flown.
+  bool flyPacedWithoutImu() {
+    if (lockstep() || !have_imu || !have_fix || !mission::isAirborne(stack.phase())) return false;
+    if (last_state_ns <= answered_ns) return false;  // this fix has had its step
+    const double t = last_fix.t_s;
+    const double since = t - static_cast<double>(last_imu_ns) * 1e-9;
+    if (since < config.imu_predict_after_s) return false;
+    if (!flyOnPredictedAttitude(t, since)) return false;
+    ++steps_without_imu;
+    flyStep(0, last_state_ns);
+    return true;
   }
 
   void saveMap() {
@@ -808,6 +825,7 @@ struct FlightNode::Impl {
         spdlog::info("simulator stopped: flight stack ends");
         break;
       }
+      flyPacedWithoutImu();
       watchEstimate();
     }
     worker.wait();

@@ -1,7 +1,8 @@
 # HIL-style case: a 0.2 s IMU glitch in mid-flight (NaN samples), shorter
-# than the 0.3 s after which the last resort starts. Each bad sample is
-# rejected and its lockstep step answered with the held command; the attitude
-# loop resumes on the next good sample and the mission goes on untouched.
+# than the 0.3 s after which the IMU is declared lost (imu_lost). Each bad
+# sample is rejected and its lockstep step flown on the attitude predicted
+# from the vehicle model (control::AttitudePredictor); the attitude loop is
+# back on the IMU at the next good sample and the mission goes on untouched.
 name: imu-glitch
 world: simulator/worlds/straight.yaml
 plan: plans/short-straight.yaml
