@@ -1,15 +1,22 @@
 # HIL-style case, real time: the IMU fails for 0.2 s in mid-flight (samples
-# still come, with NaN). The flight rejects them; the simulator holds the last
-# command; the outage is measured on the simulator's clock, so the last-resort
-# open-loop descent would start after 0.3 s: a 0.2 s failure must pass with
-# no imu_lost at all and no collision. The lockstep case with a 1 s failure
-# (which does reach the last resort) is tests/scenarios/imu-failure; this file
-# stays out of tests/scenarios because a real-time run depends on the load.
+# still come, with NaN). The flight rejects them; paced, the IMU samples drive
+# the control steps, so after imu_predict_after_s (0.02 s) without one each new
+# navigation fix drives a step on the attitude predicted from the vehicle model
+# (docs/control.md, "Losing the IMU"); imu_lost would come after 0.3 s of the
+# simulator's clock: a 0.2 s failure must pass with no imu_lost at all and no
+# collision. The lockstep cases are tests/scenarios/imu-glitch, imu-failure
+# (1 s) and imu-loss-lands (for good; its real-time twin is
+# ground/scenarios/imu-loss-lands-realtime.yaml); this file stays out of
+# tests/scenarios because a real-time run depends on the load.
 #
 # Measured on 2026-12-13: at load ~5, PASS (no imu_lost, no collision, landed
 # 0.007 m from the start, longest control gap 0.205 s); at load ~15 the same
 # run had 3 collisions with no imu_lost: the flight process was starved
 # (control_gap_max_s in flight/summary.txt), not the IMU rule.
+# With the attitude predictor (21:21 UTC, load ~10-12): the 39 steps without
+# an IMU flown on the prediction, no imu_lost, landed 0.026 m from the start,
+# but FAIL on one collision at 6.5 s, long before the fault, after control
+# gaps of up to 0.395 s (13 over 50 ms): the starved flight process again.
 #   build/bin/mcq_scenario ground/scenarios/imu-failure-realtime.yaml
 name: imu-failure-realtime
 world: simulator/worlds/straight.yaml

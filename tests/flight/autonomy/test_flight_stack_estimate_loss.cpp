@@ -58,6 +58,28 @@ TEST_F(EstimateLoss, WithAFixASidewaysSpeedIsNotLanded) {
   EXPECT_EQ(stack.phase(), Phase::Landed);
 }
 
+// The IMU lost (VehicleEstimate.attitude_predicted, the attitude from the
+// vehicle model, position and velocity still from fixes): the same failsafe,
+// landing and vertical-speed landed check.
+TEST_F(EstimateLoss, PredictedAttitudeHoldsThenLandsOnTheVerticalSpeed) {
+  fly(1.005, 10.0);
+  est.attitude_predicted = true;
+  fly(10.0, 10.49);
+  EXPECT_EQ(stack.phase(), Phase::Explore) << "shorter than 0.5 s";
+  fly(10.49, 10.51);
+  ASSERT_EQ(stack.phase(), Phase::Failsafe);
+  EXPECT_EQ(stack.status().reason, "failsafe: state estimate lost, holding position");
+  fly(10.51, 15.52);
+  ASSERT_EQ(stack.phase(), Phase::Landing);
+  est.v_W = {0.12, 0.0, -0.5};
+  fly(15.52, 18.0);
+  EXPECT_EQ(stack.phase(), Phase::Landing) << "descending is not landed";
+  est.v_W = {0.12, 0.03, -0.02};
+  fly(18.0, 19.1);
+  EXPECT_EQ(stack.phase(), Phase::Landed);
+  EXPECT_TRUE(stack.missionEnded());
+}
+
 TEST_F(EstimateLoss, TheEstimateBackBeforeLandingResumesTheMission) {
   est.dead_reckoned = true;
   fly(1.005, 3.0);
