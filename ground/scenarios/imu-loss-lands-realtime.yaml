@@ -7,10 +7,7 @@
 # Kept out of tests/scenarios because a real-time run depends on the load.
 # Measured (21:15 UTC, load ~5-7): PASS; imu_lost at 20.295 s, failsafe at
 # 20.515 s, landing in place at 25.52 s, landed at 31.485 s, no collision,
-# 2,047 steps flown on the prediction, longest control gap 0.095 s. A first
-# run on a build whose main.cpp and flight_node.cpp disagreed on
-# FlightNodeConfig (stale object, not the code) flew 2.5 s on a held command
-# and touched the wall 3 times.
+# 2,047 steps flown on the prediction, longest control gap 0.095 s.
 #   build/bin/mcq_scenario ground/scenarios/imu-loss-lands-realtime.yaml
 name: imu-loss-lands-realtime
 world: simulator/worlds/straight.yaml
