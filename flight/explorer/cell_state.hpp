@@ -38,6 +38,18 @@ class CellStateReader {
   }
   /// Cells a block spans per axis (blocks are aligned to multiples of it).
   static constexpr unsigned kBlockEdge = 8;
+  /// The 512 states of key's block, indexed by inBlock(x & 7, y & 7, z & 7), and
+  /// whether it holds an occupied cell: a scan of many cells of one block reads
+  /// them without a block lookup each. Valid until the next read of another block.
+  const CellState* blockStates(const octomap::OcTreeKey& key, bool& has_occupied) {
+    const CellState* b = block(key);
+    has_occupied = occupied_[last_slot_] != 0;
+    return b;
+  }
+  /// Cell index inside a block: x major, z minor (neighbourhood order).
+  static std::size_t inBlock(unsigned x, unsigned y, unsigned z) {
+    return (static_cast<std::size_t>(x) << (2 * kBlockBits)) | (y << kBlockBits) | z;
+  }
   /// Forget the cached blocks (after a tree change not given cell by cell).
   void invalidate();
   /// The cells at keys may have changed in the tree: re-read those whose block is
@@ -65,10 +77,6 @@ class CellStateReader {
   // Blocks live in chunks that never move, so a pointer to a block stays valid
   // until invalidate() (a neighbourhood holds up to 8 at once).
   static constexpr std::size_t kChunkBlocks = 64;
-  /// Cell index inside a block: x major, z minor (neighbourhood order).
-  static std::size_t inBlock(unsigned x, unsigned y, unsigned z) {
-    return (static_cast<std::size_t>(x) << (2 * kBlockBits)) | (y << kBlockBits) | z;
-  }
   static std::uint64_t blockKeyOf(const octomap::OcTreeKey& k) {
     return static_cast<std::uint64_t>(k[0] >> kBlockBits) |
            (static_cast<std::uint64_t>(k[1] >> kBlockBits) << 16) |

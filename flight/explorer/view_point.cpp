@@ -21,6 +21,58 @@ ViewPointClearance::ViewPointClearance(double clearance_m, double max_shift_m, d
         if (d2 < r2_) sphere_.push_back({x, y, z, d2});
       }
   max_steps_ = static_cast<int>(std::floor(max_shift_m / resolution_m + 1e-9));
+  // d2 grows with |dz| at fixed (dx, dy), so each row of the sphere is |dz| <= z_half.
+  const int w = 2 * reach_ + 1;
+  z_half_.assign(static_cast<std::size_t>(w * w), -1);
+  for (const Offset& o : sphere_) {
+    int& h = z_half_[static_cast<std::size_t>((o.dx + reach_) * w + (o.dy + reach_))];
+    h = std::max(h, std::abs(o.dz));
+  }
+}
+
+bool ViewPointClearance::pushFrom(CellStateReader& reader, const int k[3], std::int64_t push[3]) const {
+  constexpr int kEdge = static_cast<int>(CellStateReader::kBlockEdge);
+  int lo[3], hi[3];  // the sphere's cube, within the key range (cells off it are never read)
+  for (int a = 0; a < 3; ++a) {
+    lo[a] = std::max(k[a] - reach_, 0);
+    hi[a] = std::min(k[a] + reach_, 0xFFFF);
+  }
+  const int w = 2 * reach_ + 1;
+  bool any = false;
+  for (int bx = lo[0] / kEdge; bx <= hi[0] / kEdge; ++bx)
+    for (int by = lo[1] / kEdge; by <= hi[1] / kEdge; ++by)
+      for (int bz = lo[2] / kEdge; bz <= hi[2] / kEdge; ++bz) {
+        bool has_occupied = false;
+        const CellState* s = reader.blockStates(
+            octomap::OcTreeKey(static_cast<octomap::key_type>(bx * kEdge), static_cast<octomap::key_type>(by * kEdge),
+                               static_cast<octomap::key_type>(bz * kEdge)),
+            has_occupied);
+        if (!has_occupied) continue;
+        const int x0 = std::max(lo[0], bx * kEdge), x1 = std::min(hi[0], bx * kEdge + kEdge - 1);
+        const int y0 = std::max(lo[1], by * kEdge), y1 = std::min(hi[1], by * kEdge + kEdge - 1);
+        for (int x = x0; x <= x1; ++x) {
+          const int dx = x - k[0];
+          for (int y = y0; y <= y1; ++y) {
+            const int dy = y - k[1];
+            const int h = z_half_[static_cast<std::size_t>((dx + reach_) * w + (dy + reach_))];
+            if (h < 0) continue;
+            const int z0 = std::max({lo[2], bz * kEdge, k[2] - h});
+            const int z1 = std::min({hi[2], bz * kEdge + kEdge - 1, k[2] + h});
+            const CellState* row = s + CellStateReader::inBlock(static_cast<unsigned>(x % kEdge),
+                                                                static_cast<unsigned>(y % kEdge), 0u);
+            for (int z = z0; z <= z1; ++z) {
+              if (row[z % kEdge] != CellState::Occupied) continue;
+              const int dz = z - k[2];
+              any = true;
+              const std::int64_t wt = r2_ - 4 * (dx * dx + dy * dy + dz * dz);  // > 0
+              push[0] -= wt * dx;
+              push[1] -= wt * dy;
+              push[2] -= wt * dz;
+            }
+          }
+        }
+      }
+  return any;
 }
 
 bool ViewPointClearance::find(CellStateReader& reader, const octomap::OcTreeKey& start,
@@ -53,18 +105,7 @@ bool ViewPointClearance::find(CellStateReader& reader, const octomap::OcTreeKey&
     }
     // Push away from the occupied cells in the sphere, the nearest weighing most.
     std::int64_t push[3] = {0, 0, 0};
-    bool any = false;
-    for (const Offset& o : sphere_) {
-      octomap::OcTreeKey n;
-      if (!keyAt(k[0] + o.dx, k[1] + o.dy, k[2] + o.dz, n)) continue;
-      if (reader.state(n) != CellState::Occupied) continue;
-      any = true;
-      const std::int64_t w = r2_ - o.d2;  // > 0
-      push[0] -= w * o.dx;
-      push[1] -= w * o.dy;
-      push[2] -= w * o.dz;
-    }
-    if (!any) {
+    if (!pushFrom(reader, k, push)) {
       if (!free) return false;
       out = key;
       return true;

@@ -37,7 +37,15 @@ class ViewPointClearance {
   struct Offset {
     int dx, dy, dz, d2;
   };
+  /// The push of the occupied cells within the clearance of k (each offset o
+  /// adds -(r2 - d2(o)) o), false if there is none. Read block by block, rows
+  /// of z in place, blocks with no occupied cell skipped: the same integer sum
+  /// as over sphere_ cell by cell (a state() lookup each: ~55 instructions a
+  /// cell, 82k a query on the flight's bench), in any order.
+  bool pushFrom(CellStateReader& reader, const int k[3], std::int64_t push[3]) const;
+
   std::vector<Offset> sphere_;  // offsets closer than the clearance radius
+  std::vector<int> z_half_;     // per (dx, dy) of the cube: largest |dz| in sphere_, -1 if none
   int r2_ = 0;                  // clearance radius squared, in (half cells)^2 units
   int reach_ = 0;               // max |offset| per axis, cells
   int max_steps_ = 0;

@@ -9,10 +9,16 @@
 // known radius of the cluster (the straight tube's dithering under the ceiling).
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
 #include <limits>
+#include <random>
 #include <vector>
 
 #include "explorer/explorer.hpp"
+#include "explorer/view_point.hpp"
 #include "map_builder.hpp"
 
 namespace mcq::explorer {
@@ -133,6 +139,157 @@ TEST(ViewPoint, OpenSpaceViewPointIsUnchanged) {
   ASSERT_EQ(a.num_clusters, b.num_clusters);
   const auto ca = off.store().clusters(), cb = on.store().clusters();
   for (std::size_t i = 0; i < ca.size(); ++i) EXPECT_EQ(ca[i].view_point_W, cb[i].view_point_W);
+}
+
+// ViewPointClearance::find by its definition, cell by cell with OcTree::search
+// (no block cache, no block skipping, no fast path): from start, while an
+// occupied cell centre lies within the clearance radius (in half cells: offset o
+// with 4|o|^2 < r2), step one 26-neighbour cell along the push
+// -sum (r2 - 4|o|^2) o (axes with at least half the largest share move); done at
+// the first cell with none (if it is free), given up after max_steps moves.
+bool findByDefinition(const octomap::OcTree& t, double clearance_m, double max_shift_m,
+                      const octomap::OcTreeKey& start, octomap::OcTreeKey& out) {
+  const double res = t.getResolution();
+  const double r_half = 2.0 * clearance_m / res + 1.0;
+  const int r2 = static_cast<int>(std::ceil(r_half * r_half - 1e-9));
+  const int reach = static_cast<int>(std::ceil(r_half / 2.0));
+  const int max_steps = static_cast<int>(std::floor(max_shift_m / res + 1e-9));
+  const auto inRange = [](int x, int y, int z) {
+    return x >= 0 && y >= 0 && z >= 0 && x <= 0xFFFF && y <= 0xFFFF && z <= 0xFFFF;
+  };
+  const auto keyOf = [](int x, int y, int z) {
+    return octomap::OcTreeKey(static_cast<octomap::key_type>(x), static_cast<octomap::key_type>(y),
+                              static_cast<octomap::key_type>(z));
+  };
+  int k[3] = {start[0], start[1], start[2]};
+  for (int step = 0; step <= max_steps; ++step) {
+    if (!inRange(k[0], k[1], k[2])) return false;
+    const octomap::OcTreeNode* self = t.search(keyOf(k[0], k[1], k[2]));
+    const bool free = self != nullptr && !t.isNodeOccupied(self);
+    std::int64_t push[3] = {0, 0, 0};
+    bool any = false;
+    for (int dx = -reach; dx <= reach; ++dx)
+      for (int dy = -reach; dy <= reach; ++dy)
+        for (int dz = -reach; dz <= reach; ++dz) {
+          const int d2 = 4 * (dx * dx + dy * dy + dz * dz);
+          if (d2 >= r2 || !inRange(k[0] + dx, k[1] + dy, k[2] + dz)) continue;
+          const octomap::OcTreeNode* n = t.search(keyOf(k[0] + dx, k[1] + dy, k[2] + dz));
+          if (n == nullptr || !t.isNodeOccupied(n)) continue;
+          any = true;
+          push[0] -= static_cast<std::int64_t>(r2 - d2) * dx;
+          push[1] -= static_cast<std::int64_t>(r2 - d2) * dy;
+          push[2] -= static_cast<std::int64_t>(r2 - d2) * dz;
+        }
+    if (!any) {
+      if (!free) return false;
+      out = keyOf(k[0], k[1], k[2]);
+      return true;
+    }
+    const std::int64_t m = std::max({std::llabs(push[0]), std::llabs(push[1]), std::llabs(push[2])});
+    if (m == 0) return false;
+    for (int a = 0; a < 3; ++a)
+      if (2 * std::llabs(push[a]) >= m) k[a] += push[a] > 0 ? 1 : -1;
+  }
+  return false;
+}
+
+struct Agreement {
+  int queries = 0, moved = 0, kept = 0, none = 0, mismatches = 0;
+};
+
+// find() (the reader's blocks, read block by block) against the definition on
+// every given start cell, with several clearances and shifts.
+Agreement compareWithDefinition(const mapping::Mapper& m, const std::vector<octomap::OcTreeKey>& starts) {
+  Agreement a;
+  const double clearances[] = {1.0, 0.5, 0.3, 1.3};
+  const double shifts[] = {1.0, 0.6, 1.0, 2.0};
+  for (int c = 0; c < 4; ++c) {
+    const ViewPointClearance vp(clearances[c], shifts[c], m.tree().getResolution());
+    CellStateReader reader(m.tree());
+    for (const auto& s : starts) {
+      octomap::OcTreeKey got(0, 0, 0), want(0, 0, 0);
+      const bool found = vp.find(reader, s, got);
+      const bool expected = findByDefinition(m.tree(), clearances[c], shifts[c], s, want);
+      ++a.queries;
+      if (found != expected || (found && !(got == want))) {
+        if (++a.mismatches <= 5)
+          ADD_FAILURE() << "clearance " << clearances[c] << " shift " << shifts[c] << " start " << s[0] << " "
+                        << s[1] << " " << s[2] << ": found " << found << " vs " << expected;
+        continue;
+      }
+      if (!found) {
+        ++a.none;
+      } else if (got == s) {
+        ++a.kept;
+      } else {
+        ++a.moved;
+      }
+    }
+  }
+  return a;
+}
+
+TEST(ViewPoint, FindEqualsTheDefinitionOnRandomMaps) {
+  // Free space with random occupied balls and unknown pockets, 9.6 m a side and
+  // not aligned to the 8^3 blocks, so spheres cross block borders in every way;
+  // the starts are random cells of it (free, unknown and occupied).
+  for (unsigned seed = 1; seed <= 3; ++seed) {
+    std::mt19937 rng(seed);
+    std::uniform_int_distribution<int> cell(-21, 26);
+    std::uniform_real_distribution<double> radius(0.5, 4.0);
+    const CellBox box{-21, 26, -21, 26, -21, 26};
+    struct Ball {
+      int x, y, z;
+      double r;
+      bool occupied;
+    };
+    std::vector<Ball> balls;
+    for (int i = 0; i < 40; ++i) balls.push_back({cell(rng), cell(rng), cell(rng), radius(rng), i % 4 != 0});
+    std::vector<octomap::OcTreeKey> free, occ, starts;
+    for (int x = box.x0; x <= box.x1; ++x)
+      for (int y = box.y0; y <= box.y1; ++y)
+        for (int z = box.z0; z <= box.z1; ++z) {
+          int kind = 1;  // 0 unknown, 1 free, 2 occupied: the last ball containing the cell wins
+          for (const Ball& b : balls)
+            if (std::hypot(x - b.x, y - b.y, z - b.z) < b.r) kind = b.occupied ? 2 : 0;
+          if (kind == 1) free.push_back(cellKey(x, y, z));
+          if (kind == 2) occ.push_back(cellKey(x, y, z));
+        }
+    mapping::Mapper m;
+    m.insertCells(free, occ);
+    for (int i = 0; i < 1500; ++i) starts.push_back(cellKey(cell(rng), cell(rng), cell(rng)));
+    const Agreement a = compareWithDefinition(m, starts);
+    EXPECT_EQ(a.mismatches, 0) << "seed " << seed;
+    // The starts cover every outcome: moved, kept (clear already) and not found.
+    EXPECT_GT(a.moved, 500) << "seed " << seed;
+    EXPECT_GT(a.kept, 100) << "seed " << seed;
+    EXPECT_GT(a.none, 100) << "seed " << seed;
+  }
+}
+
+TEST(ViewPoint, FindEqualsTheDefinitionAtTheKeyRangeLimit) {
+  // A wall along the key range's lower corner: the sphere reaches off the range,
+  // where no cell is read (the definition skips those offsets).
+  std::vector<octomap::OcTreeKey> free, occ, starts;
+  const auto key = [](int x, int y, int z) {
+    return octomap::OcTreeKey(static_cast<octomap::key_type>(x), static_cast<octomap::key_type>(y),
+                              static_cast<octomap::key_type>(z));
+  };
+  for (int x = 0; x < 20; ++x)
+    for (int y = 0; y < 20; ++y)
+      for (int z = 0; z < 20; ++z) {
+        if (x == 3 || (y == 9 && z < 6)) {
+          occ.push_back(key(x, y, z));
+        } else if (x + y + z != 25) {  // a diagonal sheet stays unknown
+          free.push_back(key(x, y, z));
+        }
+        if (x < 12 && y < 12 && z < 12) starts.push_back(key(x, y, z));
+      }
+  mapping::Mapper m;
+  m.insertCells(free, occ);
+  const Agreement a = compareWithDefinition(m, starts);
+  EXPECT_EQ(a.mismatches, 0);
+  EXPECT_GT(a.moved, 100);
 }
 
 TEST(ViewPoint, BadClearanceConfigNamesTheField) {
