@@ -38,11 +38,18 @@ const CellState* CellStateReader::lookup(std::uint64_t bk, const octomap::OcTree
   if (occupied_.size() <= slot) {
     occupied_.resize(slot + 1);
     unknown_.resize(slot + 1);
+    occupied_bits_.resize(slot + 1);
   }
   std::uint16_t occ = 0, unk = 0;
-  for (std::size_t i = 0; i < kBlockCells; ++i) {
-    occ = static_cast<std::uint16_t>(occ + (data[i] == CellState::Occupied));
-    unk = static_cast<std::uint16_t>(unk + (data[i] == CellState::Unknown));
+  OccupiedMask& bits = occupied_bits_[slot];
+  for (std::size_t w = 0; w < kBlockCells / 64; ++w) {
+    std::uint64_t m = 0;
+    for (std::size_t i = 0; i < 64; ++i) {
+      m |= static_cast<std::uint64_t>(data[64 * w + i] == CellState::Occupied) << i;
+      unk = static_cast<std::uint16_t>(unk + (data[64 * w + i] == CellState::Unknown));
+    }
+    bits.w[w] = m;
+    occ = static_cast<std::uint16_t>(occ + __builtin_popcountll(m));
   }
   occupied_[slot] = occ;
   unknown_[slot] = unk;
@@ -135,7 +142,11 @@ void CellStateReader::patchOne(const octomap::OcTreeKey& key) {
     }
   }
   path_depth_ = depth;
-  CellState& cell = slotData(*slot)[inBlock(key[0] & kMask, key[1] & kMask, key[2] & kMask)];
+  const std::size_t i = inBlock(key[0] & kMask, key[1] & kMask, key[2] & kMask);
+  CellState& cell = slotData(*slot)[i];
+  std::uint64_t& word = occupied_bits_[*slot].w[i >> 6];
+  word = (word & ~(std::uint64_t{1} << (i & 63u))) |
+         (static_cast<std::uint64_t>(st == CellState::Occupied) << (i & 63u));
   const auto count = [&](CellState s, int by) {
     if (s == CellState::Occupied) occupied_[*slot] = static_cast<std::uint16_t>(occupied_[*slot] + by);
     if (s == CellState::Unknown) unknown_[*slot] = static_cast<std::uint16_t>(unknown_[*slot] + by);

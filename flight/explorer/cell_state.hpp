@@ -38,13 +38,13 @@ class CellStateReader {
   }
   /// Cells a block spans per axis (blocks are aligned to multiples of it).
   static constexpr unsigned kBlockEdge = 8;
-  /// The 512 states of key's block, indexed by inBlock(x & 7, y & 7, z & 7), and
-  /// whether it holds an occupied cell: a scan of many cells of one block reads
-  /// them without a block lookup each. Valid until the next read of another block.
-  const CellState* blockStates(const octomap::OcTreeKey& key, bool& has_occupied) {
-    const CellState* b = block(key);
-    has_occupied = occupied_[last_slot_] != 0;
-    return b;
+  /// The occupied cells of key's block as 8 words, word x & 7, bit (y & 7) << 3 |
+  /// (z & 7) (inBlock's order); nullptr if it has none. A search for the occupied
+  /// cells near a point reads them a row of z at a time, with no lookup or
+  /// compare per cell. Valid until the next read of another block.
+  const std::uint64_t* occupiedBits(const octomap::OcTreeKey& key) {
+    block(key);
+    return occupied_[last_slot_] == 0 ? nullptr : occupied_bits_[last_slot_].w;
   }
   /// Cell index inside a block: x major, z minor (neighbourhood order).
   static std::size_t inBlock(unsigned x, unsigned y, unsigned z) {
@@ -110,6 +110,10 @@ class CellStateReader {
   std::uint32_t last_slot_ = 0;
   // Per slot: occupied and unknown cells of the block (kept through patches).
   std::vector<std::uint16_t> occupied_, unknown_;
+  struct OccupiedMask {
+    std::uint64_t w[8];
+  };
+  std::vector<OccupiedMask> occupied_bits_;  // per slot (kept through patches)
   std::size_t fills_ = 0;
   // Descent of the previous patched key: path_[d] = its node at depth d, for
   // d <= path_depth_ (the deepest one that exists).

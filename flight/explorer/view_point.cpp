@@ -42,27 +42,32 @@ bool ViewPointClearance::pushFrom(CellStateReader& reader, const int k[3], std::
   for (int bx = lo[0] / kEdge; bx <= hi[0] / kEdge; ++bx)
     for (int by = lo[1] / kEdge; by <= hi[1] / kEdge; ++by)
       for (int bz = lo[2] / kEdge; bz <= hi[2] / kEdge; ++bz) {
-        bool has_occupied = false;
-        const CellState* s = reader.blockStates(
+        const std::uint64_t* occ = reader.occupiedBits(
             octomap::OcTreeKey(static_cast<octomap::key_type>(bx * kEdge), static_cast<octomap::key_type>(by * kEdge),
-                               static_cast<octomap::key_type>(bz * kEdge)),
-            has_occupied);
-        if (!has_occupied) continue;
+                               static_cast<octomap::key_type>(bz * kEdge)));
+        if (occ == nullptr) continue;
         const int x0 = std::max(lo[0], bx * kEdge), x1 = std::min(hi[0], bx * kEdge + kEdge - 1);
         const int y0 = std::max(lo[1], by * kEdge), y1 = std::min(hi[1], by * kEdge + kEdge - 1);
+        // Bytes y0..y1 of a word: the rows of z the cube covers.
+        const std::uint64_t rows_in_cube =
+            (~std::uint64_t{0} >> (8 * (kEdge - 1 - y1 % kEdge))) & (~std::uint64_t{0} << (8 * (y0 % kEdge)));
         for (int x = x0; x <= x1; ++x) {
+          std::uint64_t word = occ[x % kEdge] & rows_in_cube;
           const int dx = x - k[0];
-          for (int y = y0; y <= y1; ++y) {
-            const int dy = y - k[1];
+          while (word != 0) {
+            // The next row (x, y) holding an occupied cell: one bit per z.
+            const int yl = __builtin_ctzll(word) >> 3;
+            unsigned row = static_cast<unsigned>(word >> (8 * yl)) & 0xFFu;
+            word &= ~(std::uint64_t{0xFF} << (8 * yl));
+            const int dy = by * kEdge + yl - k[1];
             const int h = z_half_[static_cast<std::size_t>((dx + reach_) * w + (dy + reach_))];
             if (h < 0) continue;
             const int z0 = std::max({lo[2], bz * kEdge, k[2] - h});
             const int z1 = std::min({hi[2], bz * kEdge + kEdge - 1, k[2] + h});
-            const CellState* row = s + CellStateReader::inBlock(static_cast<unsigned>(x % kEdge),
-                                                                static_cast<unsigned>(y % kEdge), 0u);
-            for (int z = z0; z <= z1; ++z) {
-              if (row[z % kEdge] != CellState::Occupied) continue;
-              const int dz = z - k[2];
+            if (z0 > z1) continue;
+            row &= ((1u << (z1 - z0 + 1)) - 1u) << (z0 % kEdge);
+            for (; row != 0; row &= row - 1u) {
+              const int dz = bz * kEdge + __builtin_ctz(row) - k[2];
               any = true;
               const std::int64_t wt = r2_ - 4 * (dx * dx + dy * dy + dz * dz);  // > 0
               push[0] -= wt * dx;

@@ -38,10 +38,11 @@ class ViewPointClearance {
     int dx, dy, dz, d2;
   };
   /// The push of the occupied cells within the clearance of k (each offset o
-  /// adds -(r2 - d2(o)) o), false if there is none. Read block by block, rows
-  /// of z in place, blocks with no occupied cell skipped: the same integer sum
-  /// as over sphere_ cell by cell (a state() lookup each: ~55 instructions a
-  /// cell, 82k a query on the flight's bench), in any order.
+  /// adds -(r2 - d2(o)) o), false if there is none. Read block by block, a row
+  /// of z as a bit mask (CellStateReader::occupiedBits), blocks and rows with no
+  /// occupied cell skipped: the same integer sum as over sphere_ cell by cell
+  /// (a state() lookup each: ~55 instructions a cell, ~82k a query on the
+  /// flight's bench), in any order.
   bool pushFrom(CellStateReader& reader, const int k[3], std::int64_t push[3]) const;
 
   std::vector<Offset> sphere_;  // offsets closer than the clearance radius

@@ -199,13 +199,13 @@ struct Agreement {
 
 // find() (the reader's blocks, read block by block) against the definition on
 // every given start cell, with several clearances and shifts.
-Agreement compareWithDefinition(const mapping::Mapper& m, const std::vector<octomap::OcTreeKey>& starts) {
+Agreement compareWithDefinition(const mapping::Mapper& m, const std::vector<octomap::OcTreeKey>& starts,
+                                CellStateReader& reader) {
   Agreement a;
   const double clearances[] = {1.0, 0.5, 0.3, 1.3};
   const double shifts[] = {1.0, 0.6, 1.0, 2.0};
   for (int c = 0; c < 4; ++c) {
     const ViewPointClearance vp(clearances[c], shifts[c], m.tree().getResolution());
-    CellStateReader reader(m.tree());
     for (const auto& s : starts) {
       octomap::OcTreeKey got(0, 0, 0), want(0, 0, 0);
       const bool found = vp.find(reader, s, got);
@@ -257,13 +257,30 @@ TEST(ViewPoint, FindEqualsTheDefinitionOnRandomMaps) {
         }
     mapping::Mapper m;
     m.insertCells(free, occ);
-    for (int i = 0; i < 1500; ++i) starts.push_back(cellKey(cell(rng), cell(rng), cell(rng)));
-    const Agreement a = compareWithDefinition(m, starts);
+    for (int i = 0; i < 700; ++i) starts.push_back(cellKey(cell(rng), cell(rng), cell(rng)));
+    CellStateReader reader(m.tree());
+    const Agreement a = compareWithDefinition(m, starts, reader);
     EXPECT_EQ(a.mismatches, 0) << "seed " << seed;
     // The starts cover every outcome: moved, kept (clear already) and not found.
-    EXPECT_GT(a.moved, 500) << "seed " << seed;
-    EXPECT_GT(a.kept, 100) << "seed " << seed;
-    EXPECT_GT(a.none, 100) << "seed " << seed;
+    EXPECT_GT(a.moved, 250) << "seed " << seed;
+    EXPECT_GT(a.kept, 50) << "seed " << seed;
+    EXPECT_GT(a.none, 50) << "seed " << seed;
+    // The map changes (occupied cells freed, free and unknown ones occupied) and
+    // the reader's cached blocks, occupied bits included, are patched from the
+    // change log as the explorer does: still the definition's answers.
+    m.resetChangeDetection();
+    std::vector<octomap::OcTreeKey> freed, occupied;
+    for (int i = 0; i < 3000; ++i) {
+      const octomap::OcTreeKey k = cellKey(cell(rng), cell(rng), cell(rng));
+      (i % 2 ? freed : occupied).push_back(k);
+    }
+    m.insertCells(freed, occupied);
+    ASSERT_FALSE(m.changedCells().empty());
+    reader.patch(m.changedCells().begin(), m.changedCells().end(),
+                 [](const mapping::ChangedCell& c) -> const octomap::OcTreeKey& { return c.key; });
+    const Agreement b = compareWithDefinition(m, starts, reader);
+    EXPECT_EQ(b.mismatches, 0) << "seed " << seed << " after the change";
+    EXPECT_NE(b.moved, a.moved) << "seed " << seed << ": the change moved no view point";
   }
 }
 
@@ -287,7 +304,8 @@ TEST(ViewPoint, FindEqualsTheDefinitionAtTheKeyRangeLimit) {
       }
   mapping::Mapper m;
   m.insertCells(free, occ);
-  const Agreement a = compareWithDefinition(m, starts);
+  CellStateReader reader(m.tree());
+  const Agreement a = compareWithDefinition(m, starts, reader);
   EXPECT_EQ(a.mismatches, 0);
   EXPECT_GT(a.moved, 100);
 }
