@@ -590,9 +590,11 @@ struct FlightNode::Impl {
     // in lockstep that is the clock's time exactly (readyToAnswer), paced it
     // is the newest sample, and staleness is watched on the clock.
     updateEstimate();
-    // The predictor follows the measured attitude while there is one.
+    // The predictor follows the measured attitude while there is one. A fix
+    // newer than the sample (paced) waits: taken now it would look like a
+    // prediction to correct.
     predictor.onImu(last_imu_reading);
-    if (have_fix) predictor.onFix(last_fix);
+    if (have_fix && last_fix.t_s <= last_imu_reading.t_s) predictor.onFix(last_fix);
     return flyStep(imu_step, last_imu_ns);
   }
 
