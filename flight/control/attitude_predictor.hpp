@@ -52,10 +52,10 @@ namespace mcq::control {
 struct AttitudePredictorConfig {
   VehicleConfig vehicle;                  // mass, K_T, K_D, d, J, tau_m, J_r, drag, g
   double observer_bandwidth_rad_s = 1.5;  // a above; 0 = prediction from the model only
-  // Learning d_B from the IMU; 0 = no bias. 1 s let the gyro's noise and the
-  // model's residual yaw error into it (yaw off by up to 1 rad after 30 s
-  // without an IMU); 5 s keeps that at 0.06 rad and still learns a 3 % weak
-  // rotor (test_control_attitude_predictor_sim).
+  // Learning d_B from the IMU; 0 = no bias. With 5 s the yaw is 0.04-0.06 rad
+  // off after 30 s without an IMU and a 3 % weak rotor is still learnt
+  // (test_control_attitude_predictor_sim); 1 s (tried with a fourth observer
+  // state) drifted much further, 10-20 s learnt the weak rotor worse.
   double bias_time_s = 5.0;
   double max_bias_rad_s2 = 5.0;           // |d_B| bound per axis
   double max_substep_s = 0.001;           // RK4 sub-step
