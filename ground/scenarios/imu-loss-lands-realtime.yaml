@@ -7,7 +7,9 @@
 # Kept out of tests/scenarios because a real-time run depends on the load.
 # Measured (21:15 UTC, load ~5-7): PASS; imu_lost at 20.295 s, failsafe at
 # 20.515 s, landing in place at 25.52 s, landed at 31.485 s, no collision,
-# 2,047 steps flown on the prediction, longest control gap 0.095 s.
+# 2,047 steps flown on the prediction, longest control gap 0.095 s. Again
+# at 21:51 UTC (load ~8, after the paced fix-ordering change 8f0c99b): PASS,
+# landed at 31.265 s, 2,248 steps on the prediction, longest gap 0.025 s.
 #   build/bin/mcq_scenario ground/scenarios/imu-loss-lands-realtime.yaml
 name: imu-loss-lands-realtime
 world: simulator/worlds/straight.yaml
