@@ -17,8 +17,10 @@ DStarPlus::DStarPlus(const Config& config, std::shared_ptr<CostMap> layer)
       nodes_(kInitialNodes),
       touched_(1 << 10),
       outside_(1 << 8),
-      settled_blocks_(1 << 8) {
+      settled_blocks_(1 << 8),
+      fwd_(1 << 13) {
   open_.reserve(std::size_t{1} << 15);
+  fwd_open_.reserve(std::size_t{1} << 12);
   const auto& nbs = neighbours26();
   for (std::size_t i = 0; i < 26; ++i) {
     const CellIndex& d = nbs[i].d;
@@ -33,6 +35,7 @@ DStarPlus DStarPlus::forkWithLayerCopy() const {
   d.costs_ = std::make_shared<CostMap>(*costs_);
   d.open_.reserve(open_.capacity());  // a vector copy keeps only the size
   d.changed_cells_.reserve(changed_cells_.capacity());
+  d.fwd_open_.reserve(fwd_open_.capacity());
   return d;
 }
 
@@ -301,10 +304,10 @@ void DStarPlus::costsChanged(const std::vector<CellIndex>& cells) {
   // has only inf-g neighbours, so its rhs stays inf). D* Lite main loop.
   touched_.clear();  // one update's cells: bounded by the largest scan
   const std::uint64_t goal_key = packCell(goal_);
-  const Node* start_node = nodes_.find(packCell(start_));
-  const double near_goal_g = (start_node && start_node->g < CostMap::kInf)
-                                 ? config_.near_goal_fraction * start_node->g
-                                 : -1.0;
+  // Relative to the last path's cost: g(start) itself is not brought up to
+  // date when forwardRepair() answered.
+  const double near_goal_g =
+      last_cost_ < CostMap::kInf ? config_.near_goal_fraction * last_cost_ : -1.0;
   auto visit = [&](const CellIndex& s, bool create) {
     const std::uint64_t sk = packCell(s);
     if (sk == goal_key) return;
@@ -387,6 +390,8 @@ bool DStarPlus::nearSettled(const CellIndex& c) const {
 bool DStarPlus::replan(const Eigen::Vector3d& start_W, Path& out) {
   out = Path{};
   stats_.expanded = 0;
+  stats_.forward_expanded = 0;
+  stats_.forward_answered = false;
   stats_.path_cells = 0;
   stats_.full_search = false;
   stats_.result = PlanResult::kOk;
@@ -423,7 +428,17 @@ bool DStarPlus::replan(const Eigen::Vector3d& start_W, Path& out) {
     last_ = s;
     start_ = s;
   }
+  last_cost_ = CostMap::kInf;
+  // Not while a capped search is being continued: its queue is far from
+  // done, and the forward search would only spend its budget.
+  if (!stats_.full_search && !capped_ && config_.forward_budget > 0) {
+    if (forwardRepair(start_W, out) == 1) {
+      last_cost_ = out.cost;
+      return true;
+    }
+  }
   const bool done = computeShortestPath();
+  capped_ = !done;
   if (nodes_.size() > config_.max_nodes) restart_ = true;  // memory bound: fresh next time
   if (!done)
     return fail(PlanResult::kExpansionCap,
@@ -431,13 +446,106 @@ bool DStarPlus::replan(const Eigen::Vector3d& start_W, Path& out) {
                     " reached (the next replan continues the search)");
   if (nodes_.find(packCell(start_))->g == CostMap::kInf)
     return fail(PlanResult::kUnreachable, "D*+: goal unreachable inside the search bound");
-  return extractPath(start_W, out);
+  if (!extractPath(start_W, out)) return false;
+  last_cost_ = out.cost;
+  return true;
 }
 
-bool DStarPlus::extractPath(const Eigen::Vector3d& start_W, Path& out) {
-  std::vector<CellIndex> cells{start_};
-  CellIndex s = start_;
-  const std::size_t max_steps = nodes_.size() + 1;
+// The backward search's queue holds every inconsistent vertex, each with a
+// key no higher than its current key (D* Lite's km). Let T be the smallest
+// queued k1. Then every vertex s with g*(s) + h(start, s) + km < T is
+// consistent with g(s) = g*(s) (the cost-to-goal): otherwise follow a
+// shortest path, or the chain of rhs-minimising successors, from s to the
+// first vertex that is inconsistent; the heuristic's consistency gives it a
+// current key below T, yet it is queued. Two consequences:
+//   * final: a consistent vertex with g + h(start, .) + km < T has exact g
+//     (if g were too low, the rhs chain from it ends at an inconsistent
+//     vertex keyed below T);
+//   * any other vertex has g* >= T - km - h(start, .), a consistent lower
+//     bound (h(start, .) changes by at most an edge's cost along an edge).
+// So an A* from the start over non-final cells, with the heuristic
+// max(h(., goal), T - km - h(start, .)), each final neighbour x closing a
+// path of cost F(x) + g(x), is done (optimal) once its smallest open key is
+// no lower than the best such path. The backward state is left as it is
+// (still valid: the queue keeps its inconsistent vertices), and the path's
+// tail follows g down from the meeting vertex, whose rhs-minimising
+// successors are final too. Along the whole tube the cells the backward loop
+// would settle are final already; only the cells around a detour next to the
+// vehicle are not (bench_dstar case 1).
+int DStarPlus::forwardRepair(const Eigen::Vector3d& start_W, Path& out) {
+  Key top;
+  const double t1 = topKey(top) ? top.k1 : CostMap::kInf;  // empty queue: every g is exact
+  const std::uint64_t start_key = packCell(start_), goal_key = packCell(goal_);
+  auto finalG = [&](const CellIndex& c, const Node* n) {
+    if (n == nullptr || n->g != n->rhs || n->g == CostMap::kInf) return CostMap::kInf;
+    return n->g + h(start_, c) + km_ < t1 ? n->g : CostMap::kInf;
+  };
+  const Node* ns = nodes_.find(start_key);
+  if (finalG(start_, ns) < CostMap::kInf || start_key == goal_key) return 0;  // the loop's exit test holds
+  fwd_.clear();
+  fwd_open_.clear();
+  auto lowerBound = [&](const CellIndex& c) {
+    return std::max(h(c, goal_), t1 - km_ - h(start_, c));
+  };
+  fwd_.insert(start_key, Fwd{0.0, FlatMap<std::uint8_t>::kEmpty, false});
+  fwd_open_.push({lowerBound(start_), 0.0, start_key});
+  double best = CostMap::kInf;
+  std::uint64_t best_cell = 0, best_parent = 0;
+  std::size_t expanded = 0;
+  while (!fwd_open_.empty()) {
+    const FwdEntry e = fwd_open_.top();
+    if (e.key >= best) break;  // no open path can beat the best meeting
+    fwd_open_.pop();
+    Fwd* fu = fwd_.find(e.cell);
+    if (fu->closed || e.f > fu->f) continue;  // stale entry
+    fu->closed = true;
+    if (++expanded > config_.forward_budget) break;
+    const CellIndex u = unpackCell(e.cell);
+    const Node* nu = nodes_.find(e.cell);
+    const double cu = nu ? nu->cost : static_cast<double>(static_cast<float>(costs_->cost(u)));
+    const double fu_f = e.f;
+    for (std::size_t i = 0; i < 26; ++i) {
+      const std::uint64_t vk = e.cell + static_cast<std::uint64_t>(key_delta_[i]);
+      const CellIndex v = u + neighbours26()[i].d;
+      const Node* nv = nodes_.find(vk);
+      const double cv =
+          nv ? nv->cost : static_cast<double>(static_cast<float>(costs_->cost(v)));
+      if (cv == CostMap::kInf) continue;
+      const double f = fu_f + edge_half_[i] * (cu + cv);
+      const double gv = vk == goal_key ? 0.0 : finalG(v, nv);
+      if (gv < CostMap::kInf) {  // meets the exact backward values
+        if (f + gv < best) {
+          best = f + gv;
+          best_cell = vk;
+          best_parent = e.cell;
+        }
+        continue;
+      }
+      auto [fv, inserted] = fwd_.insert(vk, Fwd{});
+      if (fv->closed || f >= fv->f) continue;
+      fv->f = f;
+      fv->parent = e.cell;
+      fwd_open_.push({f + lowerBound(v), f, vk});
+    }
+  }
+  stats_.expanded += expanded;
+  stats_.forward_expanded = expanded;
+  if (expanded > config_.forward_budget || best == CostMap::kInf) return 0;
+  // Forward part start .. meeting vertex, then down the g values.
+  std::vector<CellIndex> prefix{unpackCell(best_cell)};
+  for (std::uint64_t k = best_parent; k != FlatMap<std::uint8_t>::kEmpty; k = fwd_.find(k)->parent)
+    prefix.push_back(unpackCell(k));
+  std::reverse(prefix.begin(), prefix.end());
+  if (!extractPath(start_W, out, std::move(prefix), best)) return 0;
+  stats_.forward_answered = true;
+  return 1;
+}
+
+bool DStarPlus::extractPath(const Eigen::Vector3d& start_W, Path& out,
+                            std::vector<CellIndex> prefix, double cost) {
+  std::vector<CellIndex> cells = prefix.empty() ? std::vector<CellIndex>{start_} : std::move(prefix);
+  CellIndex s = cells.back();
+  const std::size_t max_steps = cells.size() + nodes_.size() + 1;
   while (s != goal_) {
     if (cells.size() > max_steps)
       return fail(PlanResult::kUnreachable, "D*+: path extraction did not reach the goal");
@@ -460,7 +568,7 @@ bool DStarPlus::extractPath(const Eigen::Vector3d& start_W, Path& out) {
     cells.push_back(s);
   }
   stats_.path_cells = cells.size();
-  out.cost = nodes_.find(packCell(start_))->g;
+  out.cost = cost < CostMap::kInf ? cost : nodes_.find(packCell(start_))->g;
   buildWaypoints(*costs_, cells, start_W, goal_W_, stats_.start_snapped, goal_snapped_,
                  config_.simplify, out);
   stats_.result = PlanResult::kOk;

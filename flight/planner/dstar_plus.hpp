@@ -49,6 +49,16 @@ class DStarPlus {
     // table's memory (a planner repaired for a whole mission, like the one
     // rooted at home, would otherwise keep every node it ever touched).
     std::size_t max_nodes = 1'000'000;
+    // Repair termination from the vehicle's side: when the backward search
+    // is not yet done for the current start, a forward A* from the start
+    // that stops at vertices the backward search has already proven exact
+    // (forwardRepair, in dstar_plus.cpp) may expand at most this many cells;
+    // past it the usual D* Lite loop finishes the repair. A change next to
+    // the vehicle raises g(start), and the backward loop must then settle
+    // every cell keyed under the new g(start), i.e. the whole tube to the
+    // goal (bench_dstar case 1: 8752 expansions); the forward search needs
+    // only the cells around the detour. 0 disables it (plain D* Lite).
+    std::size_t forward_budget = 4096;
   };
 
   // With its own cost layer (built from config.cost).
@@ -88,7 +98,7 @@ class DStarPlus {
   std::size_t nodeCount() const { return nodes_.size(); }
   // Heap bytes of the search (nodes, queue, scratch), without the layer.
   std::size_t searchBytes() const {
-    return nodes_.memoryBytes() + open_.capacity() * sizeof(Entry) + touched_.memoryBytes() +
+    return nodes_.memoryBytes() + fwd_.memoryBytes() + fwd_open_.capacity() * sizeof(FwdEntry) + open_.capacity() * sizeof(Entry) + touched_.memoryBytes() +
            changed_cells_.capacity() * sizeof(CellIndex) + outside_.memoryBytes() +
            settled_blocks_.memoryBytes();
   }
@@ -129,7 +139,13 @@ class DStarPlus {
   double minSuccessor(const CellIndex& s);
   bool topKey(Key& k);
   bool computeShortestPath();
-  bool extractPath(const Eigen::Vector3d& start_W, Path& out);
+  // 1: answered into `out` (optimal), 0: gave up (budget, or no meeting
+  // found), the caller runs computeShortestPath().
+  int forwardRepair(const Eigen::Vector3d& start_W, Path& out);
+  // Path from the cells of `prefix` (start first; empty: from start_) down
+  // the g values to the goal, with cost `cost` (kInf: g of the first cell).
+  bool extractPath(const Eigen::Vector3d& start_W, Path& out,
+                   std::vector<CellIndex> prefix = {}, double cost = CostMap::kInf);
   bool fail(PlanResult r, const std::string& reason);
 
   Config config_;
@@ -162,6 +178,28 @@ class DStarPlus {
   std::uint64_t last_settled_block_ = FlatMap<std::uint8_t>::kEmpty;
   bool nearSettled(const CellIndex& c) const;
   PlanStats stats_;
+  // Cost of the last path returned (the near-goal rule's reference: g(start)
+  // is not brought up to date when forwardRepair() answers).
+  double last_cost_ = CostMap::kInf;
+  bool capped_ = false;  // the last backward loop stopped at max_expansions
+  // forwardRepair() scratch: cost from the start, parent, closed.
+  struct Fwd {
+    double f = CostMap::kInf;
+    std::uint64_t parent = FlatMap<std::uint8_t>::kEmpty;
+    bool closed = false;
+  };
+  struct FwdEntry {
+    double key;
+    double f;
+    std::uint64_t cell;
+  };
+  struct FwdLess {
+    bool operator()(const FwdEntry& a, const FwdEntry& b) const {
+      return a.key < b.key || (a.key == b.key && a.f > b.f);
+    }
+  };
+  FlatMap<Fwd> fwd_;
+  QuadHeap<FwdEntry, FwdLess> fwd_open_;
   Node* top_node_ = nullptr;    // node of the live top entry (topKey)
   std::int64_t key_delta_[26];  // packCell(c + d_i) - packCell(c)
   double edge_half_[26];        // 0.5 * resolution * |d_i|: edge cost = this * (C_a + C_b)

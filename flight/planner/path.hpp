@@ -33,6 +33,8 @@ struct PlanStats {
   bool goal_snapped = false;
   bool full_search = false;        // D*+: the last call searched from scratch
   bool change_near_goal = false;   // D*+: last updateCells() chose a fresh search
+  std::size_t forward_expanded = 0;  // D*+: of `expanded`, by the forward search from the start
+  bool forward_answered = false;     // D*+: the forward search gave the path (no backward loop)
 };
 
 }  // namespace mcq::planner

@@ -109,9 +109,14 @@ AStarPlanner::Config asConfig() { return AStarPlanner::Config{}; }
 // and queue have their working size, as in flight where a planner keeps its
 // tables from search to search; 0 (cold): a planner whose tables must grow
 // during the repair (page faults of fresh memory, ~10 us each here).
+// Argument 2 = 1: the forward search from the start may end the repair
+// (DStarPlus::Config::forward_budget, the default); 0: plain D* Lite loop
+// (forward_budget = 0, the code before it), for an A/B in one process.
 void BM_DStarRepair(benchmark::State& state) {
   Scene& s = scene(static_cast<int>(state.range(0)));
-  DStarPlus base(dsConfig());
+  DStarPlus::Config cfg = dsConfig();
+  if (state.range(2) == 0) cfg.forward_budget = 0;
+  DStarPlus base(cfg);
   Path p;
   if (state.range(1) == 1) {
     s.applyScan();
@@ -121,7 +126,7 @@ void BM_DStarRepair(benchmark::State& state) {
   }
   if (!base.plan(s.tree, s.start, s.goal, p)) throw std::runtime_error(base.lastStats().reason);
   double cost = 0.0;
-  std::size_t expanded = 0, vertex_updates = 0, cells = 0;
+  std::size_t expanded = 0, forward_expanded = 0, vertex_updates = 0, cells = 0;
   double update_ms = 0.0, astar_ms = 0.0, repair_ms = 0.0, faults = 0.0;
   // Kept across iterations, like BM_AStarFromScratch: its layer's memory is
   // reused (steady state), as the D*+ planner's is in the steady-state case.
@@ -146,6 +151,7 @@ void BM_DStarRepair(benchmark::State& state) {
     fresh = ds.lastStats().full_search;
     state.SetIterationTime(t1 - t0);
     expanded = ds.lastStats().expanded;
+    forward_expanded = ds.lastStats().forward_expanded;
     cost = p.cost;
     // The baseline on the same changed map, timed the same way (untimed for
     // the benchmark itself): A* with a cost layer built from scratch.
@@ -162,6 +168,7 @@ void BM_DStarRepair(benchmark::State& state) {
   state.counters["speedup"] = astar_ms / repair_ms;
   state.counters["page_faults"] = faults / static_cast<double>(state.iterations());
   state.counters["expanded"] = static_cast<double>(expanded);
+  state.counters["forward_expanded"] = static_cast<double>(forward_expanded);
   state.counters["vertex_updates"] = static_cast<double>(vertex_updates);
   state.counters["cells_changed"] = static_cast<double>(cells);
   state.counters["scan_keys"] = static_cast<double>(s.scan_keys.size());
@@ -169,7 +176,10 @@ void BM_DStarRepair(benchmark::State& state) {
   state.counters["fresh_search"] = fresh ? 1.0 : 0.0;
   state.counters["update_ms"] = update_ms / static_cast<double>(state.iterations());
 }
-BENCHMARK(BM_DStarRepair)->Args({0, 1})->Args({1, 1})->Args({2, 1})->Args({1, 0})->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(20);
+BENCHMARK(BM_DStarRepair)
+    ->Args({0, 1, 1})->Args({1, 1, 1})->Args({2, 1, 1})->Args({1, 0, 1})
+    ->Args({0, 1, 0})->Args({1, 1, 0})->Args({2, 1, 0})->Args({1, 0, 0})
+    ->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(20);
 
 void BM_AStarFromScratch(benchmark::State& state) {
   Scene& s = scene(static_cast<int>(state.range(0)));

@@ -68,7 +68,7 @@ double walkedCost(CostMap& m, const Path& p, bool start_snapped) {
 }
 
 TEST(PlannerDStar, SameCostAsAStarAfterRandomEditsManySeeds) {
-  int compared = 0, reachable = 0;
+  int compared = 0, reachable = 0, forward_answers = 0;
   for (std::uint64_t seed = 1; seed <= 30; ++seed) {
     std::mt19937_64 rng(seed);
     octomap::OcTree tree(0.2);
@@ -79,6 +79,11 @@ TEST(PlannerDStar, SameCostAsAStarAfterRandomEditsManySeeds) {
     // Odd seeds: always repair (no fresh search for changes near the goal),
     // so the repair code is exercised on every round.
     if (seed % 2 == 1) dc.near_goal_fraction = 0.0;
+    // Seeds 3, 6, ...: plain D* Lite loop (no forward search); 5, 10, ...:
+    // a forward budget so small that it is mostly exceeded (fallback to the
+    // loop after a partial forward search); the rest: the default.
+    if (seed % 3 == 0) dc.forward_budget = 0;
+    if (seed % 5 == 0) dc.forward_budget = 6;
     AStarPlanner::Config ac;
     ac.cost = cost();
     ac.simplify = false;
@@ -112,11 +117,124 @@ TEST(PlannerDStar, SameCostAsAStarAfterRandomEditsManySeeds) {
         EXPECT_NEAR(walkedCost(ds.costMap(), p, ds.lastStats().start_snapped), p.cost, 1e-6 * p.cost + 1e-9) << where;
         ++reachable;
       }
+      if (ds.lastStats().forward_answered) ++forward_answers;
+      if (dc.forward_budget == 0) {
+        EXPECT_FALSE(ds.lastStats().forward_answered) << where;
+      }
       ++compared;
     }
   }
   EXPECT_EQ(compared, 180);
   EXPECT_GT(reachable, 60);  // the comparison exercised real paths
+  EXPECT_GT(forward_answers, 20);  // and the forward search's answers among them
+}
+
+// The worst case of a backward search (bench_dstar case 1): a block appears
+// just ahead of the vehicle and the path must go round it beside the start.
+// g(start) rises, and the D* Lite loop would settle every cell keyed below
+// the new g(start) down the whole corridor; the forward search from the
+// start meets the backward values the change did not touch. Both give A*'s
+// cost; the vehicle then moves on round the block (the backward state is
+// still unrepaired) and a second change moves the gap to the other side:
+// each answer must be A*'s, not the stale g of the straight path.
+TEST(PlannerDStar, DetourBesideTheStartIsRepairedFromTheStartSide) {
+  octomap::OcTree tree(0.2);
+  test::makeRoom(tree, Vector3d(-10, -2.8, 0), Vector3d(10, 2.8, 2.4));
+  DStarPlus::Config dc;
+  dc.cost = cost();
+  dc.simplify = false;
+  DStarPlus::Config plain_cfg = dc;
+  plain_cfg.forward_budget = 0;
+  DStarPlus ds(dc), plain(plain_cfg);
+  AStarPlanner::Config ac;
+  ac.cost = cost();
+  ac.simplify = false;
+  AStarPlanner as(ac);
+  const Vector3d goal(8.5, 0, 1.2);
+  Vector3d start(-8, 0, 1.2);
+  Path p, pp, pa;
+  ASSERT_TRUE(ds.plan(tree, start, goal, p));
+  ASSERT_TRUE(plain.plan(tree, start, goal, pp));
+  const double straight = p.cost;
+  // A block 1.6 m ahead over most of the width: the gap is at y > 1.2 m.
+  std::vector<octomap::OcTreeKey> keys;
+  fillBox(tree, Vector3d(-6.4, -2.8, 0), Vector3d(-5.6, 1.2, 2.4), true, &keys);
+  ds.updateCells(tree, keys);
+  plain.updateCells(tree, keys);
+  start = Vector3d(-7.6, 0, 1.2);
+  ASSERT_TRUE(ds.replan(start, p)) << ds.lastStats().reason;
+  ASSERT_TRUE(plain.replan(start, pp)) << plain.lastStats().reason;
+  ASSERT_TRUE(as.plan(tree, start, goal, pa));
+  EXPECT_TRUE(ds.lastStats().forward_answered);
+  EXPECT_FALSE(ds.lastStats().full_search);
+  EXPECT_FALSE(plain.lastStats().forward_answered);
+  EXPECT_NEAR(p.cost, pa.cost, 1e-9 * pa.cost);
+  EXPECT_NEAR(pp.cost, pa.cost, 1e-9 * pa.cost);
+  EXPECT_GT(p.cost, straight - 0.4 + 0.5);  // the detour costs more than the 0.4 m saved
+  EXPECT_NEAR(walkedCost(ds.costMap(), p, ds.lastStats().start_snapped), p.cost, 1e-6 * p.cost);
+  // Far fewer expansions than the loop: it settles the corridor to the goal.
+  EXPECT_LT(3 * ds.lastStats().expanded, plain.lastStats().expanded)
+      << ds.lastStats().expanded << " vs " << plain.lastStats().expanded;
+  bool through_gap = false;
+  for (const Vector3d& w : p.waypoints_W)
+    if (w.x() > -6.4 && w.x() < -5.6) through_gap = through_gap || w.y() > 1.2;
+  EXPECT_TRUE(through_gap);
+  // Moving on towards the gap, then the gap closes and one opens at y < -1.2.
+  const Vector3d steps[] = {Vector3d(-7.2, 0.4, 1.2), Vector3d(-6.8, 1.2, 1.2)};
+  for (const Vector3d& at : steps) {
+    start = at;
+    ASSERT_TRUE(ds.replan(start, p)) << ds.lastStats().reason;
+    ASSERT_TRUE(as.plan(tree, start, goal, pa));
+    EXPECT_NEAR(p.cost, pa.cost, 1e-9 * pa.cost) << at.transpose();
+  }
+  keys.clear();
+  fillBox(tree, Vector3d(-6.4, 1.2, 0), Vector3d(-5.6, 2.8, 2.4), true, &keys);
+  fillBox(tree, Vector3d(-6.4, -2.8, 0), Vector3d(-5.6, -1.2, 2.4), false, &keys);
+  ds.updateCells(tree, keys);
+  plain.updateCells(tree, keys);
+  ASSERT_TRUE(ds.replan(start, p)) << ds.lastStats().reason;
+  ASSERT_TRUE(plain.replan(start, pp)) << plain.lastStats().reason;
+  ASSERT_TRUE(as.plan(tree, start, goal, pa));
+  EXPECT_NEAR(p.cost, pa.cost, 1e-9 * pa.cost);
+  EXPECT_NEAR(pp.cost, pa.cost, 1e-9 * pa.cost);
+  EXPECT_NEAR(walkedCost(ds.costMap(), p, ds.lastStats().start_snapped), p.cost, 1e-6 * p.cost);
+  bool through_new_gap = false;
+  for (const Vector3d& w : p.waypoints_W)
+    if (w.x() > -6.4 && w.x() < -5.6) through_new_gap = through_new_gap || w.y() < -1.2;
+  EXPECT_TRUE(through_new_gap);
+  // The whole way closed: unreachable, as for A*.
+  keys.clear();
+  fillBox(tree, Vector3d(-6.4, -2.8, 0), Vector3d(-5.6, -1.2, 2.4), true, &keys);
+  ds.updateCells(tree, keys);
+  EXPECT_FALSE(ds.replan(start, p));
+  EXPECT_EQ(ds.lastStats().result, PlanResult::kUnreachable) << ds.lastStats().reason;
+  EXPECT_FALSE(as.plan(tree, start, goal, pa));
+}
+
+// A forward budget too small for the detour: the forward search gives up
+// and the D* Lite loop finishes the repair (same cost, not answered forward).
+TEST(PlannerDStar, ForwardSearchOverBudgetFallsBackToTheLoop) {
+  octomap::OcTree tree(0.2);
+  test::makeRoom(tree, Vector3d(-10, -2.8, 0), Vector3d(10, 2.8, 2.4));
+  DStarPlus::Config dc;
+  dc.cost = cost();
+  dc.forward_budget = 3;
+  DStarPlus ds(dc);
+  AStarPlanner::Config ac;
+  ac.cost = cost();
+  AStarPlanner as(ac);
+  const Vector3d goal(8.5, 0, 1.2), start(-7.6, 0, 1.2);
+  Path p, pa;
+  ASSERT_TRUE(ds.plan(tree, Vector3d(-8, 0, 1.2), goal, p));
+  std::vector<octomap::OcTreeKey> keys;
+  fillBox(tree, Vector3d(-6.4, -2.8, 0), Vector3d(-5.6, 1.2, 2.4), true, &keys);
+  ds.updateCells(tree, keys);
+  ASSERT_TRUE(ds.replan(start, p)) << ds.lastStats().reason;
+  EXPECT_FALSE(ds.lastStats().forward_answered);
+  EXPECT_EQ(ds.lastStats().forward_expanded, 4u);  // the budget and the one that exceeded it
+  EXPECT_GT(ds.lastStats().expanded, 100u);
+  ASSERT_TRUE(as.plan(tree, start, goal, pa));
+  EXPECT_NEAR(p.cost, pa.cost, 1e-9 * pa.cost);
 }
 
 TEST(PlannerDStar, ReplanAfterMovingTheStartIsIncremental) {
