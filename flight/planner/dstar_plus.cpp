@@ -146,7 +146,8 @@ void DStarPlus::startSearch() {
   stats_.full_search = true;
 }
 
-bool DStarPlus::computeShortestPath() {
+bool DStarPlus::computeShortestPath(double k1_limit) {
+  at_limit_ = false;
   const std::uint64_t start_key = packCell(start_);
   nodeAt(start_);
   const std::uint64_t goal_key = packCell(goal_);
@@ -177,6 +178,10 @@ bool DStarPlus::computeShortestPath() {
     // can cycle. With ties settled, each step of the extraction lands on a
     // consistent cell with strictly lower g.
     if (k_start < top && ns->rhs == ns->g) return true;
+    if (top.k1 >= k1_limit) {
+      at_limit_ = true;
+      return true;
+    }
     if (stats_.expanded >= config_.max_expansions) return false;
 
     const Entry e = open_.top();
@@ -429,16 +434,31 @@ bool DStarPlus::replan(const Eigen::Vector3d& start_W, Path& out) {
     start_ = s;
   }
   last_cost_ = CostMap::kInf;
-  // Not while a capped search is being continued: its queue is far from
-  // done, and the forward search would only spend its budget.
+  // A repair: first the loop up to the level where the last search stopped
+  // (frontier_k1_): the vertices a change raised or lowered below it, i.e.
+  // the cells near the change and those whose way ran through it (the same
+  // expansions the loop would begin with). Then, if the start is still not
+  // settled, the forward search from the start; past its budget the loop
+  // goes on as usual. Not while a capped search is being continued: its
+  // queue is far from done, and the forward search would spend its budget.
+  bool done = true;
   if (!stats_.full_search && !capped_ && config_.forward_budget > 0) {
-    if (forwardRepair(start_W, out) == 1) {
-      last_cost_ = out.cost;
-      return true;
+    done = computeShortestPath(frontier_k1_);
+    if (done && at_limit_) {
+      if (forwardRepair(start_W, out) == 1) {
+        last_cost_ = out.cost;
+        return true;
+      }
+      done = computeShortestPath();
     }
+  } else {
+    done = computeShortestPath();
   }
-  const bool done = computeShortestPath();
   capped_ = !done;
+  if (done) {
+    Key top;
+    frontier_k1_ = topKey(top) ? top.k1 : CostMap::kInf;
+  }
   if (nodes_.size() > config_.max_nodes) restart_ = true;  // memory bound: fresh next time
   if (!done)
     return fail(PlanResult::kExpansionCap,

@@ -138,7 +138,9 @@ class DStarPlus {
   void updateVertex(const CellIndex& s, std::uint64_t key, Node* n);
   double minSuccessor(const CellIndex& s);
   bool topKey(Key& k);
-  bool computeShortestPath();
+  // D* Lite's ComputeShortestPath. False: max_expansions reached. With a
+  // k1_limit it also stops (at_limit_) once the smallest queued k1 reaches it.
+  bool computeShortestPath(double k1_limit = CostMap::kInf);
   // 1: answered into `out` (optimal), 0: gave up (budget, or no meeting
   // found), the caller runs computeShortestPath().
   int forwardRepair(const Eigen::Vector3d& start_W, Path& out);
@@ -182,6 +184,10 @@ class DStarPlus {
   // is not brought up to date when forwardRepair() answers).
   double last_cost_ = CostMap::kInf;
   bool capped_ = false;  // the last backward loop stopped at max_expansions
+  bool at_limit_ = false;  // the last computeShortestPath() stopped at its k1_limit
+  // Smallest queued k1 when the backward loop last finished: the level the
+  // search was complete to (a repair first runs the loop up to it).
+  double frontier_k1_ = CostMap::kInf;
   // forwardRepair() scratch: cost from the start, parent, closed.
   struct Fwd {
     double f = CostMap::kInf;
