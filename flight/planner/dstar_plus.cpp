@@ -496,19 +496,19 @@ int DStarPlus::forwardRepair(const Eigen::Vector3d& start_W, Path& out) {
   Key top;
   const double t1 = topKey(top) ? top.k1 : CostMap::kInf;  // empty queue: every g is exact
   const std::uint64_t start_key = packCell(start_), goal_key = packCell(goal_);
-  auto finalG = [&](const CellIndex& c, const Node* n) {
+  // g of a final vertex, else inf (hs = h(start, vertex)). The consistency
+  // test is implied by the key test (an inconsistent vertex is queued with a
+  // key >= t1); it is the cheaper one.
+  auto finalG = [&](const Node* n, double hs) {
     if (n == nullptr || n->g != n->rhs || n->g == CostMap::kInf) return CostMap::kInf;
-    return n->g + h(start_, c) + km_ < t1 ? n->g : CostMap::kInf;
+    return n->g + hs + km_ < t1 ? n->g : CostMap::kInf;
   };
   const Node* ns = nodes_.find(start_key);
-  if (finalG(start_, ns) < CostMap::kInf || start_key == goal_key) return 0;  // the loop's exit test holds
+  if (finalG(ns, 0.0) < CostMap::kInf || start_key == goal_key) return 0;  // the loop's exit test holds
   fwd_.clear();
   fwd_open_.clear();
-  auto lowerBound = [&](const CellIndex& c) {
-    return std::max(h(c, goal_), t1 - km_ - h(start_, c));
-  };
   fwd_.insert(start_key, Fwd{0.0, FlatMap<std::uint8_t>::kEmpty, false});
-  fwd_open_.push({lowerBound(start_), 0.0, start_key});
+  fwd_open_.push({std::max(h(start_, goal_), t1 - km_), 0.0, start_key});
   double best = CostMap::kInf;
   std::uint64_t best_cell = 0, best_parent = 0;
   std::size_t expanded = 0;
@@ -526,13 +526,17 @@ int DStarPlus::forwardRepair(const Eigen::Vector3d& start_W, Path& out) {
     const double fu_f = e.f;
     for (std::size_t i = 0; i < 26; ++i) {
       const std::uint64_t vk = e.cell + static_cast<std::uint64_t>(key_delta_[i]);
+      Fwd* fv = fwd_.find(vk);
+      if (fv != nullptr && fv->closed) continue;  // consistent heuristic: F(v) is final
       const CellIndex v = u + neighbours26()[i].d;
       const Node* nv = nodes_.find(vk);
       const double cv =
           nv ? nv->cost : static_cast<double>(static_cast<float>(costs_->cost(v)));
       if (cv == CostMap::kInf) continue;
       const double f = fu_f + edge_half_[i] * (cu + cv);
-      const double gv = vk == goal_key ? 0.0 : finalG(v, nv);
+      if (fv != nullptr && f >= fv->f) continue;  // final cells never get an entry
+      const double hs = h(start_, v);
+      const double gv = vk == goal_key ? 0.0 : finalG(nv, hs);
       if (gv < CostMap::kInf) {  // meets the exact backward values
         if (f + gv < best) {
           best = f + gv;
@@ -541,11 +545,10 @@ int DStarPlus::forwardRepair(const Eigen::Vector3d& start_W, Path& out) {
         }
         continue;
       }
-      auto [fv, inserted] = fwd_.insert(vk, Fwd{});
-      if (fv->closed || f >= fv->f) continue;
+      if (fv == nullptr) fv = fwd_.insert(vk, Fwd{}).first;
       fv->f = f;
       fv->parent = e.cell;
-      fwd_open_.push({f + lowerBound(v), f, vk});
+      fwd_open_.push({f + std::max(h(v, goal_), t1 - km_ - hs), f, vk});
     }
   }
   stats_.expanded += expanded;
