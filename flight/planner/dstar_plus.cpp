@@ -18,7 +18,7 @@ DStarPlus::DStarPlus(const Config& config, std::shared_ptr<CostMap> layer)
       touched_(1 << 10),
       outside_(1 << 8),
       settled_blocks_(1 << 8),
-      fwd_(1 << 13) {
+      fwd_(1 << 14) {
   open_.reserve(std::size_t{1} << 15);
   fwd_open_.reserve(std::size_t{1} << 12);
   const auto& nbs = neighbours26();
@@ -507,7 +507,12 @@ int DStarPlus::forwardRepair(const Eigen::Vector3d& start_W, Path& out) {
   if (finalG(ns, 0.0) < CostMap::kInf || start_key == goal_key) return 0;  // the loop's exit test holds
   fwd_.clear();
   fwd_open_.clear();
-  fwd_.insert(start_key, Fwd{0.0, FlatMap<std::uint8_t>::kEmpty, false});
+  {
+    Fwd fs;
+    fs.f = 0.0;
+    fs.cost = ns ? ns->cost : static_cast<float>(costs_->cost(start_));
+    fwd_.insert(start_key, fs);
+  }
   fwd_open_.push({std::max(h(start_, goal_), t1 - km_), 0.0, start_key});
   double best = CostMap::kInf;
   std::uint64_t best_cell = 0, best_parent = 0;
@@ -521,34 +526,37 @@ int DStarPlus::forwardRepair(const Eigen::Vector3d& start_W, Path& out) {
     fu->closed = true;
     if (++expanded > config_.forward_budget) break;
     const CellIndex u = unpackCell(e.cell);
-    const Node* nu = nodes_.find(e.cell);
-    const double cu = nu ? nu->cost : static_cast<double>(static_cast<float>(costs_->cost(u)));
+    const double cu = fu->cost;  // fu is invalidated by the insertions below
     const double fu_f = e.f;
     for (std::size_t i = 0; i < 26; ++i) {
       const std::uint64_t vk = e.cell + static_cast<std::uint64_t>(key_delta_[i]);
       Fwd* fv = fwd_.find(vk);
-      if (fv != nullptr && fv->closed) continue;  // consistent heuristic: F(v) is final
-      const CellIndex v = u + neighbours26()[i].d;
-      const Node* nv = nodes_.find(vk);
-      const double cv =
-          nv ? nv->cost : static_cast<double>(static_cast<float>(costs_->cost(v)));
-      if (cv == CostMap::kInf) continue;
-      const double f = fu_f + edge_half_[i] * (cu + cv);
-      if (fv != nullptr && f >= fv->f) continue;  // final cells never get an entry
-      const double hs = h(start_, v);
-      const double gv = vk == goal_key ? 0.0 : finalG(nv, hs);
-      if (gv < CostMap::kInf) {  // meets the exact backward values
-        if (f + gv < best) {
-          best = f + gv;
+      if (fv == nullptr) {  // first look at this cell: its cost, and is it a meeting vertex?
+        const CellIndex v = u + neighbours26()[i].d;
+        const Node* nv = nodes_.find(vk);
+        Fwd fn;
+        fn.cost = nv ? nv->cost : static_cast<float>(costs_->cost(v));
+        if (vk == goal_key)
+          fn.g_final = 0.0;
+        else if (fn.cost != CostMap::kInf)
+          fn.g_final = finalG(nv, h(start_, v));
+        fv = fwd_.insert(vk, fn).first;
+      }
+      if (fv->closed || fv->cost == CostMap::kInf) continue;  // consistent heuristic: F(v) is final
+      const double f = fu_f + edge_half_[i] * (cu + fv->cost);
+      if (fv->g_final < CostMap::kInf) {  // meets the exact backward values
+        if (f + fv->g_final < best) {
+          best = f + fv->g_final;
           best_cell = vk;
           best_parent = e.cell;
         }
         continue;
       }
-      if (fv == nullptr) fv = fwd_.insert(vk, Fwd{}).first;
+      if (f >= fv->f) continue;
       fv->f = f;
       fv->parent = e.cell;
-      fwd_open_.push({f + std::max(h(v, goal_), t1 - km_ - hs), f, vk});
+      const CellIndex v = u + neighbours26()[i].d;
+      fwd_open_.push({f + std::max(h(v, goal_), t1 - km_ - h(start_, v)), f, vk});
     }
   }
   stats_.expanded += expanded;

@@ -188,10 +188,15 @@ class DStarPlus {
   // Smallest queued k1 when the backward loop last finished: the level the
   // search was complete to (a repair first runs the loop up to it).
   double frontier_k1_ = CostMap::kInf;
-  // forwardRepair() scratch: cost from the start, parent, closed.
+  // forwardRepair() scratch, one entry per cell it has looked at: cost from
+  // the start, parent, the cell's cost, and g if the backward search has
+  // proven it exact (a meeting vertex: never expanded), so that each cell's
+  // node and cost are looked up once per forward search.
   struct Fwd {
     double f = CostMap::kInf;
+    double g_final = CostMap::kInf;
     std::uint64_t parent = FlatMap<std::uint8_t>::kEmpty;
+    float cost = 0.0f;
     bool closed = false;
   };
   struct FwdEntry {
