@@ -146,7 +146,7 @@ void DStarPlus::startSearch() {
   stats_.full_search = true;
 }
 
-bool DStarPlus::computeShortestPath(double k1_limit) {
+bool DStarPlus::computeShortestPath(double k1_limit, std::size_t min_expansions) {
   at_limit_ = false;
   const std::uint64_t start_key = packCell(start_);
   nodeAt(start_);
@@ -178,7 +178,7 @@ bool DStarPlus::computeShortestPath(double k1_limit) {
     // can cycle. With ties settled, each step of the extraction lands on a
     // consistent cell with strictly lower g.
     if (k_start < top && ns->rhs == ns->g) return true;
-    if (top.k1 >= k1_limit) {
+    if (top.k1 >= k1_limit && stats_.expanded >= min_expansions) {
       at_limit_ = true;
       return true;
     }
@@ -437,13 +437,13 @@ bool DStarPlus::replan(const Eigen::Vector3d& start_W, Path& out) {
   // A repair: first the loop up to the level where the last search stopped
   // (frontier_k1_): the vertices a change raised or lowered below it, i.e.
   // the cells near the change and those whose way ran through it (the same
-  // expansions the loop would begin with). Then, if the start is still not
-  // settled, the forward search from the start; past its budget the loop
-  // goes on as usual. Not while a capped search is being continued: its
+  // expansions the loop would begin with), and at least forward_after
+  // expansions. Then, if the start is still not settled, the forward search
+  // from the start; past its budget the loop goes on as usual. Not while a capped search is being continued: its
   // queue is far from done, and the forward search would spend its budget.
   bool done = true;
   if (!stats_.full_search && !capped_ && config_.forward_budget > 0) {
-    done = computeShortestPath(frontier_k1_);
+    done = computeShortestPath(frontier_k1_, config_.forward_after);
     if (done && at_limit_) {
       if (forwardRepair(start_W, out) == 1) {
         last_cost_ = out.cost;

@@ -59,6 +59,11 @@ class DStarPlus {
     // goal (bench_dstar case 1: 8752 expansions); the forward search needs
     // only the cells around the detour. 0 disables it (plain D* Lite).
     std::size_t forward_budget = 4096;
+    // The loop's own expansions in a repair before the forward search is
+    // tried: a repair that needs fewer is the plain D* Lite repair (same
+    // path), and a forward answer, which leaves the backward repair
+    // unfinished, advances it by this much at each later call.
+    std::size_t forward_after = 512;
   };
 
   // With its own cost layer (built from config.cost).
@@ -138,9 +143,10 @@ class DStarPlus {
   void updateVertex(const CellIndex& s, std::uint64_t key, Node* n);
   double minSuccessor(const CellIndex& s);
   bool topKey(Key& k);
-  // D* Lite's ComputeShortestPath. False: max_expansions reached. With a
-  // k1_limit it also stops (at_limit_) once the smallest queued k1 reaches it.
-  bool computeShortestPath(double k1_limit = CostMap::kInf);
+  // D* Lite's ComputeShortestPath. False: max_expansions reached. It also
+  // stops (at_limit_) once the smallest queued k1 reaches k1_limit and the
+  // call has expanded at least min_expansions.
+  bool computeShortestPath(double k1_limit = CostMap::kInf, std::size_t min_expansions = 0);
   // 1: answered into `out` (optimal), 0: gave up (budget, or no meeting
   // found), the caller runs computeShortestPath().
   int forwardRepair(const Eigen::Vector3d& start_W, Path& out);

@@ -83,8 +83,12 @@ TEST(PlannerDStar, SameCostAsAStarAfterRandomEditsManySeeds) {
     // Seeds 3, 6, ...: plain D* Lite loop (no forward search); 5, 10, ...:
     // a forward budget so small that it is mostly exceeded (fallback to the
     // loop after a partial forward search); the rest: the default.
+    // Seeds 1, 5, 9, ... keep the default forward_after (512: mostly the
+    // plain repair in this room); the others try the forward search after
+    // the damage alone (forward_after = 0).
     if (seed % 3 == 0) dc.forward_budget = 0;
     if (seed % 5 == 0) dc.forward_budget = 6;
+    if (seed % 4 != 1) dc.forward_after = 0;
     AStarPlanner::Config ac;
     ac.cost = cost();
     ac.simplify = false;
@@ -127,7 +131,7 @@ TEST(PlannerDStar, SameCostAsAStarAfterRandomEditsManySeeds) {
   }
   EXPECT_EQ(compared, 180);
   EXPECT_GT(reachable, 60);  // the comparison exercised real paths
-  EXPECT_GT(forward_answers, 5);  // and answers of the forward search (14 here)
+  EXPECT_GT(forward_answers, 5);  // and answers of the forward search
 }
 
 // Random blocks appearing just ahead of the vehicle, on its path (the worst
@@ -148,6 +152,7 @@ TEST(PlannerDStar, RandomBlocksBesideTheStartSameCostAsAStar) {
     DStarPlus::Config dc;
     dc.cost = cost();
     dc.simplify = false;
+    dc.forward_after = seed % 4 == 0 ? 64 : 0;  // these repairs are small: try it early
     AStarPlanner::Config ac;
     ac.cost = cost();
     ac.simplify = false;
@@ -197,6 +202,7 @@ TEST(PlannerDStar, DetourBesideTheStartIsRepairedFromTheStartSide) {
   DStarPlus::Config dc;
   dc.cost = cost();
   dc.simplify = false;
+  dc.forward_after = 0;  // a small map: the plain repair would need fewer than the default
   DStarPlus::Config plain_cfg = dc;
   plain_cfg.forward_budget = 0;
   DStarPlus ds(dc), plain(plain_cfg);
@@ -273,6 +279,7 @@ TEST(PlannerDStar, ForwardSearchOverBudgetFallsBackToTheLoop) {
   DStarPlus::Config dc;
   dc.cost = cost();
   dc.forward_budget = 3;
+  dc.forward_after = 0;
   DStarPlus ds(dc);
   AStarPlanner::Config ac;
   ac.cost = cost();
