@@ -17,6 +17,12 @@
 # an IMU flown on the prediction, no imu_lost, landed 0.026 m from the start,
 # but FAIL on one collision at 6.5 s, long before the fault, after control
 # gaps of up to 0.395 s (13 over 50 ms): the starved flight process again.
+# Again at 21:52 UTC (load ~7-10): FAIL, the vehicle flipped at 42 s (2
+# collisions) with 127 control gaps over 50 ms (longest 0.495 s), and imu_lost
+# at 85.7 s from the old watchdog (no sample nor fix for 0.33 s). 188 steps
+# were flown on the prediction: the 39 of the fault and 149 where, under the
+# load, the IMU samples came 0.02 s or more behind the fixes. Whether those
+# had a part in the flip was not established (no per-step record of them).
 #   build/bin/mcq_scenario ground/scenarios/imu-failure-realtime.yaml
 name: imu-failure-realtime
 world: simulator/worlds/straight.yaml
