@@ -80,6 +80,7 @@ struct FlightNode::Impl {
   control::ImuReading last_imu_reading;  // the newest accepted IMU sample
   control::NavigationFix last_fix;       // the newest accepted navigation fix
   bool have_fix = false;
+  bool imu_failing = false;  // the newest IMU sample taken was rejected for its content
   std::uint64_t steps_predicted = 0;
   // Lockstep: the newest step whose IMU sample was rejected for its content
   // (a failed sensor behind a live driver). The simulator still waits for
@@ -328,6 +329,7 @@ struct FlightNode::Impl {
       control::ImuReading r;
       if (auto why = toImu(imu_in, r)) {
         rejectSample("imu", *why);
+        imu_failing = true;
         // Its step and stamp still say a step happened (when they are sound).
         const long long t_ns = imu_in.stamp().t_ns();
         if (lockstep() && have_tick && t_ns > last_imu_ns && t_ns > failed_imu_ns &&
@@ -352,6 +354,7 @@ struct FlightNode::Impl {
       have_imu = true;
       nav.onImu(r);
       last_imu_reading = r;
+      imu_failing = false;
       if (imu_lost) {
         imu_lost = false;
         event("imu_restored", "IMU samples back after " + fmt2(r.t_s - prev_imu_t_s) +
@@ -735,6 +738,10 @@ struct FlightNode::Impl {
     const double t = last_fix.t_s;
     const double since = t - static_cast<double>(last_imu_ns) * 1e-9;
     if (since < config.imu_predict_after_s) return false;
+    // A healthy IMU whose samples are only late (a loaded machine) keeps the
+    // held command, as before; a failing one (rejected samples) or a silent
+    // one (state_timeout_s) is flown on the prediction.
+    if (!imu_failing && since < config.state_timeout_s) return false;
     if (!flyOnPredictedAttitude(t, since)) return false;
     ++steps_without_imu;
     flyStep(0, last_state_ns);

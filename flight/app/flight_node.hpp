@@ -39,7 +39,9 @@ struct FlightNodeConfig {
   // descent at failsafe_descent_frac of the hover rotor speed.
   double state_timeout_s = 0.3;
   // Paced: the control steps follow the IMU samples; after this long without
-  // one, each new navigation fix drives a step on the predicted attitude.
+  // a usable one, while its samples are rejected (or none came for
+  // state_timeout_s), each new navigation fix drives a step on the predicted
+  // attitude.
   double imu_predict_after_s = 0.02;
   control::AttitudePredictorConfig predictor;  // its vehicle is set from the controller's
   // Paced: a control step later than this after the previous one is reported

@@ -23,6 +23,10 @@
 # were flown on the prediction: the 39 of the fault and 149 where, under the
 # load, the IMU samples came 0.02 s or more behind the fixes. Whether those
 # had a part in the flip was not established (no per-step record of them).
+# Since then late samples keep the held command (prediction only while the
+# IMU's samples are rejected): at 21:59 UTC (load ~9-10) 32 predicted steps,
+# the fault's only; FAIL on 2 collisions at 11-12 s, before the fault (100
+# gaps over 50 ms, longest 0.3 s).
 #   build/bin/mcq_scenario ground/scenarios/imu-failure-realtime.yaml
 name: imu-failure-realtime
 world: simulator/worlds/straight.yaml

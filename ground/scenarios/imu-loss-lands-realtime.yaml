@@ -10,6 +10,8 @@
 # 2,047 steps flown on the prediction, longest control gap 0.095 s. Again
 # at 21:51 UTC (load ~8, after the paced fix-ordering change 8f0c99b): PASS,
 # landed at 31.265 s, 2,248 steps on the prediction, longest gap 0.025 s.
+# At 22:00 UTC (load ~10): FAIL, 4 collisions at 11-19 s before the fault
+# (gaps up to 0.635 s), one more at 20.76 s on the prediction, landed 26.6 s.
 #   build/bin/mcq_scenario ground/scenarios/imu-loss-lands-realtime.yaml
 name: imu-loss-lands-realtime
 world: simulator/worlds/straight.yaml
