@@ -102,6 +102,8 @@ struct FlightNode::Impl {
   double control_gap_max_s = 0.0;  // paced: longest mission time between control steps
   std::uint64_t control_gaps = 0;  // paced: gaps above config.control_gap_report_s
   autonomy::PlannerCounters last_planner;  // D*+ work and memory (pipeline counters)
+  std::uint64_t stalled_goals = 0;          // goals given up for no progress (pipeline)
+  double goal_stall_s = 0.0;                // the pipeline's stall time, for the event text
   bool end_reported = false;
   bool stack_stepped = false;
   bool estimate_lost = false;   // flying on dead reckoning (no fresh navigation fix)
@@ -142,6 +144,7 @@ struct FlightNode::Impl {
         map_chunk_w(node.writer<msg::MapChunkPubSubType>(topics::kMapChunk)),
         nav(navigatorConfig(c, sc)),
         predictor(predictorConfig(c, sc)) {
+    goal_stall_s = pc.goal_progress.stall_s;
     if (!config.log_dir.empty()) log = std::make_unique<autonomy::MissionLog>(config.log_dir);
     if (clock->known()) makeScanReader();
   }
@@ -573,10 +576,14 @@ struct FlightNode::Impl {
 
   void applyResult(const autonomy::ExplorationOutput& out) {
     last_planner = out.planner;
+    stalled_goals = out.stalled_goals;
     const auto before = stack.status();
     stack.applyExploration(out);
     if (out.kind == autonomy::GoalKind::Reposition && out.new_goal)
       event("reposition", "global re-position to (" + fmt3(out.goal_W) + "): no directly accessible frontier");
+    if (out.goal_stalled)
+      event("goal_stalled", "goal (" + fmt3(out.stalled_goal_W) + ") set aside: no progress towards it for " +
+                                fmt2(goal_stall_s) + " s");
     if (!out.note.empty() && out.kind == autonomy::GoalKind::None && before.goal_valid)
       event("no_goal", out.note);
   }
@@ -802,6 +809,7 @@ struct FlightNode::Impl {
           << "steps_answered_without_imu: " << steps_without_imu << "\n"
           << "steps_flown_on_predicted_attitude: " << steps_predicted << "\n"
           << "nmpc_time_capped: " << stack.controller().nmpcStatistics().time_capped << "\n"
+          << "goals_set_aside_no_progress: " << stalled_goals << "\n"
           << "planner_goal_searches: " << last_planner.goal_searches << "\n"
           << "planner_goal_repairs: " << last_planner.goal_repairs << "\n"
           << "planner_home_searches: " << last_planner.home_searches << "\n"

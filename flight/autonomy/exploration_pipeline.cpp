@@ -32,6 +32,7 @@ ExplorationPipelineConfig withViewPointClearance(ExplorationPipelineConfig c) {
 ExplorationPipeline::ExplorationPipeline(const ExplorationPipelineConfig& config)
     : config_(withViewPointClearance(config)),
       mapper_(std::make_unique<mapping::Mapper>(config_.mapper)),
+      progress_(config_.goal_progress),
       explorer_ptr_(std::make_unique<explorer::Explorer>(config_.explorer)) {
   makePlanners();
 }
@@ -170,6 +171,20 @@ void ExplorationPipeline::explore(const ExplorationInput& in, explorer::Explorat
   // dead_end_confirm_s; until then the vehicle keeps its direct goal while
   // that goal is still a frontier and not reached.
   if (r.kind == explorer::GoalKind::Direct) last_direct_t_s_ = in.t_s;
+  // The goal flown has not come closer for a while (goal_progress.hpp): set
+  // its frontier aside and choose again, as for a goal the planner refuses.
+  if (has_goal_ && progress_.stalled(in.t_s, (in.p_W - goal_W_).norm())) {
+    out.goal_stalled = true;
+    out.stalled_goal_W = goal_W_;
+    ++stalled_goals_;
+    explorer_ptr_->markInaccessible(goal_W_);
+    has_goal_ = false;
+    progress_.stop();
+    explorer_ptr_->classifyAndSelect(*mapper_, in.p_W, in.v_fwd_W, r);
+    out.frontiers_direct = r.num_direct;
+    out.frontiers_indirect = r.num_indirect;
+    if (r.kind == explorer::GoalKind::Direct) last_direct_t_s_ = in.t_s;
+  }
   const explorer::ExplorationResult selected = r;
   bool kept_direct = false;
   if (r.kind == explorer::GoalKind::Reposition && goal_kind_ == GoalKind::Direct && has_goal_ &&
@@ -214,7 +229,10 @@ void ExplorationPipeline::explore(const ExplorationInput& in, explorer::Explorat
       out.goal_W = r.goal_W;
       out.path_W = std::move(path.waypoints_W);
       out.new_goal = !same_goal;
-      if (!same_goal) goal_W_ = r.goal_W;
+      if (!same_goal) {
+        goal_W_ = r.goal_W;
+        progress_.start(in.t_s, (in.p_W - goal_W_).norm());
+      }
       has_goal_ = true;
       return;
     }
@@ -313,6 +331,7 @@ ExplorationOutput ExplorationPipeline::run(const ExplorationInput& in) {
     return out;
   }
   explore(in, r, out);
+  out.stalled_goals = stalled_goals_;
   lap_ms(out.timing.goal_ms);
   goal_kind_ = out.kind;
   return out;

@@ -19,6 +19,7 @@
 
 #include <Eigen/Core>
 
+#include "autonomy/goal_progress.hpp"
 #include "explorer/explorer.hpp"
 #include "mission/plan.hpp"
 #include "mapping/mapper.hpp"
@@ -43,6 +44,7 @@ struct ExplorationPipelineConfig {
   // re-position replaces the current direct goal, s (0 = at the first empty D).
   double dead_end_confirm_s = 1.0;
   double geofence_margin_m = 1.0;     // goals stay this far inside the geofence
+  GoalProgressConfig goal_progress;   // a goal not come closer to is given up (goal_progress.hpp)
   // Optional: the process layer supplies a clock (s; wall or thread CPU) to time the
   // step's parts for the performance record (ExplorationOutput::timing);
   // never a decision. The library reads no clock itself.
@@ -105,6 +107,9 @@ struct ExplorationOutput {
   PlannerCounters planner;               // cumulative planner work, memory now (before this scan's goal search)
   StepTiming timing;                     // where this step's time went (with a stopwatch)
   std::string note;                      // why there is no goal / path
+  bool goal_stalled = false;             // this step gave up the goal flown: no progress towards it
+  Eigen::Vector3d stalled_goal_W = Eigen::Vector3d::Zero();  // which
+  std::uint64_t stalled_goals = 0;       // goals given up for no progress, since construction
 };
 
 class ExplorationPipeline {
@@ -138,6 +143,8 @@ class ExplorationPipeline {
   Eigen::Vector3d goal_W_ = Eigen::Vector3d::Zero();
   double last_direct_t_s_ = -1e300;  // stamp of the last scan whose D was not empty
   GoalKind goal_kind_ = GoalKind::None;
+  GoalProgress progress_;            // towards goal_W_
+  std::uint64_t stalled_goals_ = 0;
   bool home_planned_ = false;
   Eigen::Vector3d home_W_ = Eigen::Vector3d::Zero();
   double home_path_length_m_ = -1.0;

@@ -201,8 +201,13 @@ void FlightStack::updateStatistics(const VehicleEstimate& est, double dt_s) {
   if (mission::isAirborne(ph)) {
     // What the way home will cost per metre: low-passed power, and the speed
     // while a path is followed (as it will be home); not during a trajectory
-    // plan's manoeuvre.
-    const bool on_path = following(ph) && follower_.hasPath() && !holding_ && !flyingTrajectory();
+    // plan's manoeuvre, nor in the last metres of a path: the way home is one
+    // long path, while exploring ends many, and a goal the vehicle hovers
+    // next to (demo, session 5: 19 s at a re-position goal it could not get
+    // closer to) pulled the speed down to 0.56 m/s against the 0.79 m/s it
+    // then flew home at, pricing the way home 1.4x too slow.
+    const bool on_path = following(ph) && follower_.hasPath() && !holding_ && !flyingTrajectory() &&
+                         follower_.remainingLength_m(est.p_W) >= config_.energy_speed_min_remaining_m;
     return_energy_.update(est.t_s, battery_.power_W, est.v_W.norm(), on_path);
   }
 }

@@ -32,6 +32,9 @@ struct FlightStackConfig {
   PathFollowerConfig follower;
   mission::SupervisorConfig supervisor;
   mission::ReturnEnergyConfig energy;  // energy to home: model, power and speed averaging
+  // The return speed is measured only while at least this much path is left
+  // (the carrot's look-ahead plus the arrival radius: cruising, not arriving), m.
+  double energy_speed_min_remaining_m = 3.0;
   double scan_timeout_s = 0.6;       // no scan this long: scans lost
   double takeoff_tolerance_m = 0.3;  // take-off height reached within this
   double landing_descent_m = 0.5;    // landing reference this far below the vehicle

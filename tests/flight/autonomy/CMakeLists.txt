@@ -4,3 +4,5 @@ mcq_test(test_autonomy_estimate_loss SOURCES test_flight_stack_estimate_loss.cpp
 mcq_test(test_autonomy_landing SOURCES test_flight_stack_landing.cpp LIBS mcq_autonomy LABELS unit)
 mcq_test(test_autonomy_direction_of_travel SOURCES test_direction_of_travel.cpp LIBS mcq_autonomy LABELS unit)
 target_include_directories(test_autonomy_direction_of_travel PRIVATE ${PROJECT_SOURCE_DIR}/tests/flight/explorer)
+mcq_test(test_autonomy_goal_progress SOURCES test_goal_progress.cpp LIBS mcq_autonomy LABELS unit)
+mcq_test(test_autonomy_return_speed SOURCES test_flight_stack_return_speed.cpp LIBS mcq_autonomy LABELS unit)
