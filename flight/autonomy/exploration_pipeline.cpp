@@ -266,6 +266,7 @@ ExplorationOutput ExplorationPipeline::run(const ExplorationInput& in) {
 
   ExplorationOutput out;
   out.t_s = in.t_s;
+  out.stalled_goals = stalled_goals_;
   ++scans_;
 
   // Part timing for the record only (config_.stopwatch_s from the process layer).
