@@ -143,8 +143,17 @@ Piece icosphere(int subdivisions) {
 // edges), so the pieces meet along their intersection curve without gaps or
 // protruding fragments. The crossing on an edge is computed from its endpoints
 // in a canonical order, so neighbouring triangles share it bit for bit.
-template <typename Field>
-void appendUncovered(const Piece& piece, const Field& coveredField, TriangleMesh& out) {
+//
+// The bisection runs on the piece's own surface, not on the chord: onSurface
+// maps a point of the edge to the piece's implicit wall. On the chord a point
+// lies inside the wall by the sag (e^2 / 8r, ~2 mm for 0.35 m edges on an
+// 8 m dome), more than kInsideEps; where two tubes share a dome at a junction
+// each copy's chord then counted as inside the other's air, both copies
+// were clipped back from the seam with a third tube, and rays leaked through
+// the strip between (lava-tube world, session 5: at j2 and s1, free space
+// mapped inside the rock and the planner's searches capped on frontiers there).
+template <typename Field, typename OnSurface>
+void appendUncovered(const Piece& piece, const Field& coveredField, const OnSurface& onSurface, TriangleMesh& out) {
   std::vector<double> f(piece.v.size());
   for (std::size_t k = 0; k < piece.v.size(); ++k) f[k] = coveredField(piece.v[k]);
   std::vector<int> remap(piece.v.size(), -1);
@@ -167,10 +176,11 @@ void appendUncovered(const Piece& piece, const Field& coveredField, TriangleMesh
     if (f[static_cast<std::size_t>(key.first)] < 0.0) std::swap(lo, hi);
     for (int it2 = 0; it2 < 20; ++it2) {
       const Eigen::Vector3d mid = 0.5 * (lo + hi);
-      (coveredField(mid) < 0.0 ? hi : lo) = mid;
+      (coveredField(onSurface(mid)) < 0.0 ? hi : lo) = mid;
     }
     const int idx = static_cast<int>(out.vertices.size());
-    out.vertices.push_back((0.5 * (lo + hi)).cast<float>());
+    const Eigen::Vector3d x = onSurface(Eigen::Vector3d(0.5 * (lo + hi)));
+    out.vertices.push_back(x.cast<float>());
     crossing_index.emplace(key, idx);
     return idx;
   };
@@ -207,6 +217,20 @@ TriangleMesh buildWorldMesh(const CaveModel& m, const MeshConfig& config) {
   const int n_tubes = static_cast<int>(tubes.size());
   // Signed "covering" fields, < 0 when covered (kInsideEps inside the other
   // piece, so shared surfaces are kept by both pieces).
+  // A boulder is meshed as an icosphere inside its sphere: its faces lie up
+  // to (1 - inscribed) * radius inside it (1.3 cm on a 0.7 m boulder at two
+  // subdivisions). Walls are covered only inside the faces' inscribed sphere,
+  // or the wall clipped at the true sphere left a sliver open between its cut
+  // and the boulder's faces for rays to leak through into the rock.
+  const Piece unit = icosphere(config.boulder_subdivisions);
+  double inscribed = 1.0;
+  for (const auto& t : unit.t) {
+    const Eigen::Vector3d& a = unit.v[static_cast<std::size_t>(t[0])];
+    const Eigen::Vector3d n = (unit.v[static_cast<std::size_t>(t[1])] - a)
+                                  .cross(unit.v[static_cast<std::size_t>(t[2])] - a)
+                                  .normalized();
+    inscribed = std::min(inscribed, std::abs(n.dot(a)));
+  }
   auto boulderField = [&](const Eigen::Vector3d& p, int except) {
     double g = 1e300;
     const auto& bs = m.boulders();
@@ -216,7 +240,7 @@ TriangleMesh buildWorldMesh(const CaveModel& m, const MeshConfig& config) {
       const double d_sq = (p - b.centre_W).squaredNorm();
       const double reach = b.radius_m + 1.0;
       if (d_sq > reach * reach) continue;  // far: the sign is all that matters
-      g = std::min(g, std::sqrt(d_sq) - b.radius_m + kInsideEps);
+      g = std::min(g, std::sqrt(d_sq) - inscribed * b.radius_m + kInsideEps);
     }
     return g;
   };
@@ -229,24 +253,51 @@ TriangleMesh buildWorldMesh(const CaveModel& m, const MeshConfig& config) {
     return g;
   };
   for (int i = 0; i < n_tubes; ++i) {
-    const Piece p = tubePiece(m, tubes[static_cast<std::size_t>(i)], config.edge_length_m);
+    const Tube& tube = tubes[static_cast<std::size_t>(i)];
+    const Piece p = tubePiece(m, tube, config.edge_length_m);
+    // A point onto the tube's wall, along the ray from its nearest axis point
+    // (the same construction tubePiece places vertices with, and the zero of
+    // CaveModel::tubeField).
+    const auto onWall = [&](const Eigen::Vector3d& q) {
+      const double s = std::clamp((q - tube.a_W).dot(tube.axis_W), 0.0, tube.length_m);
+      const Eigen::Vector3d c = tube.a_W + s * tube.axis_W;
+      const Eigen::Vector3d r = q - c;
+      const double n = r.norm();
+      if (n < 1e-9) return q;
+      const Eigen::Vector3d dir = r / n;
+      return Eigen::Vector3d(c + m.wallRadius(c, dir, tube.radiusAt(s)) * dir);
+    };
     appendUncovered(
         p, [&](const Eigen::Vector3d& q) { return std::min(airField(q, i, true) + kInsideEps, boulderField(q, -1)); },
-        out);
+        onWall, out);
   }
+  const Shaft& shaft = m.shaft();
+  const auto onShaftWall = [&](const Eigen::Vector3d& q) {
+    const Eigen::Vector3d c(shaft.centre_xy.x(), shaft.centre_xy.y(), q.z());
+    Eigen::Vector3d dir(q.x() - c.x(), q.y() - c.y(), 0.0);
+    const double n = dir.norm();
+    if (n < 1e-9) return q;
+    dir /= n;
+    return Eigen::Vector3d(c + m.wallRadius(c, dir, shaft.radius_m) * dir);
+  };
   appendUncovered(
       shaftPiece(m, config.edge_length_m),
       [&](const Eigen::Vector3d& q) { return std::min(airField(q, -1, false) + kInsideEps, boulderField(q, -1)); },
-      out);
-  const Piece unit = icosphere(config.boulder_subdivisions);
+      onShaftWall, out);
   for (int b = 0; b < static_cast<int>(m.boulders().size()); ++b) {
     const Boulder& bd = m.boulders()[static_cast<std::size_t>(b)];
     Piece p = unit;
     for (auto& v : p.v) v = bd.centre_W + bd.radius_m * v;
-    // Covered when buried in the rock (outside all air) or inside another boulder.
+    // Covered when buried in the rock (outside all air) or inside another
+    // boulder; the crossings on the boulder's sphere (see appendUncovered).
+    const auto onSphere = [&](const Eigen::Vector3d& q) {
+      const Eigen::Vector3d r = q - bd.centre_W;
+      const double n = r.norm();
+      return n < 1e-9 ? q : Eigen::Vector3d(bd.centre_W + bd.radius_m / n * r);
+    };
     appendUncovered(
         p, [&](const Eigen::Vector3d& q) { return std::min(kInsideEps - airField(q, -1, true), boulderField(q, b)); },
-        out);
+        onSphere, out);
   }
   return out;
 }

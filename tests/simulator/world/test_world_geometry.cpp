@@ -1,6 +1,7 @@
 // Free space, clearance, floor and ray queries against known answers; mesh
 // consistency with the analytic model; determinism; mesh file worlds.
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <random>
 
@@ -194,4 +195,60 @@ TEST(WorldGeometry, LoadsAnObjMeshWorld) {
   const std::string copy = std::string(MCQ_BINARY_DIR) + "/world_geometry_cube_copy.obj";
   saveObj(m, copy);
   EXPECT_EQ(loadMesh(copy).triangles.size(), 12u);
+}
+
+namespace {
+// Rays cast from the air of a generated world in random directions: a ray
+// leaks when, before its first hit (or in 60 m without one), it passes a
+// point that is rock (not free, not above the shaft's open top) more than
+// 0.5 m from any surface. A leaked lidar ray maps free space inside the rock:
+// frontiers there, and D*+ searches capped on them (the demo, session 5).
+struct LeakCount {
+  int leaks = 0;
+  int rays = 0;
+};
+LeakCount countLeaks(const World& w, int origins, int rays_each) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u01(0.0, 1.0);
+  const Eigen::AlignedBox3d& box = w.bounds();
+  const double sky_z = w.caveModel()->shaft().z_top_m;
+  LeakCount c;
+  for (int o = 0; o < origins; ++o) {
+    const Eigen::Vector3d p = box.min() + (box.max() - box.min()).cwiseProduct(
+                                              Eigen::Vector3d(u01(rng), u01(rng), u01(rng)));
+    if (!w.isFree(p) || w.distanceToSurface(p, 2.0) < 1.0) continue;
+    for (int k = 0; k < rays_each; ++k) {
+      const double z = 2.0 * u01(rng) - 1.0, phi = 2.0 * M_PI * u01(rng);
+      const Eigen::Vector3d d(std::sqrt(1 - z * z) * std::cos(phi), std::sqrt(1 - z * z) * std::sin(phi), z);
+      ++c.rays;
+      const double t_hit = w.castRay(p, d, 60.0).value_or(60.0);
+      for (double t = 0.5; t < t_hit - 0.5; t += 0.2) {
+        const Eigen::Vector3d q = p + t * d;
+        if (q.z() < sky_z && !w.isFree(q) && w.distanceToSurface(q, 1.0) > 0.5) {
+          ++c.leaks;
+          break;
+        }
+      }
+    }
+  }
+  return c;
+}
+}  // namespace
+
+TEST(WorldGeometry, RaysDoNotLeakThroughJunctionSeams) {
+  // The default world: five junctions and bends, two of them with domes shared
+  // by two tubes and cut by a third, 60 boulders; and two-branch. The seams
+  // used to be cut on the triangles' chords, not on the pieces' own surfaces,
+  // and at the boulders' true spheres, not the faces' inscribed ones
+  // (world_mesh.cpp says why that leaves slivers open). Measured with this
+  // test's rays: lava tube 52 of 115,500 rays leaked before, 0 after;
+  // two-branch 51 of 152,500 before, 1 after. The few left are at points
+  // where three or four tube walls meet.
+  const World w = World::fromYaml(kWorlds + "lava-tube.yaml");
+  const LeakCount c = countLeaks(w, 8000, 500);
+  ASSERT_GT(c.rays, 100000);
+  EXPECT_LT(1e5 * c.leaks / c.rays, 5.0) << c.leaks << " of " << c.rays << " rays leak";
+  const LeakCount b = countLeaks(twoBranch(), 8000, 500);
+  ASSERT_GT(b.rays, 10000);
+  EXPECT_LT(1e5 * b.leaks / b.rays, 5.0) << b.leaks << " of " << b.rays << " rays leak";
 }
