@@ -218,8 +218,8 @@ TriangleMesh buildWorldMesh(const CaveModel& m, const MeshConfig& config) {
   // Signed "covering" fields, < 0 when covered (kInsideEps inside the other
   // piece, so shared surfaces are kept by both pieces).
   // A boulder is meshed as an icosphere inside its sphere: its faces lie up
-  // to (1 - inscribed) * radius inside it (1.3 cm on a 0.7 m boulder at two
-  // subdivisions). Walls are covered only inside the faces' inscribed sphere,
+  // to (1 - inscribed) * radius inside it (1.8 % at two subdivisions: 2 cm
+  // on a 1.2 m boulder). Walls are covered only inside the faces' inscribed sphere,
   // or the wall clipped at the true sphere left a sliver open between its cut
   // and the boulder's faces for rays to leak through into the rock.
   const Piece unit = icosphere(config.boulder_subdivisions);
