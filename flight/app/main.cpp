@@ -65,6 +65,13 @@ int main(int argc, char** argv) {
     // (inaccessible until the map around it changes) instead of stalling the
     // pipeline.
     pipeline.planner.max_expansions = 150000;
+    // Clearance the planner keeps: the vehicle's bounding sphere (rotor tips,
+    // 1.0 m, docs/vehicle.md) plus half a planning cell, since the cost
+    // layer's clearance is exact only to that (docs/planner.md, Limits). With
+    // the bare 1.0 m the demo's path past the boulder it starts on came 0.995 m
+    // from it; the APF does not see a boulder that close below the vehicle
+    // (the lidar's +-15 deg).
+    pipeline.planner.cost.vehicle_radius_m = 1.2;
 
     std::signal(SIGINT, onSignal);
     std::signal(SIGTERM, onSignal);
