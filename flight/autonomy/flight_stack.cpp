@@ -172,6 +172,14 @@ Eigen::Vector3d FlightStack::referenceFor(const VehicleEstimate& est, double dt_
   } else {
     yaw_ref = yaw;
   }
+  // Reactive avoidance reacts to the scan in hand: once scans stop (older
+  // than scan_timeout_s, the scans-lost failsafe's own test) the cloud is
+  // dropped. A held cloud only fed the vehicle's own motion back: in a 3 m
+  // tube both walls sit just inside the 3 m influence radius, their
+  // repulsion cancels at the centre but its gradient is about 3.6 m per m, so
+  // the scans-lost hold (p_ref = hold + F_r(p)) swung +-0.3 m at 0.6 Hz
+  // (test_integration_bad_samples ScansLostHoldThenLandInPlace, session 5).
+  if (last_scan_t_s_ < 0 || est.t_s - last_scan_t_s_ >= config_.scan_timeout_s) apf_points_W_.clear();
   apf_rel_.resize(apf_points_W_.size());
   const Eigen::Vector3f p = est.p_W.cast<float>();
   for (std::size_t i = 0; i < apf_points_W_.size(); ++i) apf_rel_[i] = apf_points_W_[i] - p;
