@@ -179,7 +179,7 @@ Eigen::Vector3d FlightStack::referenceFor(const VehicleEstimate& est, double dt_
   // repulsion cancels at the centre but its gradient is about 3.6 m per m, so
   // the scans-lost hold (p_ref = hold + F_r(p)) swung +-0.3 m at 0.6 Hz
   // (test_integration_bad_samples ScansLostHoldThenLandInPlace, session 5).
-  if (last_scan_t_s_ < 0 || est.t_s - last_scan_t_s_ >= config_.scan_timeout_s) apf_points_W_.clear();
+  if (!scansFresh(est.t_s)) apf_points_W_.clear();
   apf_rel_.resize(apf_points_W_.size());
   const Eigen::Vector3f p = est.p_W.cast<float>();
   for (std::size_t i = 0; i < apf_points_W_.size(); ++i) apf_rel_[i] = apf_points_W_[i] - p;
@@ -215,7 +215,8 @@ void FlightStack::updateStatistics(const VehicleEstimate& est, double dt_s) {
     // closer to) pulled the speed down to 0.56 m/s against the 0.79 m/s it
     // then flew home at, pricing the way home 1.4x too slow.
     const bool on_path = following(ph) && follower_.hasPath() && !holding_ && !flyingTrajectory() &&
-                         follower_.remainingLength_m(est.p_W) >= config_.energy_speed_min_remaining_m;
+                         follower_.remainingLength_m(est.p_W, config_.energy_speed_min_remaining_m) >=
+                             config_.energy_speed_min_remaining_m;
     return_energy_.update(est.t_s, battery_.power_W, est.v_W.norm(), on_path);
   }
 }
@@ -267,7 +268,7 @@ std::array<double, 8> FlightStack::step(const VehicleEstimate& est) {
   in.energy_to_home_J = mission::energyToHome_J(home_len, cruise_power_W, return_energy_.model());
   in.power_W = battery_.power_W;
   in.estimate_ok = !est.dead_reckoned && !est.attitude_predicted;
-  in.scans_ok = !mission::isAirborne(before) || (last_scan_t_s_ >= 0 && est.t_s - last_scan_t_s_ < config_.scan_timeout_s);
+  in.scans_ok = !mission::isAirborne(before) || scansFresh(est.t_s);
   supervisor_.update(in);
   last_energy_to_home_J_ = in.energy_to_home_J;
 

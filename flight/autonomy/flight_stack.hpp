@@ -163,6 +163,10 @@ class FlightStack {
   void recordControl();
   bool flyingTrajectory() const;
   bool detectLanded(const VehicleEstimate& est);
+  // A valid scan came within scan_timeout_s before t_s.
+  bool scansFresh(double t_s) const {
+    return last_scan_t_s_ >= 0 && t_s - last_scan_t_s_ < config_.scan_timeout_s;
+  }
 
   FlightStackConfig config_;
   mission::MissionSupervisor supervisor_;

@@ -63,10 +63,11 @@ bool PathFollower::arrived(const Eigen::Vector3d& p_W) const {
   return !path_.empty() && (path_.back() - p_W).norm() < config_.goal_reached_m;
 }
 
-double PathFollower::remainingLength_m(const Eigen::Vector3d& p_W) const {
+double PathFollower::remainingLength_m(const Eigen::Vector3d& p_W, double at_most_m) const {
   if (path_.empty()) return 0.0;
   double len = (path_[std::min(segment_ + 1, path_.size() - 1)] - p_W).norm();
-  for (std::size_t i = segment_ + 1; i + 1 < path_.size(); ++i) len += (path_[i + 1] - path_[i]).norm();
+  for (std::size_t i = segment_ + 1; i + 1 < path_.size() && len < at_most_m; ++i)
+    len += (path_[i + 1] - path_[i]).norm();
   return len;
 }
 

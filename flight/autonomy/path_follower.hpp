@@ -3,6 +3,7 @@
 // distance along the path ahead of the vehicle's projection on it, so the
 // vehicle keeps moving while the next plan is computed (plan while flying).
 
+#include <limits>
 #include <vector>
 
 #include <Eigen/Core>
@@ -30,7 +31,10 @@ class PathFollower {
   Eigen::Vector3d direction() const { return direction_; }
   bool arrived(const Eigen::Vector3d& p_W) const;
   const Eigen::Vector3d& goal() const { return path_.back(); }
-  double remainingLength_m(const Eigen::Vector3d& p_W) const;
+  // Path length left from p_W, m; the sum stops once it reaches at_most_m
+  // (the control loop asks "at least this much left?" every step).
+  double remainingLength_m(const Eigen::Vector3d& p_W,
+                           double at_most_m = std::numeric_limits<double>::infinity()) const;
 
  private:
   PathFollowerConfig config_;

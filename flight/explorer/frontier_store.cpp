@@ -20,6 +20,19 @@ octomap::key_type keyOf(double coord_m, double res_m) {
   const double k = std::floor(coord_m / res_m) + 32768.0;
   return static_cast<octomap::key_type>(std::clamp(k, 0.0, 65535.0));
 }
+// A fresh (value-initialised) slot of a pool: a released one if any, else a new one.
+template <typename T>
+std::uint32_t takeSlot(std::vector<T>& pool, std::vector<std::uint32_t>& released) {
+  if (released.empty()) {
+    pool.emplace_back();
+    return static_cast<std::uint32_t>(pool.size() - 1);
+  }
+  const std::uint32_t i = released.back();
+  released.pop_back();
+  pool[i] = T{};
+  return i;
+}
+
 }  // namespace
 
 FrontierStore::FrontierStore(double cluster_size_m, int unmark_after_changes, double view_point_clearance_m,
@@ -79,14 +92,7 @@ bool FrontierStore::add(const octomap::OcTreeKey& key, int unknown_neighbours) {
   bool new_block = false;
   std::uint32_t& bi = block_index_.emplace(blockKey(key), 0, new_block);
   if (new_block) {
-    if (free_blocks_.empty()) {
-      bi = static_cast<std::uint32_t>(blocks_.size());
-      blocks_.emplace_back();
-    } else {
-      bi = free_blocks_.back();
-      free_blocks_.pop_back();
-      blocks_[bi] = Block{};
-    }
+    bi = takeSlot(blocks_, free_blocks_);
   }
   Block& blk = blocks_[bi];
   const unsigned c = cellIndex(key);
@@ -101,14 +107,7 @@ bool FrontierStore::add(const octomap::OcTreeKey& key, int unknown_neighbours) {
   bool new_bucket = false;
   std::uint32_t& ui = bucket_index_.emplace(id, 0, new_bucket);
   if (new_bucket) {
-    if (free_buckets_.empty()) {
-      ui = static_cast<std::uint32_t>(buckets_.size());
-      buckets_.emplace_back();
-    } else {
-      ui = free_buckets_.back();
-      free_buckets_.pop_back();
-      buckets_[ui] = Bucket{};
-    }
+    ui = takeSlot(buckets_, free_buckets_);
     buckets_[ui].info.id = id;
     buckets_[ui].info.inaccessible = inaccessible_.count(id) > 0;
   }
