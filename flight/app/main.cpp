@@ -1,7 +1,10 @@
 // mcq_flight: the onboard flight stack process.
-//   mcq_flight [--log-dir DIR] [--domain N] [--clock sim|system] [--map-resolution M] [--max-range M]
+//   mcq_flight [--config TUNING.yaml] [--log-dir DIR] [--domain N] [--clock sim|system]
+//              [--map-resolution M] [--max-range M]
 #include <csignal>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 
 #include <CLI/CLI.hpp>
 #include <spdlog/sinks/basic_file_sink.h>
@@ -9,6 +12,7 @@
 #include <spdlog/spdlog.h>
 
 #include "app/flight_node.hpp"
+#include "app/flight_tuning.hpp"
 #include "dds/node.hpp"
 
 namespace {
@@ -24,8 +28,14 @@ int main(int argc, char** argv) {
   app.add_option("--log-dir", log_dir, "mission log folder (flight_log.csv, events.csv, map.bt, summary.txt)");
   app.add_option("--log-file", log_file, "also write the process log to this file");
   app.add_option("--domain", domain, "DDS domain id (default $MCQ_DOMAIN or 0)")->check(CLI::Range(0, 232));
-  app.add_option("--map-resolution", resolution, "OctoMap resolution, m")->check(CLI::Range(0.05, 2.0));
-  app.add_option("--max-range", max_range, "sensor range R used for mapping, m")->check(CLI::Range(1.0, 200.0));
+  std::string config_file;
+  app.add_option("--config", config_file, "tuning file (YAML; every key and its default: flight/config/tuning.yaml)");
+  auto* resolution_opt =
+      app.add_option("--map-resolution", resolution, "OctoMap resolution, m (overrides the tuning file)")
+          ->check(CLI::Range(0.05, 2.0));
+  auto* max_range_opt =
+      app.add_option("--max-range", max_range, "sensor range R used for mapping, m (overrides the tuning file)")
+          ->check(CLI::Range(1.0, 200.0));
   app.add_option("--latency", latency, "exploration result latency after a scan, s")->check(CLI::Range(0.01, 2.0));
   std::string clock_name = "sim";
   app.add_option("--clock", clock_name,
@@ -34,6 +44,9 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"sim", "system"}));
   app.add_option("--nmpc-time-cap", nmpc_cap_s, "real time: cap on one NMPC solve, s (0 = none)")
       ->check(CLI::Range(0.0, 0.05));
+  bool print_tuning = false;
+  app.add_flag("--print-tuning", print_tuning,
+               "print the effective tuning (defaults, --config, map options) as YAML and exit");
   CLI11_PARSE(app, argc, argv);
 
   try {
@@ -48,30 +61,34 @@ int main(int argc, char** argv) {
     cfg.log_dir = log_dir;
     cfg.exploration_latency_s = latency;
 
-    mcq::autonomy::FlightStackConfig stack;
+    // The tuning: compiled defaults, then the file, then the command line's
+    // map options (flight_tuning.hpp; flight/config/tuning.yaml lists every key).
+    mcq::flight::FlightTuning tuning = mcq::flight::defaultFlightTuning();
+    if (!config_file.empty()) mcq::flight::applyFlightTuningFile(config_file, tuning);
+    if (resolution_opt->count() > 0) tuning.pipeline.mapper.resolution_m = resolution;
+    if (max_range_opt->count() > 0) tuning.pipeline.mapper.max_range_m = max_range;
+    // Re-checked as a whole: a command-line resolution must still divide the planner's.
+    mcq::flight::applyFlightTuningYaml(mcq::flight::flightTuningYaml(tuning), "effective tuning", tuning);
+    if (print_tuning) {
+      std::fputs(mcq::flight::flightTuningYaml(tuning).c_str(), stdout);
+      return 0;
+    }
+    mcq::autonomy::FlightStackConfig& stack = tuning.stack;
+    mcq::autonomy::ExplorationPipelineConfig& pipeline = tuning.pipeline;
     std::shared_ptr<mcq::flight::Clock> clock = mcq::flight::makeClock(*mcq::flight::clockSourceFromName(clock_name));
     // The NMPC's time cap (best iterate returned, event counted) reads wall
     // time when the clock is paced only: in lockstep a wall-clock cap would
     // make the run depend on the machine's load, so the cap clock reads 0.
     stack.controller.nmpc.max_solve_time_s = nmpc_cap_s;
     stack.controller.nmpc.now_s = [clock] { return clock->capClock_s(); };
-    mcq::autonomy::ExplorationPipelineConfig pipeline;
-    pipeline.mapper.resolution_m = resolution;
-    pipeline.mapper.max_range_m = max_range;
-    // View points sit at the edge of the known space, often within a vehicle
-    // radius of a wall: look for a traversable cell a little farther.
-    pipeline.planner.snap_radius_m = 2.0;
-    // Bounded work per scan: a frontier whose search needs more is set aside
-    // (inaccessible until the map around it changes) instead of stalling the
-    // pipeline.
-    pipeline.planner.max_expansions = 150000;
-    // Clearance the planner keeps: the vehicle's bounding sphere (rotor tips,
-    // 1.0 m, docs/vehicle.md) plus half a planning cell, since the cost
-    // layer's clearance is exact only to that (docs/planner.md, Limits). With
-    // the bare 1.0 m the demo's path past the boulder it starts on came 0.995 m
-    // from it; the APF does not see a boulder that close below the vehicle
-    // (the lidar's +-15 deg).
-    pipeline.planner.cost.vehicle_radius_m = 1.2;
+    // What was flown, beside the mission log.
+    if (!log_dir.empty()) {
+      std::filesystem::create_directories(log_dir);
+      std::ofstream(std::filesystem::path(log_dir) / "tuning.yaml")
+          << "# mcq_flight's effective tuning (defaults, " << (config_file.empty() ? "no file" : config_file)
+          << ", command line)\n"
+          << mcq::flight::flightTuningYaml(tuning);
+    }
 
     std::signal(SIGINT, onSignal);
     std::signal(SIGTERM, onSignal);

@@ -53,6 +53,7 @@ int runCampaign(const CampaignOptions& o, std::FILE* out, std::FILE* log, const 
       so.out_dir = res.run_dir;
       if (run.seed) so.seed = *run.seed;
       if (!run.world.empty()) so.world_override = run.world;
+      if (!run.flight_config.empty()) so.flight_config_override = run.flight_config;
       std::fprintf(log, "mcq_campaign: run '%s' (%s) into %s\n", run.label.c_str(), run.scenario.c_str(),
                    res.run_dir.c_str());
       std::fflush(log);

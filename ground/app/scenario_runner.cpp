@@ -67,6 +67,11 @@ Scenario applyOverrides(Scenario s, const ScenarioOptions& o) {
       throw std::runtime_error("--world: no such file: " + o.world_override);
     s.world = fs::absolute(o.world_override).string();
   }
+  if (!o.flight_config_override.empty()) {
+    if (!fs::is_regular_file(o.flight_config_override))
+      throw std::runtime_error("--flight-config: no such file: " + o.flight_config_override);
+    s.flight_config = fs::absolute(o.flight_config_override).string();
+  }
   if (o.seed) s.seed = *o.seed;
   if (o.wall_limit_s) {
     if (!std::isfinite(*o.wall_limit_s) || *o.wall_limit_s <= 0.0)
@@ -122,6 +127,7 @@ std::string formatSummary(const RunSummary& s) {
     << "scenario_file: " << s.scenario_path << "\n"
     << "world: " << s.world << "\n"
     << "plan: " << s.plan << "\n"
+    << "flight_config: " << (s.flight_config.empty() ? "(defaults)" : s.flight_config) << "\n"
     << "seed: " << s.seed << "\n"
     << "mode: " << (s.lockstep ? "lockstep" : "realtime") << "\n"
     << "dds_domain: " << s.domain << "\n"
@@ -255,6 +261,38 @@ int runScenario(const ScenarioOptions& options, std::FILE* out, std::FILE* log,
     sim.args.push_back(fmt(sc.sim_time_limit_s));
   }
   SpawnSpec flight{flight_exe, {"--log-dir", L.flight_dir, "--domain", std::to_string(domain)}, L.flight_log, env};
+  if (!sc.flight_config.empty()) {
+    // The run's own copy (inside the run folder, which a container sees too),
+    // checked by the flight's own parser before anything starts: a bad file
+    // is the scenario's error, not a flight that exits in mid-run.
+    const std::string copy =
+        (fs::path(L.inputs_dir) / ("flight-config-" + fs::path(sc.flight_config).filename().string())).string();
+    std::error_code ec;
+    fs::copy_file(sc.flight_config, copy, fs::copy_options::overwrite_existing, ec);
+    if (ec) throw ProcessError("cannot copy flight_config " + sc.flight_config + " into " + L.inputs_dir + ": " + ec.message());
+    const std::string check_log = (fs::path(L.logs_dir) / "flight-config-check.log").string();
+    const std::string effective = (fs::path(L.inputs_dir) / "flight-tuning-effective.yaml").string();
+    SpawnSpec check{flight_exe, {"--config", copy, "--print-tuning"}, check_log, {}};
+    if (runToEnd(check, 30.0) != 0) {
+      std::ifstream in(check_log);
+      std::string line, last;
+      while (std::getline(in, line))
+        if (!line.empty()) last = line;
+      throw ProcessError("flight_config " + sc.flight_config + " rejected: " + last);
+    }
+    {
+      // The printed tuning without the log's command line ("==> ...").
+      std::ifstream in(check_log);
+      std::ofstream eff(effective);
+      eff << "# the tuning mcq_flight read from " << sc.flight_config << " (mcq_flight --print-tuning)\n";
+      std::string line;
+      while (std::getline(in, line))
+        if (line.rfind("==> ", 0) != 0) eff << line << "\n";
+    }
+    flight.args.push_back("--config");
+    flight.args.push_back(copy);
+    sum.flight_config = copy;
+  }
   std::string podman;
   std::vector<std::string> containers;  // names, removed at the end
   if (options.containers) {

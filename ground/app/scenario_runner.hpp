@@ -30,6 +30,7 @@ struct RunLayout {
 struct ScenarioOptions {
   std::string scenario_path;
   std::string world_override;              // --world
+  std::string flight_config_override;      // --flight-config (tuning file instead of the scenario's)
   std::optional<std::uint64_t> seed;       // --seed
   std::string out_dir;                     // --out (empty: runs/<name>-<UTC time>)
   std::optional<double> wall_limit_s;      // --wall-limit
@@ -61,6 +62,7 @@ std::string lastPhase(const std::string& telemetry_csv);
 
 struct RunSummary {
   std::string scenario_name, scenario_path, world, plan;
+  std::string flight_config;  // the tuning file as flown (the run's copy), "" = defaults
   std::uint64_t seed = 0;
   bool lockstep = true;
   int domain = 0;

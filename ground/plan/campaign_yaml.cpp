@@ -62,9 +62,11 @@ Campaign parseCampaignYaml(const std::string& text, const std::string& dir, cons
           r.seed = static_cast<std::uint64_t>(seed);
         }
         m.text("world", r.world);
+        m.text("flight_config", r.flight_config);
         m.finish();
         r.scenario = detail::resolvePath(p + ".scenario", r.scenario, dir, root_dir, true, report);
         r.world = detail::resolvePath(p + ".world", r.world, dir, root_dir, true, report);
+        r.flight_config = detail::resolvePath(p + ".flight_config", r.flight_config, dir, root_dir, true, report);
         c.runs.push_back(std::move(r));
       }
       auto bases = top.children("baselines");

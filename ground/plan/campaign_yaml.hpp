@@ -17,6 +17,7 @@ struct CampaignRun {
   std::string scenario;               // resolved path of the scenario file
   std::optional<std::uint64_t> seed;  // instead of the scenario's
   std::string world;                  // instead of the scenario's (resolved; empty: the scenario's)
+  std::string flight_config;          // flight tuning file instead of the scenario's (resolved; empty: the scenario's)
 };
 
 struct CampaignBaseline {

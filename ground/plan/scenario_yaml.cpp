@@ -29,6 +29,7 @@ Scenario parseScenarioYaml(const std::string& text, const std::string& scenario_
       top.text("name", s.name, true);
       top.text("world", s.world, true);
       top.text("plan", s.plan, true);
+      top.text("flight_config", s.flight_config);
       long long seed = static_cast<long long>(s.seed);
       top.integer("seed", seed, 0, std::numeric_limits<long long>::max());
       s.seed = static_cast<std::uint64_t>(seed);
@@ -104,6 +105,9 @@ Scenario parseScenarioYaml(const std::string& text, const std::string& scenario_
     const std::string root = detail::findRepoRoot(scenario_dir, options.repo_root);
     s.world = detail::resolvePath("world", s.world, scenario_dir, root, options.require_files, report);
     s.plan = detail::resolvePath("plan", s.plan, scenario_dir, root, options.require_files, report);
+    if (!s.flight_config.empty())
+      s.flight_config =
+          detail::resolvePath("flight_config", s.flight_config, scenario_dir, root, options.require_files, report);
   }
   if (!report.issues.empty()) throw ScenarioError(source, std::move(report.issues));
   return s;

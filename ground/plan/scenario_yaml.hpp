@@ -38,6 +38,9 @@ struct Scenario {
   std::string name;
   std::string world;               // resolved path of the world file
   std::string plan;                // resolved path of the plan file
+  // The flight stack's tuning file (mcq_flight --config; flight/config/tuning.yaml
+  // lists every key). Resolved path; empty: the compiled defaults.
+  std::string flight_config;
   std::uint64_t seed = 1;          // for every std::mt19937_64 of the run
   bool lockstep = true;            // simulator steps only when the flight stack is done
   double wall_time_limit_s = 3600.0;  // the run is stopped after this much real time

@@ -15,6 +15,17 @@
 
 #include "../integration/test_domain.hpp"
 
+namespace {
+// A tuning file without its comment lines.
+std::string tuningBody(const std::string& path) {
+  std::ifstream in(path);
+  std::string line, body;
+  while (std::getline(in, line))
+    if (!line.empty() && line[0] != '#') body += line + "\n";
+  return body;
+}
+}  // namespace
+
 int main(int argc, char** argv) {
   if (argc != 4) {
     std::fprintf(stderr, "usage: run_scenario_case BIN_DIR SCENARIO.yaml OUT_DIR\n");
@@ -48,5 +59,16 @@ int main(int argc, char** argv) {
   if (verdict) std::cout << "verdict.txt:\n" << verdict.rdbuf();
   else std::cout << "no verdict.txt in " << out << "\n";
   std::cout << "mcq_scenario exit code " << rc << " (run dir " << out << ")\n";
+  // A scenario with a flight_config: the flight must have flown the tuning
+  // that its own check printed before the run (inputs/), as it records it.
+  const std::string checked = out + "/inputs/flight-tuning-effective.yaml";
+  if (rc == 0 && std::filesystem::exists(checked)) {
+    const std::string want = tuningBody(checked), flown = tuningBody(out + "/flight/tuning.yaml");
+    if (want.empty() || want != flown) {
+      std::cout << "the flight's tuning.yaml differs from " << checked << ":\n" << flown << "\n";
+      return 3;
+    }
+    std::cout << "flight flew the scenario's flight_config (flight/tuning.yaml)\n";
+  }
   return rc;
 }

@@ -48,6 +48,7 @@ TEST_F(CampaignTest, RunsAndBaselinesAreResolved) {
       "  - label: seed_2\n"
       "    scenario: scn/a.yaml\n"
       "    seed: 2\n"
+      "    flight_config: scn/a.yaml\n"
       "baselines:\n"
       "  - label: other-planner\n"
       "    run: other.csv\n"
@@ -59,6 +60,8 @@ TEST_F(CampaignTest, RunsAndBaselinesAreResolved) {
   EXPECT_EQ(fs::path(c.runs[0].scenario), (dir / "scn" / "a.yaml").lexically_normal());
   EXPECT_FALSE(c.runs[0].seed);
   EXPECT_EQ(*c.runs[1].seed, 2u);
+  EXPECT_EQ(c.runs[0].flight_config, "");
+  EXPECT_EQ(fs::path(c.runs[1].flight_config), (dir / "scn" / "a.yaml").lexically_normal());
   ASSERT_EQ(c.baselines.size(), 2u);
   EXPECT_EQ(fs::path(c.baselines[1].run), (dir / "export-run").lexically_normal()) << "a run directory is fine";
 }

@@ -47,6 +47,26 @@ TEST_F(ScenarioTest, ResolvesAgainstScenarioFolderThenRepoRoot) {
   EXPECT_EQ(loadScenarioPlan(s).plan_id, "a");
 }
 
+TEST_F(ScenarioTest, FlightConfigIsOptionalAndResolvedLikeThePlan) {
+  write(dir / "tuning.yaml", "planner:\n  forward_budget: 0\n");
+  write(dir / "sub" / "s.yaml", "name: s\nworld: w.yaml\nplan: p.yaml\nflight_config: tuning.yaml\n");
+  write(dir / "sub" / "t.yaml", "name: t\nworld: w.yaml\nplan: p.yaml\n");
+  ScenarioLoadOptions o;
+  o.repo_root = dir.string();
+  EXPECT_EQ(fs::path(loadScenarioYaml((dir / "sub" / "s.yaml").string(), o).flight_config),
+            (dir / "tuning.yaml").lexically_normal());
+  EXPECT_EQ(loadScenarioYaml((dir / "sub" / "t.yaml").string(), o).flight_config, "") << "defaults";
+  write(dir / "sub" / "u.yaml", "name: u\nworld: w.yaml\nplan: p.yaml\nflight_config: none.yaml\n");
+  try {
+    loadScenarioYaml((dir / "sub" / "u.yaml").string(), o);
+    FAIL() << "a missing flight_config was accepted";
+  } catch (const ScenarioError& e) {
+    ASSERT_EQ(e.issues().size(), 1u) << e.what();
+    EXPECT_EQ(e.issues()[0].field, "flight_config");
+    EXPECT_EQ(e.issues()[0].line, 4);
+  }
+}
+
 TEST_F(ScenarioTest, MissingFileNamesFieldAndLine) {
   write(dir / "s.yaml", "name: s\nworld: nowhere.yaml\nplan: p.yaml\n");
   ScenarioLoadOptions o;

@@ -19,8 +19,9 @@ mcq_test(test_ground_cli_scenario
   LIBS mcq_ground_app_core mcq_ground_plan
   LABELS integration TIMEOUT 120)
 target_compile_definitions(test_ground_cli_scenario PRIVATE
-  MCQ_GROUND_EXE="$<TARGET_FILE:mcq_ground>" MCQ_SCENARIO_EXE="$<TARGET_FILE:mcq_scenario>")
-add_dependencies(test_ground_cli_scenario mcq_ground mcq_scenario)
+  MCQ_GROUND_EXE="$<TARGET_FILE:mcq_ground>" MCQ_SCENARIO_EXE="$<TARGET_FILE:mcq_scenario>"
+  MCQ_FLIGHT_EXE="$<TARGET_FILE:mcq_flight>")
+add_dependencies(test_ground_cli_scenario mcq_ground mcq_scenario mcq_flight)
 
 # mcq_sim and mcq_flight as podman containers, the ground on the host
 # (docs/containers.md): a short mission must land.

@@ -91,5 +91,58 @@ TEST(ScenarioRunner, UnansweredUploadStillLeavesACompleteRunDir) {
   if (!HasFailure()) fs::remove_all(dir);
 }
 
+// A scenario's flight_config: checked by mcq_flight's own parser before
+// anything starts (a bad file is the scenario's error, with the file's field
+// and line), and a good one reaches the flight as --config on the run's copy.
+TEST(ScenarioRunner, FlightConfigIsCheckedByTheFlightThenPassedAsItsCopy) {
+  const fs::path dir = fs::temp_directory_path() / ("mcq_scenario_tuning_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  const fs::path bin = dir / "bin";
+  fs::create_directories(bin);
+  writeScript(bin / "mcq_sim", "sim");
+  fs::create_symlink(MCQ_FLIGHT_EXE, bin / "mcq_flight");
+  fs::create_symlink(MCQ_GROUND_EXE, bin / "mcq_ground");
+  std::ofstream(dir / "world.yaml") << "name: stand-in\n";
+  std::ofstream(dir / "plan.yaml") << "plan_id: tuning-test\nversion: 1\n";
+  std::ofstream(dir / "bad.yaml") << "planner:\n  forward_budgt: 0\n";
+  std::ofstream(dir / "scenario.yaml") << "name: tuning-test\nworld: world.yaml\nplan: plan.yaml\n"
+                                          "flight_config: bad.yaml\nlockstep: false\nwall_time_limit_s: 60\n";
+  const fs::path run = dir / "run";
+  const std::string log = (dir / "scenario.log").string();
+  ground::app::SpawnSpec spec{MCQ_SCENARIO_EXE,
+                              {(dir / "scenario.yaml").string(), "--out", run.string(), "--bin-dir", bin.string(),
+                               "--upload-timeout", "1", "--map-timeout", "1", "--domain",
+                               std::to_string(testDomain())},
+                              log,
+                              {}};
+  EXPECT_NE(ground::app::runToEnd(spec, 60.0), 0);
+  const std::string out = readAll(log);
+  EXPECT_NE(out.find("bad.yaml rejected"), std::string::npos) << out;
+  EXPECT_NE(out.find("bad.yaml:2: planner.forward_budgt: unknown key"), std::string::npos) << out;
+  EXPECT_FALSE(fs::exists(bin / "sim.args")) << "the simulator was started with a bad flight_config";
+
+  // Good file: the flight is told, on the copy in the run folder (the stand-in
+  // sim never answers, so the run ends unanswered, as above).
+  fs::remove(bin / "mcq_flight");
+  std::ofstream(bin / "mcq_flight") << "#!/bin/sh\n"
+                                       "case \"$*\" in *--print-tuning*) echo 'planner:'; exit 0;; esac\n"
+                                       "echo \"$@\" > \"$(dirname \"$0\")/flight.args\"\n"
+                                       "trap 'exit 0' TERM\n"
+                                       "while :; do sleep 0.05; done\n";
+  fs::permissions(bin / "mcq_flight", fs::perms::owner_all);
+  std::ofstream(dir / "good.yaml") << "planner:\n  forward_budget: 0\n";
+  spec.args.push_back("--flight-config");
+  spec.args.push_back((dir / "good.yaml").string());
+  fs::remove_all(run);
+  EXPECT_EQ(ground::app::runToEnd(spec, 60.0), 1) << readAll(log);
+  const fs::path copy = run / "inputs" / "flight-config-good.yaml";
+  EXPECT_EQ(readAll(copy.string()), "planner:\n  forward_budget: 0\n");
+  const std::string flight_args = readAll((bin / "flight.args").string());
+  EXPECT_NE(flight_args.find("--config " + copy.string()), std::string::npos) << flight_args;
+  const std::string summary = readAll((run / "summary.txt").string());
+  EXPECT_NE(summary.find("flight_config: " + copy.string() + "\n"), std::string::npos) << summary;
+  if (!HasFailure()) fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace mcq::testing
