@@ -50,6 +50,10 @@ void FlightStack::onScan(double t_s, const std::vector<Eigen::Vector3f>& points_
   // The APF only needs the points near the vehicle: crop once per scan (10 Hz)
   // instead of walking 28,800 points at the control rate.
   apf_points_W_.clear();
+  ++apf_scan_seq_;
+  // The lidar's offset from the body origin: the paper's rho is relative to the lidar.
+  apf_sensor_W_ = config_.apf_from_sensor && has_estimate_ ? Eigen::Vector3d(origin_W - last_est_.p_W)
+                                                          : Eigen::Vector3d::Zero();
   const float r2 = static_cast<float>(config_.apf_crop_m * config_.apf_crop_m);
   const Eigen::Vector3f o = origin_W.cast<float>();
   for (const auto& p : points_W)
@@ -160,7 +164,8 @@ Eigen::Vector3d FlightStack::referenceFor(const VehicleEstimate& est, double dt_
     return Eigen::Vector3d(hold_W_.x(), hold_W_.y(), est.p_W.z() - config_.landing_descent_m);
   }
   Eigen::Vector3d target = hold_W_;
-  if (following(ph) && follower_.hasPath() && !holding_) {
+  const bool on_path = following(ph) && follower_.hasPath() && !holding_;
+  if (on_path) {
     target = follower_.carrot(est.p_W);
     const Eigen::Vector3d dir = follower_.direction();
     // Heading along the path when it is clearly horizontal; otherwise keep
@@ -179,11 +184,35 @@ Eigen::Vector3d FlightStack::referenceFor(const VehicleEstimate& est, double dt_
   // repulsion cancels at the centre but its gradient is about 3.6 m per m, so
   // the scans-lost hold (p_ref = hold + F_r(p)) swung +-0.3 m at 0.6 Hz
   // (test_integration_bad_samples ScansLostHoldThenLandInPlace, session 5).
-  if (!scansFresh(est.t_s)) apf_points_W_.clear();
+  if (!scansFresh(est.t_s) && !apf_points_W_.empty()) {
+    apf_points_W_.clear();
+    ++apf_scan_seq_;
+  }
+  if (!on_path && config_.apf_hold_equilibrium) return holdReference(est, dt_s);
   apf_rel_.resize(apf_points_W_.size());
-  const Eigen::Vector3f p = est.p_W.cast<float>();
+  const Eigen::Vector3f p = (est.p_W + apf_sensor_W_).cast<float>();
   for (std::size_t i = 0; i < apf_points_W_.size(); ++i) apf_rel_[i] = apf_points_W_[i] - p;
   return apf_.update(est.p_W, target, apf_rel_, dt_s).p_ref_W;
+}
+
+// A hold (Paused, Failsafe, stop-and-plan, no path): F_r at the hold's
+// equilibrium p* = hold + F_r(p*) (PotentialField::holdEquilibrium), not at
+// the vehicle. With F_r(p) the reference p_ref = hold + F_r(p) moved with the
+// vehicle: in a tube whose walls both lie within r_F the gradient dF_r/dp is
+// several times 1 across it (docs/control.md, "Holds"), so the reference ran
+// ahead of every deviation. p* is where that reference would have come to
+// rest; it moves only with a new scan (an obstacle appears) or a new hold.
+Eigen::Vector3d FlightStack::holdReference(const VehicleEstimate& est, double dt_s) {
+  if (apf_hold_seq_ != apf_scan_seq_ || !(apf_hold_for_W_ == hold_W_)) {
+    apf_rel_.resize(apf_points_W_.size());
+    const Eigen::Vector3d hold_sensor_W = hold_W_ + apf_sensor_W_;
+    const Eigen::Vector3f h = hold_sensor_W.cast<float>();
+    for (std::size_t i = 0; i < apf_points_W_.size(); ++i) apf_rel_[i] = apf_points_W_[i] - h;
+    apf_hold_ = apf_.holdEquilibrium(hold_sensor_W, apf_rel_);
+    apf_hold_seq_ = apf_scan_seq_;
+    apf_hold_for_W_ = hold_W_;
+  }
+  return apf_.update(est.p_W, hold_W_, apf_hold_.repulsive_W, apf_hold_.points_used, dt_s).p_ref_W;
 }
 
 void FlightStack::updateStatistics(const VehicleEstimate& est, double dt_s) {

@@ -55,6 +55,12 @@ struct FlightStackConfig {
   double landed_vertical_speed_dead_reckoned_m_s = 0.25;
   double near_hover_speed_m_s = 0.15;  // "near hover" for the plan-while-flying statistic
   double apf_crop_m = 4.0;           // scan points kept for the APF (around the sensor)
+  // F_r of a hold at its equilibrium p* = hold + F_r(p*), not at the vehicle
+  // (false: at the vehicle, as before session 6; docs/control.md "Holds").
+  bool apf_hold_equilibrium = true;
+  // rho relative to the lidar (the paper), not to the body origin below it
+  // (false: as before session 6).
+  bool apf_from_sensor = true;
   double explore_speed_floor_m_s = 0.2;  // direction of travel needs this much speed
   double reposition_same_goal_m = 4.0;   // a re-position to within this of the last one is the same
 };
@@ -159,6 +165,7 @@ class FlightStack {
 
  private:
   Eigen::Vector3d referenceFor(const VehicleEstimate& est, double dt_s, double& yaw_ref, Eigen::Vector3d& v_ref);
+  Eigen::Vector3d holdReference(const VehicleEstimate& est, double dt_s);
   void updateStatistics(const VehicleEstimate& est, double dt_s);
   void recordControl();
   bool flyingTrajectory() const;
@@ -180,7 +187,13 @@ class FlightStack {
   double last_scan_t_s_ = -1.0;
   BatteryReading battery_;
   std::vector<Eigen::Vector3f> apf_points_W_;   // near the sensor, world frame
-  std::vector<Eigen::Vector3f> apf_rel_;        // scratch: relative to the vehicle
+  std::vector<Eigen::Vector3f> apf_rel_;        // scratch: relative to the vehicle (or the hold)
+  std::uint64_t apf_scan_seq_ = 0;              // counts changes of apf_points_W_
+  Eigen::Vector3d apf_sensor_W_ = Eigen::Vector3d::Zero();  // lidar origin - body origin, at the scan
+  // The hold's APF equilibrium, for apf_points_W_ at apf_hold_seq_ and hold_W_ = apf_hold_for_W_.
+  control::HoldEquilibrium apf_hold_;
+  std::uint64_t apf_hold_seq_ = 0;
+  Eigen::Vector3d apf_hold_for_W_ = Eigen::Vector3d::Zero();
 
   Eigen::Vector3d start_W_ = Eigen::Vector3d::Zero();
   double start_yaw_ = 0.0;

@@ -1,5 +1,7 @@
 #include "control/potential_field.hpp"
 
+#include <Eigen/Eigenvalues>
+
 #include <algorithm>
 #include <cmath>
 
@@ -39,12 +41,100 @@ Eigen::Vector3d PotentialField::repulsiveForce(const std::vector<Eigen::Vector3f
   return f;
 }
 
+namespace {
+// U(x) = |x|^2 / 2 + sum Phi(|q_i - x|) for x = p - hold, its -gradient part F_r(x)
+// and dF_r/dx (symmetric: F_r is a gradient). Per point, u = (x - q)/r (away from
+// it), f(r) = L (1 - r/r_F)^2: F_r += f u, dF_r/dx += f'(r) u u^T + f/r (I - u u^T).
+struct Potential {
+  double U = 0.0;
+  Eigen::Vector3d F = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d J = Eigen::Matrix3d::Zero();
+  int used = 0;
+};
+Potential potentialAt(const Eigen::Vector3d& x, const std::vector<Eigen::Vector3f>& q_rel,
+                      const PotentialFieldConfig& c, bool with_jacobian) {
+  Potential P;
+  const double rf = c.influence_radius_m, L = c.repulsive_gain;
+  const double rmin = c.min_point_range_m;
+  double phi = 0.0;
+  for (const Eigen::Vector3f& qf : q_rel) {
+    const Eigen::Vector3d d = x - qf.cast<double>();
+    const double r2 = d.squaredNorm();
+    if (r2 > rf * rf || r2 < rmin * rmin || !std::isfinite(r2)) continue;
+    const double r = std::sqrt(r2);
+    const double k = 1.0 - r / rf;
+    const Eigen::Vector3d u = d / r;
+    phi += k * k * k;
+    P.F += L * k * k * u;
+    if (with_jacobian) {
+      const double f = L * k * k, df = -2.0 * L * k / rf;
+      P.J += (df - f / r) * (u * u.transpose());
+      P.J.diagonal().array() += f / r;
+    }
+    ++P.used;
+  }
+  P.U = 0.5 * x.squaredNorm() + L * rf / 3.0 * phi;
+  return P;
+}
+}  // namespace
+
+HoldEquilibrium PotentialField::holdEquilibrium(const Eigen::Vector3d& hold_W,
+                                                const std::vector<Eigen::Vector3f>& q_rel) const {
+  HoldEquilibrium h;
+  Eigen::Vector3d x = Eigen::Vector3d::Zero();
+  Potential P = potentialAt(x, q_rel, config_, true);
+  const double max_step = 0.25;  // m per Newton step: the field changes over r_F = 3 m
+  for (; h.iterations < config_.hold_max_iterations; ++h.iterations) {
+    const Eigen::Vector3d g = x - P.F;  // grad U: zero at p* = hold + F_r(p*)
+    if (g.norm() <= config_.hold_tolerance_m) {
+      h.converged = true;
+      break;
+    }
+    // Newton on U: H = I - dF_r/dx. Near a convex obstacle dF_r/dx has positive
+    // eigenvalues (the field fans out from it): shift H to stay positive definite.
+    Eigen::Matrix3d H = Eigen::Matrix3d::Identity() - P.J;
+    const double lmin = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(H, Eigen::EigenvaluesOnly).eigenvalues()(0);
+    if (lmin < 0.1) H.diagonal().array() += 0.1 - lmin;
+    Eigen::Vector3d s = -H.ldlt().solve(g);
+    if (s.norm() > max_step) s *= max_step / s.norm();
+    // Backtracking (Armijo) on U: s is a descent direction (H positive definite).
+    double a = 1.0;
+    Potential Pn;
+    bool accepted = false;
+    for (int k = 0; k < 12; ++k, a *= 0.5) {
+      Pn = potentialAt(x + a * s, q_rel, config_, true);
+      if (Pn.U <= P.U + 1e-4 * a * g.dot(s)) {
+        accepted = true;
+        break;
+      }
+    }
+    if (!accepted) break;  // no decrease left at this resolution: x is as good as it gets
+    x += a * s;
+    P = Pn;
+  }
+  if (!h.converged) h.converged = (x - P.F).norm() <= config_.hold_tolerance_m;
+  h.repulsive_W = saturate(x, config_.max_repulsive_m);  // = F_r(p*) at convergence
+  h.p_W = hold_W + h.repulsive_W;
+  h.points_used = P.used;
+  return h;
+}
+
 PotentialFieldOutput PotentialField::update(const Eigen::Vector3d& p_W,
                                             const Eigen::Vector3d& waypoint_W,
                                             const std::vector<Eigen::Vector3f>& pts,
                                             double dt_s) {
+  int used = 0;
+  const Eigen::Vector3d fr = repulsiveForce(pts, &used);
+  return update(p_W, waypoint_W, fr, used, dt_s);
+}
+
+PotentialFieldOutput PotentialField::update(const Eigen::Vector3d& p_W,
+                                            const Eigen::Vector3d& waypoint_W,
+                                            const Eigen::Vector3d& repulsive_W, int points_used,
+                                            double dt_s) {
   PotentialFieldOutput out;
-  out.repulsive_W = saturate(repulsiveForce(pts, &out.points_used), config_.max_repulsive_m);
+  out.points_used = points_used;
+  out.repulsive_W = saturate(repulsive_W, config_.max_repulsive_m);
   // F_a = w_1 - p (paper), saturated.
   const Eigen::Vector3d to_wp = waypoint_W - p_W;
   out.attractive_W = saturate(to_wp, config_.max_attractive_m);

@@ -17,6 +17,9 @@ struct PotentialFieldConfig {
   double max_rate_m_s = 4.0;          // saturation of |dF/dt|
   double step_m = 1.0;                // normalised |F| (shorter only near the waypoint)
   double min_point_range_m = 0.05;    // closer points are treated as self-returns
+  // holdEquilibrium: stop when |p - hold - F_r(p)| <= this (m), or after max_iterations.
+  double hold_tolerance_m = 1e-3;
+  int hold_max_iterations = 20;
 };
 
 struct PotentialFieldOutput {
@@ -27,6 +30,19 @@ struct PotentialFieldOutput {
   int points_used = 0;
 };
 
+// Where a hold settles under the APF: p* = hold + F_r(p*), the point at which
+// the reference p_ref = hold + F_r(p) (the paper's p_ref = F + p with
+// F = F_a + F_r and F_a = hold - p, un-normalised near the hold) stops moving.
+// It is the minimum near the hold of U(p) = |p - hold|^2 / 2 + sum_i Phi(|rho_i|),
+// Phi(r) = L r_F / 3 (1 - r / r_F)^3, whose -gradient is F_r.
+struct HoldEquilibrium {
+  Eigen::Vector3d p_W = Eigen::Vector3d::Zero();          // p*
+  Eigen::Vector3d repulsive_W = Eigen::Vector3d::Zero();  // F_r(p*) = p* - hold (saturated)
+  int points_used = 0;                                     // points within r_F of p*
+  int iterations = 0;
+  bool converged = false;  // |p* - hold - F_r(p*)| <= tolerance
+};
+
 class PotentialField {
  public:
   explicit PotentialField(PotentialFieldConfig config = {});
@@ -34,6 +50,15 @@ class PotentialField {
   // points_rel_W: lidar points relative to the vehicle, world-aligned axes.
   PotentialFieldOutput update(const Eigen::Vector3d& p_W, const Eigen::Vector3d& waypoint_W,
                               const std::vector<Eigen::Vector3f>& points_rel_W, double dt_s);
+  // The same with F_r given (e.g. a hold's F_r(p*), holdEquilibrium) instead
+  // of F_r at p_W: F = F_a + F_r, then the same saturation and normalisation.
+  PotentialFieldOutput update(const Eigen::Vector3d& p_W, const Eigen::Vector3d& waypoint_W,
+                              const Eigen::Vector3d& repulsive_W, int points_used, double dt_s);
+  // p* for a hold at hold_W; points_rel_hold: lidar points relative to hold_W
+  // (world-aligned axes). Newton's method on U (Hessian I - dF_r/dp, shifted
+  // to stay positive definite) with a backtracking line search.
+  HoldEquilibrium holdEquilibrium(const Eigen::Vector3d& hold_W,
+                                  const std::vector<Eigen::Vector3f>& points_rel_hold) const;
   // F_r = sum_{|rho| <= r_F} L (1 - |rho|/r_F)^2 (-rho/|rho|) (paper, Sec. Collision avoidance).
   Eigen::Vector3d repulsiveForce(const std::vector<Eigen::Vector3f>& points_rel_W,
                                  int* used = nullptr) const;

@@ -6,3 +6,7 @@ mcq_test(test_autonomy_direction_of_travel SOURCES test_direction_of_travel.cpp 
 target_include_directories(test_autonomy_direction_of_travel PRIVATE ${PROJECT_SOURCE_DIR}/tests/flight/explorer)
 mcq_test(test_autonomy_goal_progress SOURCES test_goal_progress.cpp LIBS mcq_autonomy LABELS unit)
 mcq_test(test_autonomy_return_speed SOURCES test_flight_stack_return_speed.cpp LIBS mcq_autonomy LABELS unit)
+# Holds and path following in narrow tubes against the simulator (no DDS).
+if(TARGET mcq_sim_engine)
+  mcq_test(test_autonomy_apf_hold SOURCES test_apf_hold.cpp LIBS mcq_autonomy mcq_sim_engine LABELS unit)
+endif()
