@@ -188,27 +188,32 @@ Eigen::Vector3d FlightStack::referenceFor(const VehicleEstimate& est, double dt_
     apf_points_W_.clear();
     ++apf_scan_seq_;
   }
-  if (!on_path && config_.apf_hold_equilibrium) return holdReference(est, dt_s);
+  if (!on_path && config_.apf_hold_at_equilibrium) return holdReference(est, dt_s);
+  // On a path F_r stays at the vehicle (the paper's form; what this leaves is
+  // in docs/control.md, "Loop gain").
   apf_rel_.resize(apf_points_W_.size());
   const Eigen::Vector3f p = (est.p_W + apf_sensor_W_).cast<float>();
   for (std::size_t i = 0; i < apf_points_W_.size(); ++i) apf_rel_[i] = apf_points_W_[i] - p;
   return apf_.update(est.p_W, target, apf_rel_, dt_s).p_ref_W;
 }
 
-// A hold (Paused, Failsafe, stop-and-plan, no path): F_r at the hold's
-// equilibrium p* = hold + F_r(p*) (PotentialField::holdEquilibrium), not at
-// the vehicle. With F_r(p) the reference p_ref = hold + F_r(p) moved with the
-// vehicle: in a tube whose walls both lie within r_F the gradient dF_r/dp is
-// several times 1 across it (docs/control.md, "Holds"), so the reference ran
-// ahead of every deviation. p* is where that reference would have come to
-// rest; it moves only with a new scan (an obstacle appears) or a new hold.
+// A hold (Paused, Failsafe, stop-and-plan, no path): F = F_a + F_r with F_r
+// at the hold's equilibrium p* = hold + F_r(p*) (PotentialField::holdEquilibrium),
+// not at the vehicle. With F_r(p) the reference hold + F_r(p) moved with the
+// vehicle by dF_r/dp, several times 1 between two walls within r_F
+// (docs/control.md, "Loop gain"): off the axis of the 6 m wide tube the hold
+// swung +-0.27 m at 0.3 Hz. p* does not depend on where the vehicle is; it
+// changes with a new scan (an obstacle appears) or a new hold point.
 Eigen::Vector3d FlightStack::holdReference(const VehicleEstimate& est, double dt_s) {
-  if (apf_hold_seq_ != apf_scan_seq_ || !(apf_hold_for_W_ == hold_W_)) {
+  const bool same_hold = apf_hold_for_W_ == hold_W_;
+  if (apf_hold_seq_ != apf_scan_seq_ || !same_hold) {
     apf_rel_.resize(apf_points_W_.size());
-    const Eigen::Vector3d hold_sensor_W = hold_W_ + apf_sensor_W_;
+    const Eigen::Vector3d hold_sensor_W = hold_W_ + apf_sensor_W_;  // rho from the lidar (paper)
     const Eigen::Vector3f h = hold_sensor_W.cast<float>();
     for (std::size_t i = 0; i < apf_points_W_.size(); ++i) apf_rel_[i] = apf_points_W_[i] - h;
-    apf_hold_ = apf_.holdEquilibrium(hold_sensor_W, apf_rel_);
+    // The same hold: start from the last scan's p* (stay in the same minimum of U).
+    apf_hold_ = apf_.holdEquilibrium(hold_sensor_W, apf_rel_,
+                                     same_hold ? apf_hold_.repulsive_W : Eigen::Vector3d::Zero());
     apf_hold_seq_ = apf_scan_seq_;
     apf_hold_for_W_ = hold_W_;
   }

@@ -55,9 +55,10 @@ struct FlightStackConfig {
   double landed_vertical_speed_dead_reckoned_m_s = 0.25;
   double near_hover_speed_m_s = 0.15;  // "near hover" for the plan-while-flying statistic
   double apf_crop_m = 4.0;           // scan points kept for the APF (around the sensor)
-  // F_r of a hold at its equilibrium p* = hold + F_r(p*), not at the vehicle
-  // (false: at the vehicle, as before session 6; docs/control.md "Holds").
-  bool apf_hold_equilibrium = true;
+  // A hold's F_r at its equilibrium p* = hold + F_r(p*), recomputed on each
+  // scan, not at the vehicle (false: at the vehicle, as before session 6;
+  // docs/control.md "Loop gain").
+  bool apf_hold_at_equilibrium = true;
   // rho relative to the lidar (the paper), not to the body origin below it
   // (false: as before session 6).
   bool apf_from_sensor = true;

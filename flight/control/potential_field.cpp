@@ -79,25 +79,45 @@ Potential potentialAt(const Eigen::Vector3d& x, const std::vector<Eigen::Vector3
 }  // namespace
 
 HoldEquilibrium PotentialField::holdEquilibrium(const Eigen::Vector3d& hold_W,
-                                                const std::vector<Eigen::Vector3f>& q_rel) const {
+                                                const std::vector<Eigen::Vector3f>& q_rel,
+                                                const Eigen::Vector3d& start_offset) const {
   HoldEquilibrium h;
-  Eigen::Vector3d x = Eigen::Vector3d::Zero();
+  Eigen::Vector3d x = start_offset.allFinite() ? start_offset : Eigen::Vector3d::Zero();
   Potential P = potentialAt(x, q_rel, config_, true);
+  // Moved only along the directions in which U is clearly convex: the
+  // eigenvalues of H = I - dF_r/dx above 1/2. Where the field fans out
+  // (dF_r/dx eigenvalue j > 0: along a finite strip of points such as the
+  // +-15 deg band a VLP-16 sees of a wall, beside a convex obstacle) p* - hold
+  // is not moved: the band moves with the sensor, and an equilibrium that
+  // follows a rigid shift of the cloud by j/(1 - j) would follow the vehicle
+  // with a loop gain >= 1 for j >= 1/2 (it did: +-0.5 m vertically in 4-5 m
+  // wide tubes). Between two walls j < 0 and the gain is |j|/(1 + |j|) < 1.
+  const double min_curvature = 0.5;
   const double max_step = 0.25;  // m per Newton step: the field changes over r_F = 3 m
+  auto reducedGradient = [&](const Eigen::Vector3d& g, const Eigen::Matrix3d& H, Eigen::Vector3d* step) {
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(H);
+    Eigen::Vector3d gr = Eigen::Vector3d::Zero(), s = Eigen::Vector3d::Zero();
+    for (int i = 0; i < 3; ++i) {
+      const double lambda = es.eigenvalues()(i);
+      if (lambda < min_curvature) continue;
+      const Eigen::Vector3d v = es.eigenvectors().col(i);
+      gr += v.dot(g) * v;
+      s -= v.dot(g) / lambda * v;
+    }
+    if (step != nullptr) *step = s;
+    return gr;
+  };
   for (; h.iterations < config_.hold_max_iterations; ++h.iterations) {
     const Eigen::Vector3d g = x - P.F;  // grad U: zero at p* = hold + F_r(p*)
-    if (g.norm() <= config_.hold_tolerance_m) {
+    const Eigen::Matrix3d H = Eigen::Matrix3d::Identity() - P.J;
+    Eigen::Vector3d s;
+    const Eigen::Vector3d gr = reducedGradient(g, H, &s);
+    if (gr.norm() <= config_.hold_tolerance_m) {
       h.converged = true;
       break;
     }
-    // Newton on U: H = I - dF_r/dx. Near a convex obstacle dF_r/dx has positive
-    // eigenvalues (the field fans out from it): shift H to stay positive definite.
-    Eigen::Matrix3d H = Eigen::Matrix3d::Identity() - P.J;
-    const double lmin = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(H, Eigen::EigenvaluesOnly).eigenvalues()(0);
-    if (lmin < 0.1) H.diagonal().array() += 0.1 - lmin;
-    Eigen::Vector3d s = -H.ldlt().solve(g);
     if (s.norm() > max_step) s *= max_step / s.norm();
-    // Backtracking (Armijo) on U: s is a descent direction (H positive definite).
+    // Backtracking (Armijo) on U: s is a descent direction (g.s = -sum (v.g)^2 / lambda).
     double a = 1.0;
     Potential Pn;
     bool accepted = false;
@@ -112,7 +132,9 @@ HoldEquilibrium PotentialField::holdEquilibrium(const Eigen::Vector3d& hold_W,
     x += a * s;
     P = Pn;
   }
-  if (!h.converged) h.converged = (x - P.F).norm() <= config_.hold_tolerance_m;
+  if (!h.converged)
+    h.converged = reducedGradient(x - P.F, Eigen::Matrix3d::Identity() - P.J, nullptr).norm() <=
+                  config_.hold_tolerance_m;
   h.repulsive_W = saturate(x, config_.max_repulsive_m);  // = F_r(p*) at convergence
   h.p_W = hold_W + h.repulsive_W;
   h.points_used = P.used;

@@ -57,8 +57,12 @@ class PotentialField {
   // p* for a hold at hold_W; points_rel_hold: lidar points relative to hold_W
   // (world-aligned axes). Newton's method on U (Hessian I - dF_r/dp, shifted
   // to stay positive definite) with a backtracking line search.
+  // start_offset: where the search starts, relative to hold_W (the last scan's
+  // p* - hold: near a finite obstacle U can have more than one minimum, and
+  // the hold should not jump between them from scan to scan).
   HoldEquilibrium holdEquilibrium(const Eigen::Vector3d& hold_W,
-                                  const std::vector<Eigen::Vector3f>& points_rel_hold) const;
+                                  const std::vector<Eigen::Vector3f>& points_rel_hold,
+                                  const Eigen::Vector3d& start_offset = Eigen::Vector3d::Zero()) const;
   // F_r = sum_{|rho| <= r_F} L (1 - |rho|/r_F)^2 (-rho/|rho|) (paper, Sec. Collision avoidance).
   Eigen::Vector3d repulsiveForce(const std::vector<Eigen::Vector3f>& points_rel_W,
                                  int* used = nullptr) const;
