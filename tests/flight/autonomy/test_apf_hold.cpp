@@ -145,4 +145,32 @@ TEST(ApfHold, OnTheAxisOfNarrowerTubesTheHoldIsStill) {
   }
 }
 
+// Path following keeps F_r at the vehicle (the paper's form): measured here,
+// not fixed (docs/control.md, "Loop gain"). Along the axis at 0.8 m/s: the
+// lateral spread between 8 m after the start and x = 30 m. Asserted: no
+// collision, the path flown to its end.
+void followAlong(double radius_m, double y_path_m) {
+  TubeFlight f(radius_m);
+  f.flyTo(8.0);
+  const Eigen::Vector3d p = f.sim().truth().p_W;
+  f.follow({p, Eigen::Vector3d(p.x() + 2.0, y_path_m, 0.0), Eigen::Vector3d(36.0, y_path_m, 0.0)});
+  MotionStats m;
+  f.flyTo(75.0, [&](const auto& s) {
+    if (s.p_W.x() > p.x() + 8.0 && s.p_W.x() < 30.0) m.add(s);
+  });
+  const auto pp = m.peakToPeak();
+  std::printf("path at y = %.1f m, tube radius %.1f m: y %.3f..%.3f z %.3f..%.3f (peak-to-peak %.3f %.3f m), "
+              "speed max %.3f m/s, end x %.2f\n",
+              y_path_m, radius_m, m.min_W.y(), m.max_W.y(), m.min_W.z(), m.max_W.z(), pp.y(), pp.z(),
+              m.max_speed_m_s, f.sim().truth().p_W.x());
+  EXPECT_EQ(f.sim().collisions(), 0u);
+  EXPECT_GT(f.sim().truth().p_W.x(), 34.5);
+}
+
+TEST(ApfHold, FollowingAPathAlongTubes) {
+  followAlong(3.0, 0.0);
+  followAlong(3.0, 1.5);
+  followAlong(2.5, 0.0);
+}
+
 }  // namespace
