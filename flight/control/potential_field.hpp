@@ -37,17 +37,20 @@ struct PotentialFieldOutput {
 // Phi(r) = L r_F / 3 (1 - r / r_F)^3, whose -gradient is F_r.
 struct HoldEquilibrium {
   Eigen::Vector3d p_W = Eigen::Vector3d::Zero();          // p*
-  Eigen::Vector3d repulsive_W = Eigen::Vector3d::Zero();  // F_r(p*) = p* - hold (saturated)
+  // p* - hold (saturated at max_repulsive_m): F_r(p*) along the directions p* was
+  // moved in (where U is convex), 0 along the others.
+  Eigen::Vector3d repulsive_W = Eigen::Vector3d::Zero();
   int points_used = 0;                                     // points within r_F of p*
   int iterations = 0;
-  bool converged = false;  // |p* - hold - F_r(p*)| <= tolerance
+  bool converged = false;  // |p* - hold - F_r(p*)| <= tolerance along those directions
 };
 
 class PotentialField {
  public:
   explicit PotentialField(PotentialFieldConfig config = {});
   void reset();
-  // points_rel_W: lidar points relative to the vehicle, world-aligned axes.
+  // points_rel_W: lidar points relative to the vehicle (the flight stack: to its
+  // lidar, as the paper's rho), world-aligned axes.
   PotentialFieldOutput update(const Eigen::Vector3d& p_W, const Eigen::Vector3d& waypoint_W,
                               const std::vector<Eigen::Vector3f>& points_rel_W, double dt_s);
   // The same with F_r given (e.g. a hold's F_r(p*), holdEquilibrium) instead
@@ -55,8 +58,9 @@ class PotentialField {
   PotentialFieldOutput update(const Eigen::Vector3d& p_W, const Eigen::Vector3d& waypoint_W,
                               const Eigen::Vector3d& repulsive_W, int points_used, double dt_s);
   // p* for a hold at hold_W; points_rel_hold: lidar points relative to hold_W
-  // (world-aligned axes). Newton's method on U (Hessian I - dF_r/dp, shifted
-  // to stay positive definite) with a backtracking line search.
+  // (world-aligned axes). Newton's method on U (Hessian I - dF_r/dp) with a
+  // backtracking line search, moving only along the Hessian's eigen-directions
+  // with eigenvalue >= 1/2 (potential_field.cpp says why).
   // start_offset: where the search starts, relative to hold_W (the last scan's
   // p* - hold: near a finite obstacle U can have more than one minimum, and
   // the hold should not jump between them from scan to scan).

@@ -35,3 +35,7 @@ if(TARGET mcq_sim_engine)
   mcq_test(test_control_attitude_predictor_sim SOURCES test_attitude_predictor_sim.cpp
            LIBS mcq_control mcq_sim_engine LABELS control)
 endif()
+# The APF's evaluations on simulated scans (the simulator's world and lidar for the cloud).
+if(TARGET mcq_sim_engine)
+  mcq_bench(bench_potential_field SOURCES ../../bench/bench_potential_field.cpp LIBS mcq_control mcq_sim_engine)
+endif()
