@@ -10,6 +10,7 @@ mcq_library(mcq_world
     embree_scene.cpp
     world.cpp
     truth_export.cpp
+    leak_finder.cpp
   PUBLIC_LIBS Eigen3::Eigen
   PRIVATE_LIBS embree yaml-cpp assimp::assimp mcq::octomap)
 

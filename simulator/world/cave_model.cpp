@@ -27,6 +27,8 @@ CaveModel::CaveModel(const WorldSpec& spec, const CaveConfig& config)
     t.b_W = spec.nodes[static_cast<std::size_t>(spec.nodeIndex(ts.to))].pos_W;
     t.radius_a_m = ts.radius_from_m;
     t.radius_b_m = ts.radius_to_m;
+    t.from_id = ts.from;
+    t.to_id = ts.to;
     t.length_m = (t.b_W - t.a_W).norm();
     t.axis_W = (t.b_W - t.a_W) / t.length_m;
     t.u_W = perpendicular(t.axis_W);

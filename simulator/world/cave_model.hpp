@@ -10,6 +10,7 @@
 // wedge between tubes that meet at an angle.
 // The skylight shaft is a vertical cylinder above the skylight node, open at
 // z_top (above the whole cave): rays leaving through it hit nothing.
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
@@ -38,6 +39,7 @@ struct Tube {
   Eigen::Vector3d u_W, v_W;     // unit, with axis a right-handed frame
   double length_m{0};
   Eigen::AlignedBox3d box_W;    // contains the tube including roughness
+  std::string from_id, to_id;   // node ids (for reports: "j1-j2")
 
   double radiusAt(double s_m) const { return radius_a_m + (radius_b_m - radius_a_m) * s_m / length_m; }
   double maxRadius() const { return radius_a_m > radius_b_m ? radius_a_m : radius_b_m; }

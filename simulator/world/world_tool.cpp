@@ -1,14 +1,20 @@
 // mcq_world_tool: loads a world YAML, prints its size, and optionally writes
 // the mesh (OBJ) and the ground-truth OctoMap (.bt); --probe answers the
 // simulator's own queries at a point (free, clearance, floor below), which is
-// how a collision event in a run is checked against the world.
+// how a collision event in a run is checked against the world. --leaks and
+// --junction-leaks cast random rays from the air and report the ones that get
+// out through the mesh (leak_finder.hpp): where, and which pieces meet there.
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <map>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include <CLI/CLI.hpp>
 
+#include "world/leak_finder.hpp"
 #include "world/mesh_io.hpp"
 #include "world/truth_export.hpp"
 #include "world/world.hpp"
@@ -25,6 +31,16 @@ int main(int argc, char** argv) {
   app.add_option("--probe", probes, "print free / clearance / floor below at X Y Z (repeatable)")
       ->expected(3)
       ->allow_extra_args(false);
+  int leak_origins = 0, junction_origins = 0, leak_rays = 500, leak_list = 20;
+  std::uint64_t leak_seed = 7;
+  double leak_depth = 0.5;
+  app.add_option("--leaks", leak_origins, "leak finder: this many ray origins over the whole world");
+  app.add_option("--junction-leaks", junction_origins,
+                 "leak finder: this many ray origins around each junction, bend and the skylight");
+  app.add_option("--rays", leak_rays, "leak finder: rays from each origin");
+  app.add_option("--seed", leak_seed, "leak finder: random seed");
+  app.add_option("--depth", leak_depth, "leak finder: rock this far from any triangle is a leak, metres");
+  app.add_option("--list", leak_list, "leak finder: print at most this many leaks per probe");
   CLI11_PARSE(app, argc, argv);
   try {
     const auto world = mcq::world::World::fromYaml(world_path);
@@ -39,6 +55,44 @@ int main(int argc, char** argv) {
       std::printf("probe (%.3f, %.3f, %.3f): %s, clearance %.3f m, floor below %s\n", p.x(), p.y(), p.z(),
                   world.isFree(p) ? "free" : "NOT free", world.distanceToSurface(p),
                   floor ? std::to_string(*floor).c_str() : "none");
+    }
+    std::vector<mcq::world::LeakProbe> leak_probes;
+    mcq::world::LeakProbe base;
+    base.rays_each = leak_rays;
+    base.seed = leak_seed;
+    base.depth_m = leak_depth;
+    if (leak_origins > 0) {
+      base.origins = leak_origins;
+      base.label = "bounds";
+      leak_probes.push_back(base);
+    }
+    if (junction_origins > 0) {
+      base.origins = junction_origins;
+      for (const auto& p : mcq::world::junctionProbes(world, base)) leak_probes.push_back(p);
+    }
+    long rays = 0, leaks = 0;
+    std::map<std::string, int> by_pieces;  // the tubes/shaft meeting at the exit -> leaks
+    for (const auto& probe : leak_probes) {
+      const auto r = mcq::world::findLeaks(world, probe);
+      rays += r.rays;
+      leaks += static_cast<long>(r.leaks.size());
+      std::printf("leaks %-10s %ld of %ld rays (%.2f per 100k)\n", r.label.c_str(), static_cast<long>(r.leaks.size()),
+                  r.rays, r.ratePer100k());
+      for (std::size_t i = 0; i < r.leaks.size(); ++i) {
+        const auto& l = r.leaks[i];
+        std::vector<std::string> names;
+        for (const auto& s : l.surfaces)
+          if (std::abs(s.field_m) < 0.1) names.push_back(s.piece);
+        std::sort(names.begin(), names.end());
+        std::string key;
+        for (const auto& n : names) key += (key.empty() ? "" : " + ") + n;
+        ++by_pieces[key.empty() ? "(no tube wall within 0.1 m)" : key];
+        if (static_cast<int>(i) < leak_list) std::printf("  %s\n", mcq::world::formatLeak(l).c_str());
+      }
+    }
+    if (!leak_probes.empty()) {
+      std::printf("leaks total %ld of %ld rays (%.2f per 100k)\n", leaks, rays, rays > 0 ? 1e5 * static_cast<double>(leaks) / static_cast<double>(rays) : 0.0);
+      for (const auto& [k, n] : by_pieces) std::printf("  %4d at %s\n", n, k.c_str());
     }
     if (!obj_path.empty()) mcq::world::saveObj(world.mesh(), obj_path);
     if (!bt_path.empty()) {

@@ -1,0 +1,167 @@
+#include "world/leak_finder.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <random>
+
+namespace mcq::world {
+namespace {
+
+struct Node {
+  Eigen::Vector3d pos_W;
+  int tubes{0};
+  double max_radius_m{0.0};
+};
+
+// Nodes by id, from the tubes' ends (the model keeps no node list).
+std::map<std::string, Node> nodesOf(const CaveModel& m) {
+  std::map<std::string, Node> nodes;
+  for (const Tube& t : m.tubes()) {
+    for (int end = 0; end < 2; ++end) {
+      Node& n = nodes[end == 0 ? t.from_id : t.to_id];
+      n.pos_W = end == 0 ? t.a_W : t.b_W;
+      ++n.tubes;
+      n.max_radius_m = std::max(n.max_radius_m, end == 0 ? t.radius_a_m : t.radius_b_m);
+    }
+  }
+  return nodes;
+}
+
+const CaveModel& modelOf(const World& w) {
+  if (w.caveModel() == nullptr) throw WorldError("leak finder: '" + w.name() + "' is a mesh world (needs a YAML world)");
+  return *w.caveModel();
+}
+
+// Rock by the analytic model, not the open sky above the shaft.
+bool inRock(const CaveModel& m, const Eigen::Vector3d& p) { return !m.isFree(p) && !m.inSky(p); }
+
+}  // namespace
+
+std::vector<SurfaceNear> surfacesNear(const CaveModel& m, const Eigen::Vector3d& p, double tol_m) {
+  std::vector<SurfaceNear> out;
+  const auto& tubes = m.tubes();
+  for (int i = 0; i < static_cast<int>(tubes.size()); ++i) {
+    const double f = m.tubeField(i, p);
+    if (std::abs(f) <= tol_m) {
+      const Tube& t = tubes[static_cast<std::size_t>(i)];
+      out.push_back({t.from_id + "-" + t.to_id, f});
+    }
+  }
+  const double fs = m.shaftField(p);
+  if (std::abs(fs) <= tol_m) out.push_back({"shaft", fs});
+  const auto& bs = m.boulders();
+  for (std::size_t k = 0; k < bs.size(); ++k) {
+    // Boulders are rock: < 0 outside them (in the air), like the tubes' fields.
+    const double f = bs[k].radius_m - (p - bs[k].centre_W).norm();
+    if (std::abs(f) <= tol_m) out.push_back({"boulder " + std::to_string(k), f});
+  }
+  std::sort(out.begin(), out.end(),
+            [](const SurfaceNear& a, const SurfaceNear& b) { return std::abs(a.field_m) < std::abs(b.field_m); });
+  return out;
+}
+
+LeakReport findLeaks(const World& w, const LeakProbe& probe) {
+  const CaveModel& m = modelOf(w);
+  if (probe.origins <= 0 || probe.rays_each <= 0) throw WorldError("leak probe: origins and rays_each must be > 0");
+  if (!(probe.step_m > 0.0) || !(probe.max_range_m > 0.0) || !(probe.depth_m > 0.0))
+    throw WorldError("leak probe: step_m, max_range_m and depth_m must be > 0");
+  const auto nodes = nodesOf(m);
+  std::mt19937_64 rng(probe.seed);
+  std::uniform_real_distribution<double> u01(0.0, 1.0);
+  const bool in_ball = probe.radius_m > 0.0;
+  const Eigen::AlignedBox3d box =
+      in_ball ? Eigen::AlignedBox3d(probe.centre_W - Eigen::Vector3d::Constant(probe.radius_m),
+                                    probe.centre_W + Eigen::Vector3d::Constant(probe.radius_m))
+              : w.bounds();
+  auto drawOrigin = [&]() {
+    for (int attempt = 0; attempt < 10000; ++attempt) {
+      const Eigen::Vector3d p =
+          box.min() + (box.max() - box.min()).cwiseProduct(Eigen::Vector3d(u01(rng), u01(rng), u01(rng)));
+      if (in_ball && (p - probe.centre_W).norm() > probe.radius_m) continue;
+      if (!m.isFree(p) || w.distanceToSurface(p, probe.min_clearance_m + 1.0) < probe.min_clearance_m) continue;
+      return p;
+    }
+    throw WorldError("leak probe '" + probe.label + "': no free origin with " + std::to_string(probe.min_clearance_m) +
+                     " m clearance found in 10,000 draws");
+  };
+  LeakReport report;
+  report.label = probe.label;
+  for (int o = 0; o < probe.origins; ++o) {
+    const Eigen::Vector3d p = drawOrigin();
+    for (int k = 0; k < probe.rays_each; ++k) {
+      const double z = 2.0 * u01(rng) - 1.0, phi = 2.0 * M_PI * u01(rng);
+      const double s = std::sqrt(1.0 - z * z);
+      const Eigen::Vector3d d(s * std::cos(phi), s * std::sin(phi), z);
+      ++report.rays;
+      const double t_hit = w.castRay(p, d, probe.max_range_m).value_or(probe.max_range_m);
+      // March to the hit; remember where the current stretch of rock began.
+      double t_free = 0.0;  // last sample in the air (or sky)
+      for (double t = probe.step_m; t < t_hit; t += probe.step_m) {
+        const Eigen::Vector3d q = p + t * d;
+        if (!inRock(m, q)) {
+          t_free = t;
+          continue;
+        }
+        if (w.distanceToSurface(q, probe.depth_m + 0.1) <= probe.depth_m) continue;
+        Leak leak;
+        leak.origin_W = p;
+        leak.dir_W = d;
+        leak.t_hit_m = t_hit;
+        double lo = t_free, hi = t;  // the exit lies between (air at lo, rock at hi)
+        while (hi - lo > 1e-3) {
+          const double mid = 0.5 * (lo + hi);
+          (inRock(m, p + mid * d) ? hi : lo) = mid;
+        }
+        leak.t_exit_m = hi;
+        leak.exit_W = p + hi * d;
+        leak.gap_m = w.distanceToSurface(leak.exit_W, 5.0);
+        leak.surfaces = surfacesNear(m, leak.exit_W, 0.3);
+        double best = 1e300;
+        for (const auto& [id, n] : nodes) {
+          const double dist = (n.pos_W - leak.exit_W).norm();
+          if (dist < best) {
+            best = dist;
+            char buf[64];
+            std::snprintf(buf, sizeof buf, " (%.1f m)", dist);
+            leak.near_node = id + buf;
+          }
+        }
+        report.leaks.push_back(std::move(leak));
+        break;
+      }
+    }
+  }
+  return report;
+}
+
+std::vector<LeakProbe> junctionProbes(const World& w, const LeakProbe& base) {
+  const CaveModel& m = modelOf(w);
+  const Eigen::Vector3d sky(m.shaft().centre_xy.x(), m.shaft().centre_xy.y(), m.shaft().z_bottom_m);
+  std::vector<LeakProbe> out;
+  for (const auto& [id, n] : nodesOf(m)) {
+    if (n.tubes < 2 && (n.pos_W - sky).norm() > 1e-9) continue;
+    LeakProbe p = base;
+    p.centre_W = n.pos_W;
+    p.radius_m = n.max_radius_m + 2.0;
+    p.label = id;
+    out.push_back(p);
+  }
+  return out;
+}
+
+std::string formatLeak(const Leak& l) {
+  char buf[256];
+  std::snprintf(buf, sizeof buf, "exit (%.3f, %.3f, %.3f) gap %.3f m, from (%.2f, %.2f, %.2f) dir (%.4f, %.4f, %.4f), hit %.1f m, near %s:",
+                l.exit_W.x(), l.exit_W.y(), l.exit_W.z(), l.gap_m, l.origin_W.x(), l.origin_W.y(), l.origin_W.z(),
+                l.dir_W.x(), l.dir_W.y(), l.dir_W.z(), l.t_hit_m, l.near_node.c_str());
+  std::string s = buf;
+  for (const SurfaceNear& n : l.surfaces) {
+    std::snprintf(buf, sizeof buf, " %s %+.3f", n.piece.c_str(), n.field_m);
+    s += buf;
+  }
+  return s;
+}
+
+}  // namespace mcq::world
