@@ -5,6 +5,7 @@ mcq_library(mcq_world
     world_spec.cpp
     roughness.cpp
     cave_model.cpp
+    piece_clip.cpp
     world_mesh.cpp
     mesh_io.cpp
     embree_scene.cpp

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <optional>
 #include <random>
 
 namespace mcq::world {
@@ -36,6 +37,50 @@ const CaveModel& modelOf(const World& w) {
 
 // Rock by the analytic model, not the open sky above the shaft.
 bool inRock(const CaveModel& m, const Eigen::Vector3d& p) { return !m.isFree(p) && !m.inSky(p); }
+
+
+// The leak along one ray, if any: march to the first mesh hit and look for
+// rock deeper than depth_m from every triangle; the exit is where the ray's
+// last stretch of air before it ends (bisected to 1 mm).
+std::optional<Leak> traceRay(const World& w, const CaveModel& m, const std::map<std::string, Node>& nodes,
+                             const Eigen::Vector3d& p, const Eigen::Vector3d& d, double step_m, double depth_m,
+                             double max_range_m) {
+  const double t_hit = w.castRay(p, d, max_range_m).value_or(max_range_m);
+  double t_free = 0.0;  // last sample in the air (or sky)
+  for (double t = step_m; t < t_hit; t += step_m) {
+    const Eigen::Vector3d q = p + t * d;
+    if (!inRock(m, q)) {
+      t_free = t;
+      continue;
+    }
+    if (w.distanceToSurface(q, depth_m + 0.1) <= depth_m) continue;
+    Leak leak;
+    leak.origin_W = p;
+    leak.dir_W = d;
+    leak.t_hit_m = t_hit;
+    double lo = t_free, hi = t;  // air at lo, rock at hi
+    while (hi - lo > 1e-3) {
+      const double mid = 0.5 * (lo + hi);
+      (inRock(m, p + mid * d) ? hi : lo) = mid;
+    }
+    leak.t_exit_m = hi;
+    leak.exit_W = p + hi * d;
+    leak.gap_m = w.distanceToSurface(leak.exit_W, 5.0);
+    leak.surfaces = surfacesNear(m, leak.exit_W, 0.3);
+    double best = 1e300;
+    for (const auto& [id, n] : nodes) {
+      const double dist = (n.pos_W - leak.exit_W).norm();
+      if (dist < best) {
+        best = dist;
+        char buf[64];
+        std::snprintf(buf, sizeof buf, " (%.1f m)", dist);
+        leak.near_node = id + buf;
+      }
+    }
+    return leak;
+  }
+  return std::nullopt;
+}
 
 }  // namespace
 
@@ -95,40 +140,89 @@ LeakReport findLeaks(const World& w, const LeakProbe& probe) {
       const double s = std::sqrt(1.0 - z * z);
       const Eigen::Vector3d d(s * std::cos(phi), s * std::sin(phi), z);
       ++report.rays;
-      const double t_hit = w.castRay(p, d, probe.max_range_m).value_or(probe.max_range_m);
-      // March to the hit; remember where the current stretch of rock began.
-      double t_free = 0.0;  // last sample in the air (or sky)
-      for (double t = probe.step_m; t < t_hit; t += probe.step_m) {
-        const Eigen::Vector3d q = p + t * d;
-        if (!inRock(m, q)) {
-          t_free = t;
-          continue;
-        }
-        if (w.distanceToSurface(q, probe.depth_m + 0.1) <= probe.depth_m) continue;
-        Leak leak;
-        leak.origin_W = p;
-        leak.dir_W = d;
-        leak.t_hit_m = t_hit;
-        double lo = t_free, hi = t;  // the exit lies between (air at lo, rock at hi)
-        while (hi - lo > 1e-3) {
-          const double mid = 0.5 * (lo + hi);
-          (inRock(m, p + mid * d) ? hi : lo) = mid;
-        }
-        leak.t_exit_m = hi;
-        leak.exit_W = p + hi * d;
-        leak.gap_m = w.distanceToSurface(leak.exit_W, 5.0);
-        leak.surfaces = surfacesNear(m, leak.exit_W, 0.3);
-        double best = 1e300;
-        for (const auto& [id, n] : nodes) {
-          const double dist = (n.pos_W - leak.exit_W).norm();
-          if (dist < best) {
-            best = dist;
-            char buf[64];
-            std::snprintf(buf, sizeof buf, " (%.1f m)", dist);
-            leak.near_node = id + buf;
-          }
-        }
-        report.leaks.push_back(std::move(leak));
+      if (auto leak = traceRay(w, m, nodes, p, d, probe.step_m, probe.depth_m, probe.max_range_m))
+        report.leaks.push_back(std::move(*leak));
+    }
+  }
+  return report;
+}
+
+LeakReport findSeamLeaks(const World& w, const SeamProbe& probe) {
+  const CaveModel& m = modelOf(w);
+  if (probe.targets <= 0 || probe.rays_each <= 0 || probe.min_walls < 1)
+    throw WorldError("seam probe: targets and rays_each must be > 0, min_walls >= 1");
+  if (!(probe.step_m > 0.0) || !(probe.max_range_m > 0.0) || !(probe.depth_m > 0.0) || !(probe.band_m > 0.0) ||
+      !(probe.jitter_m >= 0.0))
+    throw WorldError("seam probe: step_m, max_range_m, depth_m and band_m must be > 0, jitter_m >= 0");
+  const auto nodes = nodesOf(m);
+  const auto& tubes = m.tubes();
+  std::mt19937_64 rng(probe.seed);
+  std::uniform_real_distribution<double> u01(0.0, 1.0);
+  auto unit = [&]() {
+    const double z = 2.0 * u01(rng) - 1.0, phi = 2.0 * M_PI * u01(rng);
+    const double s = std::sqrt(1.0 - z * z);
+    return Eigen::Vector3d(s * std::cos(phi), s * std::sin(phi), z);
+  };
+  // Tubes by wall area (cylinder plus domes, roughly).
+  std::vector<double> cum;
+  double total = 0.0;
+  for (const Tube& t : tubes) cum.push_back(total += (t.length_m + t.radius_a_m + t.radius_b_m) * (t.radius_a_m + t.radius_b_m));
+  // A wall point of tube i and the direction into its air there.
+  auto wallPoint = [&](const Tube& t, Eigen::Vector3d& inward) {
+    const double s = -t.radius_a_m + (t.length_m + t.radius_a_m + t.radius_b_m) * u01(rng);
+    Eigen::Vector3d c, dir;
+    double r0;
+    if (s < 0.0 || s > t.length_m) {
+      c = s < 0.0 ? t.a_W : t.b_W;
+      r0 = s < 0.0 ? t.radius_a_m : t.radius_b_m;
+      dir = unit();
+      if ((s < 0.0) == (dir.dot(t.axis_W) > 0.0)) dir = -dir;
+    } else {
+      c = t.a_W + s * t.axis_W;
+      r0 = t.radiusAt(s);
+      const double th = 2.0 * M_PI * u01(rng);
+      dir = std::cos(th) * t.u_W + std::sin(th) * t.v_W;
+    }
+    inward = -dir;
+    return Eigen::Vector3d(c + m.wallRadius(c, dir, r0) * dir);
+  };
+  auto drawTarget = [&](Eigen::Vector3d& inward) {
+    for (long attempt = 0; attempt < 20000000; ++attempt) {
+      const std::size_t i = static_cast<std::size_t>(std::lower_bound(cum.begin(), cum.end(), u01(rng) * total) - cum.begin());
+      const Eigen::Vector3d x = wallPoint(tubes[std::min(i, tubes.size() - 1)], inward);
+      if (m.inSky(x) || m.inBoulder(x)) continue;
+      int walls = 1;
+      bool inside_other = false;
+      for (std::size_t j = 0; j < tubes.size() && !inside_other; ++j) {
+        if (j == i) continue;
+        const double f = m.tubeField(static_cast<int>(j), x);
+        inside_other = f < -0.02;
+        walls += std::abs(f) < probe.band_m;
+      }
+      const double fs = m.shaftField(x);
+      if (inside_other || fs < -0.02) continue;
+      walls += std::abs(fs) < probe.band_m;
+      if (walls >= probe.min_walls) return x;
+    }
+    throw WorldError("seam probe: no seam target with " + std::to_string(probe.min_walls) + " walls within " +
+                     std::to_string(probe.band_m) + " m found");
+  };
+  LeakReport report;
+  report.label = "seams";
+  for (int k = 0; k < probe.targets; ++k) {
+    Eigen::Vector3d inward;
+    const Eigen::Vector3d x = drawTarget(inward);
+    for (int r = 0; r < probe.rays_each; ++r) {
+      // A free origin 1-4 m away on the air side (up to 50 tries).
+      for (int attempt = 0; attempt < 50; ++attempt) {
+        Eigen::Vector3d u = unit();
+        if (u.dot(inward) < 0.2) continue;
+        const Eigen::Vector3d o = x + (1.0 + 3.0 * u01(rng)) * u;
+        if (!m.isFree(o) || w.distanceToSurface(o, 0.5) < 0.3) continue;
+        const Eigen::Vector3d d = (x + probe.jitter_m * std::cbrt(u01(rng)) * unit() - o).normalized();
+        ++report.rays;
+        if (auto leak = traceRay(w, m, nodes, o, d, probe.step_m, probe.depth_m, probe.max_range_m))
+          report.leaks.push_back(std::move(*leak));
         break;
       }
     }

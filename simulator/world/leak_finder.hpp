@@ -57,6 +57,28 @@ struct LeakReport {
   double ratePer100k() const { return rays > 0 ? 1e5 * static_cast<double>(leaks.size()) / static_cast<double>(rays) : 0.0; }
 };
 
+// Rays aimed at the seams, far denser there than random rays. Targets are
+// points on a tube's wall (cylinder or dome) that lie on the air's boundary
+// (inside no other piece's air by more than 2 cm, in no boulder) within band_m
+// of the walls of at least min_walls - 1 other pieces (tubes, the shaft); each
+// gets rays_each rays from free points 1-4 m away on its air side, aimed at the
+// target plus a random offset of up to jitter_m.
+struct SeamProbe {
+  int targets{2000};
+  int rays_each{20};
+  int min_walls{2};      // 3: only near points where three or more walls meet
+  double band_m{0.05};
+  double jitter_m{0.03};
+  double depth_m{0.5};
+  double step_m{0.2};
+  double max_range_m{60.0};
+  std::uint64_t seed{11};
+};
+
+// Throws WorldError for a mesh world, a bad probe, or no target after
+// 20,000,000 draws.
+LeakReport findSeamLeaks(const World& world, const SeamProbe& probe);
+
 // Throws WorldError for a mesh world or a bad probe (counts <= 0, steps <= 0,
 // a ball with no qualifying origin after 10,000 draws per origin).
 LeakReport findLeaks(const World& world, const LeakProbe& probe);

@@ -5,6 +5,8 @@
 #include <map>
 #include <utility>
 
+#include "world/piece_clip.hpp"
+
 namespace mcq::world {
 namespace {
 
@@ -12,12 +14,6 @@ namespace {
 // (by kInsideEps): where two pieces share a surface (two domes of equal radius
 // at a junction) both copies are kept rather than both dropped.
 constexpr double kInsideEps = 1e-3;
-
-// One piece of surface (a tube, the shaft, a boulder) before clipping.
-struct Piece {
-  std::vector<Eigen::Vector3d> v;
-  std::vector<Eigen::Vector3i> t;
-};
 
 // Rows of ring vertices joined by quads; rows may start/end with a pole
 // vertex (a row of size 1) that is joined by a fan.
@@ -136,73 +132,173 @@ Piece icosphere(int subdivisions) {
   return p;
 }
 
-// Appends the part of 'piece' that is not covered. coveredField(p) < 0 means
-// p is covered (inside another piece's air, or in the rock for a boulder).
-// Triangles with all vertices covered are dropped, with none kept, and the
-// straddling ones are clipped at the field's zero (bisection along their
-// edges), so the pieces meet along their intersection curve without gaps or
-// protruding fragments. The crossing on an edge is computed from its endpoints
-// in a canonical order, so neighbouring triangles share it bit for bit.
-//
-// The bisection runs on the piece's own surface, not on the chord: onSurface
-// maps a point of the edge to the piece's implicit wall. On the chord a point
-// lies inside the wall by the sag (e^2 / 8r, ~2 mm for 0.35 m edges on an
-// 8 m dome), more than kInsideEps; where two tubes share a dome at a junction
-// each copy's chord then counted as inside the other's air, both copies
-// were clipped back from the seam with a third tube, and rays leaked through
-// the strip between (lava-tube world, session 5: at j2 and s1, free space
-// mapped inside the rock and the planner's searches capped on frontiers there).
-template <typename Field, typename OnSurface>
-void appendUncovered(const Piece& piece, const Field& coveredField, const OnSurface& onSurface, TriangleMesh& out) {
-  std::vector<double> f(piece.v.size());
-  for (std::size_t k = 0; k < piece.v.size(); ++k) f[k] = coveredField(piece.v[k]);
-  std::vector<int> remap(piece.v.size(), -1);
-  auto vertexIndex = [&](int i) {
-    int& r = remap[static_cast<std::size_t>(i)];
-    if (r < 0) {
-      r = static_cast<int>(out.vertices.size());
-      out.vertices.push_back(piece.v[static_cast<std::size_t>(i)].cast<float>());
+
+// How far a piece's triangles stray from its own implicit surface, in its
+// field's units, at their centroids and edge midpoints (the chords' sag,
+// ~e^2 / 8r: a few mm for 0.35 m edges on a 3 m tube): inward (into the air,
+// where the wall is convex) and outward (into the rock, where roughness makes it
+// concave).
+struct SheetSag {
+  double inward_m{0.0};
+  double outward_m{0.0};
+};
+template <typename Field>
+SheetSag sheetSag(const Piece& p, const Field& field) {
+  SheetSag s;
+  for (const auto& t : p.t) {
+    const Eigen::Vector3d& a = p.v[static_cast<std::size_t>(t[0])];
+    const Eigen::Vector3d& b = p.v[static_cast<std::size_t>(t[1])];
+    const Eigen::Vector3d& c = p.v[static_cast<std::size_t>(t[2])];
+    for (const Eigen::Vector3d& q : {Eigen::Vector3d((a + b + c) / 3.0), Eigen::Vector3d(0.5 * (a + b)),
+                                     Eigen::Vector3d(0.5 * (b + c)), Eigen::Vector3d(0.5 * (c + a))}) {
+      const double f = field(q);
+      s.inward_m = std::max(s.inward_m, -f);
+      s.outward_m = std::max(s.outward_m, f);
     }
-    return r;
-  };
-  std::map<std::pair<int, int>, int> crossing_index;  // edge -> output vertex
-  auto crossing = [&](int i, int j) {
-    const auto key = std::minmax(i, j);
-    const auto it = crossing_index.find(key);
-    if (it != crossing_index.end()) return it->second;
-    // key.first/second in canonical order; bisection keeps 'lo' uncovered.
-    Eigen::Vector3d lo = piece.v[static_cast<std::size_t>(key.first)];
-    Eigen::Vector3d hi = piece.v[static_cast<std::size_t>(key.second)];
-    if (f[static_cast<std::size_t>(key.first)] < 0.0) std::swap(lo, hi);
-    for (int it2 = 0; it2 < 20; ++it2) {
-      const Eigen::Vector3d mid = 0.5 * (lo + hi);
-      (coveredField(onSurface(mid)) < 0.0 ? hi : lo) = mid;
-    }
-    const int idx = static_cast<int>(out.vertices.size());
-    const Eigen::Vector3d x = onSurface(Eigen::Vector3d(0.5 * (lo + hi)));
-    out.vertices.push_back(x.cast<float>());
-    crossing_index.emplace(key, idx);
-    return idx;
-  };
-  for (const auto& t : piece.t) {
-    const bool c[3] = {f[static_cast<std::size_t>(t[0])] < 0.0, f[static_cast<std::size_t>(t[1])] < 0.0,
-                       f[static_cast<std::size_t>(t[2])] < 0.0};
-    if (c[0] && c[1] && c[2]) continue;
-    if (!c[0] && !c[1] && !c[2]) {
-      out.triangles.emplace_back(vertexIndex(t[0]), vertexIndex(t[1]), vertexIndex(t[2]));
-      continue;
-    }
-    // Sutherland-Hodgman against the implicit surface: 3 or 4 vertices.
-    int poly[4];
-    int n = 0;
-    for (int k = 0; k < 3; ++k) {
-      const int k1 = (k + 1) % 3;
-      if (!c[k]) poly[n++] = vertexIndex(t[k]);
-      if (c[k] != c[k1]) poly[n++] = crossing(t[k], t[k1]);
-    }
-    for (int k = 1; k + 1 < n; ++k) out.triangles.emplace_back(poly[0], poly[k], poly[k + 1]);
   }
+  return s;
 }
+
+// The icosphere's faces lie up to (1 - inscribed) * radius inside its sphere
+// (1.8 % at two subdivisions: 2 cm on a 1.2 m boulder).
+double icosphereInscribed(int subdivisions) {
+  const Piece unit = icosphere(subdivisions);
+  double inscribed = 1.0;
+  for (const auto& t : unit.t) {
+    const Eigen::Vector3d& a = unit.v[static_cast<std::size_t>(t[0])];
+    const Eigen::Vector3d n = (unit.v[static_cast<std::size_t>(t[1])] - a)
+                                  .cross(unit.v[static_cast<std::size_t>(t[2])] - a)
+                                  .normalized();
+    inscribed = std::min(inscribed, std::abs(n.dot(a)));
+  }
+  return inscribed;
+}
+
+// What covers what. A piece is covered by another only where it is surely
+// behind the other's triangles: deeper in a tube's (or the shaft's) air than
+// that piece's sheet ever sags inward, plus kInsideEps; inside the sphere
+// inscribed in a boulder's faces. The two pieces' sheets then cross along
+// their seam. Covering at the analytic surfaces left slits: a wall clipped at
+// a boulder's true sphere left one between its cut and the boulder's faces
+// (session 5); a tube clipped 1 mm inside another's air ended short of the
+// other's sagging chords (2-8 mm gaps at two-branch's j1 and its shaft).
+struct CoverContext {
+  const CaveModel& m;
+  std::vector<double> tube_depth;  // inward sheet sag of each tube
+  double shaft_depth{0.0};
+  double wall_outward{0.0};        // outward sag of any tube or the shaft
+  double inscribed{1.0};
+
+  int nTubes() const { return static_cast<int>(m.tubes().size()); }
+  double tubeCover(int j, const Eigen::Vector3d& p) const {
+    return m.tubeField(j, p) + tube_depth[static_cast<std::size_t>(j)] + kInsideEps;
+  }
+  double shaftCover(const Eigen::Vector3d& p) const { return m.shaftField(p) + shaft_depth + kInsideEps; }
+  double boulderCover(int k, const Eigen::Vector3d& p) const {
+    const Boulder& b = m.boulders()[static_cast<std::size_t>(k)];
+    return (p - b.centre_W).norm() - inscribed * b.radius_m + kInsideEps;
+  }
+  // Boulders other than 'except' covering p, as ids base + k.
+  void bouldersAt(const Eigen::Vector3d& p, int except, int base, std::vector<int>& ids) const {
+    const auto& bs = m.boulders();
+    for (int k = 0; k < static_cast<int>(bs.size()); ++k) {
+      if (k == except) continue;
+      const double reach = bs[static_cast<std::size_t>(k)].radius_m;
+      if ((p - bs[static_cast<std::size_t>(k)].centre_W).squaredNorm() > reach * reach) continue;
+      if (boulderCover(k, p) < 0.0) ids.push_back(base + k);
+    }
+  }
+  // Rock for a boulder: outside every tube and the shaft by more than their
+  // sheets sag outward (a boulder's cut then lies beyond the wall's triangles).
+  double rockCover(const Eigen::Vector3d& p) const {
+    double g = m.shaftField(p);
+    for (int j = 0; j < nTubes(); ++j) {
+      if (!m.tubes()[static_cast<std::size_t>(j)].box_W.contains(p)) continue;
+      g = std::min(g, m.tubeField(j, p));
+    }
+    return wall_outward + kInsideEps - g;
+  }
+};
+
+// Covers of a wall (a tube or the shaft): ids 0..n-1 the tubes, n the shaft,
+// n + 1 + k boulder k.
+class WallCovers : public Covers {
+ public:
+  WallCovers(const CoverContext& ctx, int self_tube) : ctx_(ctx), self_(self_tube) {}
+  void coveringAt(const Eigen::Vector3d& p, std::vector<int>& ids) const override {
+    const int n = ctx_.nTubes();
+    for (int j = 0; j < n; ++j) {
+      if (j == self_ || !ctx_.m.tubes()[static_cast<std::size_t>(j)].box_W.contains(p)) continue;
+      if (ctx_.tubeCover(j, p) < 0.0) ids.push_back(j);
+    }
+    if (self_ >= 0 && ctx_.shaftCover(p) < 0.0) ids.push_back(n);
+    ctx_.bouldersAt(p, -1, n + 1, ids);
+  }
+  double field(int id, const Eigen::Vector3d& p) const override {
+    const int n = ctx_.nTubes();
+    if (id < n) return ctx_.tubeCover(id, p);
+    if (id == n) return ctx_.shaftCover(p);
+    return ctx_.boulderCover(id - n - 1, p);
+  }
+
+ protected:
+  const CoverContext& ctx_;
+  int self_;
+};
+
+class TubeCovers : public WallCovers {
+ public:
+  TubeCovers(const CoverContext& ctx, int tube) : WallCovers(ctx, tube) {}
+  // Onto the wall along the ray from the nearest axis point: how tubePiece
+  // places its vertices, and the zero of CaveModel::tubeField.
+  Eigen::Vector3d onSurface(const Eigen::Vector3d& q) const override {
+    const Tube& t = ctx_.m.tubes()[static_cast<std::size_t>(self_)];
+    const double s = std::clamp((q - t.a_W).dot(t.axis_W), 0.0, t.length_m);
+    const Eigen::Vector3d c = t.a_W + s * t.axis_W;
+    const Eigen::Vector3d r = q - c;
+    const double n = r.norm();
+    if (n < 1e-9) return q;
+    const Eigen::Vector3d dir = r / n;
+    return c + ctx_.m.wallRadius(c, dir, t.radiusAt(s)) * dir;
+  }
+};
+
+class ShaftCovers : public WallCovers {
+ public:
+  explicit ShaftCovers(const CoverContext& ctx) : WallCovers(ctx, -1) {}
+  Eigen::Vector3d onSurface(const Eigen::Vector3d& q) const override {
+    const Shaft& s = ctx_.m.shaft();
+    const Eigen::Vector3d c(s.centre_xy.x(), s.centre_xy.y(), q.z());
+    Eigen::Vector3d dir(q.x() - c.x(), q.y() - c.y(), 0.0);
+    const double n = dir.norm();
+    if (n < 1e-9) return q;
+    dir /= n;
+    return c + ctx_.m.wallRadius(c, dir, s.radius_m) * dir;
+  }
+};
+
+// Covers of boulder b: id 0 the rock (buried), 1 + k another boulder k.
+class BoulderCovers : public Covers {
+ public:
+  BoulderCovers(const CoverContext& ctx, int b) : ctx_(ctx), b_(b) {}
+  void coveringAt(const Eigen::Vector3d& p, std::vector<int>& ids) const override {
+    if (ctx_.rockCover(p) < 0.0) ids.push_back(0);
+    ctx_.bouldersAt(p, b_, 1, ids);
+  }
+  double field(int id, const Eigen::Vector3d& p) const override {
+    return id == 0 ? ctx_.rockCover(p) : ctx_.boulderCover(id - 1, p);
+  }
+  Eigen::Vector3d onSurface(const Eigen::Vector3d& q) const override {
+    const Boulder& bd = ctx_.m.boulders()[static_cast<std::size_t>(b_)];
+    const Eigen::Vector3d r = q - bd.centre_W;
+    const double n = r.norm();
+    return n < 1e-9 ? q : Eigen::Vector3d(bd.centre_W + bd.radius_m / n * r);
+  }
+
+ private:
+  const CoverContext& ctx_;
+  int b_;
+};
 
 }  // namespace
 
@@ -212,92 +308,31 @@ TriangleMesh buildWorldMesh(const WorldSpec& spec, const MeshConfig& config) {
 
 TriangleMesh buildWorldMesh(const CaveModel& m, const MeshConfig& config) {
   if (!(config.edge_length_m > 0.0)) throw WorldError("MeshConfig.edge_length_m must be > 0");
-  TriangleMesh out;
   const auto& tubes = m.tubes();
-  const int n_tubes = static_cast<int>(tubes.size());
-  // Signed "covering" fields, < 0 when covered (kInsideEps inside the other
-  // piece, so shared surfaces are kept by both pieces).
-  // A boulder is meshed as an icosphere inside its sphere: its faces lie up
-  // to (1 - inscribed) * radius inside it (1.8 % at two subdivisions: 2 cm
-  // on a 1.2 m boulder). Walls are covered only inside the faces' inscribed sphere,
-  // or the wall clipped at the true sphere left a sliver open between its cut
-  // and the boulder's faces for rays to leak through into the rock.
+  CoverContext ctx{m, {}, 0.0, 0.0, 1.0};
+  ctx.inscribed = icosphereInscribed(config.boulder_subdivisions);
+  std::vector<Piece> tube_pieces;
+  for (int i = 0; i < ctx.nTubes(); ++i) {
+    tube_pieces.push_back(tubePiece(m, tubes[static_cast<std::size_t>(i)], config.edge_length_m));
+    const SheetSag s = sheetSag(tube_pieces.back(), [&](const Eigen::Vector3d& q) { return m.tubeField(i, q); });
+    ctx.tube_depth.push_back(s.inward_m);
+    ctx.wall_outward = std::max(ctx.wall_outward, s.outward_m);
+  }
+  const Piece shaft = shaftPiece(m, config.edge_length_m);
+  const SheetSag ss = sheetSag(shaft, [&](const Eigen::Vector3d& q) { return m.shaftField(q); });
+  ctx.shaft_depth = ss.inward_m;
+  ctx.wall_outward = std::max(ctx.wall_outward, ss.outward_m);
+
+  TriangleMesh out;
+  for (int i = 0; i < ctx.nTubes(); ++i)
+    appendUncovered(tube_pieces[static_cast<std::size_t>(i)], TubeCovers(ctx, i), out);
+  appendUncovered(shaft, ShaftCovers(ctx), out);
   const Piece unit = icosphere(config.boulder_subdivisions);
-  double inscribed = 1.0;
-  for (const auto& t : unit.t) {
-    const Eigen::Vector3d& a = unit.v[static_cast<std::size_t>(t[0])];
-    const Eigen::Vector3d n = (unit.v[static_cast<std::size_t>(t[1])] - a)
-                                  .cross(unit.v[static_cast<std::size_t>(t[2])] - a)
-                                  .normalized();
-    inscribed = std::min(inscribed, std::abs(n.dot(a)));
-  }
-  auto boulderField = [&](const Eigen::Vector3d& p, int except) {
-    double g = 1e300;
-    const auto& bs = m.boulders();
-    for (int k = 0; k < static_cast<int>(bs.size()); ++k) {
-      if (k == except) continue;
-      const Boulder& b = bs[static_cast<std::size_t>(k)];
-      const double d_sq = (p - b.centre_W).squaredNorm();
-      const double reach = b.radius_m + 1.0;
-      if (d_sq > reach * reach) continue;  // far: the sign is all that matters
-      g = std::min(g, std::sqrt(d_sq) - inscribed * b.radius_m + kInsideEps);
-    }
-    return g;
-  };
-  auto airField = [&](const Eigen::Vector3d& p, int except_tube, bool with_shaft) {
-    double g = with_shaft ? m.shaftField(p) : 1e300;
-    for (int j = 0; j < n_tubes; ++j) {
-      if (j == except_tube || !tubes[static_cast<std::size_t>(j)].box_W.contains(p)) continue;
-      g = std::min(g, m.tubeField(j, p));
-    }
-    return g;
-  };
-  for (int i = 0; i < n_tubes; ++i) {
-    const Tube& tube = tubes[static_cast<std::size_t>(i)];
-    const Piece p = tubePiece(m, tube, config.edge_length_m);
-    // A point onto the tube's wall, along the ray from its nearest axis point
-    // (the same construction tubePiece places vertices with, and the zero of
-    // CaveModel::tubeField).
-    const auto onWall = [&](const Eigen::Vector3d& q) {
-      const double s = std::clamp((q - tube.a_W).dot(tube.axis_W), 0.0, tube.length_m);
-      const Eigen::Vector3d c = tube.a_W + s * tube.axis_W;
-      const Eigen::Vector3d r = q - c;
-      const double n = r.norm();
-      if (n < 1e-9) return q;
-      const Eigen::Vector3d dir = r / n;
-      return Eigen::Vector3d(c + m.wallRadius(c, dir, tube.radiusAt(s)) * dir);
-    };
-    appendUncovered(
-        p, [&](const Eigen::Vector3d& q) { return std::min(airField(q, i, true) + kInsideEps, boulderField(q, -1)); },
-        onWall, out);
-  }
-  const Shaft& shaft = m.shaft();
-  const auto onShaftWall = [&](const Eigen::Vector3d& q) {
-    const Eigen::Vector3d c(shaft.centre_xy.x(), shaft.centre_xy.y(), q.z());
-    Eigen::Vector3d dir(q.x() - c.x(), q.y() - c.y(), 0.0);
-    const double n = dir.norm();
-    if (n < 1e-9) return q;
-    dir /= n;
-    return Eigen::Vector3d(c + m.wallRadius(c, dir, shaft.radius_m) * dir);
-  };
-  appendUncovered(
-      shaftPiece(m, config.edge_length_m),
-      [&](const Eigen::Vector3d& q) { return std::min(airField(q, -1, false) + kInsideEps, boulderField(q, -1)); },
-      onShaftWall, out);
   for (int b = 0; b < static_cast<int>(m.boulders().size()); ++b) {
     const Boulder& bd = m.boulders()[static_cast<std::size_t>(b)];
     Piece p = unit;
     for (auto& v : p.v) v = bd.centre_W + bd.radius_m * v;
-    // Covered when buried in the rock (outside all air) or inside another
-    // boulder; the crossings on the boulder's sphere (see appendUncovered).
-    const auto onSphere = [&](const Eigen::Vector3d& q) {
-      const Eigen::Vector3d r = q - bd.centre_W;
-      const double n = r.norm();
-      return n < 1e-9 ? q : Eigen::Vector3d(bd.centre_W + bd.radius_m / n * r);
-    };
-    appendUncovered(
-        p, [&](const Eigen::Vector3d& q) { return std::min(kInsideEps - airField(q, -1, true), boulderField(q, b)); },
-        onSphere, out);
+    appendUncovered(p, BoulderCovers(ctx, b), out);
   }
   return out;
 }

@@ -40,6 +40,12 @@ int main(int argc, char** argv) {
   app.add_option("--rays", leak_rays, "leak finder: rays from each origin");
   app.add_option("--seed", leak_seed, "leak finder: random seed");
   app.add_option("--depth", leak_depth, "leak finder: rock this far from any triangle is a leak, metres");
+  int seam_targets = 0, seam_rays = 20, seam_walls = 2;
+  double seam_band = 0.05;
+  app.add_option("--seam-leaks", seam_targets, "leak finder: this many targets on the seams where walls meet");
+  app.add_option("--seam-rays", seam_rays, "leak finder: rays aimed at each seam target");
+  app.add_option("--seam-walls", seam_walls, "leak finder: seam targets where at least this many walls meet");
+  app.add_option("--seam-band", seam_band, "leak finder: walls within this of a target meet there, metres");
   app.add_option("--list", leak_list, "leak finder: print at most this many leaks per probe");
   CLI11_PARSE(app, argc, argv);
   try {
@@ -72,8 +78,19 @@ int main(int argc, char** argv) {
     }
     long rays = 0, leaks = 0;
     std::map<std::string, int> by_pieces;  // the tubes/shaft meeting at the exit -> leaks
-    for (const auto& probe : leak_probes) {
-      const auto r = mcq::world::findLeaks(world, probe);
+    std::vector<mcq::world::LeakReport> reports;
+    for (const auto& probe : leak_probes) reports.push_back(mcq::world::findLeaks(world, probe));
+    if (seam_targets > 0) {
+      mcq::world::SeamProbe sp;
+      sp.targets = seam_targets;
+      sp.rays_each = seam_rays;
+      sp.min_walls = seam_walls;
+      sp.band_m = seam_band;
+      sp.seed = leak_seed;
+      sp.depth_m = leak_depth;
+      reports.push_back(mcq::world::findSeamLeaks(world, sp));
+    }
+    for (const auto& r : reports) {
       rays += r.rays;
       leaks += static_cast<long>(r.leaks.size());
       std::printf("leaks %-10s %ld of %ld rays (%.2f per 100k)\n", r.label.c_str(), static_cast<long>(r.leaks.size()),
@@ -90,7 +107,7 @@ int main(int argc, char** argv) {
         if (static_cast<int>(i) < leak_list) std::printf("  %s\n", mcq::world::formatLeak(l).c_str());
       }
     }
-    if (!leak_probes.empty()) {
+    if (!reports.empty()) {
       std::printf("leaks total %ld of %ld rays (%.2f per 100k)\n", leaks, rays, rays > 0 ? 1e5 * static_cast<double>(leaks) / static_cast<double>(rays) : 0.0);
       for (const auto& [k, n] : by_pieces) std::printf("  %4d at %s\n", n, k.c_str());
     }
