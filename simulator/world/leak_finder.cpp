@@ -107,8 +107,9 @@ std::vector<SurfaceNear> surfacesNear(const CaveModel& m, const Eigen::Vector3d&
   return out;
 }
 
-LeakReport findLeaks(const World& w, const LeakProbe& probe) {
-  const CaveModel& m = modelOf(w);
+LeakReport findLeaks(const World& w, const LeakProbe& probe) { return findLeaks(w, modelOf(w), probe); }
+
+LeakReport findLeaks(const World& w, const CaveModel& m, const LeakProbe& probe) {
   if (probe.origins <= 0 || probe.rays_each <= 0) throw WorldError("leak probe: origins and rays_each must be > 0");
   if (!(probe.step_m > 0.0) || !(probe.max_range_m > 0.0) || !(probe.depth_m > 0.0))
     throw WorldError("leak probe: step_m, max_range_m and depth_m must be > 0");
@@ -147,8 +148,9 @@ LeakReport findLeaks(const World& w, const LeakProbe& probe) {
   return report;
 }
 
-LeakReport findSeamLeaks(const World& w, const SeamProbe& probe) {
-  const CaveModel& m = modelOf(w);
+LeakReport findSeamLeaks(const World& w, const SeamProbe& probe) { return findSeamLeaks(w, modelOf(w), probe); }
+
+LeakReport findSeamLeaks(const World& w, const CaveModel& m, const SeamProbe& probe) {
   if (probe.targets <= 0 || probe.rays_each <= 0 || probe.min_walls < 1)
     throw WorldError("seam probe: targets and rays_each must be > 0, min_walls >= 1");
   if (!(probe.step_m > 0.0) || !(probe.max_range_m > 0.0) || !(probe.depth_m > 0.0) || !(probe.band_m > 0.0) ||
@@ -156,6 +158,9 @@ LeakReport findSeamLeaks(const World& w, const SeamProbe& probe) {
     throw WorldError("seam probe: step_m, max_range_m, depth_m and band_m must be > 0, jitter_m >= 0");
   const auto nodes = nodesOf(m);
   const auto& tubes = m.tubes();
+  if (static_cast<int>(tubes.size()) + 1 < probe.min_walls)
+    throw WorldError("seam probe: " + std::to_string(probe.min_walls) + " walls cannot meet in a world of " +
+                     std::to_string(tubes.size()) + " tube(s) and a shaft");
   std::mt19937_64 rng(probe.seed);
   std::uniform_real_distribution<double> u01(0.0, 1.0);
   auto unit = [&]() {
@@ -184,12 +189,27 @@ LeakReport findSeamLeaks(const World& w, const SeamProbe& probe) {
       dir = std::cos(th) * t.u_W + std::sin(th) * t.v_W;
     }
     inward = -dir;
-    return Eigen::Vector3d(c + m.wallRadius(c, dir, r0) * dir);
+    // The walls that can pass within band_m of the point (by their boxes,
+    // from the smooth wall point) before the rough wall is solved for: most
+    // draws meet too few and are rejected cheaply.
+    const Eigen::Vector3d smooth = c + r0 * dir;
+    int near = 1;
+    for (const Tube& o : tubes)
+      near += &o != &t && o.box_W.exteriorDistance(smooth) < probe.band_m + m.roughness().amplitude_m();
+    const Shaft& sh = m.shaft();
+    near += smooth.z() > sh.z_bottom_m - probe.band_m &&
+            (smooth.head<2>() - sh.centre_xy).norm() < sh.radius_m + m.roughness().amplitude_m() + probe.band_m;
+    if (near < probe.min_walls) return std::optional<Eigen::Vector3d>();
+    return std::optional<Eigen::Vector3d>(c + m.wallRadius(c, dir, r0) * dir);
   };
   auto drawTarget = [&](Eigen::Vector3d& inward) {
     for (long attempt = 0; attempt < 20000000; ++attempt) {
-      const std::size_t i = static_cast<std::size_t>(std::lower_bound(cum.begin(), cum.end(), u01(rng) * total) - cum.begin());
-      const Eigen::Vector3d x = wallPoint(tubes[std::min(i, tubes.size() - 1)], inward);
+      const std::size_t i = std::min(
+          tubes.size() - 1,
+          static_cast<std::size_t>(std::lower_bound(cum.begin(), cum.end(), u01(rng) * total) - cum.begin()));
+      const auto wall = wallPoint(tubes[i], inward);
+      if (!wall) continue;
+      const Eigen::Vector3d x = *wall;
       if (m.inSky(x) || m.inBoulder(x)) continue;
       int walls = 1;
       bool inside_other = false;

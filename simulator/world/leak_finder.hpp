@@ -78,10 +78,14 @@ struct SeamProbe {
 // Throws WorldError for a mesh world, a bad probe, or no target after
 // 20,000,000 draws.
 LeakReport findSeamLeaks(const World& world, const SeamProbe& probe);
+LeakReport findSeamLeaks(const World& mesh_world, const CaveModel& model, const SeamProbe& probe);
 
 // Throws WorldError for a mesh world or a bad probe (counts <= 0, steps <= 0,
 // a ball with no qualifying origin after 10,000 draws per origin).
 LeakReport findLeaks(const World& world, const LeakProbe& probe);
+// The same with the mesh of 'mesh_world' (any World) judged against 'model'
+// (how a test checks the finder on a mesh with a hole punched in it).
+LeakReport findLeaks(const World& mesh_world, const CaveModel& model, const LeakProbe& probe);
 
 // One probe per node where two or more tubes meet, or where the shaft meets
 // its tube (the skylight): origins in a ball of the node's largest tube radius
