@@ -1,9 +1,10 @@
 // mcq_world_tool: loads a world YAML, prints its size, and optionally writes
 // the mesh (OBJ) and the ground-truth OctoMap (.bt); --probe answers the
 // simulator's own queries at a point (free, clearance, floor below), which is
-// how a collision event in a run is checked against the world. --leaks and
-// --junction-leaks cast random rays from the air and report the ones that get
-// out through the mesh (leak_finder.hpp): where, and which pieces meet there.
+// how a collision event in a run is checked against the world. --leaks,
+// --junction-leaks and --seam-leaks cast rays from the air and report the ones
+// that get out through the mesh (leak_finder.hpp): where, and which pieces
+// meet there.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -18,6 +19,38 @@
 #include "world/mesh_io.hpp"
 #include "world/truth_export.hpp"
 #include "world/world.hpp"
+
+namespace {
+
+// Each probe's count and its first 'list' leaks, then the total by the group
+// of pieces whose surfaces pass within 0.1 m of the exit.
+void printLeaks(const std::vector<mcq::world::LeakReport>& reports, int list) {
+  if (reports.empty()) return;
+  long rays = 0, leaks = 0;
+  std::map<std::string, int> by_pieces;
+  for (const auto& r : reports) {
+    rays += r.rays;
+    leaks += static_cast<long>(r.leaks.size());
+    std::printf("leaks %-10s %ld of %ld rays (%.2f per 100k)\n", r.label.c_str(), static_cast<long>(r.leaks.size()),
+                r.rays, r.ratePer100k());
+    for (std::size_t i = 0; i < r.leaks.size(); ++i) {
+      const auto& l = r.leaks[i];
+      std::vector<std::string> names;
+      for (const auto& s : l.surfaces)
+        if (std::abs(s.field_m) < 0.1) names.push_back(s.piece);
+      std::sort(names.begin(), names.end());
+      std::string key;
+      for (const auto& n : names) key += (key.empty() ? "" : " + ") + n;
+      ++by_pieces[key.empty() ? "(no surface within 0.1 m)" : key];
+      if (static_cast<int>(i) < list) std::printf("  %s\n", mcq::world::formatLeak(l).c_str());
+    }
+  }
+  std::printf("leaks total %ld of %ld rays (%.2f per 100k)\n", leaks, rays,
+              rays > 0 ? 1e5 * static_cast<double>(leaks) / static_cast<double>(rays) : 0.0);
+  for (const auto& [k, n] : by_pieces) std::printf("  %4d at %s\n", n, k.c_str());
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"MCQ world tool: mesh and truth export of a world file"};
@@ -76,8 +109,6 @@ int main(int argc, char** argv) {
       base.origins = junction_origins;
       for (const auto& p : mcq::world::junctionProbes(world, base)) leak_probes.push_back(p);
     }
-    long rays = 0, leaks = 0;
-    std::map<std::string, int> by_pieces;  // the tubes/shaft meeting at the exit -> leaks
     std::vector<mcq::world::LeakReport> reports;
     for (const auto& probe : leak_probes) reports.push_back(mcq::world::findLeaks(world, probe));
     if (seam_targets > 0) {
@@ -90,27 +121,7 @@ int main(int argc, char** argv) {
       sp.depth_m = leak_depth;
       reports.push_back(mcq::world::findSeamLeaks(world, sp));
     }
-    for (const auto& r : reports) {
-      rays += r.rays;
-      leaks += static_cast<long>(r.leaks.size());
-      std::printf("leaks %-10s %ld of %ld rays (%.2f per 100k)\n", r.label.c_str(), static_cast<long>(r.leaks.size()),
-                  r.rays, r.ratePer100k());
-      for (std::size_t i = 0; i < r.leaks.size(); ++i) {
-        const auto& l = r.leaks[i];
-        std::vector<std::string> names;
-        for (const auto& s : l.surfaces)
-          if (std::abs(s.field_m) < 0.1) names.push_back(s.piece);
-        std::sort(names.begin(), names.end());
-        std::string key;
-        for (const auto& n : names) key += (key.empty() ? "" : " + ") + n;
-        ++by_pieces[key.empty() ? "(no tube wall within 0.1 m)" : key];
-        if (static_cast<int>(i) < leak_list) std::printf("  %s\n", mcq::world::formatLeak(l).c_str());
-      }
-    }
-    if (!reports.empty()) {
-      std::printf("leaks total %ld of %ld rays (%.2f per 100k)\n", leaks, rays, rays > 0 ? 1e5 * static_cast<double>(leaks) / static_cast<double>(rays) : 0.0);
-      for (const auto& [k, n] : by_pieces) std::printf("  %4d at %s\n", n, k.c_str());
-    }
+    printLeaks(reports, leak_list);
     if (!obj_path.empty()) mcq::world::saveObj(world.mesh(), obj_path);
     if (!bt_path.empty()) {
       const auto s = mcq::world::exportTruth(world, res_m, bt_path);
