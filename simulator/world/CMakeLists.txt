@@ -12,6 +12,7 @@ mcq_library(mcq_world
     world.cpp
     truth_export.cpp
     leak_finder.cpp
+    map_check.cpp
   PUBLIC_LIBS Eigen3::Eigen
   PRIVATE_LIBS embree yaml-cpp assimp::assimp mcq::octomap)
 

@@ -4,7 +4,7 @@
 // how a collision event in a run is checked against the world. --leaks,
 // --junction-leaks and --seam-leaks cast rays from the air and report the ones
 // that get out through the mesh (leak_finder.hpp): where, and which pieces
-// meet there.
+// meet there. --check-map counts a flight map's free cells inside the rock.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -16,6 +16,7 @@
 #include <CLI/CLI.hpp>
 
 #include "world/leak_finder.hpp"
+#include "world/map_check.hpp"
 #include "world/mesh_io.hpp"
 #include "world/truth_export.hpp"
 #include "world/world.hpp"
@@ -79,6 +80,9 @@ int main(int argc, char** argv) {
   app.add_option("--seam-rays", seam_rays, "leak finder: rays aimed at each seam target");
   app.add_option("--seam-walls", seam_walls, "leak finder: seam targets where at least this many walls meet");
   app.add_option("--seam-band", seam_band, "leak finder: walls within this of a target meet there, metres");
+  std::string check_map;
+  app.add_option("--check-map", check_map,
+                 "count a flight map's (.bt) free cells that are rock deeper than --depth from the mesh");
   app.add_option("--list", leak_list, "leak finder: print at most this many leaks per probe");
   CLI11_PARSE(app, argc, argv);
   try {
@@ -122,6 +126,15 @@ int main(int argc, char** argv) {
       reports.push_back(mcq::world::findSeamLeaks(world, sp));
     }
     printLeaks(reports, leak_list);
+    if (!check_map.empty()) {
+      const auto c = mcq::world::checkMap(world, check_map, leak_depth);
+      std::printf("map %s: %zu free cells, %zu in the rock deeper than %.2f m from the mesh", check_map.c_str(),
+                  c.free_voxels, c.free_in_rock, leak_depth);
+      if (c.free_in_rock > 0)
+        std::printf(" (deepest %.2f m at %.2f %.2f %.2f)", c.deepest_m, c.deepest_W.x(), c.deepest_W.y(),
+                    c.deepest_W.z());
+      std::printf("\n");
+    }
     if (!obj_path.empty()) mcq::world::saveObj(world.mesh(), obj_path);
     if (!bt_path.empty()) {
       const auto s = mcq::world::exportTruth(world, res_m, bt_path);

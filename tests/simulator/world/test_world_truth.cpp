@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <octomap/OcTree.h>
 
+#include "world/map_check.hpp"
 #include "world/truth_export.hpp"
 
 using namespace mcq::world;
@@ -158,4 +159,26 @@ TEST(WorldTruth, RejectsBadResolutionAndPath) {
   EXPECT_THROW(computeTruth(w, 0.0), WorldError);
   EXPECT_THROW(computeTruth(w, -1.0), WorldError);
   EXPECT_THROW(exportTruth(w, 0.5, "/nonexistent/dir/x.bt"), WorldError);
+}
+
+TEST(WorldTruth, MapCheckCountsFreeCellsInTheRock) {
+  // A map of the smooth 3 m straight tube with two free cells in the air, one
+  // just outside the wall (0.2 m: the map's own blur, not counted) and one
+  // 1.9 m into the rock (what a leaked lidar ray leaves).
+  const World w = World::fromSpec(straightSpec(3.0, 40.0));
+  octomap::OcTree map(0.2);
+  for (const auto& p : {octomap::point3d(20.0f, 0.0f, 0.0f), octomap::point3d(20.0f, 1.0f, 0.0f),
+                        octomap::point3d(20.0f, 0.0f, -3.3f), octomap::point3d(20.0f, 0.0f, -5.0f)})
+    map.updateNode(p, false);
+  map.updateNode(octomap::point3d(20.0f, 0.0f, 2.9f), true);  // occupied: ignored
+  const std::string path = std::string(MCQ_BINARY_DIR) + "/world_truth_map_check.bt";
+  ASSERT_TRUE(map.writeBinary(path));
+  const MapCheck c = checkMap(w, path, 0.5);
+  EXPECT_EQ(c.free_voxels, 4u);
+  EXPECT_EQ(c.free_in_rock, 1u);
+  // The cell's centre (20.1, 0.1, -4.9) is 4.901 m from the axis.
+  EXPECT_NEAR(c.deepest_m, std::hypot(0.1, 4.9) - 3.0, 0.01);
+  EXPECT_NEAR(c.deepest_W.z(), -4.9, 1e-6);
+  EXPECT_THROW(checkMap(w, std::string(MCQ_BINARY_DIR) + "/no-such-map.bt", 0.5), WorldError);
+  EXPECT_THROW(checkMap(World::fromTriangles(w.mesh(), w.startPosition(), 0.0), path, 0.5), WorldError);
 }
