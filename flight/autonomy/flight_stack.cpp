@@ -51,7 +51,7 @@ void FlightStack::onScan(double t_s, const std::vector<Eigen::Vector3f>& points_
   // instead of walking 28,800 points at the control rate.
   apf_points_W_.clear();
   ++apf_scan_seq_;
-  // The lidar's offset from the body origin: the paper's rho is relative to the lidar.
+  // The lidar's offset from the body origin, if rho is taken from the lidar (the paper's).
   apf_sensor_W_ = config_.apf_from_sensor && has_estimate_ ? Eigen::Vector3d(origin_W - last_est_.p_W)
                                                           : Eigen::Vector3d::Zero();
   const float r2 = static_cast<float>(config_.apf_crop_m * config_.apf_crop_m);
@@ -208,7 +208,7 @@ Eigen::Vector3d FlightStack::holdReference(const VehicleEstimate& est, double dt
   const bool same_hold = apf_hold_for_W_ == hold_W_;
   if (apf_hold_seq_ != apf_scan_seq_ || !same_hold) {
     apf_rel_.resize(apf_points_W_.size());
-    const Eigen::Vector3d hold_sensor_W = hold_W_ + apf_sensor_W_;  // rho from the lidar (paper)
+    const Eigen::Vector3d hold_sensor_W = hold_W_ + apf_sensor_W_;  // the body origin or the lidar
     const Eigen::Vector3f h = hold_sensor_W.cast<float>();
     for (std::size_t i = 0; i < apf_points_W_.size(); ++i) apf_rel_[i] = apf_points_W_[i] - h;
     // The same hold: start from the last scan's p* (stay in the same minimum of U).

@@ -59,9 +59,10 @@ struct FlightStackConfig {
   // scan, not at the vehicle (false: at the vehicle, as before session 6;
   // docs/control.md "Loop gain").
   bool apf_hold_at_equilibrium = true;
-  // rho relative to the lidar (the paper), not to the body origin below it
-  // (false: as before session 6).
-  bool apf_from_sensor = true;
+  // rho relative to the lidar (the paper's rho), not to the body origin 0.15 m
+  // below it. Off: with it the default mission took 785 s and 15 re-positions
+  // instead of 747 s and 6 (docs/control.md "Loop gain").
+  bool apf_from_sensor = false;
   double explore_speed_floor_m_s = 0.2;  // direction of travel needs this much speed
   double reposition_same_goal_m = 4.0;   // a re-position to within this of the last one is the same
 };

@@ -49,8 +49,7 @@ class PotentialField {
  public:
   explicit PotentialField(PotentialFieldConfig config = {});
   void reset();
-  // points_rel_W: lidar points relative to the vehicle (the flight stack: to its
-  // lidar, as the paper's rho), world-aligned axes.
+  // points_rel_W: lidar points relative to the vehicle, world-aligned axes.
   PotentialFieldOutput update(const Eigen::Vector3d& p_W, const Eigen::Vector3d& waypoint_W,
                               const std::vector<Eigen::Vector3f>& points_rel_W, double dt_s);
   // The same with F_r given (e.g. a hold's F_r(p*), holdEquilibrium) instead
