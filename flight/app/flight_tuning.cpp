@@ -47,6 +47,7 @@ struct Field {
   std::string doc;
   double lo = 0.0, hi = 0.0;          // inclusive
   bool integer = false;
+  bool* flag = nullptr;               // true/false keys
   std::vector<double*> doubles;       // one, or a list of fixed length
   std::function<double()> get_int;    // integer keys
   std::function<void(long long)> set_int;
@@ -74,6 +75,12 @@ Field whole(std::string s, std::string k, Int& v, double lo, double hi, std::str
   f.integer = true;
   f.get_int = [&v] { return static_cast<double>(v); };
   f.set_int = [&v](long long x) { v = static_cast<Int>(x); };
+  return f;
+}
+
+Field flag(std::string s, std::string k, bool& v, std::string doc) {
+  Field f = named(std::move(s), std::move(k), 0.0, 1.0, std::move(doc));
+  f.flag = &v;
   return f;
 }
 
@@ -134,6 +141,9 @@ std::vector<Field> fields(FlightTuning& t) {
       num("apf", "max_attractive_m", a.max_attractive_m, 0.0, 30.0, "saturation of |F_a|, m"),
       num("apf", "max_rate_m_s", a.max_rate_m_s, 0.0, 100.0, "saturation of |dF/dt|, m/s"),
       num("apf", "crop_m", t.stack.apf_crop_m, 0.1, 30.0, "scan points kept for the APF, around the sensor, m"),
+      flag("apf", "hold_at_equilibrium", t.stack.apf_hold_at_equilibrium,
+           "holds take F_r at p* = hold + F_r(p*), not at the vehicle (docs/control.md, Loop gain)"),
+      flag("apf", "from_sensor", t.stack.apf_from_sensor, "rho from the lidar (the paper's), not the body origin"),
 
       list("nmpc", "state_weights", w.state, 0.0, kBig, "W_x on [p, v, roll, pitch] errors (8 numbers)"),
       num("nmpc", "terminal_factor", w.terminal_factor, 0.0, kBig, "W_x,N = factor * W_x"),
@@ -173,6 +183,12 @@ std::string range(const Field& f) { return "[" + fmt(f.lo) + ", " + fmt(f.hi) + 
 
 void applyField(const Field& f, const YAML::Node& n, const std::string& src) {
   const std::string name = f.section + "." + f.key;
+  if (f.flag) {
+    if (!n.IsScalar() || (n.Scalar() != "true" && n.Scalar() != "false"))
+      throw TuningError(src, lineOf(n), name, "expected true or false" + (n.IsScalar() ? ", got '" + n.Scalar() + "'" : std::string()));
+    *f.flag = n.Scalar() == "true";
+    return;
+  }
   if (f.integer) {
     const double v = readNumber(n, src, name);
     if (v != std::floor(v)) throw TuningError(src, lineOf(n), name, "expected a whole number, got '" + n.Scalar() + "'");
@@ -291,7 +307,9 @@ std::string flightTuningYaml(const FlightTuning& tuning) {
       out << section << ":\n";
     }
     std::string value;
-    if (f.integer) {
+    if (f.flag) {
+      value = *f.flag ? "true" : "false";
+    } else if (f.integer) {
       value = fmt(f.get_int());
     } else if (f.doubles.size() == 1) {
       value = fmt(*f.doubles[0]);

@@ -41,6 +41,8 @@ apf:
   max_attractive_m: 2  # saturation of |F_a|, m
   max_rate_m_s: 4  # saturation of |dF/dt|, m/s
   crop_m: 4  # scan points kept for the APF, around the sensor, m
+  hold_at_equilibrium: true  # holds take F_r at p* = hold + F_r(p*), not at the vehicle (docs/control.md, Loop gain)
+  from_sensor: false  # rho from the lidar (the paper's), not the body origin
 nmpc:
   state_weights: [10, 10, 12, 4, 4, 4, 1, 1]  # W_x on [p, v, roll, pitch] errors (8 numbers)
   terminal_factor: 5  # W_x,N = factor * W_x

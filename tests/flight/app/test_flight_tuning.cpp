@@ -56,13 +56,15 @@ TEST(FlightTuning, KeysOverrideAndTheRestKeepsItsValue) {
   FlightTuning t;
   ASSERT_EQ(errorOf("planner:\n  forward_budget: 0\n  cost_unknown: 8\n"
                     "nmpc:\n  state_weights: [1, 2, 3, 4, 5, 6, 7, 8]\n"
-                    "mapping:\n  prob_hit: 0.8\n",
+                    "mapping:\n  prob_hit: 0.8\n"
+                    "apf:\n  hold_at_equilibrium: false\n",
                     &t),
             "");
   EXPECT_EQ(t.pipeline.planner.forward_budget, 0u);
   EXPECT_EQ(t.pipeline.planner.cost.cost_unknown, 8.0);
   EXPECT_EQ(t.stack.controller.nmpc.weights.state[7], 8.0);
   EXPECT_EQ(t.pipeline.mapper.prob_hit, 0.8);
+  EXPECT_FALSE(t.stack.apf_hold_at_equilibrium);
   const FlightTuning d = defaultFlightTuning();
   EXPECT_EQ(t.pipeline.planner.cost.vehicle_radius_m, d.pipeline.planner.cost.vehicle_radius_m);
   EXPECT_EQ(t.pipeline.planner.max_expansions, d.pipeline.planner.max_expansions);
@@ -71,7 +73,7 @@ TEST(FlightTuning, KeysOverrideAndTheRestKeepsItsValue) {
 
 TEST(FlightTuning, PrintedTuningReadsBackToTheSameValues) {
   FlightTuning t;
-  ASSERT_EQ(errorOf("apf:\n  repulsive_gain: 0.0312\nexplorer:\n  stall_s: 0\n  min_cluster_cells: 7\n"
+  ASSERT_EQ(errorOf("apf:\n  repulsive_gain: 0.0312\n  from_sensor: true\nexplorer:\n  stall_s: 0\n  min_cluster_cells: 7\n"
                     "planner:\n  resolution_m: 0.8\n",
                     &t),
             "");
@@ -79,6 +81,7 @@ TEST(FlightTuning, PrintedTuningReadsBackToTheSameValues) {
   applyFlightTuningYaml(flightTuningYaml(t), "printed", back);
   EXPECT_EQ(flightTuningYaml(back), flightTuningYaml(t));
   EXPECT_EQ(back.stack.apf.repulsive_gain, 0.0312);
+  EXPECT_TRUE(back.stack.apf_from_sensor);
   EXPECT_EQ(back.pipeline.explorer.min_cluster_cells, 7u);
   EXPECT_EQ(back.pipeline.planner.cost.resolution_m, 0.8);
 }
@@ -117,6 +120,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"list_length", "nmpc:\n  input_weights: [1, 2]\n", "nmpc.input_weights: expected a list of 3"},
         BadCase{"list_item", "nmpc:\n  input_weights: [1, x, 2]\n", "nmpc.input_weights[1]: expected a number"},
         BadCase{"scalar_for_list", "nmpc:\n  state_weights: 3\n", "nmpc.state_weights: expected a list of 8"},
+        BadCase{"flag_text", "apf:\n  from_sensor: 1\n", "t.yaml:2: apf.from_sensor: expected true or false, got '1'"},
         BadCase{"twice", "apf:\n  crop_m: 3\n  crop_m: 4\n", "t.yaml:3: apf.crop_m: given twice"},
         BadCase{"section_twice", "apf:\n  crop_m: 3\napf:\n  crop_m: 4\n", "t.yaml:3: apf: given twice"},
         BadCase{"not_a_map", "- 1\n- 2\n", "<root>: expected a mapping"},
