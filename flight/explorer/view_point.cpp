@@ -28,9 +28,74 @@ ViewPointClearance::ViewPointClearance(double clearance_m, double max_shift_m, d
     int& h = z_half_[static_cast<std::size_t>((o.dx + reach_) * w + (o.dy + reach_))];
     h = std::max(h, std::abs(o.dz));
   }
+  // Likewise each slice dx of the sphere is |dy| <= y_half (-1: empty slice).
+  y_half_.assign(static_cast<std::size_t>(w), -1);
+  for (const Offset& o : sphere_) {
+    int& h = y_half_[static_cast<std::size_t>(o.dx + reach_)];
+    h = std::max(h, std::abs(o.dy));
+  }
 }
 
-bool ViewPointClearance::pushFrom(CellStateReader& reader, const int k[3], std::int64_t push[3]) const {
+// The occupied words of the blocks one query may read, each taken from the reader
+// once. The query's cubes (one per step, one cell apart) share most of their 8^3
+// blocks: looked up per step, a query cost ~60 hash lookups (22.5 blocks a step
+// plus the 27 samples of the old all-clear test, 2.6 steps on the flown bench).
+// The words are copied: the reader's pointers last only until its next lookup.
+class ViewPointClearance::Window {
+ public:
+  Window(CellStateReader& reader, const int k[3], int margin) : reader_(reader) {
+    constexpr int kEdge = static_cast<int>(CellStateReader::kBlockEdge);
+    for (int a = 0; a < 3; ++a) {
+      b0_[a] = std::max(k[a] - margin, 0) / kEdge;
+      n_[a] = std::min(k[a] + margin, 0xFFFF) / kEdge - b0_[a] + 1;
+    }
+    const std::size_t n = static_cast<std::size_t>(n_[0] * n_[1] * n_[2]);
+    if (n > kLocal) {
+      heap_state_.assign(n, kUnread);
+      heap_words_.resize(n);
+      state_ = heap_state_.data();
+      words_ = heap_words_.data();
+    } else {
+      std::fill(local_state_, local_state_ + n, kUnread);
+      state_ = local_state_;
+      words_ = local_words_;
+    }
+  }
+  /// Block (bx, by, bz) (block coordinates, inside the window): its occupied words,
+  /// nullptr if it has no occupied cell.
+  const std::uint64_t* words(int bx, int by, int bz) {
+    const std::size_t i =
+        static_cast<std::size_t>(((bx - b0_[0]) * n_[1] + (by - b0_[1])) * n_[2] + (bz - b0_[2]));
+    if (state_[i] == kUnread) {
+      constexpr int kEdge = static_cast<int>(CellStateReader::kBlockEdge);
+      const std::uint64_t* occ = reader_.occupiedBits(
+          octomap::OcTreeKey(static_cast<octomap::key_type>(bx * kEdge), static_cast<octomap::key_type>(by * kEdge),
+                             static_cast<octomap::key_type>(bz * kEdge)));
+      state_[i] = occ == nullptr ? kClear : kCopied;
+      if (occ != nullptr) std::copy(occ, occ + 8, words_[i].w);
+    }
+    return state_[i] == kClear ? nullptr : words_[i].w;
+  }
+
+ private:
+  static constexpr std::uint8_t kUnread = 0, kClear = 1, kCopied = 2;
+  // 4^3 blocks cover a query with reach + steps <= 12 cells (the flight's 1.2 m
+  // clearance and 1 m shift at 0.2 m: 7 + 5); larger ones use the heap.
+  static constexpr std::size_t kLocal = 64;
+  struct Words {
+    std::uint64_t w[8];
+  };
+  CellStateReader& reader_;
+  int b0_[3], n_[3];
+  std::uint8_t* state_;
+  Words* words_;
+  std::uint8_t local_state_[kLocal];
+  Words local_words_[kLocal];
+  std::vector<std::uint8_t> heap_state_;
+  std::vector<Words> heap_words_;
+};
+
+bool ViewPointClearance::pushFrom(Window& window, const int k[3], std::int64_t push[3]) const {
   constexpr int kEdge = static_cast<int>(CellStateReader::kBlockEdge);
   int lo[3], hi[3];  // the sphere's cube, within the key range (cells off it are never read)
   for (int a = 0; a < 3; ++a) {
@@ -40,31 +105,42 @@ bool ViewPointClearance::pushFrom(CellStateReader& reader, const int k[3], std::
   const int w = 2 * reach_ + 1;
   bool any = false;
   for (int bx = lo[0] / kEdge; bx <= hi[0] / kEdge; ++bx)
-    for (int by = lo[1] / kEdge; by <= hi[1] / kEdge; ++by)
-      for (int bz = lo[2] / kEdge; bz <= hi[2] / kEdge; ++bz) {
-        const std::uint64_t* occ = reader.occupiedBits(
-            octomap::OcTreeKey(static_cast<octomap::key_type>(bx * kEdge), static_cast<octomap::key_type>(by * kEdge),
-                               static_cast<octomap::key_type>(bz * kEdge)));
-        if (occ == nullptr) continue;
-        const int x0 = std::max(lo[0], bx * kEdge), x1 = std::min(hi[0], bx * kEdge + kEdge - 1);
-        const int y0 = std::max(lo[1], by * kEdge), y1 = std::min(hi[1], by * kEdge + kEdge - 1);
-        // Bytes y0..y1 of a word: the rows of z the cube covers.
-        const std::uint64_t rows_in_cube =
+    for (int by = lo[1] / kEdge; by <= hi[1] / kEdge; ++by) {
+      // The column of blocks along z (up to 3) that holds occupied cells.
+      const std::uint64_t* occ[3];
+      int bz_of[3], nz = 0;
+      for (int bz = lo[2] / kEdge; bz <= hi[2] / kEdge; ++bz)
+        if (const std::uint64_t* words = window.words(bx, by, bz)) {
+          occ[nz] = words;
+          bz_of[nz++] = bz;
+        }
+      if (nz == 0) continue;
+      const int x0 = std::max(lo[0], bx * kEdge), x1 = std::min(hi[0], bx * kEdge + kEdge - 1);
+      for (int x = x0; x <= x1; ++x) {
+        const int dx = x - k[0];
+        // The rows (x, y) of the sphere's disc in this block: bytes y0..y1 of a word.
+        const int yh = y_half_[static_cast<std::size_t>(dx + reach_)];
+        const int y0 = std::max({lo[1], by * kEdge, k[1] - yh});
+        const int y1 = std::min({hi[1], by * kEdge + kEdge - 1, k[1] + yh});
+        if (y0 > y1) continue;
+        const std::uint64_t rows_in_disc =
             (~std::uint64_t{0} >> (8 * (kEdge - 1 - y1 % kEdge))) & (~std::uint64_t{0} << (8 * (y0 % kEdge)));
-        for (int x = x0; x <= x1; ++x) {
-          std::uint64_t word = occ[x % kEdge] & rows_in_cube;
-          const int dx = x - k[0];
-          while (word != 0) {
-            // The next row (x, y) holding an occupied cell: one bit per z.
-            const int yl = __builtin_ctzll(word) >> 3;
-            unsigned row = static_cast<unsigned>(word >> (8 * yl)) & 0xFFu;
-            word &= ~(std::uint64_t{0xFF} << (8 * yl));
-            const int dy = by * kEdge + yl - k[1];
-            const int h = z_half_[static_cast<std::size_t>((dx + reach_) * w + (dy + reach_))];
-            if (h < 0) continue;
-            const int z0 = std::max({lo[2], bz * kEdge, k[2] - h});
-            const int z1 = std::min({hi[2], bz * kEdge + kEdge - 1, k[2] + h});
+        std::uint64_t any_row = occ[0][x % kEdge];
+        for (int j = 1; j < nz; ++j) any_row |= occ[j][x % kEdge];
+        any_row &= rows_in_disc;
+        while (any_row != 0) {
+          // The next row (x, y) holding an occupied cell in one of the blocks.
+          const int yl = __builtin_ctzll(any_row) >> 3;
+          any_row &= ~(std::uint64_t{0xFF} << (8 * yl));
+          const int dy = by * kEdge + yl - k[1];
+          const int h = z_half_[static_cast<std::size_t>((dx + reach_) * w + (dy + reach_))];
+          if (h < 0) continue;
+          const int zlo = std::max(lo[2], k[2] - h), zhi = std::min(hi[2], k[2] + h);
+          for (int j = 0; j < nz; ++j) {
+            const int bz = bz_of[j];
+            const int z0 = std::max(zlo, bz * kEdge), z1 = std::min(zhi, bz * kEdge + kEdge - 1);
             if (z0 > z1) continue;
+            unsigned row = static_cast<unsigned>(occ[j][x % kEdge] >> (8 * yl)) & 0xFFu;
             row &= ((1u << (z1 - z0 + 1)) - 1u) << (z0 % kEdge);
             for (; row != 0; row &= row - 1u) {
               const int dz = bz * kEdge + __builtin_ctz(row) - k[2];
@@ -77,6 +153,7 @@ bool ViewPointClearance::pushFrom(CellStateReader& reader, const int k[3], std::
           }
         }
       }
+    }
   return any;
 }
 
@@ -90,27 +167,17 @@ bool ViewPointClearance::find(CellStateReader& reader, const octomap::OcTreeKey&
                              static_cast<octomap::key_type>(z));
     return true;
   };
+  // Every cube the steps below read lies within reach + max_steps of start.
+  Window window(reader, k, reach_ + max_steps_);
   for (int step = 0; step <= max_steps_; ++step) {
     octomap::OcTreeKey key;
     if (!keyAt(k[0], k[1], k[2], key)) return false;
     const bool free = reader.state(key) == CellState::Free;
-    // Fast path: the blocks the sphere reaches hold no occupied cell (sampling
-    // the cube's corners, edges and centre finds them all while reach < a block).
-    bool blocks_clear = reach_ < static_cast<int>(CellStateReader::kBlockEdge);
-    for (int bx = -reach_; bx <= reach_ && blocks_clear; bx += reach_)
-      for (int by = -reach_; by <= reach_ && blocks_clear; by += reach_)
-        for (int bz = -reach_; bz <= reach_ && blocks_clear; bz += reach_) {
-          octomap::OcTreeKey b;
-          blocks_clear = keyAt(k[0] + bx, k[1] + by, k[2] + bz, b) && reader.blockClear(b, true);
-        }
-    if (blocks_clear) {
-      if (!free) return false;
-      out = key;
-      return true;
-    }
     // Push away from the occupied cells in the sphere, the nearest weighing most.
+    // (Blocks with no occupied cell are skipped, so a point far from every wall
+    // costs the block lookups only: no separate all-clear test is needed.)
     std::int64_t push[3] = {0, 0, 0};
-    if (!pushFrom(reader, k, push)) {
+    if (!pushFrom(window, k, push)) {
       if (!free) return false;
       out = key;
       return true;

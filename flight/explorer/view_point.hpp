@@ -37,16 +37,21 @@ class ViewPointClearance {
   struct Offset {
     int dx, dy, dz, d2;
   };
+  /// The occupied words of the blocks around one query's start, each block
+  /// looked up once per query (view_point.cpp).
+  class Window;
   /// The push of the occupied cells within the clearance of k (each offset o
-  /// adds -(r2 - d2(o)) o), false if there is none. Read block by block, a row
-  /// of z as a bit mask (CellStateReader::occupiedBits), blocks and rows with no
-  /// occupied cell skipped: the same integer sum as over sphere_ cell by cell
+  /// adds -(r2 - d2(o)) o), false if there is none. Read by columns of blocks
+  /// along z, a row of z as a bit mask (CellStateReader::occupiedBits), only the
+  /// rows (x, y) of the sphere's disc, blocks and rows with no occupied cell
+  /// skipped: the same integer sum as over sphere_ cell by cell
   /// (a state() lookup each: ~55 instructions a cell, ~82k a query on the
   /// flight's bench), in any order.
-  bool pushFrom(CellStateReader& reader, const int k[3], std::int64_t push[3]) const;
+  bool pushFrom(Window& window, const int k[3], std::int64_t push[3]) const;
 
   std::vector<Offset> sphere_;  // offsets closer than the clearance radius
   std::vector<int> z_half_;     // per (dx, dy) of the cube: largest |dz| in sphere_, -1 if none
+  std::vector<int> y_half_;     // per dx: largest |dy| in sphere_, -1 if none
   int r2_ = 0;                  // clearance radius squared, in (half cells)^2 units
   int reach_ = 0;               // max |offset| per axis, cells
   int max_steps_ = 0;
