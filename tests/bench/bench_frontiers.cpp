@@ -106,6 +106,13 @@ Fixture& fixture(std::size_t cells, long clearance_cm) {
   return f;
 }
 
+// The timed call alone, for callgrind --toggle-collect='*timedFrontierUpdate*'
+// (the untimed first scans also run updateFrontiers, through Explorer::update).
+__attribute__((noinline)) void timedFrontierUpdate(Explorer& e, const Mapper& m, const Eigen::Vector3d& p_W,
+                                                   mcq::explorer::ExplorationResult& r) {
+  e.updateFrontiers(m, p_W, r);
+}
+
 // Alg. 1 + store + clusters only (Explorer::updateFrontiers).
 void BM_FrontierUpdateAfterScan(benchmark::State& state) {
   Fixture& f = fixture(static_cast<std::size_t>(state.range(0)), static_cast<long>(state.range(1)));
@@ -116,7 +123,7 @@ void BM_FrontierUpdateAfterScan(benchmark::State& state) {
     const Eigen::Vector3d o = f.next(v);
     state.ResumeTiming();
     mcq::explorer::ExplorationResult r;
-    f.explorer->updateFrontiers(*f.mapper, o, r);
+    timedFrontierUpdate(*f.explorer, *f.mapper, o, r);
     benchmark::DoNotOptimize(r);
     state.PauseTiming();
     f.explorer->classifyAndSelect(*f.mapper, o, v, r);
