@@ -8,13 +8,14 @@ CellStateReader::CellStateReader(const octomap::OcTree& tree) : tree_(tree) {}
 
 void CellStateReader::invalidate() {
   index_.clear();
+  recent_.clear();
   used_ = 0;  // the chunks are kept and reused
   last_key_ = ~0ull;
   last_block_ = nullptr;
 }
 
 const CellState* CellStateReader::lookup(std::uint64_t bk, const octomap::OcTreeKey& key) {
-  if (const std::uint32_t* slot = index_.find(bk)) {
+  if (const std::uint32_t* slot = slotOf(bk)) {
     last_key_ = bk;
     last_slot_ = *slot;
     last_block_ = slotData(*slot);
@@ -28,6 +29,7 @@ const CellState* CellStateReader::lookup(std::uint64_t bk, const octomap::OcTree
     chunks_.push_back(std::make_unique<CellState[]>(kChunkBlocks * kBlockCells));
   bool inserted = false;
   index_.emplace(bk, slot, inserted);
+  recent_.put(bk, slot);
   ++fills_;
   CellState* data = slotData(slot);
   std::fill(data, data + kBlockCells, CellState::Unknown);
@@ -108,8 +110,9 @@ void CellStateReader::fillRecurs(CellState* out, const octomap::OcTreeNode* node
 }
 
 void CellStateReader::patchOne(const octomap::OcTreeKey& key) {
-  const std::uint32_t* slot = index_.find(blockKeyOf(key));
-  if (slot == nullptr) return;
+  const std::uint32_t* found = slotOf(blockKeyOf(key));
+  if (found == nullptr) return;
+  const std::uint32_t slot = *found;
   const unsigned max_depth = tree_.getTreeDepth();
   // Levels shared with the previous key's descent: above the highest differing bit.
   unsigned depth = 0;
@@ -143,13 +146,13 @@ void CellStateReader::patchOne(const octomap::OcTreeKey& key) {
   }
   path_depth_ = depth;
   const std::size_t i = inBlock(key[0] & kMask, key[1] & kMask, key[2] & kMask);
-  CellState& cell = slotData(*slot)[i];
-  std::uint64_t& word = occupied_bits_[*slot].w[i >> 6];
+  CellState& cell = slotData(slot)[i];
+  std::uint64_t& word = occupied_bits_[slot].w[i >> 6];
   word = (word & ~(std::uint64_t{1} << (i & 63u))) |
          (static_cast<std::uint64_t>(st == CellState::Occupied) << (i & 63u));
   const auto count = [&](CellState s, int by) {
-    if (s == CellState::Occupied) occupied_[*slot] = static_cast<std::uint16_t>(occupied_[*slot] + by);
-    if (s == CellState::Unknown) unknown_[*slot] = static_cast<std::uint16_t>(unknown_[*slot] + by);
+    if (s == CellState::Occupied) occupied_[slot] = static_cast<std::uint16_t>(occupied_[slot] + by);
+    if (s == CellState::Unknown) unknown_[slot] = static_cast<std::uint16_t>(unknown_[slot] + by);
   };
   count(cell, -1);
   count(st, +1);

@@ -92,6 +92,13 @@ class CellStateReader {
     return lookup(bk, key);
   }
   const CellState* lookup(std::uint64_t bk, const octomap::OcTreeKey& key);
+  /// The slot of a cached block, nullptr if it is not cached.
+  const std::uint32_t* slotOf(std::uint64_t bk) {
+    if (const std::uint32_t* s = recent_.find(bk)) return s;
+    const std::uint32_t* s = index_.find(bk);
+    if (s != nullptr) recent_.put(bk, *s);
+    return s;
+  }
   void neighbourhoodAcross(const octomap::OcTreeKey& key, CellState out[27]);
   void neighbourhoodAtKeyLimit(const octomap::OcTreeKey& key, CellState out[27]);
   void fill(CellState* out, const octomap::OcTreeKey& base);
@@ -103,6 +110,7 @@ class CellStateReader {
 
   const octomap::OcTree& tree_;
   FlatKeyMap<std::uint32_t> index_;   // block key -> slot
+  RecentBlocks recent_;               // in front of index_ (cleared with it)
   std::vector<std::unique_ptr<CellState[]>> chunks_;  // kChunkBlocks blocks each, reused
   std::size_t used_ = 0;              // slots handed out since the last invalidate()
   std::uint64_t last_key_ = ~0ull;    // the block of the previous query

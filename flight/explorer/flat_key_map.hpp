@@ -111,4 +111,40 @@ class FlatKeyMap {
   std::size_t size_ = 0;
 };
 
+/// The last few blocks looked up and their values (slot numbers), in front of a
+/// FlatKeyMap of 8^3-cell blocks keyed x | y << 16 | z << 32 (block coordinates).
+/// Local reads (a cell's 26 neighbours across block borders, a view point's
+/// sphere, changed cells in Morton order) meet the same few blocks again and
+/// again, and the big table's probes miss the cache. Direct-mapped: 8 x 8 x 4
+/// neighbouring blocks never evict each other. The owner keeps it exact: put()
+/// what the map holds, drop() what it erases, clear() with the map.
+class RecentBlocks {
+ public:
+  RecentBlocks() { clear(); }
+  const std::uint32_t* find(std::uint64_t block_key) const {
+    const std::size_t i = index(block_key);
+    return keys_[i] == block_key ? &values_[i] : nullptr;
+  }
+  void put(std::uint64_t block_key, std::uint32_t value) {
+    const std::size_t i = index(block_key);
+    keys_[i] = block_key;
+    values_[i] = value;
+  }
+  void drop(std::uint64_t block_key) {
+    const std::size_t i = index(block_key);
+    if (keys_[i] == block_key) keys_[i] = kEmpty;
+  }
+  void clear() { std::fill(keys_, keys_ + kSize, kEmpty); }
+
+ private:
+  static constexpr std::size_t kSize = 256;
+  static constexpr std::uint64_t kEmpty = ~0ull;
+  // Low 3 bits of x, 3 of y, 2 of z.
+  static std::size_t index(std::uint64_t k) {
+    return static_cast<std::size_t>((k & 0x7u) | ((k >> 13) & 0x38u) | ((k >> 26) & 0xC0u));
+  }
+  std::uint64_t keys_[kSize];
+  std::uint32_t values_[kSize];
+};
+
 }  // namespace mcq::explorer

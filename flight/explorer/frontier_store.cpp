@@ -79,8 +79,15 @@ FrontierStore::Bucket* FrontierStore::bucket(ClusterId id) {
   return i ? &buckets_[*i] : nullptr;
 }
 
+const std::uint32_t* FrontierStore::blockIndex(std::uint64_t block_key) {
+  if (const std::uint32_t* i = recent_blocks_.find(block_key)) return i;
+  const std::uint32_t* i = block_index_.find(block_key);
+  if (i != nullptr) recent_blocks_.put(block_key, *i);
+  return i;
+}
+
 FrontierStore::Block* FrontierStore::blockOf(const octomap::OcTreeKey& key) {
-  const std::uint32_t* i = block_index_.find(blockKey(key));
+  const std::uint32_t* i = blockIndex(blockKey(key));
   return i ? &blocks_[*i] : nullptr;
 }
 
@@ -93,6 +100,7 @@ bool FrontierStore::add(const octomap::OcTreeKey& key, int unknown_neighbours) {
   std::uint32_t& bi = block_index_.emplace(blockKey(key), 0, new_block);
   if (new_block) {
     bi = takeSlot(blocks_, free_blocks_);
+    recent_blocks_.put(blockKey(key), bi);
   }
   Block& blk = blocks_[bi];
   const unsigned c = cellIndex(key);
@@ -198,17 +206,19 @@ bool FrontierStore::storedNeighbourhood(const octomap::OcTreeKey& key, std::int8
 }
 
 bool FrontierStore::remove(const octomap::OcTreeKey& key) {
-  const std::uint32_t* bi = block_index_.find(blockKey(key));
-  if (bi == nullptr) return false;
-  Block& blk = blocks_[*bi];
+  const std::uint32_t* found = blockIndex(blockKey(key));
+  if (found == nullptr) return false;
+  const std::uint32_t bi = *found;
+  Block& blk = blocks_[bi];
   const unsigned c = cellIndex(key);
   const std::uint64_t bit = std::uint64_t{1} << (c & 63u);
   if ((blk.bits[c >> 6] & bit) == 0) return false;
   blk.bits[c >> 6] &= ~bit;
   --num_cells_;
   if (--blk.members == 0) {
-    free_blocks_.push_back(*bi);
+    free_blocks_.push_back(bi);
     block_index_.erase(blockKey(key));
+    recent_blocks_.drop(blockKey(key));
   }
   const Eigen::Vector3d p = centreOf(key);
   const ClusterId id = bucketOf(p);

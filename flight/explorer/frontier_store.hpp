@@ -122,6 +122,9 @@ class FrontierStore {
   double resolution_m_ = 0.2;
   std::size_t num_cells_ = 0;
   FlatKeyMap<std::uint32_t> block_index_;  // block (key >> 3) -> index into blocks_
+  RecentBlocks recent_blocks_;             // in front of block_index_ (kept with it)
+  /// Index into blocks_ of a stored block, nullptr if none.
+  const std::uint32_t* blockIndex(std::uint64_t block_key);
   std::vector<Block> blocks_;
   std::vector<std::uint32_t> free_blocks_;
   FlatKeyMap<std::uint32_t> bucket_index_;  // cluster id -> index into buckets_

@@ -105,55 +105,66 @@ bool ViewPointClearance::pushFrom(Window& window, const int k[3], std::int64_t p
   const int w = 2 * reach_ + 1;
   bool any = false;
   for (int bx = lo[0] / kEdge; bx <= hi[0] / kEdge; ++bx)
-    for (int by = lo[1] / kEdge; by <= hi[1] / kEdge; ++by) {
-      // The column of blocks along z (up to 3) that holds occupied cells.
-      const std::uint64_t* occ[3];
-      int bz_of[3], nz = 0;
-      for (int bz = lo[2] / kEdge; bz <= hi[2] / kEdge; ++bz)
-        if (const std::uint64_t* words = window.words(bx, by, bz)) {
-          occ[nz] = words;
-          bz_of[nz++] = bz;
-        }
-      if (nz == 0) continue;
-      const int x0 = std::max(lo[0], bx * kEdge), x1 = std::min(hi[0], bx * kEdge + kEdge - 1);
-      for (int x = x0; x <= x1; ++x) {
-        const int dx = x - k[0];
-        // The rows (x, y) of the sphere's disc in this block: bytes y0..y1 of a word.
-        const int yh = y_half_[static_cast<std::size_t>(dx + reach_)];
-        const int y0 = std::max({lo[1], by * kEdge, k[1] - yh});
-        const int y1 = std::min({hi[1], by * kEdge + kEdge - 1, k[1] + yh});
-        if (y0 > y1) continue;
-        const std::uint64_t rows_in_disc =
-            (~std::uint64_t{0} >> (8 * (kEdge - 1 - y1 % kEdge))) & (~std::uint64_t{0} << (8 * (y0 % kEdge)));
-        std::uint64_t any_row = occ[0][x % kEdge];
-        for (int j = 1; j < nz; ++j) any_row |= occ[j][x % kEdge];
-        any_row &= rows_in_disc;
-        while (any_row != 0) {
-          // The next row (x, y) holding an occupied cell in one of the blocks.
-          const int yl = __builtin_ctzll(any_row) >> 3;
-          any_row &= ~(std::uint64_t{0xFF} << (8 * yl));
-          const int dy = by * kEdge + yl - k[1];
-          const int h = z_half_[static_cast<std::size_t>((dx + reach_) * w + (dy + reach_))];
-          if (h < 0) continue;
-          const int zlo = std::max(lo[2], k[2] - h), zhi = std::min(hi[2], k[2] + h);
-          for (int j = 0; j < nz; ++j) {
-            const int bz = bz_of[j];
-            const int z0 = std::max(zlo, bz * kEdge), z1 = std::min(zhi, bz * kEdge + kEdge - 1);
-            if (z0 > z1) continue;
-            unsigned row = static_cast<unsigned>(occ[j][x % kEdge] >> (8 * yl)) & 0xFFu;
-            row &= ((1u << (z1 - z0 + 1)) - 1u) << (z0 % kEdge);
-            for (; row != 0; row &= row - 1u) {
-              const int dz = bz * kEdge + __builtin_ctz(row) - k[2];
-              any = true;
-              const std::int64_t wt = r2_ - 4 * (dx * dx + dy * dy + dz * dz);  // > 0
-              push[0] -= wt * dx;
-              push[1] -= wt * dy;
-              push[2] -= wt * dz;
+    for (int by = lo[1] / kEdge; by <= hi[1] / kEdge; ++by)
+      // A column of up to 8 blocks along z: a row (x, y) of it is one 64-bit word,
+      // bit 8 j + z of block j.
+      for (int bz0 = lo[2] / kEdge; bz0 <= hi[2] / kEdge; bz0 += 8) {
+        const int nb = std::min(8, hi[2] / kEdge - bz0 + 1);
+        const std::uint64_t* occ[8];
+        int js[8], nz = 0;
+        for (int j = 0; j < nb; ++j)
+          if (const std::uint64_t* words = window.words(bx, by, bz0 + j)) {
+            occ[nz] = words;
+            js[nz++] = j;
+          }
+        if (nz == 0) continue;
+        const int base = bz0 * kEdge;
+        const int x0 = std::max(lo[0], bx * kEdge), x1 = std::min(hi[0], bx * kEdge + kEdge - 1);
+        for (int x = x0; x <= x1; ++x) {
+          const int dx = x - k[0];
+          // The rows (x, y) of the sphere's disc in this block: bytes y0..y1 of a word.
+          const int yh = y_half_[static_cast<std::size_t>(dx + reach_)];
+          const int y0 = std::max({lo[1], by * kEdge, k[1] - yh});
+          const int y1 = std::min({hi[1], by * kEdge + kEdge - 1, k[1] + yh});
+          if (y0 > y1) continue;
+          const std::uint64_t rows_in_disc =
+              (~std::uint64_t{0} >> (8 * (kEdge - 1 - y1 % kEdge))) & (~std::uint64_t{0} << (8 * (y0 % kEdge)));
+          std::uint64_t any_row = 0;
+          for (int j = 0; j < nz; ++j) any_row |= occ[j][x % kEdge];
+          any_row &= rows_in_disc;
+          while (any_row != 0) {
+            // The next row (x, y) holding an occupied cell in one of the blocks.
+            const int yl = __builtin_ctzll(any_row) >> 3;
+            any_row &= ~(std::uint64_t{0xFF} << (8 * yl));
+            const int dy = by * kEdge + yl - k[1];
+            const int h = z_half_[static_cast<std::size_t>((dx + reach_) * w + (dy + reach_))];
+            if (h < 0) continue;
+            // The row's z extent in the sphere and the key range, as bits of the column.
+            const int b0 = std::max(lo[2], k[2] - h) - base, b1 = std::min(hi[2], k[2] + h) - base;
+            const int lo_bit = std::max(b0, 0), hi_bit = std::min(b1, 8 * nb - 1);
+            if (lo_bit > hi_bit) continue;
+            std::uint64_t col = 0;
+            for (int j = 0; j < nz; ++j)
+              col |= ((occ[j][x % kEdge] >> (8 * yl)) & 0xFFu) << (8 * js[j]);
+            col &= (~std::uint64_t{0} >> (63 - hi_bit)) & (~std::uint64_t{0} << lo_bit);
+            if (col == 0) continue;
+            any = true;
+            // Each cell adds -(r2 - 4 |o|^2) o; dx and dy are the row's, so sum the
+            // weights and the weighted dz over the row first (integers: exact).
+            const std::int64_t row_r2 = r2_ - 4 * (dx * dx + dy * dy);
+            std::int64_t sum_w = 0, sum_wz = 0;
+            for (; col != 0; col &= col - 1u) {
+              const std::int64_t dz = base + __builtin_ctzll(col) - k[2];
+              const std::int64_t wt = row_r2 - 4 * dz * dz;  // > 0
+              sum_w += wt;
+              sum_wz += wt * dz;
             }
+            push[0] -= sum_w * dx;
+            push[1] -= sum_w * dy;
+            push[2] -= sum_wz;
           }
         }
       }
-    }
   return any;
 }
 
