@@ -109,42 +109,11 @@ void CellStateReader::fillRecurs(CellState* out, const octomap::OcTreeNode* node
   }
 }
 
-void CellStateReader::patchOne(const octomap::OcTreeKey& key) {
+void CellStateReader::patchOne(const octomap::OcTreeKey& key, bool occupied) {
   const std::uint32_t* found = slotOf(blockKeyOf(key));
   if (found == nullptr) return;
   const std::uint32_t slot = *found;
-  const unsigned max_depth = tree_.getTreeDepth();
-  // Levels shared with the previous key's descent: above the highest differing bit.
-  unsigned depth = 0;
-  if (path_[0] != nullptr && path_depth_ > 0) {
-    const unsigned diff = static_cast<unsigned>((key[0] ^ path_key_[0]) | (key[1] ^ path_key_[1]) |
-                                                (key[2] ^ path_key_[2]));
-    unsigned h = 0;  // number of low bits that may differ
-    for (unsigned d = diff; d != 0; d >>= 1) ++h;
-    depth = std::min(path_depth_, max_depth - std::min(h, max_depth));
-  }
-  path_key_ = key;
-  const octomap::OcTreeNode* n = path_[depth];
-  CellState st = CellState::Unknown;
-  if (n != nullptr) {
-    while (true) {
-      if (depth == max_depth) {
-        st = tree_.isNodeOccupied(n) ? CellState::Occupied : CellState::Free;
-        break;
-      }
-      const unsigned idx = octomap::computeChildIdx(key, static_cast<int>(max_depth - 1 - depth));
-      if (tree_.nodeChildExists(n, idx)) {
-        n = tree_.getNodeChild(n, idx);
-        path_[++depth] = n;
-        continue;
-      }
-      // A childless inner node is a pruned block; else the cell is unknown.
-      if (!tree_.nodeHasChildren(n))
-        st = tree_.isNodeOccupied(n) ? CellState::Occupied : CellState::Free;
-      break;
-    }
-  }
-  path_depth_ = depth;
+  const CellState st = occupied ? CellState::Occupied : CellState::Free;  // logged cells are known
   const std::size_t i = inBlock(key[0] & kMask, key[1] & kMask, key[2] & kMask);
   CellState& cell = slotData(slot)[i];
   std::uint64_t& word = occupied_bits_[slot].w[i >> 6];

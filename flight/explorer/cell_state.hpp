@@ -52,14 +52,14 @@ class CellStateReader {
   }
   /// Forget the cached blocks (after a tree change not given cell by cell).
   void invalidate();
-  /// The cells at keys may have changed in the tree: re-read those whose block is
-  /// cached. Keys in depth-first (Morton) order, as the mapper logs them, share
-  /// the upper part of their descents; any order is correct.
-  template <class It, class KeyOf>
-  void patch(It begin, It end, KeyOf key_of) {
-    path_depth_ = 0;
-    path_[0] = tree_.getRoot();
-    for (It it = begin; it != end; ++it) patchOne(key_of(*it));
+  /// The cells of one insertion's change log changed in the tree, each to the
+  /// state logged with it (an insertion updates each cell once, so that is its
+  /// state now: mapping::ChangedCell::occupied): set those whose block is
+  /// cached. No tree descent (that was ~20 % of a frontier update: its node
+  /// reads miss the cache). Any order.
+  template <class It, class KeyOf, class OccupiedOf>
+  void patch(It begin, It end, KeyOf key_of, OccupiedOf occupied_of) {
+    for (It it = begin; it != end; ++it) patchOne(key_of(*it), occupied_of(*it));
   }
   /// Blocks held; beyond kMaxBlocks (16 MB of states) the cache starts afresh.
   std::size_t blocksCached() const { return used_; }
@@ -102,7 +102,7 @@ class CellStateReader {
   void neighbourhoodAcross(const octomap::OcTreeKey& key, CellState out[27]);
   void neighbourhoodAtKeyLimit(const octomap::OcTreeKey& key, CellState out[27]);
   void fill(CellState* out, const octomap::OcTreeKey& base);
-  void patchOne(const octomap::OcTreeKey& key);
+  void patchOne(const octomap::OcTreeKey& key, bool occupied);
   void fillRecurs(CellState* out, const octomap::OcTreeNode* node, unsigned depth,
                   unsigned x0, unsigned y0, unsigned z0);
   static void fillBox(CellState* out, CellState s, unsigned x0, unsigned y0, unsigned z0,
@@ -123,11 +123,6 @@ class CellStateReader {
   };
   std::vector<OccupiedMask> occupied_bits_;  // per slot (kept through patches)
   std::size_t fills_ = 0;
-  // Descent of the previous patched key: path_[d] = its node at depth d, for
-  // d <= path_depth_ (the deepest one that exists).
-  const octomap::OcTreeNode* path_[17] = {};
-  unsigned path_depth_ = 0;
-  octomap::OcTreeKey path_key_;
 };
 
 }  // namespace mcq::explorer

@@ -61,7 +61,8 @@ void Explorer::processChanges(const mapping::Mapper& mapper, const Eigen::Vector
   r.changed_cells = static_cast<std::size_t>(changes.e - changes.b);
   // Bring the reader's cached blocks up to date before any read.
   reader.patch(changes.begin(), changes.end(),
-               [](const mapping::ChangedCell& c) -> const octomap::OcTreeKey& { return c.key; });
+               [](const mapping::ChangedCell& c) -> const octomap::OcTreeKey& { return c.key; },
+               [](const mapping::ChangedCell& c) { return c.occupied; });
   const int n = config_.detector.min_unknown_neighbours;
   // Alg. 1 examines only the changed cells. A change also affects the frontier
   // status of its neighbours; for stored frontiers that is bookkept without

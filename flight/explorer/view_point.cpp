@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
+#include <optional>
 
 namespace mcq::explorer {
 
@@ -36,135 +37,146 @@ ViewPointClearance::ViewPointClearance(double clearance_m, double max_shift_m, d
   }
 }
 
-// The occupied words of the blocks one query may read, each taken from the reader
-// once. The query's cubes (one per step, one cell apart) share most of their 8^3
-// blocks: looked up per step, a query cost ~60 hash lookups (22.5 blocks a step
-// plus the 27 samples of the old all-clear test, 2.6 steps on the flown bench).
-// The words are copied: the reader's pointers last only until its next lookup.
-class ViewPointClearance::Window {
+// The occupied cells around one query's start, copied out of the reader's block
+// words into columns: one 64-bit word per (x, y), bit z - origin. A query's
+// steps (one cell apart) read cubes that share most of their 8^3 blocks, so each
+// block is copied once, when a step first needs it; a step then reads one word
+// per row (x, y) of its sphere's disc that holds an occupied cell. Before, each
+// step looked up its ~22 blocks again (plus a 27-sample all-clear test) and
+// walked their words byte by byte: ~6,000 instructions and many cache misses a
+// step on the flown bench (2.6 steps a query). Off the key range nothing is set:
+// cells there are never read.
+class ViewPointClearance::Columns {
  public:
-  Window(CellStateReader& reader, const int k[3], int margin) : reader_(reader) {
+  Columns(CellStateReader& reader, const int start[3], int margin, Scratch& scratch)
+      : reader_(reader), width_(2 * margin + 1), s_(scratch) {
     constexpr int kEdge = static_cast<int>(CellStateReader::kBlockEdge);
     for (int a = 0; a < 3; ++a) {
-      b0_[a] = std::max(k[a] - margin, 0) / kEdge;
-      n_[a] = std::min(k[a] + margin, 0xFFFF) / kEdge - b0_[a] + 1;
+      origin_[a] = start[a] - margin;
+      b0_[a] = std::max(origin_[a], 0) / kEdge;
+      nb_[a] = std::min(start[a] + margin, 0xFFFF) / kEdge - b0_[a] + 1;
     }
-    const std::size_t n = static_cast<std::size_t>(n_[0] * n_[1] * n_[2]);
-    if (n > kLocal) {
-      heap_state_.assign(n, kUnread);
-      heap_words_.resize(n);
-      state_ = heap_state_.data();
-      words_ = heap_words_.data();
-    } else {
-      std::fill(local_state_, local_state_ + n, kUnread);
-      state_ = local_state_;
-      words_ = local_words_;
-    }
+    s_.cols.assign(static_cast<std::size_t>(width_ * width_), 0);
+    s_.rows.assign(static_cast<std::size_t>(width_), 0);
+    s_.loaded.assign(static_cast<std::size_t>(nb_[0] * nb_[1] * nb_[2]), 0);
   }
-  /// Block (bx, by, bz) (block coordinates, inside the window): its occupied words,
-  /// nullptr if it has no occupied cell.
-  const std::uint64_t* words(int bx, int by, int bz) {
-    const std::size_t i =
-        static_cast<std::size_t>(((bx - b0_[0]) * n_[1] + (by - b0_[1])) * n_[2] + (bz - b0_[2]));
-    if (state_[i] == kUnread) {
-      constexpr int kEdge = static_cast<int>(CellStateReader::kBlockEdge);
-      const std::uint64_t* occ = reader_.occupiedBits(
-          octomap::OcTreeKey(static_cast<octomap::key_type>(bx * kEdge), static_cast<octomap::key_type>(by * kEdge),
-                             static_cast<octomap::key_type>(bz * kEdge)));
-      state_[i] = occ == nullptr ? kClear : kCopied;
-      if (occ != nullptr) std::copy(occ, occ + 8, words_[i].w);
-    }
-    return state_[i] == kClear ? nullptr : words_[i].w;
+  static bool fits(int margin) { return 2 * margin + 1 <= 64; }
+  /// Copies in the blocks overlapping [lo, hi] (key coordinates, inside the
+  /// window and the key range) not copied yet.
+  void need(const int lo[3], const int hi[3]) {
+    constexpr int kEdge = static_cast<int>(CellStateReader::kBlockEdge);
+    for (int bx = lo[0] / kEdge; bx <= hi[0] / kEdge; ++bx)
+      for (int by = lo[1] / kEdge; by <= hi[1] / kEdge; ++by)
+        for (int bz = lo[2] / kEdge; bz <= hi[2] / kEdge; ++bz) {
+          std::uint8_t& done = s_.loaded[static_cast<std::size_t>(
+              ((bx - b0_[0]) * nb_[1] + (by - b0_[1])) * nb_[2] + (bz - b0_[2]))];
+          if (done) continue;
+          done = 1;
+          copyBlock(bx, by, bz);
+        }
   }
+  /// Bit y - origin: the row (x, y) holds an occupied cell (of the copied blocks).
+  std::uint64_t rows(int x) const { return s_.rows[static_cast<std::size_t>(x - origin_[0])]; }
+  /// Bit z - origin: cell (x, y, z) is occupied.
+  std::uint64_t col(int x, int y) const {
+    return s_.cols[static_cast<std::size_t>((x - origin_[0]) * width_ + (y - origin_[1]))];
+  }
+  int origin(int a) const { return origin_[a]; }
 
  private:
-  static constexpr std::uint8_t kUnread = 0, kClear = 1, kCopied = 2;
-  // 4^3 blocks cover a query with reach + steps <= 12 cells (the flight's 1.2 m
-  // clearance and 1 m shift at 0.2 m: 7 + 5); larger ones use the heap.
-  static constexpr std::size_t kLocal = 64;
-  struct Words {
-    std::uint64_t w[8];
-  };
+  void copyBlock(int bx, int by, int bz) {
+    constexpr int kEdge = static_cast<int>(CellStateReader::kBlockEdge);
+    // Valid until the reader's next lookup: used up here.
+    const std::uint64_t* occ = reader_.occupiedBits(
+        octomap::OcTreeKey(static_cast<octomap::key_type>(bx * kEdge), static_cast<octomap::key_type>(by * kEdge),
+                           static_cast<octomap::key_type>(bz * kEdge)));
+    if (occ == nullptr) return;
+    const int shift = bz * kEdge - origin_[2];  // bit of the block's z = 0 in a column
+    const int y_lo = std::max(by * kEdge, origin_[1]), y_hi = std::min(by * kEdge + kEdge - 1, origin_[1] + width_ - 1);
+    const std::uint64_t y_bytes =
+        (~std::uint64_t{0} >> (8 * (kEdge - 1 - y_hi % kEdge))) & (~std::uint64_t{0} << (8 * (y_lo % kEdge)));
+    for (int x = std::max(bx * kEdge, origin_[0]); x <= std::min(bx * kEdge + kEdge - 1, origin_[0] + width_ - 1);
+         ++x) {
+      std::uint64_t word = occ[x % kEdge] & y_bytes;
+      while (word != 0) {
+        const int yl = __builtin_ctzll(word) >> 3;
+        const std::uint64_t z_bits = (word >> (8 * yl)) & 0xFFu;
+        word &= ~(std::uint64_t{0xFF} << (8 * yl));
+        const int y = by * kEdge + yl;
+        // z below the window drops out to the right; above it is never read.
+        const std::uint64_t in_col = shift >= 0 ? (shift < 64 ? z_bits << shift : 0) : z_bits >> -shift;
+        if (in_col == 0) continue;
+        s_.cols[static_cast<std::size_t>((x - origin_[0]) * width_ + (y - origin_[1]))] |= in_col;
+        s_.rows[static_cast<std::size_t>(x - origin_[0])] |= std::uint64_t{1} << (y - origin_[1]);
+      }
+    }
+  }
+
   CellStateReader& reader_;
-  int b0_[3], n_[3];
-  std::uint8_t* state_;
-  Words* words_;
-  std::uint8_t local_state_[kLocal];
-  Words local_words_[kLocal];
-  std::vector<std::uint8_t> heap_state_;
-  std::vector<Words> heap_words_;
+  int width_;
+  Scratch& s_;
+  int origin_[3], b0_[3], nb_[3];
 };
 
-bool ViewPointClearance::pushFrom(Window& window, const int k[3], std::int64_t push[3]) const {
-  constexpr int kEdge = static_cast<int>(CellStateReader::kBlockEdge);
+bool ViewPointClearance::pushFrom(Columns& cols, const int k[3], std::int64_t push[3]) const {
   int lo[3], hi[3];  // the sphere's cube, within the key range (cells off it are never read)
   for (int a = 0; a < 3; ++a) {
     lo[a] = std::max(k[a] - reach_, 0);
     hi[a] = std::min(k[a] + reach_, 0xFFFF);
   }
+  cols.need(lo, hi);
   const int w = 2 * reach_ + 1;
+  const int oy = cols.origin(1), oz = cols.origin(2);
   bool any = false;
-  for (int bx = lo[0] / kEdge; bx <= hi[0] / kEdge; ++bx)
-    for (int by = lo[1] / kEdge; by <= hi[1] / kEdge; ++by)
-      // A column of up to 8 blocks along z: a row (x, y) of it is one 64-bit word,
-      // bit 8 j + z of block j.
-      for (int bz0 = lo[2] / kEdge; bz0 <= hi[2] / kEdge; bz0 += 8) {
-        const int nb = std::min(8, hi[2] / kEdge - bz0 + 1);
-        const std::uint64_t* occ[8];
-        int js[8], nz = 0;
-        for (int j = 0; j < nb; ++j)
-          if (const std::uint64_t* words = window.words(bx, by, bz0 + j)) {
-            occ[nz] = words;
-            js[nz++] = j;
-          }
-        if (nz == 0) continue;
-        const int base = bz0 * kEdge;
-        const int x0 = std::max(lo[0], bx * kEdge), x1 = std::min(hi[0], bx * kEdge + kEdge - 1);
-        for (int x = x0; x <= x1; ++x) {
-          const int dx = x - k[0];
-          // The rows (x, y) of the sphere's disc in this block: bytes y0..y1 of a word.
-          const int yh = y_half_[static_cast<std::size_t>(dx + reach_)];
-          const int y0 = std::max({lo[1], by * kEdge, k[1] - yh});
-          const int y1 = std::min({hi[1], by * kEdge + kEdge - 1, k[1] + yh});
-          if (y0 > y1) continue;
-          const std::uint64_t rows_in_disc =
-              (~std::uint64_t{0} >> (8 * (kEdge - 1 - y1 % kEdge))) & (~std::uint64_t{0} << (8 * (y0 % kEdge)));
-          std::uint64_t any_row = 0;
-          for (int j = 0; j < nz; ++j) any_row |= occ[j][x % kEdge];
-          any_row &= rows_in_disc;
-          while (any_row != 0) {
-            // The next row (x, y) holding an occupied cell in one of the blocks.
-            const int yl = __builtin_ctzll(any_row) >> 3;
-            any_row &= ~(std::uint64_t{0xFF} << (8 * yl));
-            const int dy = by * kEdge + yl - k[1];
-            const int h = z_half_[static_cast<std::size_t>((dx + reach_) * w + (dy + reach_))];
-            if (h < 0) continue;
-            // The row's z extent in the sphere and the key range, as bits of the column.
-            const int b0 = std::max(lo[2], k[2] - h) - base, b1 = std::min(hi[2], k[2] + h) - base;
-            const int lo_bit = std::max(b0, 0), hi_bit = std::min(b1, 8 * nb - 1);
-            if (lo_bit > hi_bit) continue;
-            std::uint64_t col = 0;
-            for (int j = 0; j < nz; ++j)
-              col |= ((occ[j][x % kEdge] >> (8 * yl)) & 0xFFu) << (8 * js[j]);
-            col &= (~std::uint64_t{0} >> (63 - hi_bit)) & (~std::uint64_t{0} << lo_bit);
-            if (col == 0) continue;
-            any = true;
-            // Each cell adds -(r2 - 4 |o|^2) o; dx and dy are the row's, so sum the
-            // weights and the weighted dz over the row first (integers: exact).
-            const std::int64_t row_r2 = r2_ - 4 * (dx * dx + dy * dy);
-            std::int64_t sum_w = 0, sum_wz = 0;
-            for (; col != 0; col &= col - 1u) {
-              const std::int64_t dz = base + __builtin_ctzll(col) - k[2];
-              const std::int64_t wt = row_r2 - 4 * dz * dz;  // > 0
-              sum_w += wt;
-              sum_wz += wt * dz;
-            }
-            push[0] -= sum_w * dx;
-            push[1] -= sum_w * dy;
-            push[2] -= sum_wz;
-          }
-        }
+  for (int x = lo[0]; x <= hi[0]; ++x) {
+    const int dx = x - k[0];
+    // The rows (x, y) of the sphere's disc that hold an occupied cell.
+    const int yh = y_half_[static_cast<std::size_t>(dx + reach_)];
+    const int y0 = std::max(lo[1], k[1] - yh), y1 = std::min(hi[1], k[1] + yh);
+    if (y0 > y1) continue;
+    std::uint64_t rows = cols.rows(x) & (~std::uint64_t{0} >> (63 - (y1 - oy))) & (~std::uint64_t{0} << (y0 - oy));
+    for (; rows != 0; rows &= rows - 1u) {
+      const int y = oy + __builtin_ctzll(rows);
+      const int dy = y - k[1];
+      const int h = z_half_[static_cast<std::size_t>((dx + reach_) * w + (dy + reach_))];
+      if (h < 0) continue;
+      // The row's z extent in the sphere and the key range, as bits of the column.
+      const int z0 = std::max(lo[2], k[2] - h) - oz, z1 = std::min(hi[2], k[2] + h) - oz;
+      std::uint64_t c = cols.col(x, y) & (~std::uint64_t{0} >> (63 - z1)) & (~std::uint64_t{0} << z0);
+      if (c == 0) continue;
+      any = true;
+      // Each cell adds -(r2 - 4 |o|^2) o; dx and dy are the row's, so sum the
+      // weights and the weighted dz over the row first (integers: exact).
+      const std::int64_t row_r2 = r2_ - 4 * (dx * dx + dy * dy);
+      std::int64_t sum_w = 0, sum_wz = 0;
+      for (; c != 0; c &= c - 1u) {
+        const std::int64_t dz = oz + __builtin_ctzll(c) - k[2];
+        const std::int64_t wt = row_r2 - 4 * dz * dz;  // > 0
+        sum_w += wt;
+        sum_wz += wt * dz;
       }
+      push[0] -= sum_w * dx;
+      push[1] -= sum_w * dy;
+      push[2] -= sum_wz;
+    }
+  }
+  return any;
+}
+
+bool ViewPointClearance::pushByCells(CellStateReader& reader, const int k[3], std::int64_t push[3]) const {
+  bool any = false;
+  for (const Offset& o : sphere_) {
+    const int x = k[0] + o.dx, y = k[1] + o.dy, z = k[2] + o.dz;
+    if (x < 0 || y < 0 || z < 0 || x > 0xFFFF || y > 0xFFFF || z > 0xFFFF) continue;
+    if (reader.state(octomap::OcTreeKey(static_cast<octomap::key_type>(x), static_cast<octomap::key_type>(y),
+                                        static_cast<octomap::key_type>(z))) != CellState::Occupied)
+      continue;
+    any = true;
+    const std::int64_t wt = r2_ - o.d2;
+    push[0] -= wt * o.dx;
+    push[1] -= wt * o.dy;
+    push[2] -= wt * o.dz;
+  }
   return any;
 }
 
@@ -179,16 +191,17 @@ bool ViewPointClearance::find(CellStateReader& reader, const octomap::OcTreeKey&
     return true;
   };
   // Every cube the steps below read lies within reach + max_steps of start.
-  Window window(reader, k, reach_ + max_steps_);
+  const int margin = reach_ + max_steps_;
+  std::optional<Columns> cols;
+  if (Columns::fits(margin)) cols.emplace(reader, k, margin, scratch_);
   for (int step = 0; step <= max_steps_; ++step) {
     octomap::OcTreeKey key;
     if (!keyAt(k[0], k[1], k[2], key)) return false;
     const bool free = reader.state(key) == CellState::Free;
     // Push away from the occupied cells in the sphere, the nearest weighing most.
-    // (Blocks with no occupied cell are skipped, so a point far from every wall
-    // costs the block lookups only: no separate all-clear test is needed.)
+    // (A point far from every wall finds none: no separate all-clear test.)
     std::int64_t push[3] = {0, 0, 0};
-    if (!pushFrom(window, k, push)) {
+    if (!(cols ? pushFrom(*cols, k, push) : pushByCells(reader, k, push))) {
       if (!free) return false;
       out = key;
       return true;

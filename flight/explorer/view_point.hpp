@@ -31,23 +31,29 @@ class ViewPointClearance {
   /// until a free cell has the clearance; false if none within max_shift_m
   /// (the caller keeps start). Integer arithmetic only: the same map gives the
   /// same view point in every build.
+  /// Not for concurrent calls on one object (nor on one reader).
   bool find(CellStateReader& reader, const octomap::OcTreeKey& start, octomap::OcTreeKey& out) const;
 
  private:
   struct Offset {
     int dx, dy, dz, d2;
   };
-  /// The occupied words of the blocks around one query's start, each block
-  /// looked up once per query (view_point.cpp).
-  class Window;
+  /// The occupied cells around one query's start as columns along z, each 8^3
+  /// block copied once per query (view_point.cpp).
+  class Columns;
+  struct Scratch {
+    std::vector<std::uint64_t> cols, rows;
+    std::vector<std::uint8_t> loaded;
+  };
   /// The push of the occupied cells within the clearance of k (each offset o
-  /// adds -(r2 - d2(o)) o), false if there is none. Read by columns of blocks
-  /// along z, a row of z as a bit mask (CellStateReader::occupiedBits), only the
-  /// rows (x, y) of the sphere's disc, blocks and rows with no occupied cell
-  /// skipped: the same integer sum as over sphere_ cell by cell
-  /// (a state() lookup each: ~55 instructions a cell, ~82k a query on the
-  /// flight's bench), in any order.
-  bool pushFrom(Window& window, const int k[3], std::int64_t push[3]) const;
+  /// adds -(r2 - d2(o)) o), false if there is none: one word per row (x, y) of
+  /// the sphere's disc, rows with no occupied cell skipped; the same integer sum
+  /// as over sphere_ cell by cell (pushByCells: a state() lookup each, ~55
+  /// instructions a cell, ~82k a query on the flight's bench), in any order.
+  bool pushFrom(Columns& cols, const int k[3], std::int64_t push[3]) const;
+  /// The same sum cell by cell, for queries wider than 64 cells (a clearance
+  /// plus shift beyond ~6 m at 0.2 m cells).
+  bool pushByCells(CellStateReader& reader, const int k[3], std::int64_t push[3]) const;
 
   std::vector<Offset> sphere_;  // offsets closer than the clearance radius
   std::vector<int> z_half_;     // per (dx, dy) of the cube: largest |dz| in sphere_, -1 if none
@@ -55,6 +61,8 @@ class ViewPointClearance {
   int r2_ = 0;                  // clearance radius squared, in (half cells)^2 units
   int reach_ = 0;               // max |offset| per axis, cells
   int max_steps_ = 0;
+  // Reused by every query (find() already needs the reader exclusively).
+  mutable Scratch scratch_;
 };
 
 }  // namespace mcq::explorer

@@ -245,7 +245,7 @@ void MapTree::updateLeaf(octomap::OcTreeNode* leaf, bool just_created, std::uint
   if (!just_created && !flipped) return;
   const octomap::OcTreeKey key = unpackKey(packed_key);
   if (just_created || flipped_.insert(packed_key))
-    change_log_.push_back(ChangedCell{key, just_created});
+    change_log_.push_back(ChangedCell{key, just_created, isNodeOccupied(leaf)});
   if (!use_change_detection) return;
   // Same bookkeeping as OccupancyOcTreeBase::updateNodeRecurs.
   if (just_created) {
@@ -267,10 +267,11 @@ void MapTree::fillFresh(octomap::OcTreeNode* node, const BrickView& b, unsigned 
   stats.leaves_updated += n;
   const float l = node->getLogOdds();
   const bool at_clamp = occupied ? l >= clamping_thres_max : l <= clamping_thres_min;
+  const bool now_occupied = isNodeOccupied(node);
   for (unsigned i = bit0; i < bit0 + n; ++i) {
     if (at_clamp) clamped_.set(b.base | i, occupied);
     const octomap::OcTreeKey key = unpackKey(b.base_key + b.local[i]);
-    change_log_.push_back(ChangedCell{key, true});
+    change_log_.push_back(ChangedCell{key, true, now_occupied});
     if (use_change_detection) changed_keys.insert(std::make_pair(key, true));
   }
 }
@@ -300,7 +301,7 @@ void MapTree::newLeaves(octomap::OcTreeNode* node, const BrickView& b, unsigned 
     ++count;
     if (o ? fresh_hit_clamped_ : fresh_miss_clamped_) clamped_.set(b.base | (bit0 + idx), o);
     const octomap::OcTreeKey key = unpackKey(b.base_key + b.local[bit0 + idx]);
-    change_log_.push_back(ChangedCell{key, true});
+    change_log_.push_back(ChangedCell{key, true, isNodeOccupied(leaf)});
     if (use_change_detection) changed_keys.insert(std::make_pair(key, true));
   }
   stats.leaves_created += count;

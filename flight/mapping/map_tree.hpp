@@ -19,9 +19,13 @@ constexpr std::uint64_t kOccupiedBit = 1ull << 63;
 constexpr std::uint64_t kMortonMask = (1ull << 48) - 1;
 
 /// A cell whose state changed: newly known (was unknown) or occupancy flipped.
+/// occupied: its state right after the update that logged it; an insertion
+/// updates each cell once, so within one insertion's log that is its state now
+/// (readers can skip the tree descent: explorer/cell_state.hpp).
 struct ChangedCell {
   octomap::OcTreeKey key;
   bool newly_known;
+  bool occupied;
 };
 
 /// An OcTree whose nodes live in pools owned by the tree (one allocation per block of

@@ -277,7 +277,8 @@ TEST(ViewPoint, FindEqualsTheDefinitionOnRandomMaps) {
     m.insertCells(freed, occupied);
     ASSERT_FALSE(m.changedCells().empty());
     reader.patch(m.changedCells().begin(), m.changedCells().end(),
-                 [](const mapping::ChangedCell& c) -> const octomap::OcTreeKey& { return c.key; });
+                 [](const mapping::ChangedCell& c) -> const octomap::OcTreeKey& { return c.key; },
+                 [](const mapping::ChangedCell& c) { return c.occupied; });
     const Agreement b = compareWithDefinition(m, starts, reader);
     EXPECT_EQ(b.mismatches, 0) << "seed " << seed << " after the change";
     EXPECT_NE(b.moved, a.moved) << "seed " << seed << ": the change moved no view point";
