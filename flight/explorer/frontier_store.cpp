@@ -335,14 +335,26 @@ bool FrontierStore::markInaccessible(ClusterId id) {
 }
 
 void FrontierStore::refresh(CellStateReader& reader) {
-  const octomap::OcTree& tree = reader.tree();
   if (vp_clearance_m_ > 0.0 && vp_resolution_m_ != resolution_m_) {
     vp_ = ViewPointClearance(vp_clearance_m_, vp_shift_m_, resolution_m_);
     vp_resolution_m_ = resolution_m_;
   }
+  // The changed clusters in id order (z, then y, then x of their cube), not hash
+  // order: neighbours one after the other read the same map blocks (the reader's
+  // recent-block cache hits). Each view point depends only on the map and its
+  // own cluster, so the order changes no result.
+  dirty_.clear();
   bucket_index_.forEach([&](std::uint64_t, std::uint32_t ui) {
-    Bucket& b = buckets_[ui];
-    if (!b.dirty) return;
+    if (buckets_[ui].dirty) dirty_.push_back(ui);
+  });
+  std::sort(dirty_.begin(), dirty_.end(),
+            [&](std::uint32_t a, std::uint32_t b) { return buckets_[a].info.id < buckets_[b].info.id; });
+  for (const std::uint32_t ui : dirty_) refreshOne(reader, buckets_[ui]);
+}
+
+void FrontierStore::refreshOne(CellStateReader& reader, Bucket& b) {
+  const octomap::OcTree& tree = reader.tree();
+  {
     b.dirty = false;
     b.info.num_cells = b.cells;
     // Centroid of the members' centres, from the exact key sums.
@@ -400,7 +412,7 @@ void FrontierStore::refresh(CellStateReader& reader) {
       }
     });
     clearViewPoint(reader, b);
-  });
+  }
 }
 
 std::vector<FrontierCluster> FrontierStore::clusters() const {

@@ -111,6 +111,8 @@ class FrontierStore {
   template <class F>
   void forEachIn(const octomap::OcTreeKey& lo, const octomap::OcTreeKey& hi, F&& f) const;
 
+  /// Centroid and view point of one changed cluster.
+  void refreshOne(CellStateReader& reader, Bucket& b);
   /// Moves b's view point away from the walls if that gives it the clearance.
   void clearViewPoint(CellStateReader& reader, Bucket& b);
 
@@ -130,6 +132,7 @@ class FrontierStore {
   FlatKeyMap<std::uint32_t> bucket_index_;  // cluster id -> index into buckets_
   std::vector<Bucket> buckets_;
   std::vector<std::uint32_t> free_buckets_;
+  std::vector<std::uint32_t> dirty_;  // refresh()'s changed clusters (reused)
   // Inaccessible marks -> changes still needed to lift them; kept while a cluster
   // is empty too, so a cluster that reappears in the same cube stays marked.
   std::unordered_map<ClusterId, int> inaccessible_;

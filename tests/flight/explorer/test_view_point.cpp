@@ -202,9 +202,11 @@ struct Agreement {
 Agreement compareWithDefinition(const mapping::Mapper& m, const std::vector<octomap::OcTreeKey>& starts,
                                 CellStateReader& reader) {
   Agreement a;
-  const double clearances[] = {1.0, 0.5, 0.3, 1.3};
-  const double shifts[] = {1.0, 0.6, 1.0, 2.0};
-  for (int c = 0; c < 4; ++c) {
+  // 1.2 / 1.0: the flight's (flight/config/tuning.yaml); 1.0 / 6.0 reaches
+  // beyond 64 cells, where find() sums cell by cell instead of by columns.
+  const double clearances[] = {1.0, 0.5, 0.3, 1.3, 1.2, 1.0};
+  const double shifts[] = {1.0, 0.6, 1.0, 2.0, 1.0, 6.0};
+  for (int c = 0; c < 6; ++c) {
     const ViewPointClearance vp(clearances[c], shifts[c], m.tree().getResolution());
     for (const auto& s : starts) {
       octomap::OcTreeKey got(0, 0, 0), want(0, 0, 0);
