@@ -172,6 +172,48 @@ TEST(Mapper, AFlippedCellIsReportedOnce) {
   EXPECT_EQ(listed, 1);
 }
 
+TEST(Mapper, EachLoggedCellCarriesItsStateAfterTheInsertion) {
+  // ChangedCell::occupied is the cell's state once the insertion is done (the
+  // explorer's reader patches its copies from it instead of searching the tree):
+  // through uniform new blocks and scattered new cells (insertCells) and noisy
+  // tube scans whose walls flip cells both ways.
+  Mapper::Config cfg;
+  cfg.max_range_m = 30.0;
+  Mapper mapper(cfg);
+  const auto& t = mapper.tree();
+  std::size_t occupied = 0, free = 0, flipped = 0;
+  const auto check = [&] {
+    for (const auto& c : mapper.changedCells()) {
+      const octomap::OcTreeNode* n = t.search(c.key);
+      ASSERT_NE(n, nullptr);
+      EXPECT_EQ(c.occupied, t.isNodeOccupied(n));
+      (c.occupied ? occupied : free) += 1;
+      flipped += !c.newly_known;
+    }
+    mapper.resetChangeDetection();
+  };
+  std::vector<octomap::OcTreeKey> box, dots;
+  for (int x = 0; x < 16; ++x)
+    for (int y = 0; y < 16; ++y)
+      for (int z = 0; z < 16; ++z) {
+        const octomap::OcTreeKey k(static_cast<octomap::key_type>(32768 + 64 + x),
+                                   static_cast<octomap::key_type>(32768 + y), static_cast<octomap::key_type>(32768 + z));
+        (((x * 7 + y * 3 + z) % 11 == 0) ? dots : box).push_back(k);
+      }
+  mapper.insertCells(box, dots);
+  check();
+  for (int i = 0; i < 6; ++i) {
+    testing::TubeScanConfig sc;
+    sc.seed = 40 + static_cast<std::uint64_t>(i);
+    const Eigen::Vector3d o(0.3 * i, 0.2, 0.1);
+    mapper.insertScan(testing::tubeScan(o, sc), o);
+    check();
+  }
+  EXPECT_GT(occupied, 1000u);
+  EXPECT_GT(free, 1000u);
+  EXPECT_GT(flipped, 100u);
+}
+
 TEST(Mapper, MaxRangeRaysClearFreeSpaceButMarkNothingOccupied) {
   Mapper::Config cfg;
   cfg.max_range_m = 5.0;
