@@ -144,6 +144,10 @@ bool FrontierStore::storedNeighbourhood(const octomap::OcTreeKey& key, std::int8
   if (lx - 1u < 6u && ly - 1u < 6u && lz - 1u < 6u) {  // all 27 in the key's block
     Block* b = blockOf(key);
     if (b == nullptr) return false;
+    // Most changed cells have no stored neighbour: test the 3x3 rows (y, z) of
+    // the three words x - 1..x + 1 at once first.
+    const std::uint64_t rows3 = std::uint64_t{0x070707} << (((ly - 1u) << 3) | (lz - 1u));
+    if (((b->bits[lx - 1u] | b->bits[lx] | b->bits[lx + 1u]) & rows3) == 0) return false;
     bool any = false;
     int i = 0;
     for (unsigned x = lx - 1; x <= lx + 1; ++x)
@@ -188,6 +192,24 @@ bool FrontierStore::storedNeighbourhood(const octomap::OcTreeKey& key, std::int8
         any_block = any_block || b != nullptr;
       }
   if (!any_block) return false;
+  // The same quick test per block: its part of the 3x3x3 cube as a mask of
+  // rows (y, z) over its words x.
+  bool maybe = false;
+  for (int bx = 0; bx < nblk[0] && !maybe; ++bx)
+    for (int by = 0; by < nblk[1] && !maybe; ++by)
+      for (int bz = 0; bz < nblk[2] && !maybe; ++bz) {
+        const Block* b = blk[bx | (by << 1) | (bz << 2)];
+        if (b == nullptr) continue;
+        std::uint64_t rows = 0;
+        for (int jy = 0; jy < 3; ++jy) {
+          if (!ok[1][jy] || sel[1][jy] != by) continue;
+          for (int jz = 0; jz < 3; ++jz)
+            if (ok[2][jz] && sel[2][jz] == bz) rows |= std::uint64_t{1} << ((loc[1][jy] << 3) | loc[2][jz]);
+        }
+        for (int jx = 0; jx < 3 && !maybe; ++jx)
+          maybe = ok[0][jx] && sel[0][jx] == bx && (b->bits[loc[0][jx]] & rows) != 0;
+      }
+  if (!maybe) return false;
   bool any = false;
   int i = 0;
   for (int jx = 0; jx < 3; ++jx)
