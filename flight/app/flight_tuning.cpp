@@ -29,12 +29,15 @@ FlightTuning defaultFlightTuning() {
   // pipeline.
   p.planner.max_expansions = 150000;
   // Clearance the planner keeps: the vehicle's bounding sphere (rotor tips,
-  // 1.0 m, docs/vehicle.md) plus half a planning cell, since the cost
-  // layer's clearance is exact only to that (docs/planner.md, Limits). With
-  // the bare 1.0 m the demo's path past the boulder it starts on came 0.995 m
-  // from it; the APF does not see a boulder that close below the vehicle
-  // (the lidar's +-15 deg).
-  p.planner.cost.vehicle_radius_m = 1.2;
+  // 1.0 m, docs/vehicle.md), plus half a planning cell, since the cost
+  // layer's clearance is exact only to that (docs/planner.md, Limits), plus
+  // 0.1 m for tracking. The APF does not see a boulder that close below the
+  // vehicle (the lidar's +-15 deg). With the bare 1.0 m the demo's path past
+  // its take-off boulder came 0.995 m from it. With 1.2 m, on session 6's
+  // watertight world, the vehicle grazed that boulder: sphere at 1.00 m,
+  // descending at 0.68 m/s between re-position goals (demo, 574 s).
+  // 1.3 m and 1.4 m: no contact.
+  p.planner.cost.vehicle_radius_m = 1.3;
   return t;
 }
 

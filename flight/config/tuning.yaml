@@ -29,7 +29,7 @@ planner:
   cost_unknown: 5  # C_u: cost of an unknown cell (free is 1)
   cost_occupied: 100  # C_o: cost of an occupied cell (>> C_u)
   risk_radius_vox: 5  # r: risk term C_u/(d+1) within this many cells of a wall
-  vehicle_radius_m: 1.2  # clearance kept from walls (bounding sphere + margin), m
+  vehicle_radius_m: 1.3  # clearance kept from walls (bounding sphere + margin), m
   snap_radius_m: 2  # start and goal move to a traversable cell within this, m
   max_expansions: 150000  # work bound of one search (goal set aside past it)
   forward_budget: 4096  # forward search from the vehicle in a repair (0: plain D* Lite)
