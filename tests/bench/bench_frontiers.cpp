@@ -7,8 +7,8 @@
 // 30 m range) with a gentle weave and fresh range noise every scan, into the map
 // of its previous scans (the flight case of bench_mapping). The update cost
 // should depend on those changes, not on L. Second argument: the view-point
-// clearance in cm (0: off; 120: the flight's, the D*+ vehicle radius set in
-// flight/app/main.cpp; 100: the earlier one, kept for comparison).
+// clearance in cm (0: off; 130: the flight's, the D*+ vehicle radius of
+// flight/app/flight_tuning.cpp; 100 and 120: earlier ones, kept for comparison).
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -186,15 +186,15 @@ void BM_ExplorerUpdate(benchmark::State& state) {
 }  // namespace
 
 BENCHMARK(BM_ExplorerUpdate)
-    ->ArgsProduct({{100000, 1000000, 10000000}, {0, 100, 120}})
+    ->ArgsProduct({{100000, 1000000, 10000000}, {0, 100, 120, 130}})
     ->Unit(benchmark::kMillisecond)
     ->Iterations(30);
 BENCHMARK(BM_ClassifyAndSelect)
-    ->ArgsProduct({{100000, 1000000, 10000000}, {0, 100, 120}})
+    ->ArgsProduct({{100000, 1000000, 10000000}, {0, 100, 120, 130}})
     ->Unit(benchmark::kMillisecond)
     ->Iterations(30);
 BENCHMARK(BM_FrontierUpdateAfterScan)
-    ->ArgsProduct({{100000, 1000000, 10000000}, {0, 100, 120}})
+    ->ArgsProduct({{100000, 1000000, 10000000}, {0, 100, 120, 130}})
     ->Unit(benchmark::kMillisecond)
     ->Iterations(30);
 BENCHMARK_MAIN();
