@@ -291,6 +291,10 @@ void applyFlightTuningYaml(const std::string& text, const std::string& source, F
   tuning = work;
 }
 
+void validateFlightTuning(const FlightTuning& tuning, const std::string& source) {
+  validateCombination(tuning, source, {});
+}
+
 void applyFlightTuningFile(const std::string& path, FlightTuning& tuning) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw TuningError(path, 0, "file", "cannot open the tuning file");

@@ -43,6 +43,12 @@ void applyFlightTuningYaml(const std::string& text, const std::string& source, F
 // The same, from a file (a missing or unreadable file is a TuningError).
 void applyFlightTuningFile(const std::string& path, FlightTuning& tuning);
 
+// The checks of a whole tuning (the libraries' validate() and what only the
+// combination knows, e.g. the planner's cell being the map's times a power of
+// two), for a tuning changed after it was read (mcq_flight's command-line map
+// options). Throws TuningError naming the field; `source` names the origin.
+void validateFlightTuning(const FlightTuning& tuning, const std::string& source);
+
 // Every tunable key with its value in `tuning`, as a YAML document that
 // applyFlightTuningYaml reads back to the same values (written to the mission
 // log: what was flown).

@@ -67,8 +67,9 @@ int main(int argc, char** argv) {
     if (!config_file.empty()) mcq::flight::applyFlightTuningFile(config_file, tuning);
     if (resolution_opt->count() > 0) tuning.pipeline.mapper.resolution_m = resolution;
     if (max_range_opt->count() > 0) tuning.pipeline.mapper.max_range_m = max_range;
-    // Re-checked as a whole: a command-line resolution must still divide the planner's.
-    mcq::flight::applyFlightTuningYaml(mcq::flight::flightTuningYaml(tuning), "effective tuning", tuning);
+    // Re-checked as a whole (CLI11 checked the options' ranges): a
+    // command-line resolution must still divide the planner's.
+    mcq::flight::validateFlightTuning(tuning, "command line");
     if (print_tuning) {
       std::fputs(mcq::flight::flightTuningYaml(tuning).c_str(), stdout);
       return 0;

@@ -133,6 +133,18 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"library_check", "mapping:\n  prob_hit: 1\n", "t.yaml:1: mapping: mapping config: prob_hit must be in (0.5, 1)"}),
     [](const ::testing::TestParamInfo<BadCase>& param_info) { return std::string(param_info.param.name); });
 
+TEST(FlightTuning, AWholeTuningIsCheckedAfterChangesMadeInCode) {
+  FlightTuning t = defaultFlightTuning();
+  EXPECT_NO_THROW(validateFlightTuning(t, "command line"));
+  t.pipeline.mapper.resolution_m = 0.3;  // no longer divides the planner's 0.4 m
+  try {
+    validateFlightTuning(t, "command line");
+    FAIL() << "accepted";
+  } catch (const TuningError& e) {
+    EXPECT_EQ(e.field(), "planner.resolution_m") << e.what();
+  }
+}
+
 TEST(FlightTuning, MissingFileIsAnErrorNamingIt) {
   FlightTuning t = defaultFlightTuning();
   try {
