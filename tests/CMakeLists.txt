@@ -9,3 +9,7 @@ foreach(dir simulator/dynamics simulator/world simulator/sensors simulator/fault
     add_subdirectory(${dir})
   endif()
 endforeach()
+
+# The ./mcq entry point's conventions (help, exit codes, set-up without root).
+add_test(NAME mcq_script COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_mcq_script.sh)
+set_tests_properties(mcq_script PROPERTIES LABELS "unit")
