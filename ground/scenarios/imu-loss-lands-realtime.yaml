@@ -4,14 +4,13 @@
 # fix drives a step on the attitude predicted from the vehicle model
 # (control::AttitudePredictor, docs/control.md "Losing the IMU"): failsafe
 # hold, landing in place, landed on the fixes' vertical speed, no collision.
-# Kept out of tests/scenarios because a real-time run depends on the load.
-# Measured (21:15 UTC, load ~5-7): PASS; imu_lost at 20.295 s, failsafe at
+# Kept out of tests/scenarios because a real-time run depends on the flight
+# process getting its CPU on time.
+# Measured: PASS; imu_lost at 20.295 s, failsafe at
 # 20.515 s, landing in place at 25.52 s, landed at 31.485 s, no collision,
-# 2,047 steps flown on the prediction, longest control gap 0.095 s. Again
-# at 21:51 UTC (load ~8, after the paced fix-ordering change 8f0c99b): PASS,
-# landed at 31.265 s, 2,248 steps on the prediction, longest gap 0.025 s.
-# At 22:00 UTC (load ~10): FAIL, 4 collisions at 11-19 s before the fault
-# (gaps up to 0.635 s), one more at 20.76 s on the prediction, landed 26.6 s.
+# 2,047 steps flown on the prediction, longest control gap 0.095 s. The case
+# passes only on an unloaded machine: with the cores busy, control gaps of up
+# to 0.6 s cause collisions before the fault.
 #   build/bin/mcq_scenario ground/scenarios/imu-loss-lands-realtime.yaml
 name: imu-loss-lands-realtime
 world: simulator/worlds/straight.yaml

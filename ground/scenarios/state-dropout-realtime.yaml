@@ -5,12 +5,11 @@
 # when the estimate returns (estimate_restored, the dead-reckoning error faded
 # out over 1 s). The same fault in lockstep is tests/scenarios/state-dropout
 # (2 s) and state-loss-lands (15 s); this file stays out of tests/scenarios
-# because a real-time run depends on the machine's load.
+# because the outcome of a real-time run depends on the flight process getting
+# its CPU on time.
 #
-# Measured on 2026-12-13 (load average ~17 from the other engineers' builds):
-# PASS, landed 0.71 m from the start, no collision; dead-reckoning error at
-# the return 0.05 m. (Before the IMU topic, the same case ended in a floor
-# contact at 4 m/s: VehicleState carried the attitude too.)
+# Measured: PASS, landed 0.71 m from the start, no collision; dead-reckoning
+# error at the return 0.05 m.
 #   build/bin/mcq_scenario ground/scenarios/state-dropout-realtime.yaml
 name: state-dropout-realtime
 world: simulator/worlds/straight.yaml
