@@ -33,8 +33,8 @@ FlightTuning defaultFlightTuning() {
   // layer's clearance is exact only to that (docs/planner.md, Limits), plus
   // 0.1 m for tracking. The APF does not see a boulder that close below the
   // vehicle (the lidar's +-15 deg). With the bare 1.0 m the demo's path past
-  // its take-off boulder came 0.995 m from it. With 1.2 m, on session 6's
-  // watertight world, the vehicle grazed that boulder: sphere at 1.00 m,
+  // its take-off boulder came 0.995 m from it. With 1.2 m, on the watertight
+  // world, the vehicle grazed that boulder: sphere at 1.00 m,
   // descending at 0.68 m/s between re-position goals (demo, 574 s).
   // 1.3 m and 1.4 m: no contact.
   p.planner.cost.vehicle_radius_m = 1.3;

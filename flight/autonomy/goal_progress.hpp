@@ -6,7 +6,7 @@
 // potential field keeps the vehicle further from the walls than the
 // planner's clearance. A frontier right under the vehicle, in the VLP-16's
 // vertical blind zone (+-15 deg), is never seen however long the vehicle
-// hovers over it. Measured in the demo (session 5): a re-position goal 0.39 m
+// hovers over it. Seen in the demo: a re-position goal 0.39 m
 // above the floor, the vehicle held 1.7 m above it by the APF, 0.2 m outside
 // the re-position's reached radius, hovering there for 19 s until the energy
 // rule sent it home; the 19 s of near-zero speed also priced the way home

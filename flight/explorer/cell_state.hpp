@@ -3,7 +3,7 @@
 // queries are local, as the 26 neighbours of a cell and the probes of a segment
 // are. The first query in an 8x8x8-cell block copies the block's 512 states out
 // of the tree in one walk of its subtree; every later query in the block is an
-// array read. Profiling (callgrind, issue 4) showed the pointer chasing of
+// array read. Profiling (callgrind) showed the pointer chasing of
 // per-query tree descents was ~60 % of a frontier update. The copies outlive a
 // tree change if the caller patch()es every cell that changed (the mapper's
 // change log lists them all), so a scan re-reads only the blocks it reaches

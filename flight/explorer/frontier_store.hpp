@@ -4,7 +4,7 @@
 // A cluster is the set of frontier cells in one cube of a coarse grid; its goal is a
 // view point, a free cell near the cluster centroid, not a lone voxel.
 //
-// Layout (issue 4, profiled): the cells are kept per 8x8x8-cell block (the
+// Layout (chosen by profiling): the cells are kept per 8x8x8-cell block (the
 // CellStateReader's blocks) as a bitmap plus each cell's count of unknown
 // neighbours, so the 26 neighbours of a changed cell are found in one or a few
 // block lookups instead of 26 probes of a large hash table (random cache misses).

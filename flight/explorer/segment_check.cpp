@@ -52,8 +52,8 @@ bool segmentClear(CellStateReader& reader, const Eigen::Vector3d& a_W, const Eig
   }
   const int steps = std::max(1, static_cast<int>(std::ceil(len / res)));
   // The answer is the same in any order of the samples: walk each probe line
-  // along the segment (its samples stay in one cached block for several steps,
-  // issue 4) starting with the centre line, and read a cell met twice in a row
+  // along the segment (its samples stay in one cached block for several
+  // steps) starting with the centre line, and read a cell met twice in a row
   // once. The sample points are computed exactly as before.
   const Eigen::Vector3d step = d / steps;  // sample spacing, <= one cell
   const double edge_m = CellStateReader::kBlockEdge * res;

@@ -59,7 +59,7 @@ bool Mapper::writeBinary(const std::string& path) const {
   // tree to maximum likelihood and prunes it, i.e. it changes the map being
   // flown. The flight process saves the map from its control thread, so that
   // change landed before or after a scan depending on thread timing and made
-  // same-seed runs differ (issue 2). The file holds the same occupancy.
+  // same-seed runs differ. The file holds the same occupancy.
   return tree_->writeBinaryConst(path);
 }
 

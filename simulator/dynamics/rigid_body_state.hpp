@@ -1,4 +1,4 @@
-// Simulator state types shared with the lead's DDS layer and the sensors.
+// Simulator state types shared with the simulator's DDS layer and the sensors.
 #pragma once
 
 #include <array>

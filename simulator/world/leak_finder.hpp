@@ -3,8 +3,7 @@
 // A ray "leaks" when, before its first mesh hit (or within max_range_m if it
 // hits nothing), it passes a point that is rock by the analytic model (not
 // free and below the shaft's open top) more than depth_m from any triangle.
-// A leaked lidar ray maps free space inside the rock (docs/world.md, session
-// 5). Each leak says where the ray left the air and which pieces' surfaces
+// A leaked lidar ray maps free space inside the rock (docs/world.md). Each leak says where the ray left the air and which pieces' surfaces
 // pass there, so a hole in the mesh can be traced to the seam that made it.
 // YAML worlds only: it needs the analytic model (World::caveModel()).
 #include <cstdint>

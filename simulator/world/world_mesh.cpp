@@ -179,8 +179,8 @@ double icosphereInscribed(int subdivisions) {
 // that piece's sheet ever sags inward, plus kInsideEps; inside the sphere
 // inscribed in a boulder's faces. The two pieces' sheets then cross along
 // their seam. Covering at the analytic surfaces left slits: a wall clipped at
-// a boulder's true sphere left one between its cut and the boulder's faces
-// (session 5); a tube clipped 1 mm inside another's air ended short of the
+// a boulder's true sphere left one between its cut and the boulder's faces;
+// a tube clipped 1 mm inside another's air ended short of the
 // other's sagging chords (2-8 mm gaps at two-branch's j1 and its shaft).
 struct CoverContext {
   const CaveModel& m;

@@ -1,6 +1,6 @@
 // The return speed that prices the way home (mission/energy.hpp) is measured
 // while cruising along a path, not while the vehicle hovers in the last
-// metres of one: in the demo (session 5) 19 s next to a re-position goal it
+// metres of one: in the demo, 19 s next to a re-position goal it
 // could not get closer to pulled the speed down to 0.56 m/s against the
 // 0.79 m/s it then flew home at.
 #include <gtest/gtest.h>
@@ -64,7 +64,7 @@ class ReturnSpeedUngated : public ReturnSpeed {
  protected:
   static FlightStackConfig ungated() {
     FlightStackConfig c;
-    c.energy_speed_min_remaining_m = 0.0;  // every following sample, as before session 5
+    c.energy_speed_min_remaining_m = 0.0;  // every following sample (no gate)
     return c;
   }
   void SetUp() override {

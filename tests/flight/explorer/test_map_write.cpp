@@ -1,4 +1,4 @@
-// Saving the map must not change it (issue 2, the D/I determinism bug).
+// Saving the map must not change it (else same-seed runs differ in D and I).
 // The flight process writes map.bt every 60 s of simulated time and on a
 // ground map request, from the control thread while the exploration worker is
 // idle. OctoMap's writeBinary() first converts the tree to maximum likelihood

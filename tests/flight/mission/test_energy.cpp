@@ -39,7 +39,7 @@ TEST(Energy, BadInputMeansCannotMakeIt) {
   EXPECT_TRUE(std::isinf(e.energyToHome_J(10.0)));  // no power sample yet
 }
 
-// The demo's cruise (runs/demo flight_log.csv at f2cb879, docs/performance.md
+// The demo's cruise (the demo's flight_log.csv, docs/performance.md
 // "Missions"): about 205 W on average with spikes to 340 W in climbs and yaw
 // manoeuvres, 0.79 m/s along the path at a 0.8 m/s plan. A synthetic flight of
 // those figures: 200 W base, a 2 s spike to 340 W every 30 s, at 0.79 m/s.

@@ -120,7 +120,7 @@ INSTANTIATE_TEST_SUITE_P(
 
 TEST(ExampleScenarios, PointAtTheRepoFiles) {
   ScenarioLoadOptions o;
-  o.require_files = false;  // the world files belong to the world engineer
+  o.require_files = false;  // only the paths are checked here
   const Scenario d = loadScenarioYaml(kRepo + "/ground/scenarios/default.yaml", o);
   EXPECT_EQ(d.name, "default");
   EXPECT_EQ(fs::path(d.plan), fs::path(kRepo + "/ground/plans/default.yaml").lexically_normal());

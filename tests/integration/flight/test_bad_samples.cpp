@@ -1,4 +1,4 @@
-// Safety on bad data over real DDS (issue 3): while mcq_flight flies mcq_sim
+// Safety on bad data over real DDS: while mcq_flight flies mcq_sim
 // in lockstep, a third participant (this test) publishes NaN, inf, absurd and
 // out-of-order VehicleState, LidarScan and SimClock samples onto the mission's
 // domain. The flight must keep flying as if nothing happened, count every one

@@ -1,4 +1,4 @@
-// The control chain closed through the simulator over real DDS (issue 3):
+// The control chain closed through the simulator over real DDS:
 // mcq_flight flies mcq_sim in lockstep through a trajectory plan (a control
 // test manoeuvre, docs/mission.md): take-off, hover, a 4 m step, a
 // figure-eight, then home and landing. Every error and constraint is taken

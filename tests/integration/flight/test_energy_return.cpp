@@ -1,4 +1,4 @@
-// Issue 4, energy-aware return end to end over real DDS: in a tube far too
+// Energy-aware return end to end over real DDS: in a tube far too
 // long to explore on a small (15 Wh) battery, with a time budget longer than
 // the battery lasts, the flight stack turns home for energy (not for time, not
 // for a finished map), lands at the start, and the battery never runs out: it

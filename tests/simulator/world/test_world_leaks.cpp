@@ -48,8 +48,8 @@ TriangleMesh punchHole(const TriangleMesh& mesh, const Eigen::Vector3d& c, doubl
 }  // namespace
 
 TEST(WorldLeaks, RandomRaysDoNotLeak) {
-  // Before session 6 (the seams cut 1 mm inside the other piece's air and
-  // straight across corners) these settings found 1 leak in the lava tube
+  // With seams cut 1 mm inside the other piece's air and straight across
+  // corners, these settings found 1 leak in the lava tube
   // (0 in two-branch); with 8000 origins x 500 rays, 29 and 20 of 4.0 M.
   for (const std::string name : {"lava-tube", "two-branch"}) {
     LeakProbe p;
@@ -79,8 +79,8 @@ TEST(WorldLeaks, RaysAroundEveryJunctionDoNotLeak) {
 }
 
 TEST(WorldLeaks, RaysAtTwoWallSeamsDoNotLeak) {
-  // Where one piece's triangles sagged past another's 1 mm cut: before
-  // session 6, 158 of these 60,000 rays leaked at straight's shaft seam and 22
+  // Where one piece's triangles sagged past another's 1 mm cut: with such a
+  // cut, 158 of these 60,000 rays leaked at straight's shaft seam and 22
   // in two-branch (0 in long-tube and the lava tube).
   for (const std::string name : {"straight", "long-tube", "two-branch", "lava-tube"}) {
     SeamProbe p;
@@ -93,8 +93,8 @@ TEST(WorldLeaks, RaysAtTwoWallSeamsDoNotLeak) {
 }
 
 TEST(WorldLeaks, RaysWhereThreeOrFourWallsMeetDoNotLeak) {
-  // Before session 6 the cut ran straight across the corner where two covers
-  // meet: 134 of these 60,000 rays leaked in two-branch (at j1), 203 in the
+  // With a cut straight across the corner where two covers meet,
+  // 134 of these 60,000 rays leaked in two-branch (at j1), 203 in the
   // lava tube (at j1 and the four-way j2).
   for (const std::string name : {"two-branch", "lava-tube"}) {
     SeamProbe p;
