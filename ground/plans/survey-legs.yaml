@@ -1,7 +1,7 @@
 # A trajectory plan written as points: a rectangle of survey legs in a CSV
 # file (survey-legs.csv, next to this file: paths are relative to the plan
 # file), between explicit points that climb and come back. Format:
-# docs/ground-station.md "Trajectory plans".
+# docs/ground.md "Trajectory plans".
 plan_id: survey-legs
 version: 1
 world: simulator/worlds/straight.yaml

@@ -1,5 +1,5 @@
 // Trajectory plans in the YAML plan format (ground/plan/trajectory_yaml.*,
-// docs/ground-station.md "Trajectory plans"): explicit points, a CSV file of
+// docs/ground.md "Trajectory plans"): explicit points, a CSV file of
 // points next to the plan, and generated hover / step / figure-eight pieces;
 // bad input names the field and the line.
 #include <cmath>
