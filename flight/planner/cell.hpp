@@ -55,7 +55,7 @@ struct Neighbour {
   double length_cells;  // 1, sqrt(2) or sqrt(3)
 };
 
-// 26-connectivity (brief: edge cost = length * mean cell cost).
+// 26-connectivity (edge cost = length * mean cell cost).
 inline const std::array<Neighbour, 26>& neighbours26() {
   static const std::array<Neighbour, 26> kN = [] {
     std::array<Neighbour, 26> n{};

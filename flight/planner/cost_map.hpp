@@ -105,7 +105,7 @@ class CostMap {
   // the layer radius.
   int distanceSq(const CellIndex& c) const;
 
-  // Edge cost between 26-neighbours: length * mean cell cost (brief).
+  // Edge cost between 26-neighbours: length * mean cell cost.
   double edgeCost(const CellIndex& a, double cost_a, const CellIndex& b, double cost_b) const {
     if (cost_a == kInf || cost_b == kInf) return kInf;
     const int dx = a.x - b.x, dy = a.y - b.y, dz = a.z - b.z;
