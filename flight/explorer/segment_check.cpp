@@ -54,7 +54,7 @@ bool segmentClear(CellStateReader& reader, const Eigen::Vector3d& a_W, const Eig
   // The answer is the same in any order of the samples: walk each probe line
   // along the segment (its samples stay in one cached block for several
   // steps) starting with the centre line, and read a cell met twice in a row
-  // once. The sample points are computed exactly as before.
+  // once. The sample points are those of the plain definition.
   const Eigen::Vector3d step = d / steps;  // sample spacing, <= one cell
   const double edge_m = CellStateReader::kBlockEdge * res;
   constexpr double kMargin_m = 1e-6;  // >> rounding of the sample points, << a cell

@@ -66,7 +66,7 @@ TEST(ApfHold, OffTheAxisOfA6mWideTubeTheHoldIsStill) {
 }
 
 // The same flight with the reference hold + F_r(p) (and rho from the body
-// origin), as before: the bounds above fail (a limit cycle of about 0.3 Hz).
+// origin): the bounds above fail (a limit cycle of about 0.3 Hz).
 TEST(ApfHold, WithFrAtTheVehicleTheSameHoldSwings) {
   const HoldRun r = holdOffAxis(beforeSession6(), "hold + F_r(p)");
   ASSERT_GT(r.pause_W.y(), 0.3) << "the hold is meant to be off the axis, where dF_r/dp is steep";

@@ -2,9 +2,9 @@
 // estimated velocity, in the horizontal plane), and why: on a hand-built
 // corridor whose ceiling opens into a short shaft just behind the vehicle, the
 // end of a vertical take-off climb must pick the frontier ahead (heading), not
-// the one up the shaft behind. With the old rule, V_fwd = the normalised 3D
-// displacement since the last scan, it picked the shaft: in the long tube that
-// sent the vehicle back to the skylight, up its shaft and out of the open top
+// the one up the shaft behind. With V_fwd = the normalised 3D displacement
+// since the last scan, it would pick the shaft: in the long tube that sends the
+// vehicle back to the skylight, up its shaft and out of the open top
 // (test_integration_energy_return).
 #include <gtest/gtest.h>
 

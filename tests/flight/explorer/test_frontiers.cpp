@@ -258,7 +258,7 @@ TEST(CellStateReader, NeighbourhoodsEqualTreeSearch) {
 // reader keeps its cache and patches it from the change log), and two scans
 // between updates (the reader must start afresh). Updating without resets is
 // not exact (the mapper does not list again a cell that flips back before a
-// reset; docs/explorer.md), with the old reader as with this one.
+// reset; docs/explorer.md).
 TEST(FrontierDetection, IncrementalStoreEqualsBruteForceWithResetOrSkippedUpdates) {
   for (int pattern : {0, 2}) {
     mapping::Mapper::Config mc;
