@@ -3,7 +3,8 @@
 // flying (every new goal and path replaces the current one as soon as it is
 // computed, Sec. "Incremental Frontiers Based Exploration"), or the
 // explore-stop-plan cycle of sampling planners such as GBPlanner
-// (Plan -> Execute -> Stop -> Plan, Sec. "Simulation": they "iteratively plan
+// (Plan -> Execute -> Stop -> Plan, Sec. 7 "Lava Tube Simulated Exploration
+// Mission": they "iteratively plan
 // short yet safe segmented paths"), kept as a baseline to compare against:
 // the first segment_m of a path is flown to its end, the vehicle stops (its
 // speed below stop_speed_m_s: coming from 0.8 m/s that takes about a second

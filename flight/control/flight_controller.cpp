@@ -81,6 +81,9 @@ void FlightController::runNmpc(const Input& in) {
   x0.segment<3>(3) = r_wc.transpose() * in.v_W;
   x0(6) = euler(0);
   x0(7) = euler(1);
+  // The paper's reference is x_ref = [p_ref, 0, 0, 0, 0, 0] (Sec. 6.1.2, the APF's
+  // output): a position at rest. Here each prediction step gets its own
+  // reference with a velocity: a speed profile to the target, or p_ref + v_ref t.
   if (profile) {
     // Speed profile along the straight line to the target, from the current speed along
     // it: dv limited by max_accel dt, v <= min(max_speed, sqrt(2 a (dist - s))).

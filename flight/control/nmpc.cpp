@@ -110,7 +110,7 @@ NmpcResult Nmpc::solveLoaded(const NmpcInput& u_prev) {
     r.time_capped = st.time_capped;
 
     // Multiplier update y <- c [ (F + y/c) - P_C(F + y/c) ] and infeasibility
-    // ||F - P_C(F + y/c)|| (OpEn ALM), F = rate deltas of paper Eq. 5.
+    // ||F - P_C(F + y/c)|| (OpEn ALM), F = rate deltas of paper Eqs. 5-6.
     problem_.rateDeltas(z_, delta_);
     double infeas = 0.0;
     for (int j = 0; j < 2 * n; ++j) {
@@ -140,7 +140,7 @@ NmpcResult Nmpc::solveLoaded(const NmpcInput& u_prev) {
   warm_ = true;
 
   r.u0 = z_.segment<3>(0);
-  // The applied input always satisfies Eq. 5 exactly (the penalty loop leaves at most
+  // The applied input always satisfies Eqs. 5-6 exactly (the penalty loop leaves at most
   // constraint_tolerance_rad); clamping here is the safety net.
   r.u0(1) = std::clamp(r.u0(1), u_prev(1) - b.droll_max_rad, u_prev(1) + b.droll_max_rad);
   r.u0(2) = std::clamp(r.u0(2), u_prev(2) - b.dpitch_max_rad, u_prev(2) + b.dpitch_max_rad);

@@ -1,7 +1,7 @@
 #pragma once
 // NMPC position controller (paper Sec. "Nonlinear Model Predictive Control"): the
 // problem of nmpc_problem.hpp solved by PANOC inside an augmented-Lagrangian outer
-// loop for the input-rate constraints (paper Eq. 5), as Optimization Engine does.
+// loop for the input-rate constraints (paper Eqs. 5-6), as Optimization Engine does.
 #include <Eigen/Core>
 #include <functional>
 #include <vector>

@@ -13,6 +13,7 @@ NmpcProblem::NmpcProblem(const NmpcModelConfig& model, const NmpcWeights& weight
   const int n = model_.horizon;
   box_.lower.resize(3 * n);
   box_.upper.resize(3 * n);
+  // u_min <= u_{k+i|k} <= u_max (paper Sec. 6.1.1, before Eqs. 5-6).
   for (int k = 0; k < n; ++k) {
     box_.lower.segment<3>(3 * k) << bounds_.thrust_min_m_s2, -bounds_.roll_max_rad,
         -bounds_.pitch_max_rad;
@@ -62,7 +63,7 @@ void NmpcProblem::rateDeltas(const Eigen::VectorXd& z, Eigen::VectorXd& delta) c
   for (int k = 0; k < n; ++k) {
     const Eigen::Vector2d prev =
         k == 0 ? Eigen::Vector2d(u_prev_.tail<2>()) : Eigen::Vector2d(z.segment<2>(3 * (k - 1) + 1));
-    delta.segment<2>(2 * k) = z.segment<2>(3 * k + 1) - prev;  // paper Eq. 5
+    delta.segment<2>(2 * k) = z.segment<2>(3 * k + 1) - prev;  // paper Eqs. 5-6
   }
 }
 
@@ -106,7 +107,9 @@ double NmpcProblem::evaluate(const Eigen::VectorXd& z, Eigen::VectorXd* grad,
   const NmpcInput& wu = weights_.input;
   const NmpcInput& wdu = weights_.input_rate;
 
-  // Forward pass (single shooting).
+  // Forward pass (single shooting). The paper's NMPC cost C (Sec. 6.1.1,
+  // unnumbered): state, input and input-rate terms; here summed over the N
+  // predicted states x_1..x_N, the last one weighed by terminal_factor.
   double j = 0.0;
   xs_[0] = x0_;
   for (int k = 0; k < n; ++k) {
@@ -119,7 +122,7 @@ double NmpcProblem::evaluate(const Eigen::VectorXd& z, Eigen::VectorXd* grad,
     j += (uk - u_ref).dot(wu.cwiseProduct(uk - u_ref));    // input cost
     j += (uk - ukm).dot(wdu.cwiseProduct(uk - ukm));       // input-rate cost
   }
-  // Augmented Lagrangian of the rate constraints (paper Eq. 5; OpEn ALM):
+  // Augmented Lagrangian of the rate constraints (paper Eqs. 5-6; OpEn ALM):
   // (c/2) dist^2(F(z) + y/c, [-dmax, dmax]).
   const bool al = with_constraint && penalty_ > 0.0;
   if (al) {

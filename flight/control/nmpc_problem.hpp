@@ -1,7 +1,8 @@
 #pragma once
 // The NMPC optimal-control problem as a PANOC problem: single shooting over the
-// stacked inputs z = [u_0 ... u_{N-1}], cost of the paper's Sec. "NMPC" plus an
-// augmented-Lagrangian term for the input-rate constraints (paper Eq. 5).
+// stacked inputs z = [u_0 ... u_{N-1}], the cost C of the paper's Sec. 6.1.1
+// "Nonlinear Model Predictive Control of the Coaxial Quadrotor" (unnumbered) plus an
+// augmented-Lagrangian term for the input-rate constraints (paper Eqs. 5-6).
 #include <Eigen/Core>
 #include <vector>
 
@@ -12,6 +13,8 @@ namespace mcq::control {
 
 struct NmpcWeights {
   // Diagonal weights in the style of Lindqvist et al. 2020 (values in docs/control.md).
+  // Fixed for the whole flight: the paper calls W_x, W_u, W_du "adaptive" without
+  // saying how they adapt (docs/control.md, "Differences from the paper").
   NmpcState state = (NmpcState() << 10.0, 10.0, 12.0, 4.0, 4.0, 4.0, 1.0, 1.0).finished();
   double terminal_factor = 5.0;  // W_x,N = terminal_factor * W_x
   NmpcInput input = NmpcInput(1.0, 2.0, 2.0);         // W_u on (u - u_ref), u_ref = [g,0,0]
@@ -24,7 +27,7 @@ struct NmpcBounds {
   double roll_max_rad = 0.3;
   double pitch_max_rad = 0.3;
   double droll_max_rad = 0.05;    // per prediction step (paper Eq. 5)
-  double dpitch_max_rad = 0.05;
+  double dpitch_max_rad = 0.05;   // per prediction step (paper Eq. 6)
 };
 
 // Per-solve data: initial state, reference and the previously applied input.

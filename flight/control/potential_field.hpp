@@ -1,5 +1,5 @@
 #pragma once
-// Reactive 3D artificial potential field (paper Sec. "Collision avoidance";
+// Reactive 3D artificial potential field (paper Sec. 6.1.2 "Collision avoidance";
 // Lindqvist et al. 2021): shifts the position reference away from nearby lidar points.
 #include <Eigen/Core>
 #include <vector>
@@ -66,7 +66,8 @@ class PotentialField {
   HoldEquilibrium holdEquilibrium(const Eigen::Vector3d& hold_W,
                                   const std::vector<Eigen::Vector3f>& points_rel_hold,
                                   const Eigen::Vector3d& start_offset = Eigen::Vector3d::Zero()) const;
-  // F_r = sum_{|rho| <= r_F} L (1 - |rho|/r_F)^2 (-rho/|rho|) (paper, Sec. Collision avoidance).
+  // F_r = sum_{|rho| <= r_F} L (1 - |rho|/r_F)^2 (-rho/|rho|) (paper Sec. 6.1.2
+  // "Collision avoidance", in-line formula).
   Eigen::Vector3d repulsiveForce(const std::vector<Eigen::Vector3f>& points_rel_W,
                                  int* used = nullptr) const;
 

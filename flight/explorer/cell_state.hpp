@@ -18,6 +18,9 @@
 
 namespace mcq::explorer {
 
+// The paper's voxel state (Sec. 6, unnumbered): free if P^o < P_n, occupied if
+// P^o > P_n, unknown if P^o = P_n. Read as OctoMap does: unknown = no node (never
+// observed), occupied = above OctoMap's occupancy threshold (0.5, the prior), else free.
 enum class CellState : std::uint8_t { Unknown = 0, Free = 1, Occupied = 2 };
 
 class CellStateReader {

@@ -185,7 +185,9 @@ void Explorer::classifyAndSelect(const mapping::Mapper& mapper, const Eigen::Vec
     reader_ = std::make_unique<CellStateReader>(mapper.tree());
     reader_tree_ = &mapper.tree();
   }
-  // Alg. 2: classify the clusters into D and I.
+  // Alg. 2: classify the clusters into D (alpha <= theta/2, |dH| <= h_r) and I.
+  // The straight-segment test is the text's "directly accessible" (Sec. 6, beside
+  // Alg. 2), not a line of Alg. 2.
   classified_.clear();
   const double v_norm = v_fwd_W.norm();
   const double half_fov = 0.5 * config_.fov_theta_rad;
@@ -203,11 +205,12 @@ void Explorer::classifyAndSelect(const mapping::Mapper& mapper, const Eigen::Vec
     cc.distance_m = f.norm();
     cc.height_diff_m = f.z();
     if (v_norm > 1e-9 && cc.distance_m > 1e-9) {
-      // alpha_i = acos(p_f . V_fwd / (|p_f| |V_fwd|))
+      // alpha_i = acos(p_f . V_fwd / (|p_f| |V_fwd|)) (paper Sec. 6, unnumbered, after Eq. 2)
       const double cosa = f.dot(v_fwd_W) / (cc.distance_m * v_norm);
       cc.alpha_rad = std::acos(std::clamp(cosa, -1.0, 1.0));
     }
-    // Eq. 3: C = W_alpha alpha + W_h |dH| + W_d d
+    // Eq. 3, |sum(W_alpha alpha_i, W_h dH_i, W_d d_i)| in the paper, read as the sum
+    // of the three weighted terms of one frontier: C = W_alpha alpha + W_h |dH| + W_d d
     cc.cost = config_.w_alpha * cc.alpha_rad + config_.w_height * std::abs(cc.height_diff_m) +
               config_.w_distance * cc.distance_m;
     cc.direct = cc.alpha_rad <= half_fov &&

@@ -18,7 +18,9 @@ struct FrontierDetectorConfig {
   int min_unknown_neighbours = 3;
   /// 26-neighbourhood (true) or 6-neighbourhood (false).
   bool use_26_neighbourhood = true;
-  /// r of Alg. 1: cells closer than this to the vehicle count as known (r < R).
+  /// r of Alg. 1: cells closer than this to the vehicle count as known (r < R). This
+  /// is the rule of the paper's text (a frontier within r is marked free); Alg. 1's
+  /// line 3 as printed, "Cell.distance() < r", reads the other way round.
   double known_radius_m = 2.0;
   void validate() const;
 };

@@ -1,5 +1,6 @@
 #pragma once
-// Straight-segment clearance on the octree for Alg. 2's "directly accessible" test.
+// Straight-segment clearance on the octree for the "directly accessible" test of the
+// D set (paper Sec. 6, the text beside Alg. 2: Alg. 2 itself tests only alpha and h_r).
 #include <Eigen/Core>
 
 #include "explorer/cell_state.hpp"

@@ -145,7 +145,8 @@ bool MissionSupervisor::checkReturnTriggers(const SupervisorInput& in, bool expl
                    " J");
     return true;
   }
-  // Paper Sec. 5: homing is triggered as soon as the mission time exceeds the budget.
+  // Paper Sec. 7 "Lava Tube Simulated Exploration Mission": homing is triggered as
+  // soon as the mission time exceeds the budget.
   if (mission_time_s_ >= plan_.time_budget_s) {
     transition(Phase::Homing, in.t_s, "time budget of " + fmt("%.0f", plan_.time_budget_s) + " s reached");
     return true;

@@ -346,6 +346,8 @@ bool CostMap::update(const std::vector<octomap::OcTreeKey>& changed,
   return bound_grew;
 }
 
+// The paper's per-voxel D*+ cost C_n (Sec. 6.2 "Incrementally Built Map Based
+// Planning", unnumbered): 1 free, C_o occupied, C_u unknown, + c_u/(d+1) if d < r.
 double CostMap::costFromState(CellState s, int d2) const {
   // Not the bound: cost() applies it, so that the cache never holds an inf
   // that a later bound growth would make stale.
@@ -354,7 +356,9 @@ double CostMap::costFromState(CellState s, int d2) const {
                 : s == CellState::kOccupied ? config_.cost_occupied
                                             : config_.cost_unknown;
   // Risk layer, added once per cell (paper D*+ cost, d < r): C_u / (d + 1),
-  // tabulated by d^2.
+  // tabulated by d^2. The paper (Sec. 6.2, the unnumbered cost C_n) writes the
+  // numerator c_u and d as the distance "in Voxels"; here C_u and the Euclidean
+  // distance in planning cells.
   if (d2 >= 0) cost += risk_by_d2_[static_cast<std::size_t>(d2)];
   return cost;
 }

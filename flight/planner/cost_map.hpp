@@ -1,5 +1,5 @@
 #pragma once
-// D*+ cost layer over an OctoMap (paper Sec. "Incrementally Built Map Based
+// D*+ cost layer over an OctoMap (paper Sec. 6.2 "Incrementally Built Map Based
 // Planning", Karlsson et al. 2021): per-cell traversal cost
 //   C = 1 (free) | C_o (occupied) | C_u (unknown), plus C_u/(d+1) once per
 //   cell when d < r, d = Euclidean distance in cells to the closest occupied cell,

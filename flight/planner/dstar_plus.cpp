@@ -173,7 +173,7 @@ bool DStarPlus::computeShortestPath(double k1_limit, std::size_t min_expansions)
     if (!have) return true;  // queue exhausted: g(start) is final (maybe inf)
     // Stop once the start is consistent (rhs == g, not only rhs <= g) and
     // every queued key is strictly above k_start. Ties are expanded too
-    // (unlike the paper's "<"): otherwise an underconsistent neighbour with a
+    // (unlike D* Lite's "<", Koenig & Likhachev 2002): otherwise an underconsistent neighbour with a
     // key equal to k_start keeps a too-low g and the greedy path extraction
     // can cycle. With ties settled, each step of the extraction lands on a
     // consistent cell with strictly lower g.

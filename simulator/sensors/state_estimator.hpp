@@ -1,6 +1,7 @@
 #pragma once
 // The simulated state estimate: ground truth plus configurable, seeded white
-// Gaussian noise (a stand-in for the VIO/LIO estimator the paper assumes).
+// Gaussian noise (a stand-in for a real estimator: the paper uses an estimated
+// position p^B without saying where it comes from).
 #include <cstdint>
 #include <random>
 

@@ -2,7 +2,7 @@
 // Reference solver for tests and the benchmark ONLY (never in the library): the NMPC
 // problem of control/nmpc_problem.hpp solved by Ipopt in a multiple-shooting form
 // (inputs and states as variables, Euler dynamics as equality constraints, the rate
-// constraints of paper Eq. 5 as hard linear inequalities, exact sparse Hessian).
+// constraints of paper Eqs. 5-6 as hard linear inequalities, exact sparse Hessian).
 // Its derivatives are written independently of the PANOC adjoint.
 #include <Eigen/Core>
 

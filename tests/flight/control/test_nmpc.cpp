@@ -92,7 +92,7 @@ TEST(ControlNmpc, PredictStepIsPaperEq4Euler) {
 
 TEST(ControlNmpc, SameOptimumAsIpopt) {
   // Tolerances: tracking cost within 1e-4 relative, every u_0 component within 2e-3
-  // (the ALM leaves <= 1e-5 rad rate violation; Ipopt enforces Eq. 5 exactly).
+  // (the ALM leaves <= 1e-5 rad rate violation; Ipopt enforces Eqs. 5-6 exactly).
   for (const Case& c : cases()) {
     NmpcConfig cfg = testConfig();
     Nmpc nmpc(cfg);
@@ -114,7 +114,7 @@ TEST(ControlNmpc, SameOptimumAsIpopt) {
 TEST(ControlNmpc, RateConstraintsHoldAfterPenaltyLoopAndWouldBeViolatedWithout) {
   NmpcConfig cfg = testConfig();
   const Case c = cases()[1];  // 5 m step
-  // Without the constraint term the optimum breaks Eq. 5 (so the test can fail).
+  // Without the constraint term the optimum breaks Eqs. 5-6 (so the test can fail).
   {
     NmpcProblem p(cfg.model, cfg.weights, cfg.bounds);
     p.setData(c.x0, c.ref, c.u_prev);

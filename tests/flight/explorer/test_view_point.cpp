@@ -2,7 +2,7 @@
 // hand-built corridor whose ceiling has a hole of unknown cells: the frontier
 // cells under it cluster at the ceiling, so the centroid cell is a few tenths
 // of a metre from the ceiling's occupied cells. Without the clearance that view
-// point fails Alg. 2's own segment check (its 0.6 m probes reach the ceiling):
+// point fails the D set's own segment check (its 0.6 m probes reach the ceiling):
 // the cluster straight ahead is not directly accessible, D is empty and the
 // vehicle re-positions at a dead end that is none; and D*+ can only aim at a
 // cell it snaps up to 2 m away, where the vehicle may never come within the
@@ -85,7 +85,7 @@ Flight fly(double clearance_m, std::vector<octomap::OcTreeKey>* occ_out = nullpt
 
 TEST(ViewPoint, CentroidCellUnderACeilingHoleIsTooCloseToTheCeiling) {
   // Without the clearance (the rule before): the view points sit at the ceiling
-  // and Alg. 2's segment check refuses them: no D, a dead end.
+  // and the D set's segment check refuses them: no D, a dead end.
   std::vector<octomap::OcTreeKey> occ;
   const Flight run = fly(0.0, &occ);
   ASSERT_EQ(run.hole.size(), 2u);

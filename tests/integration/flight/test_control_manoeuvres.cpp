@@ -136,7 +136,7 @@ TEST(ControlOverDds, TakeOffHoverStepFigureEightLanding) {
   EXPECT_LT(step_settle_tau - kHoverEnd, 12.0);
   EXPECT_LT(e8_rms, 0.15);
   EXPECT_LT(e8_max, 0.30);
-  // Constraints: thrust and tilt bounds and Eq. 5 per NMPC step, never violated.
+  // Constraints: thrust and tilt bounds and Eqs. 5-6 per NMPC step, never violated.
   constexpr double kTol = 1e-9;
   EXPECT_GE(thrust_min, bounds.thrust_min_m_s2 - kTol);
   EXPECT_LE(thrust_max, bounds.thrust_max_m_s2 + kTol);
