@@ -228,8 +228,9 @@ bool MapTree::wouldChange(const octomap::OcTreeNode* node, bool any_free,
 
 void MapTree::updateLeaf(octomap::OcTreeNode* leaf, bool just_created, std::uint64_t code,
                          std::uint64_t packed_key, BatchStats& stats) {
-  // The paper's occupancy update P(n | z_1:t) (Sec. 6, unnumbered, OctoMap's
-  // recursive Bayes filter) in log-odds form: l += log-odds of the hit or miss, clamped.
+  // The paper's Bayes filter (Sec. 6, unnumbered: the odds update of a cell and
+  // OctoMap's P(n | z_1:t)) in log-odds form with a 0.5 prior: l += log-odds of the
+  // hit or miss, clamped.
   const float delta = (code & kOccupiedBit) ? prob_hit_log : prob_miss_log;
   const bool occ_before = isNodeOccupied(leaf);
   const float l_before = leaf->getLogOdds();
