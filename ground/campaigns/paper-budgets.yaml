@@ -3,7 +3,7 @@
 # mission at the comparison speed of 1.5 m/s, compared on explored volume,
 # distance from base and forward-velocity / acceleration samples.
 #   build/bin/mcq_campaign ground/campaigns/paper-budgets.yaml --out runs/paper-budgets
-# (about 2-5 minutes of wall time per run on this machine). To set another
+# (a few minutes of wall time per run). To set another
 # planner against these runs, add its exported run under `baselines:`
 # (the CSV columns are in docs/comparison.md), e.g.
 #   baselines:
