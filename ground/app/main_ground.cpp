@@ -9,6 +9,7 @@
 //   mcq_ground compare [LABEL=]RUN... --out DIR [--title T]
 // Exit codes: 0 ok, 1 invalid or rejected, 2 no answer in time, 3 mission
 // did not end in time (record --until-end). See docs/ground-station.md.
+#include <cctype>
 #include <unistd.h>
 
 #include <atomic>
@@ -63,6 +64,18 @@ int main(int argc, char** argv) {
   app.fallthrough();  // --domain may also follow the subcommand
   int domain = -1;
   app.add_option("--domain", domain, "DDS domain id (default $MCQ_DOMAIN or 0)")->check(CLI::Range(0, 232));
+  // Who the flight's acks and events name; by default "ground-<pid>", unique per
+  // process. A scenario run names one ground for the whole run, so that its
+  // recorded events do not depend on process ids.
+  std::string issuer;
+  app.add_option("--issuer", issuer, "name this ground station gives itself in commands (default ground-<pid>)")
+      ->check([](const std::string& v) {
+        if (v.empty() || v.size() > 64) return std::string("must be 1 to 64 characters");
+        for (char c : v)
+          if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-' && c != '_' && c != '.')
+            return std::string("may hold only letters, digits, '-', '_' and '.'");
+        return std::string();
+      });
 
   std::string plan_path;
   auto* validate = app.add_subcommand("validate", "check a plan file (no DDS): OK or every issue");
@@ -189,6 +202,7 @@ int main(int argc, char** argv) {
 
     ClientConfig client_cfg;
     client_cfg.domain_id = domain_id;
+    client_cfg.issuer = issuer;
     if (upload->parsed()) {
       mcq::mission::MissionPlan plan;
       try {

@@ -32,6 +32,8 @@ void RecordSink::onStatus(const StatusSample& s) {
     invalid("MissionStatus", s.seq, *bad, s.t_s);
     return;
   }
+  if (last_status_ && sameReading(*last_status_, s)) return;
+  last_status_ = s;
   last_t_s_ = s.t_s;
   last_phase_ = s.phase;
   telemetry_.append(toCsvFields(toTelemetry(s, derivatives_.update(s))));
@@ -51,11 +53,40 @@ void RecordSink::onBattery(const BatterySample& b) {
     invalid("BatteryState", 0, *bad, b.t_s);
     return;
   }
+  if (last_battery_ && sameReading(*last_battery_, b)) return;
+  last_battery_ = b;
   battery_.append(std::vector<double>{b.t_s, b.soc, b.energy_used_J, b.capacity_J, b.power_W});
 }
 
 void RecordSink::note(const std::string& severity, const std::string& code, const std::string& text) {
   events_.append(toCsvFields(EventRecord{last_t_s_, "ground", severity, code, text}));
+}
+
+namespace {
+// Equal, with NaN equal to NaN (an unset field is NaN in both copies).
+bool same(double a, double b) { return a == b || (std::isnan(a) && std::isnan(b)); }
+bool same(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  return same(a.x(), b.x()) && same(a.y(), b.y()) && same(a.z(), b.z());
+}
+}  // namespace
+
+bool sameReading(const StatusSample& a, const StatusSample& b) {
+  return same(a.t_s, b.t_s) && a.phase == b.phase && a.plan_id == b.plan_id && a.plan_version == b.plan_version &&
+         same(a.mission_time_s, b.mission_time_s) && same(a.time_budget_s, b.time_budget_s) &&
+         same(a.battery_soc, b.battery_soc) && same(a.energy_used_J, b.energy_used_J) &&
+         same(a.power_W, b.power_W) && same(a.energy_to_home_J, b.energy_to_home_J) &&
+         same(a.explored_volume_m3, b.explored_volume_m3) && same(a.distance_from_base_m, b.distance_from_base_m) &&
+         a.goal_valid == b.goal_valid && same(a.goal_W, b.goal_W) && a.goal_kind == b.goal_kind &&
+         same(a.p_W, b.p_W) && same(a.v_W, b.v_W) && same(a.yaw_rad, b.yaw_rad) &&
+         same(a.forward_speed_m_s, b.forward_speed_m_s) && a.frontiers_direct == b.frontiers_direct &&
+         a.frontiers_indirect == b.frontiers_indirect && a.repositions == b.repositions &&
+         a.rejected_samples == b.rejected_samples && same(a.near_hover_frac, b.near_hover_frac) &&
+         a.reason == b.reason;
+}
+
+bool sameReading(const BatterySample& a, const BatterySample& b) {
+  return same(a.t_s, b.t_s) && same(a.soc, b.soc) && same(a.energy_used_J, b.energy_used_J) &&
+         same(a.capacity_J, b.capacity_J) && same(a.power_W, b.power_W);
 }
 
 }  // namespace mcq::ground::app

@@ -3,6 +3,11 @@
 // adds the derived columns, appends it to the run directory's CSV files
 // (each row flushed) and tracks the end of the mission. A sample that fails
 // validation is counted and becomes an "invalid_sample" event row instead.
+// A status or battery sample equal to the one before it, stamped at the same
+// mission time, is a re-publication (the flight says it is alive while it
+// waits to start; the simulator re-offers its first step until a flight
+// answers): it is not a new row, so a run's files do not depend on how long
+// the processes waited for each other in wall time.
 #include <cstddef>
 #include <optional>
 #include <string>
@@ -45,6 +50,12 @@ class RecordSink {
   std::size_t invalid_ = 0;
   double last_t_s_ = 0.0;  // stamp of the last valid sample, for ground notes
   std::optional<mission::Phase> last_phase_;
+  std::optional<StatusSample> last_status_;
+  std::optional<BatterySample> last_battery_;
 };
+
+// Equal in every field but the sequence number (a re-publication).
+bool sameReading(const StatusSample& a, const StatusSample& b);
+bool sameReading(const BatterySample& a, const BatterySample& b);
 
 }  // namespace mcq::ground::app

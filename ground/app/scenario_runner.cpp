@@ -326,7 +326,12 @@ int runScenario(const ScenarioOptions& options, std::FILE* out, std::FILE* log,
     flight = containerized(flight, {podman, options.flight_image, containers[1], {L.root}, {}});
   }
   SpawnSpec record{ground_exe, {"record", "--out", L.root, "--until-end"}, L.ground_log, env};
-  auto ground = [&](std::vector<std::string> args) { return SpawnSpec{ground_exe, std::move(args), L.ground_log, env}; };
+  // One issuer for every ground command of the run: the flight's events name it,
+  // and a run's records must not depend on process ids.
+  auto ground = [&](std::vector<std::string> args) {
+    args.insert(args.begin(), {"--issuer", "ground"});
+    return SpawnSpec{ground_exe, std::move(args), L.ground_log, env};
+  };
   SpawnSpec upload = ground({"upload", sc.plan, "--timeout", fmt(options.upload_timeout_s)});
   SpawnSpec start = ground({"start", "--timeout", fmt(options.command_timeout_s)});
   SpawnSpec map = ground({"map", "get", L.map_bt, "--pcd", L.map_pcd, "--xyz", L.map_xyz, "--timeout",

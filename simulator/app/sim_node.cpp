@@ -41,6 +41,8 @@ struct SimNode::Impl {
   long long last_battery_ns = -1;
   std::uint64_t rejected_samples = 0;
   std::ofstream truth_csv;
+  bool truth_recorded = false;
+  std::uint64_t truth_step = 0;  // step of the last truth row
 
   Impl(const SimNodeConfig& c, std::unique_ptr<Simulation> s)
       : config(c),
@@ -108,6 +110,10 @@ struct SimNode::Impl {
 
   void recordTruth() {
     if (!truth_csv) return;
+    // A step re-offered while the first command is awaited is one row.
+    if (truth_recorded && sim->step() == truth_step) return;
+    truth_recorded = true;
+    truth_step = sim->step();
     const auto& s = sim->truth();
     const auto& e = sim->energy();
     truth_csv << sim->time_s() << ',' << s.p_W.x() << ',' << s.p_W.y() << ',' << s.p_W.z() << ','

@@ -182,6 +182,36 @@ TEST_F(RecordSinkTest, RowsAreOnDiskBeforeTheSinkIsGone) {
   EXPECT_FALSE(sink.missionEnded());
 }
 
+TEST_F(RecordSinkTest, ARepublishedSampleIsNotANewRow) {
+  RecordSink sink(dir_.string());
+  StatusSample s;
+  s.phase = Phase::Idle;
+  s.goal_W = Eigen::Vector3d::Constant(std::nan(""));  // no goal: NaN in both copies
+  for (std::uint32_t seq = 1; seq <= 5; ++seq) {  // alive while waiting: same reading, new seq
+    s.seq = seq;
+    sink.onStatus(s);
+  }
+  s.seq = 6;
+  s.phase = Phase::TakeOff;  // same stamp, another reading: a row
+  sink.onStatus(s);
+  s.seq = 7;
+  s.t_s = 0.5;
+  sink.onStatus(s);
+  s.seq = 8;
+  s.t_s = 1.0;
+  s.p_W.z() = 0.2;
+  sink.onStatus(s);
+  EXPECT_EQ(sink.statusRows(), 4u);
+  BatterySample b{0.0, 1.0, 0.0, 216000.0, 10.0};
+  for (int i = 0; i < 4; ++i) sink.onBattery(b);  // the first step re-offered
+  b.t_s = 0.1;
+  sink.onBattery(b);
+  b.power_W = 11.0;  // same stamp, another value: kept
+  sink.onBattery(b);
+  EXPECT_EQ(sink.batteryRows(), 3u);
+  EXPECT_EQ(testing::readCsv((dir_ / "telemetry.csv").string()).size(), 5u);
+}
+
 using ProcessTest = TempDir;
 
 TEST_F(ProcessTest, ExitCodesLogsAndEnvironment) {
