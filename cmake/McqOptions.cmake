@@ -28,9 +28,28 @@ function(mcq_library name)
   target_compile_options(${name} PRIVATE ${MCQ_WARNINGS})
 endfunction()
 
-# mcq_test(NAME SOURCES ... LIBS ... [LABELS ...] [TIMEOUT s])
+# Test tiers: every ctest test carries exactly one of these labels (other
+# labels, e.g. the component's, may come beside it). ./mcq test --quick runs
+# the unit tier; tests/check_tiers.py (a unit test) checks the whole list.
+#   unit         a library, or the DDS-free logic of a process, tested alone
+#                (no DDS participant); seconds each
+#   closed-loop  flight libraries flown against the simulator's models in one
+#                process (no DDS); up to a minute each
+#   integration  the real processes over real Fast DDS
+#   scenario     whole missions flown by mcq_scenario (tests/scenarios)
+#   compile      builds that must succeed or must be refused by the compiler
+set(MCQ_TEST_TIERS unit closed-loop integration scenario compile)
+string(REPLACE ";" "|" MCQ_TEST_TIERS_REGEX "${MCQ_TEST_TIERS}")
+
+# mcq_test(NAME SOURCES ... LIBS ... LABELS tier [label ...] [TIMEOUT s])
 function(mcq_test name)
   cmake_parse_arguments(A "" "TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
+  set(tiers ${A_LABELS})
+  list(FILTER tiers INCLUDE REGEX "^(${MCQ_TEST_TIERS_REGEX})$")
+  list(LENGTH tiers n_tiers)
+  if(NOT n_tiers EQUAL 1)
+    message(FATAL_ERROR "mcq_test(${name}): LABELS must hold exactly one tier of ${MCQ_TEST_TIERS} (has: ${A_LABELS})")
+  endif()
   add_executable(${name} ${A_SOURCES})
   target_link_libraries(${name} PRIVATE ${A_LIBS} GTest::gtest_main GTest::gmock)
   target_compile_options(${name} PRIVATE ${MCQ_WARNINGS})
@@ -40,7 +59,15 @@ function(mcq_test name)
     set(A_TIMEOUT 300)
   endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_PREFIX "${name}."
-    PROPERTIES TIMEOUT ${A_TIMEOUT} LABELS "${A_LABELS}")
+    PROPERTIES TIMEOUT ${A_TIMEOUT} LABELS ${tiers})
+  # gtest_discover_tests passes one value per property: the other labels are
+  # set once the discovered tests (${name}_TESTS) are known.
+  list(LENGTH A_LABELS n_labels)
+  if(n_labels GREATER 1)
+    set(script ${CMAKE_CURRENT_BINARY_DIR}/${name}_labels.cmake)
+    file(WRITE ${script} "if(${name}_TESTS)\n  set_tests_properties(\${${name}_TESTS} PROPERTIES LABELS \"${A_LABELS}\")\nendif()\n")
+    set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${script})
+  endif()
 endfunction()
 
 # mcq_bench(NAME SOURCES ... LIBS ...): a Google Benchmark program, run by ./mcq bench.

@@ -1,7 +1,8 @@
 # Unit tests mirror the source tree; integration/ and scenarios/ run the
 # real processes over Fast DDS; bench/ holds the Google Benchmark programs
-# (each registered by the test folder of its component).
-foreach(dir simulator/dynamics simulator/world simulator/sensors simulator/faults simulator/engine
+# (each registered by the test folder of its component). Every test carries
+# one tier label (MCQ_TEST_TIERS, cmake/McqOptions.cmake).
+foreach(dir idl simulator/dynamics simulator/world simulator/sensors simulator/faults simulator/engine
             flight/mission flight/control flight/mapping flight/explorer flight/planner
             flight/autonomy flight/app ground/plan ground/report integration scenarios)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt
@@ -9,3 +10,11 @@ foreach(dir simulator/dynamics simulator/world simulator/sensors simulator/fault
     add_subdirectory(${dir})
   endif()
 endforeach()
+
+# Every test of the tree (those added by add_test directly too) has a tier.
+find_program(MCQ_PYTHON3 python3 REQUIRED)
+add_test(NAME tiers.every_test_has_one_tier
+         COMMAND ${MCQ_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_tiers.py ${CMAKE_CTEST_COMMAND}
+                 ${PROJECT_BINARY_DIR} ${MCQ_TEST_TIERS})
+set_tests_properties(tiers.every_test_has_one_tier PROPERTIES LABELS unit TIMEOUT 60)
+

@@ -129,19 +129,19 @@ struct FlightNode::Impl {
         pipeline(timed(pc)),
         worker(pipeline),
         node("mcq_flight", c.domain_id),
-        clock_r(node.reader<msg::SimClockPubSubType>(topics::kClock)),
-        state_r(node.reader<msg::VehicleStatePubSubType>(topics::kVehicleState)),
-        imu_r(node.reader<msg::ImuSamplePubSubType>(topics::kImu)),
-        battery_r(node.reader<msg::BatteryStatePubSubType>(topics::kBattery)),
-        plan_r(node.reader<msg::MissionPlanPubSubType>(topics::kPlan)),
-        command_r(node.reader<msg::MissionCommandPubSubType>(topics::kCommand)),
-        map_req_r(node.reader<msg::MapRequestPubSubType>(topics::kMapRequest)),
-        actuators_w(node.writer<msg::ActuatorCommandPubSubType>(topics::kActuators)),
-        status_w(node.writer<msg::MissionStatusPubSubType>(topics::kStatus)),
-        event_w(node.writer<msg::EventPubSubType>(topics::kFlightEvent)),
-        plan_ack_w(node.writer<msg::PlanAckPubSubType>(topics::kPlanAck)),
-        command_ack_w(node.writer<msg::CommandAckPubSubType>(topics::kCommandAck)),
-        map_chunk_w(node.writer<msg::MapChunkPubSubType>(topics::kMapChunk)),
+        clock_r(node.reader(topics::kClock)),
+        state_r(node.reader(topics::kVehicleState)),
+        imu_r(node.reader(topics::kImu)),
+        battery_r(node.reader(topics::kBattery)),
+        plan_r(node.reader(topics::kPlan)),
+        command_r(node.reader(topics::kCommand)),
+        map_req_r(node.reader(topics::kMapRequest)),
+        actuators_w(node.writer(topics::kActuators)),
+        status_w(node.writer(topics::kStatus)),
+        event_w(node.writer(topics::kFlightEvent)),
+        plan_ack_w(node.writer(topics::kPlanAck)),
+        command_ack_w(node.writer(topics::kCommandAck)),
+        map_chunk_w(node.writer(topics::kMapChunk)),
         nav(navigatorConfig(c, sc)),
         predictor(predictorConfig(c, sc)) {
     goal_stall_s = pc.goal_progress.stall_s;
@@ -171,8 +171,7 @@ struct FlightNode::Impl {
   // Scans are reliable in lockstep (the clock announces them and we wait for
   // them), best effort when paced; the reader follows the clock's mode.
   void makeScanReader() {
-    scan_r.emplace(node.reader<msg::LidarScanPubSubType>(
-        topics::kLidar, lockstep() ? topics::kLidarLockstepProfile : nullptr));
+    scan_r.emplace(node.reader(lockstep() ? topics::kLidarLockstep : topics::kLidar));
     spdlog::info("time: {}", lockstep() ? "simulator, lockstep" : "paced (real time)");
   }
 

@@ -51,8 +51,8 @@ GroundClient::GroundClient(const Config& config) : config_(config) {
 GroundClient::~GroundClient() = default;
 
 Outcome GroundClient::upload(const mission::MissionPlan& plan, double timeout_s) {
-  auto writer = node_->writer<msg::MissionPlanPubSubType>(dds::topics::kPlan);
-  auto acks = node_->reader<msg::PlanAckPubSubType>(dds::topics::kPlanAck);
+  auto writer = node_->writer(dds::topics::kPlan);
+  auto acks = node_->reader(dds::topics::kPlanAck);
   const auto deadline = deadlineAfter(timeout_s);
 
   // Transient-local: written once, delivered to every flight stack that
@@ -99,8 +99,8 @@ Outcome GroundClient::upload(const mission::MissionPlan& plan, double timeout_s)
 }
 
 Outcome GroundClient::command(mission::CommandKind kind, double timeout_s) {
-  auto writer = node_->writer<msg::MissionCommandPubSubType>(dds::topics::kCommand);
-  auto acks = node_->reader<msg::CommandAckPubSubType>(dds::topics::kCommandAck);
+  auto writer = node_->writer(dds::topics::kCommand);
+  auto acks = node_->reader(dds::topics::kCommandAck);
   const auto deadline = deadlineAfter(timeout_s);
   const std::string name = mission::toString(kind);
   const std::string no_ack = "command '" + name + "' not acknowledged within " +
@@ -137,8 +137,8 @@ Outcome GroundClient::command(mission::CommandKind kind, double timeout_s) {
 
 MapResult GroundClient::fetchMap(double timeout_s) {
   MapResult result;
-  auto writer = node_->writer<msg::MapRequestPubSubType>(dds::topics::kMapRequest);
-  auto chunks = node_->reader<msg::MapChunkPubSubType>(dds::topics::kMapChunk);
+  auto writer = node_->writer(dds::topics::kMapRequest);
+  auto chunks = node_->reader(dds::topics::kMapChunk);
   const auto deadline = deadlineAfter(timeout_s);
   const std::string late = "no complete map within " + secondsText(timeout_s) + " s";
 

@@ -18,10 +18,10 @@ namespace mcq::ground::app {
 Outcome runRecorder(const RecorderConfig& config, const std::atomic<bool>& stop) {
   RecordSink sink(config.out_dir);
   dds::Node node(defaultIssuer() + "-record", config.domain_id);
-  auto status = node.reader<msg::MissionStatusPubSubType>(dds::topics::kStatus);
-  auto flight_events = node.reader<msg::EventPubSubType>(dds::topics::kFlightEvent);
-  auto sim_events = node.reader<msg::EventPubSubType>(dds::topics::kSimEvent);
-  auto battery = node.reader<msg::BatteryStatePubSubType>(dds::topics::kBattery);
+  auto status = node.reader(dds::topics::kStatus);
+  auto flight_events = node.reader(dds::topics::kFlightEvent);
+  auto sim_events = node.reader(dds::topics::kSimEvent);
+  auto battery = node.reader(dds::topics::kBattery);
 
   const bool has_deadline = config.timeout_s > 0.0;
   const auto deadline = has_deadline ? deadlineAfter(config.timeout_s) : Clock::time_point::max();

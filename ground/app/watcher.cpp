@@ -27,7 +27,7 @@ int terminalWidth(std::FILE* out) {
 
 Outcome runWatch(const WatchConfig& config, const std::atomic<bool>& stop, std::FILE* out) {
   dds::Node node(defaultIssuer() + "-watch", config.domain_id);
-  auto status = node.reader<msg::MissionStatusPubSubType>(dds::topics::kStatus);
+  auto status = node.reader(dds::topics::kStatus);
   const int width = config.width > 0 ? config.width : terminalWidth(out);
   const bool has_deadline = config.timeout_s > 0.0;
   const auto deadline = has_deadline ? deadlineAfter(config.timeout_s) : Clock::time_point::max();

@@ -12,6 +12,7 @@
 #include <mutex>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include <fastdds/dds/core/condition/GuardCondition.hpp>
@@ -26,6 +27,11 @@
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
 #include "dds/topics.hpp"
+#include "mcq_commonPubSubTypes.h"
+#include "mcq_lidarPubSubTypes.h"
+#include "mcq_missionPubSubTypes.h"
+#include "mcq_simPubSubTypes.h"
+#include "mcq_vehiclePubSubTypes.h"
 
 namespace mcq::dds {
 
@@ -43,6 +49,31 @@ std::string qosFilePath();
 
 // Domain id: $MCQ_DOMAIN (0..232) or the given default.
 int domainIdFromEnv(int fallback = 0);
+
+// The fastddsgen-generated TopicDataType of each message type of the manifest.
+template <typename T>
+struct TypeSupportOf;
+#define MCQ_DDS_TYPE_SUPPORT(T_)                                      \
+  template <>                                                         \
+  struct TypeSupportOf<msg::T_> {                                     \
+    using type = msg::T_##PubSubType;                                 \
+    static_assert(std::is_same_v<msg::T_##PubSubType::type, msg::T_>); \
+  }
+MCQ_DDS_TYPE_SUPPORT(Event);
+MCQ_DDS_TYPE_SUPPORT(SimClock);
+MCQ_DDS_TYPE_SUPPORT(ActuatorCommand);
+MCQ_DDS_TYPE_SUPPORT(BatteryState);
+MCQ_DDS_TYPE_SUPPORT(VehicleState);
+MCQ_DDS_TYPE_SUPPORT(ImuSample);
+MCQ_DDS_TYPE_SUPPORT(LidarScan);
+MCQ_DDS_TYPE_SUPPORT(MissionPlan);
+MCQ_DDS_TYPE_SUPPORT(PlanAck);
+MCQ_DDS_TYPE_SUPPORT(MissionCommand);
+MCQ_DDS_TYPE_SUPPORT(CommandAck);
+MCQ_DDS_TYPE_SUPPORT(MissionStatus);
+MCQ_DDS_TYPE_SUPPORT(MapRequest);
+MCQ_DDS_TYPE_SUPPORT(MapChunk);
+#undef MCQ_DDS_TYPE_SUPPORT
 
 template <typename T>
 class Writer {
@@ -120,25 +151,23 @@ class Node {
   Node(const Node&) = delete;
   Node& operator=(const Node&) = delete;
 
-  // PubSubType is the fastddsgen-generated <T>PubSubType.
-  template <typename PubSubType>
-  Writer<typename PubSubType::type> writer(const TopicSpec& spec, const char* profile = nullptr) {
-    fdds::Topic* topic = topicFor<PubSubType>(spec.name);
-    fdds::DataWriter* w =
-        publisher_->create_datawriter_with_profile(topic, profile ? profile : spec.profile);
-    if (!w) throw DdsError(std::string("cannot create writer for ") + spec.name + " with profile " + (profile ? profile : spec.profile));
-    return Writer<typename PubSubType::type>(w);
+  // The type of the writer or reader is the topic's (dds/topics.hpp):
+  // node.writer(topics::kPlan) is a Writer<msg::MissionPlan>, and no other
+  // type can be asked of that topic.
+  template <typename T>
+  Writer<T> writer(const Topic<T>& topic) {
+    fdds::DataWriter* w = publisher_->create_datawriter_with_profile(topicFor<T>(topic.name), topic.profile);
+    if (!w) throw DdsError(std::string("cannot create writer for ") + topic.name + " with profile " + topic.profile);
+    return Writer<T>(w);
   }
 
-  template <typename PubSubType>
-  Reader<typename PubSubType::type> reader(const TopicSpec& spec, const char* profile = nullptr) {
-    fdds::Topic* topic = topicFor<PubSubType>(spec.name);
-    fdds::DataReader* r =
-        subscriber_->create_datareader_with_profile(topic, profile ? profile : spec.profile);
-    if (!r) throw DdsError(std::string("cannot create reader for ") + spec.name + " with profile " + (profile ? profile : spec.profile));
+  template <typename T>
+  Reader<T> reader(const Topic<T>& topic) {
+    fdds::DataReader* r = subscriber_->create_datareader_with_profile(topicFor<T>(topic.name), topic.profile);
+    if (!r) throw DdsError(std::string("cannot create reader for ") + topic.name + " with profile " + topic.profile);
     r->get_statuscondition().set_enabled_statuses(fdds::StatusMask::data_available());
     waitset_.attach_condition(r->get_statuscondition());
-    return Reader<typename PubSubType::type>(r);
+    return Reader<T>(r);
   }
 
   // Blocks until a reader has data, wake() is called, or the timeout passes.
@@ -151,11 +180,15 @@ class Node {
   const std::string& name() const { return name_; }
 
  private:
-  template <typename PubSubType>
+  template <typename T>
   fdds::Topic* topicFor(const std::string& topic_name) {
+    fdds::TypeSupport type(new typename TypeSupportOf<T>::type());
     auto it = topics_.find(topic_name);
-    if (it != topics_.end()) return it->second;
-    fdds::TypeSupport type(new PubSubType());
+    if (it != topics_.end()) {
+      if (it->second->get_type_name() != type.get_type_name())
+        throw DdsError("topic " + topic_name + " is " + it->second->get_type_name() + ", not " + type.get_type_name());
+      return it->second;
+    }
     if (participant_->find_type(type.get_type_name()) == nullptr) {
       if (type.register_type(participant_) != ReturnCode_t::RETCODE_OK)
         throw DdsError("cannot register type " + type.get_type_name());

@@ -1,35 +1,80 @@
 #pragma once
-// The topic manifest: every topic of the system, its type and its QoS
-// profile (idl/qos/mcq_qos.xml). docs/interfaces.md is the prose version.
-// Code names topics and profiles only through these constants.
+// The topic manifest: every topic of the system, its message type and its
+// QoS profile (idl/qos/mcq_qos.xml). Code names topics and profiles only
+// through these constants. A constant is a Topic<T>: the node layer
+// (dds/node.hpp) deduces the reader's or writer's type from it, so a topic
+// cannot be read or written as another type (tests/idl/test_typed_topics.cpp).
+// Who publishes and who subscribes: dds/topology.hpp; the prose version,
+// generated from both, is the table of docs/interfaces.md.
+
+#include <string_view>
+
+#include "mcq_common.h"
+#include "mcq_lidar.h"
+#include "mcq_mission.h"
+#include "mcq_sim.h"
+#include "mcq_vehicle.h"
 
 namespace mcq::dds {
 
-struct TopicSpec {
+// A DDS topic whose samples are T (a fastddsgen-generated struct), written
+// and read with the data_writer / data_reader profile `profile`.
+template <typename T>
+struct Topic {
+  using Message = T;
   const char* name;     // DDS topic name
   const char* profile;  // data_writer / data_reader profile in mcq_qos.xml
 };
 
+// The IDL name of each message type and the file that declares it (the
+// manifest's documentation; a type without an entry cannot make a topic).
+template <typename T>
+struct MessageInfo;
+
+#define MCQ_DDS_MESSAGE(idl_file, T_)                  \
+  template <>                                          \
+  struct MessageInfo<msg::T_> {                        \
+    static constexpr std::string_view name = #T_;      \
+    static constexpr std::string_view idl = #idl_file; \
+  }
+MCQ_DDS_MESSAGE(mcq_common, Event);
+MCQ_DDS_MESSAGE(mcq_sim, SimClock);
+MCQ_DDS_MESSAGE(mcq_sim, ActuatorCommand);
+MCQ_DDS_MESSAGE(mcq_sim, BatteryState);
+MCQ_DDS_MESSAGE(mcq_vehicle, VehicleState);
+MCQ_DDS_MESSAGE(mcq_vehicle, ImuSample);
+MCQ_DDS_MESSAGE(mcq_lidar, LidarScan);
+MCQ_DDS_MESSAGE(mcq_mission, MissionPlan);
+MCQ_DDS_MESSAGE(mcq_mission, PlanAck);
+MCQ_DDS_MESSAGE(mcq_mission, MissionCommand);
+MCQ_DDS_MESSAGE(mcq_mission, CommandAck);
+MCQ_DDS_MESSAGE(mcq_mission, MissionStatus);
+MCQ_DDS_MESSAGE(mcq_mission, MapRequest);
+MCQ_DDS_MESSAGE(mcq_mission, MapChunk);
+#undef MCQ_DDS_MESSAGE
+
 namespace topics {
 // simulator -> flight (and anyone)
-inline constexpr TopicSpec kClock{"mcq/sim/clock", "mcq.control"};                 // SimClock
-inline constexpr TopicSpec kVehicleState{"mcq/vehicle/state", "mcq.control"};      // VehicleState
-inline constexpr TopicSpec kImu{"mcq/vehicle/imu", "mcq.imu"};                      // ImuSample
-inline constexpr TopicSpec kLidar{"mcq/sensors/lidar", "mcq.scan"};                 // LidarScan (real time)
-inline constexpr const char* kLidarLockstepProfile = "mcq.scan.lockstep";           // LidarScan (lockstep)
-inline constexpr TopicSpec kBattery{"mcq/vehicle/battery", "mcq.telemetry"};        // BatteryState
-inline constexpr TopicSpec kSimEvent{"mcq/sim/event", "mcq.event"};                 // Event
+inline constexpr Topic<msg::SimClock> kClock{"mcq/sim/clock", "mcq.control"};
+inline constexpr Topic<msg::VehicleState> kVehicleState{"mcq/vehicle/state", "mcq.control"};
+inline constexpr Topic<msg::ImuSample> kImu{"mcq/vehicle/imu", "mcq.imu"};
+// The scan topic has two profiles: best effort when paced (real time),
+// reliable in lockstep (the flight stack waits for the scan the clock announces).
+inline constexpr Topic<msg::LidarScan> kLidar{"mcq/sensors/lidar", "mcq.scan"};
+inline constexpr Topic<msg::LidarScan> kLidarLockstep{"mcq/sensors/lidar", "mcq.scan.lockstep"};
+inline constexpr Topic<msg::BatteryState> kBattery{"mcq/vehicle/battery", "mcq.telemetry"};
+inline constexpr Topic<msg::Event> kSimEvent{"mcq/sim/event", "mcq.event"};
 // flight -> simulator
-inline constexpr TopicSpec kActuators{"mcq/actuators/command", "mcq.control"};     // ActuatorCommand
+inline constexpr Topic<msg::ActuatorCommand> kActuators{"mcq/actuators/command", "mcq.control"};
 // ground <-> flight
-inline constexpr TopicSpec kPlan{"mcq/mission/plan", "mcq.latched"};                // MissionPlan
-inline constexpr TopicSpec kPlanAck{"mcq/mission/plan_ack", "mcq.latched"};         // PlanAck
-inline constexpr TopicSpec kCommand{"mcq/mission/command", "mcq.command"};          // MissionCommand
-inline constexpr TopicSpec kCommandAck{"mcq/mission/command_ack", "mcq.reply"};   // CommandAck
-inline constexpr TopicSpec kStatus{"mcq/mission/status", "mcq.status"};             // MissionStatus
-inline constexpr TopicSpec kFlightEvent{"mcq/flight/event", "mcq.event"};           // Event
-inline constexpr TopicSpec kMapRequest{"mcq/map/request", "mcq.command"};           // MapRequest
-inline constexpr TopicSpec kMapChunk{"mcq/map/chunk", "mcq.reply"};               // MapChunk
+inline constexpr Topic<msg::MissionPlan> kPlan{"mcq/mission/plan", "mcq.latched"};
+inline constexpr Topic<msg::PlanAck> kPlanAck{"mcq/mission/plan_ack", "mcq.latched"};
+inline constexpr Topic<msg::MissionCommand> kCommand{"mcq/mission/command", "mcq.command"};
+inline constexpr Topic<msg::CommandAck> kCommandAck{"mcq/mission/command_ack", "mcq.reply"};
+inline constexpr Topic<msg::MissionStatus> kStatus{"mcq/mission/status", "mcq.status"};
+inline constexpr Topic<msg::Event> kFlightEvent{"mcq/flight/event", "mcq.event"};
+inline constexpr Topic<msg::MapRequest> kMapRequest{"mcq/map/request", "mcq.command"};
+inline constexpr Topic<msg::MapChunk> kMapChunk{"mcq/map/chunk", "mcq.reply"};
 }  // namespace topics
 
 }  // namespace mcq::dds

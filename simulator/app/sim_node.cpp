@@ -46,14 +46,13 @@ struct SimNode::Impl {
       : config(c),
         sim(std::move(s)),
         node("mcq_sim", c.domain_id),
-        clock_w(node.writer<msg::SimClockPubSubType>(topics::kClock)),
-        imu_w(node.writer<msg::ImuSamplePubSubType>(topics::kImu)),
-        state_w(node.writer<msg::VehicleStatePubSubType>(topics::kVehicleState)),
-        scan_w(node.writer<msg::LidarScanPubSubType>(
-            topics::kLidar, c.lockstep ? topics::kLidarLockstepProfile : nullptr)),
-        battery_w(node.writer<msg::BatteryStatePubSubType>(topics::kBattery)),
-        event_w(node.writer<msg::EventPubSubType>(topics::kSimEvent)),
-        command_r(node.reader<msg::ActuatorCommandPubSubType>(topics::kActuators)) {
+        clock_w(node.writer(topics::kClock)),
+        imu_w(node.writer(topics::kImu)),
+        state_w(node.writer(topics::kVehicleState)),
+        scan_w(node.writer(c.lockstep ? topics::kLidarLockstep : topics::kLidar)),
+        battery_w(node.writer(topics::kBattery)),
+        event_w(node.writer(topics::kSimEvent)),
+        command_r(node.reader(topics::kActuators)) {
     if (!config.record_dir.empty()) {
       truth_csv.open(config.record_dir + "/sim_truth.csv");
       if (!truth_csv) throw std::runtime_error("cannot write " + config.record_dir + "/sim_truth.csv");

@@ -12,5 +12,5 @@ foreach(f ${scenario_files})
   get_filename_component(name ${f} NAME_WE)
   add_test(NAME scenario.${name}
            COMMAND run_scenario_case ${PROJECT_BINARY_DIR}/bin ${f} ${PROJECT_BINARY_DIR}/scenario-runs/${name})
-  set_tests_properties(scenario.${name} PROPERTIES LABELS "scenario;integration" TIMEOUT 900)
+  set_tests_properties(scenario.${name} PROPERTIES LABELS scenario TIMEOUT 900)
 endforeach()

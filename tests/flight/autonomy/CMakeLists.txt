@@ -8,5 +8,5 @@ mcq_test(test_autonomy_goal_progress SOURCES test_goal_progress.cpp LIBS mcq_aut
 mcq_test(test_autonomy_return_speed SOURCES test_flight_stack_return_speed.cpp LIBS mcq_autonomy LABELS unit)
 # Holds and path following in narrow tubes against the simulator (no DDS).
 if(TARGET mcq_sim_engine)
-  mcq_test(test_autonomy_apf_hold SOURCES test_apf_hold.cpp LIBS mcq_autonomy mcq_sim_engine LABELS unit)
+  mcq_test(test_autonomy_apf_hold SOURCES test_apf_hold.cpp LIBS mcq_autonomy mcq_sim_engine LABELS closed-loop)
 endif()

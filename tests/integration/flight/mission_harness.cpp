@@ -41,13 +41,13 @@ MissionRunResult runMission(const MissionRunOptions& o,
   if (::access("/usr/bin/fastdds", X_OK) == 0) (void)std::system("/usr/bin/fastdds shm clean >/dev/null 2>&1");
 
   dds::Node node("test_ground", domain);
-  auto plan_w = node.writer<msg::MissionPlanPubSubType>(topics::kPlan);
-  auto plan_ack_r = node.reader<msg::PlanAckPubSubType>(topics::kPlanAck);
-  auto cmd_w = node.writer<msg::MissionCommandPubSubType>(topics::kCommand);
-  auto cmd_ack_r = node.reader<msg::CommandAckPubSubType>(topics::kCommandAck);
-  auto status_r = node.reader<msg::MissionStatusPubSubType>(topics::kStatus);
-  auto sim_ev_r = node.reader<msg::EventPubSubType>(topics::kSimEvent);
-  auto flight_ev_r = node.reader<msg::EventPubSubType>(topics::kFlightEvent);
+  auto plan_w = node.writer(topics::kPlan);
+  auto plan_ack_r = node.reader(topics::kPlanAck);
+  auto cmd_w = node.writer(topics::kCommand);
+  auto cmd_ack_r = node.reader(topics::kCommandAck);
+  auto status_r = node.reader(topics::kStatus);
+  auto sim_ev_r = node.reader(topics::kSimEvent);
+  auto flight_ev_r = node.reader(topics::kFlightEvent);
 
   std::vector<std::string> sim_args = {MCQ_SIM_BIN, "--world", o.world, "--seed", std::to_string(o.seed),
                                        "--duration", std::to_string(o.sim_duration_s), "--record",

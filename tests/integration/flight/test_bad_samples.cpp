@@ -104,10 +104,10 @@ class Injector {
  public:
   explicit Injector(int domain)
       : node_("test_injector", domain),
-        clock_w_(node_.writer<msg::SimClockPubSubType>(topics::kClock)),
-        state_w_(node_.writer<msg::VehicleStatePubSubType>(topics::kVehicleState)),
-        scan_w_(node_.writer<msg::LidarScanPubSubType>(topics::kLidar, topics::kLidarLockstepProfile)),
-        clock_r_(node_.reader<msg::SimClockPubSubType>(topics::kClock)) {}
+        clock_w_(node_.writer(topics::kClock)),
+        state_w_(node_.writer(topics::kVehicleState)),
+        scan_w_(node_.writer(topics::kLidarLockstep)),
+        clock_r_(node_.reader(topics::kClock)) {}
 
   // Writes the next bad sample once the writers have matched the flight
   // stack's readers, stamped from the newest clock seen; at most one every

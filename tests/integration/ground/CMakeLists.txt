@@ -11,7 +11,7 @@ add_dependencies(test_ground_cli mcq_ground)
 mcq_test(test_ground_cli_units
   SOURCES test_ground_app_units.cpp
   LIBS mcq_ground_app_core mcq_ground_plan
-  TIMEOUT 60)
+  LABELS unit TIMEOUT 60)
 
 # mcq_scenario's orchestration with stand-in sim/flight scripts (not a mission).
 mcq_test(test_ground_cli_scenario
@@ -33,7 +33,7 @@ target_compile_definitions(test_integration_containers PRIVATE MCQ_SCENARIO_EXE=
 add_dependencies(test_integration_containers mcq_scenario mcq_ground mcq_sim mcq_flight)
 
 # The podman command lines of mcq_scenario --containers (no podman needed).
-mcq_test(test_container_spec SOURCES test_container_spec.cpp LIBS mcq_ground_app_core TIMEOUT 60)
+mcq_test(test_container_spec SOURCES test_container_spec.cpp LIBS mcq_ground_app_core LABELS unit TIMEOUT 60)
 
 # mcq_campaign: two real short missions and a baseline CSV, one comparison.
 mcq_test(test_integration_campaign

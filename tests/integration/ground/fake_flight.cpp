@@ -16,16 +16,16 @@ using namespace mcq::dds;
 struct FakeFlight::Impl {
   explicit Impl(int domain)
       : node("fake_flight", domain),
-        plans(node.reader<msg::MissionPlanPubSubType>(topics::kPlan)),
-        commands(node.reader<msg::MissionCommandPubSubType>(topics::kCommand)),
-        map_requests(node.reader<msg::MapRequestPubSubType>(topics::kMapRequest)),
-        plan_acks(node.writer<msg::PlanAckPubSubType>(topics::kPlanAck)),
-        command_acks(node.writer<msg::CommandAckPubSubType>(topics::kCommandAck)),
-        chunks(node.writer<msg::MapChunkPubSubType>(topics::kMapChunk)),
-        status(node.writer<msg::MissionStatusPubSubType>(topics::kStatus)),
-        flight_events(node.writer<msg::EventPubSubType>(topics::kFlightEvent)),
-        sim_events(node.writer<msg::EventPubSubType>(topics::kSimEvent)),
-        battery(node.writer<msg::BatteryStatePubSubType>(topics::kBattery)) {}
+        plans(node.reader(topics::kPlan)),
+        commands(node.reader(topics::kCommand)),
+        map_requests(node.reader(topics::kMapRequest)),
+        plan_acks(node.writer(topics::kPlanAck)),
+        command_acks(node.writer(topics::kCommandAck)),
+        chunks(node.writer(topics::kMapChunk)),
+        status(node.writer(topics::kStatus)),
+        flight_events(node.writer(topics::kFlightEvent)),
+        sim_events(node.writer(topics::kSimEvent)),
+        battery(node.writer(topics::kBattery)) {}
   Node node;
   Reader<msg::MissionPlan> plans;
   Reader<msg::MissionCommand> commands;

@@ -47,11 +47,11 @@ FlightRecord fly(const std::string& world, double duration, std::uint64_t seed, 
   FlightRecord run;
   const std::string log = std::filesystem::temp_directory_path() / ("mcq_sim_test_" + tag + ".log");
   dds::Node node("test_peer", domain);
-  auto clock_r = node.reader<msg::SimClockPubSubType>(topics::kClock);
-  auto state_r = node.reader<msg::VehicleStatePubSubType>(topics::kVehicleState);
-  auto scan_r = node.reader<msg::LidarScanPubSubType>(topics::kLidar, topics::kLidarLockstepProfile);
-  auto battery_r = node.reader<msg::BatteryStatePubSubType>(topics::kBattery);
-  auto cmd_w = node.writer<msg::ActuatorCommandPubSubType>(topics::kActuators);
+  auto clock_r = node.reader(topics::kClock);
+  auto state_r = node.reader(topics::kVehicleState);
+  auto scan_r = node.reader(topics::kLidarLockstep);
+  auto battery_r = node.reader(topics::kBattery);
+  auto cmd_w = node.writer(topics::kActuators);
 
   testing::ChildProcess sim({MCQ_SIM_BIN, "--world", std::string(MCQ_SOURCE_DIR) + "/simulator/worlds/" + world,
                              "--duration", std::to_string(duration), "--seed", std::to_string(seed), "--domain",
