@@ -8,6 +8,7 @@ list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 include(McqOptions)
 include(McqDependencies)
 include(McqIdl)
+include(McqLayering)
 
 enable_testing()
 
@@ -16,6 +17,9 @@ add_subdirectory(simulator)
 add_subdirectory(flight)
 add_subdirectory(ground)
 add_subdirectory(tests)
+
+# Who links whom, for the layering test (tests/check_layering.py).
+mcq_write_link_graph(${PROJECT_BINARY_DIR}/link-graph.txt)
 
 # ./mcq bench runs every program registered with mcq_bench().
 get_property(_benches GLOBAL PROPERTY MCQ_BENCHMARKS)

@@ -1,1 +1,1 @@
-mcq_components(dynamics world sensors faults engine app)
+mcq_components(dynamics world sensors engine app)

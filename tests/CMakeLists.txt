@@ -2,7 +2,7 @@
 # real processes over Fast DDS; bench/ holds the Google Benchmark programs
 # (each registered by the test folder of its component). Every test carries
 # one tier label (MCQ_TEST_TIERS, cmake/McqOptions.cmake).
-foreach(dir idl simulator/dynamics simulator/world simulator/sensors simulator/faults simulator/engine
+foreach(dir idl simulator/dynamics simulator/world simulator/sensors simulator/engine
             flight/mission flight/control flight/mapping flight/explorer flight/planner
             flight/autonomy flight/app ground/plan ground/report integration scenarios)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt
@@ -18,3 +18,12 @@ add_test(NAME tiers.every_test_has_one_tier
                  ${PROJECT_BINARY_DIR} ${MCQ_TEST_TIERS})
 set_tests_properties(tiers.every_test_has_one_tier PROPERTIES LABELS unit TIMEOUT 60)
 
+# No dependency arrow runs back up: idl/ uses nothing above it, and flight/,
+# simulator/ and ground/ use only idl/ beside themselves (includes and links).
+add_test(NAME layering.no_dependency_runs_back_up
+         COMMAND ${MCQ_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_layering.py ${PROJECT_SOURCE_DIR}
+                 ${PROJECT_BINARY_DIR}/link-graph.txt)
+add_test(NAME layering.the_check_finds_upward_arrows
+         COMMAND ${MCQ_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_layering.py --self-test)
+set_tests_properties(layering.no_dependency_runs_back_up layering.the_check_finds_upward_arrows
+                     PROPERTIES LABELS unit TIMEOUT 60)

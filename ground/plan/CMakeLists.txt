@@ -8,8 +8,8 @@ mcq_library(mcq_ground_plan
     scenario_yaml.cpp
     path_resolve.cpp
     campaign_yaml.cpp
-  PUBLIC_LIBS mcq_mission
-  # The scenario's fault list is checked with the simulator's own parser.
-  PRIVATE_LIBS yaml-cpp mcq_sim_faults)
+  PUBLIC_LIBS mcq_dictionary
+  # The scenario's fault list is checked with the dictionary's parser, the simulator's own.
+  PRIVATE_LIBS yaml-cpp)
 # Fallback root for repo-relative paths in scenario files.
 target_compile_definitions(mcq_ground_plan PRIVATE MCQ_GROUND_REPO_ROOT="${PROJECT_SOURCE_DIR}")

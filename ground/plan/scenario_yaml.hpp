@@ -45,7 +45,7 @@ struct Scenario {
   bool lockstep = true;            // simulator steps only when the flight stack is done
   double wall_time_limit_s = 3600.0;  // the run is stopped after this much real time
   double sim_time_limit_s = 1200.0;   // ... or this much simulated time
-  // Test-bench faults (`faults:` list, schema in simulator/faults/fault_yaml.hpp):
+  // Test-bench faults (`faults:` list, schema in idl/dictionary/faults/fault_yaml.hpp):
   // validated here, applied by mcq_sim, which reads them from the scenario file.
   std::size_t fault_count = 0;
   std::string faults_file;            // the scenario file itself when it has faults

@@ -17,3 +17,5 @@ endforeach()
 target_compile_definitions(mcq_typed_topic_wrong PRIVATE MCQ_PAIR_WRONG_TYPE)
 set_tests_properties(compile.typed_topic_wrong_pairing PROPERTIES
   PASS_REGULAR_EXPRESSION "error: cannot convert [^\n]*Topic<mcq::msg::SimClock>[^\n]* to [^\n]*Topic<mcq::msg::ImuSample>")
+
+add_subdirectory(dictionary)

@@ -278,7 +278,7 @@ TEST(BadSamplesOverDds, ScansLostHoldThenLandInPlace) {
   o.run_dir = std::string(MCQ_BINARY_DIR) + "/test-runs/scan-loss";
   std::filesystem::remove_all(o.run_dir);
   std::filesystem::create_directories(o.run_dir);
-  {  // The lidar dies for good at 20 s (mcq_sim --faults, simulator/faults).
+  {  // The lidar dies for good at 20 s (mcq_sim --faults, idl/dictionary/faults).
     std::ofstream f(o.run_dir + "/faults.yaml");
     f << "faults:\n  - {kind: lidar_dropout, at_s: 20}\n";
   }
