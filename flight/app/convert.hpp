@@ -17,23 +17,18 @@
 
 #include "autonomy/flight_stack.hpp"
 #include "control/inertial_navigator.hpp"
-#include "dds/plan_convert.hpp"
+#include "dds/conversions.hpp"
 #include "mission/command.hpp"
 #include "mission/plan.hpp"
 
 namespace mcq::flight {
 
-inline double toSeconds(const msg::Stamp& s) { return static_cast<double>(s.t_ns()) * 1e-9; }
-inline msg::Stamp stampOf(double t_s) {
-  msg::Stamp s;
-  s.t_ns(static_cast<long long>(std::llround(t_s * 1e9)));
-  return s;
-}
-inline bool finite(const msg::Vec3& v) {
-  return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z());
-}
-inline Eigen::Vector3d toEigen(const msg::Vec3& v) { return dds::vec3FromMsg(v); }
-inline msg::Vec3 toMsg(const Eigen::Vector3d& v) { return dds::vec3ToMsg(v); }
+// The shared conversions (dds/conversions.hpp) used here and in flight_node.cpp.
+using dds::finite;
+using dds::stampOf;
+using dds::toSeconds;
+using dds::vec3FromMsg;
+using dds::vec3ToMsg;
 
 // State estimate: finite, unit quaternion, plausible magnitudes.
 inline std::optional<std::string> toEstimate(const msg::VehicleState& m, autonomy::VehicleEstimate& out) {
@@ -42,14 +37,14 @@ inline std::optional<std::string> toEstimate(const msg::VehicleState& m, autonom
   const auto& q = m.q_WB();
   const double qn = std::sqrt(q.w() * q.w() + q.x() * q.x() + q.y() * q.y() + q.z() * q.z());
   if (!std::isfinite(qn) || std::abs(qn - 1.0) > 1e-3) return "attitude quaternion not unit";
-  const Eigen::Vector3d p = toEigen(m.p_W()), v = toEigen(m.v_W()), w = toEigen(m.w_B());
+  const Eigen::Vector3d p = vec3FromMsg(m.p_W()), v = vec3FromMsg(m.v_W()), w = vec3FromMsg(m.w_B());
   if (p.cwiseAbs().maxCoeff() > 1e5) return "position beyond 100 km";
   if (v.norm() > 50.0) return "speed above 50 m/s";
   if (w.norm() > 50.0) return "angular rate above 50 rad/s";
   out.t_s = toSeconds(m.stamp());
   out.p_W = p;
   out.v_W = v;
-  out.q_WB = Eigen::Quaterniond(q.w(), q.x(), q.y(), q.z()).normalized();
+  out.q_WB = dds::quatFromMsg(q).normalized();
   out.w_B = w;
   return std::nullopt;
 }
@@ -61,12 +56,12 @@ inline std::optional<std::string> toImu(const msg::ImuSample& m, control::ImuRea
   const auto& q = m.q_WB();
   const double qn = std::sqrt(q.w() * q.w() + q.x() * q.x() + q.y() * q.y() + q.z() * q.z());
   if (!std::isfinite(qn) || std::abs(qn - 1.0) > 1e-3) return "attitude quaternion not unit";
-  const Eigen::Vector3d w = toEigen(m.w_B()), f = toEigen(m.f_B());
+  const Eigen::Vector3d w = vec3FromMsg(m.w_B()), f = vec3FromMsg(m.f_B());
   if (w.norm() > 50.0) return "angular rate above 50 rad/s";
   // Generous: a touchdown is a shock (the simulated floor stops the legs within one 5 ms step).
   if (f.norm() > 1000.0) return "specific force above 1000 m/s^2";
   out.t_s = toSeconds(m.stamp());
-  out.q_WB = Eigen::Quaterniond(q.w(), q.x(), q.y(), q.z()).normalized();
+  out.q_WB = dds::quatFromMsg(q).normalized();
   out.w_B = w;
   out.f_B = f;
   return std::nullopt;
@@ -77,7 +72,7 @@ inline std::optional<std::string> toImu(const msg::ImuSample& m, control::ImuRea
 inline void scanToWorld(const msg::LidarScan& m, const autonomy::VehicleEstimate& est,
                         std::vector<Eigen::Vector3f>& points_W, Eigen::Vector3d& origin_W,
                         std::size_t& dropped) {
-  const Eigen::Vector3d p_B_L = finite(m.p_B_L()) ? toEigen(m.p_B_L()) : Eigen::Vector3d::Zero();
+  const Eigen::Vector3d p_B_L = finite(m.p_B_L()) ? vec3FromMsg(m.p_B_L()) : Eigen::Vector3d::Zero();
   const Eigen::Matrix3f R = est.q_WB.toRotationMatrix().cast<float>();
   origin_W = est.p_W + est.q_WB * p_B_L;
   const Eigen::Vector3f o = origin_W.cast<float>();
@@ -141,18 +136,12 @@ inline std::optional<std::string> toBattery(const msg::BatteryState& m, autonomy
 }
 
 inline mission::MissionPlan toPlan(const msg::MissionPlan& m) { return dds::planFromMsg(m); }
-
-inline msg::Phase toMsg(mission::Phase p) { return static_cast<msg::Phase>(static_cast<int>(p)); }
-inline std::optional<mission::CommandKind> toCommand(msg::CommandKind k) {
-  const int v = static_cast<int>(k);
-  if (v < 0 || v > static_cast<int>(mission::CommandKind::Abort)) return std::nullopt;
-  return static_cast<mission::CommandKind>(v);
-}
+inline std::optional<mission::CommandKind> toCommand(msg::CommandKind k) { return dds::commandFromMsg(k); }
 
 inline void fillStatus(const autonomy::FlightStatus& s, std::uint32_t seq, msg::MissionStatus& m) {
   m.stamp(stampOf(s.t_s));
   m.seq(seq);
-  m.phase(toMsg(s.phase));
+  m.phase(dds::phaseToMsg(s.phase));
   m.plan_id(s.plan_id);
   m.plan_version(s.plan_version);
   m.mission_time_s(s.mission_time_s);
@@ -164,10 +153,10 @@ inline void fillStatus(const autonomy::FlightStatus& s, std::uint32_t seq, msg::
   m.explored_volume_m3(s.explored_volume_m3);
   m.distance_from_base_m(s.distance_from_base_m);
   m.goal_valid(s.goal_valid);
-  m.goal_W(toMsg(s.goal_W));
+  m.goal_W(vec3ToMsg(s.goal_W));
   m.goal_kind(s.goal_valid ? autonomy::toString(s.goal_kind) : "");
-  m.p_W(toMsg(s.estimate.p_W));
-  m.v_W(toMsg(s.estimate.v_W));
+  m.p_W(vec3ToMsg(s.estimate.p_W));
+  m.v_W(vec3ToMsg(s.estimate.v_W));
   m.yaw_rad(s.yaw_rad);
   m.forward_speed_m_s(s.forward_speed_m_s);
   m.frontiers_direct(static_cast<uint32_t>(s.frontiers_direct));

@@ -8,7 +8,7 @@
 #include "mcq_mission.h"
 #include "mcq_sim.h"
 
-#include "dds/plan_convert.hpp"
+#include "dds/conversions.hpp"
 #include "app/map_assembler.hpp"
 #include "app/telemetry.hpp"
 #include "mission/command.hpp"
@@ -16,29 +16,13 @@
 
 namespace mcq::ground::app {
 
-inline msg::Vec3 toMsg(const Eigen::Vector3d& v) { return dds::vec3ToMsg(v); }
-
-inline Eigen::Vector3d fromMsg(const msg::Vec3& m) { return dds::vec3FromMsg(m); }
-
-inline msg::Stamp stampNs(std::int64_t t_ns) {
-  msg::Stamp s;
-  s.t_ns(t_ns);
-  return s;
-}
-
-inline double seconds(const msg::Stamp& s) { return static_cast<double>(s.t_ns()) * 1e-9; }
-
-// The enums are declared in the same order in the IDL and in mission/command.hpp.
-inline msg::CommandKind toMsg(mission::CommandKind k) { return static_cast<msg::CommandKind>(k); }
-inline mission::CommandKind fromMsg(msg::CommandKind k) { return static_cast<mission::CommandKind>(k); }
-
-// A phase number the ground does not know (newer flight software) maps to
-// Failsafe rather than to undefined behaviour.
-inline mission::Phase phaseFromMsg(msg::Phase p) {
-  const auto v = static_cast<int>(p);
-  if (v < 0 || v > static_cast<int>(mission::Phase::Failsafe)) return mission::Phase::Failsafe;
-  return static_cast<mission::Phase>(v);
-}
+// The shared conversions (dds/conversions.hpp): vectors, stamps, commands,
+// phases and the plan.
+using dds::phaseFromMsg;
+using dds::stampNs;
+using dds::toSeconds;
+using dds::vec3FromMsg;
+using dds::vec3ToMsg;
 
 inline const char* severityName(msg::Severity s) {
   switch (s) {
@@ -50,15 +34,9 @@ inline const char* severityName(msg::Severity s) {
   return "unknown";
 }
 
-inline msg::MissionPlan toMsg(const mission::MissionPlan& p, std::int64_t stamp_ns) {
-  return dds::planToMsg(p, stamp_ns);
-}
-
-inline mission::MissionPlan fromMsg(const msg::MissionPlan& m) { return dds::planFromMsg(m); }
-
 inline StatusSample fromMsg(const msg::MissionStatus& m) {
   StatusSample s;
-  s.t_s = seconds(m.stamp());
+  s.t_s = toSeconds(m.stamp());
   s.seq = m.seq();
   s.phase = phaseFromMsg(m.phase());
   s.plan_id = m.plan_id();
@@ -72,10 +50,10 @@ inline StatusSample fromMsg(const msg::MissionStatus& m) {
   s.explored_volume_m3 = m.explored_volume_m3();
   s.distance_from_base_m = m.distance_from_base_m();
   s.goal_valid = m.goal_valid();
-  s.goal_W = fromMsg(m.goal_W());
+  s.goal_W = vec3FromMsg(m.goal_W());
   s.goal_kind = m.goal_kind();
-  s.p_W = fromMsg(m.p_W());
-  s.v_W = fromMsg(m.v_W());
+  s.p_W = vec3FromMsg(m.p_W());
+  s.v_W = vec3FromMsg(m.v_W());
   s.yaw_rad = m.yaw_rad();
   s.forward_speed_m_s = m.forward_speed_m_s();
   s.frontiers_direct = m.frontiers_direct();
@@ -92,7 +70,7 @@ inline msg::MissionStatus toMsg(const StatusSample& s) {
   msg::MissionStatus m;
   m.stamp(stampNs(static_cast<std::int64_t>(s.t_s * 1e9)));
   m.seq(s.seq);
-  m.phase(static_cast<msg::Phase>(s.phase));
+  m.phase(dds::phaseToMsg(s.phase));
   m.plan_id(s.plan_id);
   m.plan_version(s.plan_version);
   m.mission_time_s(s.mission_time_s);
@@ -104,10 +82,10 @@ inline msg::MissionStatus toMsg(const StatusSample& s) {
   m.explored_volume_m3(s.explored_volume_m3);
   m.distance_from_base_m(s.distance_from_base_m);
   m.goal_valid(s.goal_valid);
-  m.goal_W(toMsg(s.goal_W));
+  m.goal_W(vec3ToMsg(s.goal_W));
   m.goal_kind(s.goal_kind);
-  m.p_W(toMsg(s.p_W));
-  m.v_W(toMsg(s.v_W));
+  m.p_W(vec3ToMsg(s.p_W));
+  m.v_W(vec3ToMsg(s.v_W));
   m.yaw_rad(s.yaw_rad);
   m.forward_speed_m_s(s.forward_speed_m_s);
   m.frontiers_direct(s.frontiers_direct);
@@ -121,7 +99,7 @@ inline msg::MissionStatus toMsg(const StatusSample& s) {
 
 inline EventSample fromMsg(const msg::Event& m) {
   EventSample e;
-  e.t_s = seconds(m.stamp());
+  e.t_s = toSeconds(m.stamp());
   e.seq = m.seq();
   e.source = m.source();
   e.severity = severityName(m.severity());
@@ -132,7 +110,7 @@ inline EventSample fromMsg(const msg::Event& m) {
 
 inline BatterySample fromMsg(const msg::BatteryState& m) {
   BatterySample b;
-  b.t_s = seconds(m.stamp());
+  b.t_s = toSeconds(m.stamp());
   b.soc = m.soc();
   b.energy_used_J = m.energy_used_J();
   b.capacity_J = m.capacity_J();

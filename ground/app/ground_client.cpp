@@ -58,7 +58,7 @@ Outcome GroundClient::upload(const mission::MissionPlan& plan, double timeout_s)
   // Transient-local: written once, delivered to every flight stack that
   // matches while this writer lives -- so it lives until the ack arrives.
   const std::int64_t written_ns = wallNs();
-  msg::MissionPlan m = toMsg(plan, written_ns);
+  msg::MissionPlan m = dds::planToMsg(plan, written_ns);
   if (!writer.write(m)) return {kExitRejected, "could not publish the plan (DDS write failed)"};
 
   // The ack topic is latched too: an ack of an earlier upload of the same
@@ -115,7 +115,7 @@ Outcome GroundClient::command(mission::CommandKind kind, double timeout_s) {
   cmd.stamp(stampNs(wallNs()));
   cmd.command_id(nextCommandId());
   cmd.issuer(config_.issuer);
-  cmd.kind(toMsg(kind));
+  cmd.kind(dds::commandToMsg(kind));
   if (!writer.write(cmd)) return {kExitRejected, "could not publish the command (DDS write failed)"};
 
   msg::CommandAck ack;

@@ -9,37 +9,24 @@
 #include "mcq_lidar.h"
 #include "mcq_sim.h"
 #include "mcq_vehicle.h"
-#include "dds/vec_convert.hpp"
+#include "dds/conversions.hpp"
 
 #include "engine/simulation.hpp"
 
 namespace mcq::sim {
 
-inline msg::Vec3 toMsg(const Eigen::Vector3d& v) { return dds::vec3ToMsg(v); }
-
-inline msg::Quat toMsg(const Eigen::Quaterniond& q) {
-  msg::Quat m;
-  m.w(q.w());
-  m.x(q.x());
-  m.y(q.y());
-  m.z(q.z());
-  return m;
-}
-
-inline msg::Stamp stampNs(std::int64_t t_ns) {
-  msg::Stamp s;
-  s.t_ns(t_ns);
-  return s;
-}
+using dds::quatToMsg;
+using dds::stampNs;
+using dds::vec3ToMsg;
 
 inline void fillState(const Simulation& sim, msg::VehicleState& m) {
   const auto& e = sim.estimate();
   m.stamp(stampNs(sim.time_ns()));
   m.step(sim.step());
-  m.p_W(toMsg(e.p_W));
-  m.v_W(toMsg(e.v_W));
-  m.q_WB(toMsg(e.q_WB));
-  m.w_B(toMsg(e.w_B));
+  m.p_W(vec3ToMsg(e.p_W));
+  m.v_W(vec3ToMsg(e.v_W));
+  m.q_WB(quatToMsg(e.q_WB));
+  m.w_B(vec3ToMsg(e.w_B));
   m.valid(true);
 }
 
@@ -47,9 +34,9 @@ inline void fillImu(const Simulation& sim, msg::ImuSample& m) {
   const auto& s = sim.imu();
   m.stamp(stampNs(sim.time_ns()));
   m.step(sim.step());
-  m.q_WB(toMsg(s.q_WB));
-  m.w_B(toMsg(s.w_B));
-  m.f_B(toMsg(s.f_B));
+  m.q_WB(quatToMsg(s.q_WB));
+  m.w_B(vec3ToMsg(s.w_B));
+  m.f_B(vec3ToMsg(s.f_B));
   m.valid(true);
 }
 
@@ -58,7 +45,7 @@ inline void fillScan(const Simulation& sim, msg::LidarScan& m) {
   const auto& pts = sim.scan();
   m.stamp(stampNs(sim.time_ns()));
   m.seq(sim.scanSeq());
-  m.p_B_L(toMsg(sim.config().vehicle.vehicle.p_B_lidar_m));
+  m.p_B_L(vec3ToMsg(sim.config().vehicle.vehicle.p_B_lidar_m));
   m.max_range_m(static_cast<float>(sim.config().lidar.max_range_m));
   m.rings(static_cast<uint16_t>(sim.config().lidar.rings));
   auto& out = m.points();

@@ -9,7 +9,7 @@
 #include "../child_process.hpp"
 #include "../test_domain.hpp"
 #include "dds/node.hpp"
-#include "dds/plan_convert.hpp"
+#include "dds/conversions.hpp"
 #include "mcq_commonPubSubTypes.h"
 #include "mcq_missionPubSubTypes.h"
 #include "mission/command.hpp"

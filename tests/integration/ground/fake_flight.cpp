@@ -73,13 +73,13 @@ void FakeFlight::loop() {
     while (impl_->plans.take(plan)) {
       {
         std::lock_guard<std::mutex> lock(mutex_);
-        plans_.push_back(ground::app::fromMsg(plan));
+        plans_.push_back(dds::planFromMsg(plan));
       }
       msg::PlanAck ack;
       ack.plan_id(plan.plan_id());
       ack.version(plan.version());
       if (config_.use_supervisor) {
-        const auto d = impl_->supervisor.offerPlan(ground::app::fromMsg(plan), 0.0);
+        const auto d = impl_->supervisor.offerPlan(dds::planFromMsg(plan), 0.0);
         ack.accepted(d.accepted);
         ack.reason(d.reason);
       } else {
@@ -90,7 +90,9 @@ void FakeFlight::loop() {
       impl_->plan_acks.write(ack);
     }
     while (impl_->commands.take(cmd, info)) {
-      const auto kind = ground::app::fromMsg(cmd.kind());
+      const auto known = dds::commandFromMsg(cmd.kind());
+      if (!known) continue;  // not a command of the dictionary: no flight stack would take it
+      const auto kind = *known;
       {
         std::lock_guard<std::mutex> lock(mutex_);
         commands_.push_back({kind, cmd.command_id(), cmd.issuer()});
@@ -145,7 +147,7 @@ namespace {
 msg::Event makeEvent(double t_s, std::uint32_t seq, const char* source, const std::string& code,
                      const std::string& text) {
   msg::Event e;
-  e.stamp(ground::app::stampNs(static_cast<std::int64_t>(t_s * 1e9)));
+  e.stamp(dds::stampNs(static_cast<std::int64_t>(t_s * 1e9)));
   e.seq(seq);
   e.source(source);
   e.severity(msg::SEVERITY_WARNING);
@@ -171,7 +173,7 @@ void FakeFlight::publishSimEvent(double t_s, std::uint32_t seq, const std::strin
 
 void FakeFlight::publishBattery(double t_s, double soc, double used_J, double capacity_J, double power_W) {
   msg::BatteryState b;
-  b.stamp(ground::app::stampNs(static_cast<std::int64_t>(t_s * 1e9)));
+  b.stamp(dds::stampNs(static_cast<std::int64_t>(t_s * 1e9)));
   b.soc(soc);
   b.energy_used_J(used_J);
   b.capacity_J(capacity_J);

@@ -1,23 +1,79 @@
 #pragma once
-// The mission plan between its plain model (flight/mission, shared by the
-// flight stack and the ground station) and its DDS message, in one place for
-// both ends.
+// Every conversion between the DDS messages (idl/*.idl) and the plain types
+// they carry that more than one process needs, in one place (voxblox's
+// conversions.h): vectors, quaternions and stamps, the mission plan
+// (the dictionary's model, idl/dictionary), commands and phases. A process's
+// own conversions (its samples' validation, its telemetry) are in its
+// app/convert.hpp, built on these.
 
+#include <cmath>
 #include <cstdint>
+#include <optional>
 
-#include "dds/vec_convert.hpp"
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "mcq_common.h"
 #include "mcq_mission.h"
+#include "mission/command.hpp"
 #include "mission/plan.hpp"
 
 namespace mcq::dds {
 
+inline msg::Vec3 vec3ToMsg(const Eigen::Vector3d& v) {
+  msg::Vec3 m;
+  m.x(v.x());
+  m.y(v.y());
+  m.z(v.z());
+  return m;
+}
+inline Eigen::Vector3d vec3FromMsg(const msg::Vec3& m) { return {m.x(), m.y(), m.z()}; }
+inline bool finite(const msg::Vec3& v) { return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z()); }
+
+inline msg::Quat quatToMsg(const Eigen::Quaterniond& q) {
+  msg::Quat m;
+  m.w(q.w());
+  m.x(q.x());
+  m.y(q.y());
+  m.z(q.z());
+  return m;
+}
+// As sent: not normalised (the receiver checks the norm first).
+inline Eigen::Quaterniond quatFromMsg(const msg::Quat& m) { return {m.w(), m.x(), m.y(), m.z()}; }
+
+// Stamps: nanoseconds of the mission clock.
+inline msg::Stamp stampNs(std::int64_t t_ns) {
+  msg::Stamp s;
+  s.t_ns(t_ns);
+  return s;
+}
+// Seconds to the nearest nanosecond.
+inline msg::Stamp stampOf(double t_s) { return stampNs(static_cast<std::int64_t>(std::llround(t_s * 1e9))); }
+inline double toSeconds(const msg::Stamp& s) { return static_cast<double>(s.t_ns()) * 1e-9; }
+
+// The enums are declared in the same order in the IDL and in mission/command.hpp.
+inline msg::CommandKind commandToMsg(mission::CommandKind k) { return static_cast<msg::CommandKind>(k); }
+// Empty for a value the dictionary does not know.
+inline std::optional<mission::CommandKind> commandFromMsg(msg::CommandKind k) {
+  const int v = static_cast<int>(k);
+  if (v < 0 || v > static_cast<int>(mission::CommandKind::Abort)) return std::nullopt;
+  return static_cast<mission::CommandKind>(v);
+}
+inline msg::Phase phaseToMsg(mission::Phase p) { return static_cast<msg::Phase>(static_cast<int>(p)); }
+// A phase number the receiver does not know (newer flight software) maps to
+// Failsafe rather than to undefined behaviour.
+inline mission::Phase phaseFromMsg(msg::Phase p) {
+  const auto v = static_cast<int>(p);
+  if (v < 0 || v > static_cast<int>(mission::Phase::Failsafe)) return mission::Phase::Failsafe;
+  return static_cast<mission::Phase>(v);
+}
+
+// The mission plan, for both ends.
 inline msg::MissionPlan planToMsg(const mission::MissionPlan& p, std::int64_t stamp_ns) {
   msg::MissionPlan m;
   m.plan_id(p.plan_id);
   m.version(p.version);
-  msg::Stamp stamp;
-  stamp.t_ns(stamp_ns);
-  m.stamp(stamp);
+  m.stamp(stampNs(stamp_ns));
   m.time_budget_s(p.time_budget_s);
   m.max_speed_m_s(p.max_speed_m_s);
   m.takeoff_height_m(p.takeoff_height_m);
