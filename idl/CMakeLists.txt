@@ -17,3 +17,7 @@ target_compile_options(mcq_dds PRIVATE ${MCQ_WARNINGS})
 # The binaries find the profiles at <bin>/../share/mcq/mcq_qos.xml.
 configure_file(qos/mcq_qos.xml ${PROJECT_BINARY_DIR}/share/mcq/mcq_qos.xml COPYONLY)
 
+# The topic table of docs/interfaces.md, printed from dds/topology.hpp.
+add_executable(mcq_topology_table dds/topology_table.cpp)
+target_link_libraries(mcq_topology_table PRIVATE mcq_dds)
+target_compile_options(mcq_topology_table PRIVATE ${MCQ_WARNINGS})

@@ -1,5 +1,5 @@
 # The interface model: typed topics, the topology and its document.
-mcq_test(test_idl_topics SOURCES test_typed_topics.cpp LIBS mcq_dds LABELS unit)
+mcq_test(test_idl_topics SOURCES test_typed_topics.cpp test_topology.cpp LIBS mcq_dds LABELS unit)
 
 # A reader of the wrong type must not compile: two objects outside the default
 # build, from one file, built by the test (the right pairing must build, the
