@@ -51,14 +51,14 @@ GroundClient::GroundClient(const Config& config) : config_(config) {
 GroundClient::~GroundClient() = default;
 
 Outcome GroundClient::upload(const mission::MissionPlan& plan, double timeout_s) {
-  auto writer = node_->writer<msg::MissionPlanPubSubType>(dds::topics::kPlan);
-  auto acks = node_->reader<msg::PlanAckPubSubType>(dds::topics::kPlanAck);
+  auto writer = node_->writer(dds::topics::kPlan);
+  auto acks = node_->reader(dds::topics::kPlanAck);
   const auto deadline = deadlineAfter(timeout_s);
 
   // Transient-local: written once, delivered to every flight stack that
   // matches while this writer lives -- so it lives until the ack arrives.
   const std::int64_t written_ns = wallNs();
-  msg::MissionPlan m = toMsg(plan, written_ns);
+  msg::MissionPlan m = dds::planToMsg(plan, written_ns);
   if (!writer.write(m)) return {kExitRejected, "could not publish the plan (DDS write failed)"};
 
   // The ack topic is latched too: an ack of an earlier upload of the same
@@ -99,8 +99,8 @@ Outcome GroundClient::upload(const mission::MissionPlan& plan, double timeout_s)
 }
 
 Outcome GroundClient::command(mission::CommandKind kind, double timeout_s) {
-  auto writer = node_->writer<msg::MissionCommandPubSubType>(dds::topics::kCommand);
-  auto acks = node_->reader<msg::CommandAckPubSubType>(dds::topics::kCommandAck);
+  auto writer = node_->writer(dds::topics::kCommand);
+  auto acks = node_->reader(dds::topics::kCommandAck);
   const auto deadline = deadlineAfter(timeout_s);
   const std::string name = mission::toString(kind);
   const std::string no_ack = "command '" + name + "' not acknowledged within " +
@@ -115,7 +115,7 @@ Outcome GroundClient::command(mission::CommandKind kind, double timeout_s) {
   cmd.stamp(stampNs(wallNs()));
   cmd.command_id(nextCommandId());
   cmd.issuer(config_.issuer);
-  cmd.kind(toMsg(kind));
+  cmd.kind(dds::commandToMsg(kind));
   if (!writer.write(cmd)) return {kExitRejected, "could not publish the command (DDS write failed)"};
 
   msg::CommandAck ack;
@@ -137,8 +137,8 @@ Outcome GroundClient::command(mission::CommandKind kind, double timeout_s) {
 
 MapResult GroundClient::fetchMap(double timeout_s) {
   MapResult result;
-  auto writer = node_->writer<msg::MapRequestPubSubType>(dds::topics::kMapRequest);
-  auto chunks = node_->reader<msg::MapChunkPubSubType>(dds::topics::kMapChunk);
+  auto writer = node_->writer(dds::topics::kMapRequest);
+  auto chunks = node_->reader(dds::topics::kMapChunk);
   const auto deadline = deadlineAfter(timeout_s);
   const std::string late = "no complete map within " + secondsText(timeout_s) + " s";
 

@@ -2,7 +2,7 @@
 # inside the test process (each test case its own process and DDS domain).
 mcq_test(test_ground_cli
   SOURCES test_ground_cli.cpp test_ground_cli_trajectory.cpp fake_flight.cpp
-  LIBS mcq_ground_app_dds mcq_ground_plan mcq_ground_report mcq::octomap
+  LIBS mcq_ground_app_dds mcq_ground_plan mcq_ground_report mcq_mission mcq::octomap
   LABELS integration TIMEOUT 120)
 target_compile_definitions(test_ground_cli PRIVATE MCQ_GROUND_EXE="$<TARGET_FILE:mcq_ground>")
 add_dependencies(test_ground_cli mcq_ground)
@@ -11,7 +11,7 @@ add_dependencies(test_ground_cli mcq_ground)
 mcq_test(test_ground_cli_units
   SOURCES test_ground_app_units.cpp
   LIBS mcq_ground_app_core mcq_ground_plan
-  TIMEOUT 60)
+  LABELS unit TIMEOUT 60)
 
 # mcq_scenario's orchestration with stand-in sim/flight scripts (not a mission).
 mcq_test(test_ground_cli_scenario
@@ -33,7 +33,7 @@ target_compile_definitions(test_integration_containers PRIVATE MCQ_SCENARIO_EXE=
 add_dependencies(test_integration_containers mcq_scenario mcq_ground mcq_sim mcq_flight)
 
 # The podman command lines of mcq_scenario --containers (no podman needed).
-mcq_test(test_container_spec SOURCES test_container_spec.cpp LIBS mcq_ground_app_core TIMEOUT 60)
+mcq_test(test_container_spec SOURCES test_container_spec.cpp LIBS mcq_ground_app_core LABELS unit TIMEOUT 60)
 
 # mcq_campaign: two real short missions and a baseline CSV, one comparison.
 mcq_test(test_integration_campaign
