@@ -80,6 +80,15 @@ class Writer {
  public:
   explicit Writer(fdds::DataWriter* w) : writer_(w) {}
   bool write(T& sample) { return writer_->write(&sample); }
+  // Blocks until every matched reliable reader has acknowledged every sample
+  // written, or the timeout passes (false). A process about to exit calls it
+  // so that its last word (e.g. "the clock stopped") is not lost with it.
+  bool waitForAcknowledgments(std::chrono::milliseconds timeout) {
+    const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(timeout).count();
+    eprosima::fastrtps::Duration_t d(static_cast<std::int32_t>(ns / 1000000000),
+                                     static_cast<std::uint32_t>(ns % 1000000000));
+    return writer_->wait_for_acknowledgments(d) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK;
+  }
   int matched() const {
     fdds::PublicationMatchedStatus s;
     writer_->get_publication_matched_status(s);

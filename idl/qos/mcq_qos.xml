@@ -128,14 +128,17 @@
     </data_reader>
 
     <!-- Mission status (2 Hz): latched, and a 2 s deadline so the ground
-         notices a lost link. -->
+         notices a lost link. The recorder keeps every row: a lockstep run
+         publishes many statuses a wall second, so the reader holds 256 (two
+         minutes of mission) until they are taken, and the writer keeps 16 for
+         repairs and for a reader that joins late. -->
     <data_writer profile_name="mcq.status">
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
         <deadline><period><sec>2</sec></period></deadline>
       </qos>
-      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>16</depth></historyQos></topic>
     </data_writer>
     <data_reader profile_name="mcq.status">
       <qos>
@@ -143,7 +146,7 @@
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
         <deadline><period><sec>2</sec></period></deadline>
       </qos>
-      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>256</depth></historyQos></topic>
     </data_reader>
 
     <!-- Commands, acks and map transfer: reliable, nothing dropped, and

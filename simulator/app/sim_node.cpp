@@ -216,6 +216,10 @@ struct SimNode::Impl {
     if (rc == 1) rc = 0;
     publishEvents();
     publishClock(false);
+    // The peers learn that the run ended from this sample: deliver it (and the
+    // last events) before the process goes.
+    clock_w.waitForAcknowledgments(std::chrono::milliseconds(2000));
+    event_w.waitForAcknowledgments(std::chrono::milliseconds(2000));
     const double wall = std::chrono::duration<double>(Clock::now() - wall0).count();
     spdlog::info("simulator stopped at t = {:.2f} s after {:.1f} s wall ({:.1f}x real time), "
                  "{} collisions, {} rejected commands",

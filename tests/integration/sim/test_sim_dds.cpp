@@ -68,7 +68,10 @@ FlightRecord fly(const std::string& world, double duration, std::uint64_t seed, 
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
   while (std::chrono::steady_clock::now() < deadline) {
     node.wait(std::chrono::milliseconds(50));
-    if (!sim.running()) break;  // it failed to start or died: the checks below say so
+    // Read first, then look at the process: the simulator's last samples (the
+    // clock saying it stopped) are acknowledged before it exits, so they are
+    // already here when it is gone.
+    const bool sim_alive = sim.running();
     msg::SimClock c;
     while (clock_r.take(c)) {
       clock = c;
@@ -97,6 +100,7 @@ FlightRecord fly(const std::string& world, double duration, std::uint64_t seed, 
       run.ended_cleanly = true;
       break;
     }
+    if (!sim_alive) break;  // it failed to start or died: the checks below say so
     if (have_clock && have_state && clock.step() == state_step && state_step != answered &&
         last_scan >= clock.scan_seq()) {
       msg::ActuatorCommand cmd;
