@@ -20,6 +20,7 @@
 #include "dds/plan_convert.hpp"
 #include "mission/command.hpp"
 #include "mission/plan.hpp"
+#include "onboard/lidar_scan.hpp"
 
 namespace mcq::flight {
 
@@ -72,26 +73,17 @@ inline std::optional<std::string> toImu(const msg::ImuSample& m, control::ImuRea
   return std::nullopt;
 }
 
-// Scan to world-frame points with the estimate at its stamp. Non-finite or
-// out-of-range points are dropped (counted in `dropped`).
-inline void scanToWorld(const msg::LidarScan& m, const autonomy::VehicleEstimate& est,
-                        std::vector<Eigen::Vector3f>& points_W, Eigen::Vector3d& origin_W,
-                        std::size_t& dropped) {
-  const Eigen::Vector3d p_B_L = finite(m.p_B_L()) ? toEigen(m.p_B_L()) : Eigen::Vector3d::Zero();
-  const Eigen::Matrix3f R = est.q_WB.toRotationMatrix().cast<float>();
-  origin_W = est.p_W + est.q_WB * p_B_L;
-  const Eigen::Vector3f o = origin_W.cast<float>();
-  const float max_r = (std::isfinite(m.max_range_m()) && m.max_range_m() > 0 ? m.max_range_m() : 100.f) * 1.05f;
-  points_W.clear();
-  points_W.reserve(m.points().size());
-  dropped = 0;
-  for (const auto& pt : m.points()) {
-    const Eigen::Vector3f pl(pt.x(), pt.y(), pt.z());
-    if (!pl.allFinite() || pl.norm() > max_r || pt.ring() >= 128) {
-      ++dropped;
-      continue;
-    }
-    points_W.push_back(R * pl + o);
+// A scan into the onboard layer's form (points in the lidar frame; the
+// onboard layer places them in the world with the state of the step that
+// maps them). `out`'s buffers are reused.
+inline void toScanSample(const msg::LidarScan& m, onboard::LidarScanSample& out) {
+  out.t_s = toSeconds(m.stamp());
+  out.p_B_L = finite(m.p_B_L()) ? toEigen(m.p_B_L()) : Eigen::Vector3d::Zero();
+  out.max_range_m = std::isfinite(m.max_range_m()) && m.max_range_m() > 0 ? m.max_range_m() : 100.f;
+  out.points_L.resize(m.points().size());
+  for (std::size_t i = 0; i < m.points().size(); ++i) {
+    const auto& p = m.points()[i];
+    out.points_L[i] = {p.x(), p.y(), p.z(), p.ring()};
   }
 }
 

@@ -1,6 +1,6 @@
 // mcq_flight: the onboard flight stack process.
 //   mcq_flight [--config TUNING.yaml] [--log-dir DIR] [--domain N] [--clock sim|system]
-//              [--map-resolution M] [--max-range M]
+//              [--map-resolution M] [--max-range M] [--map-snapshot-every-s S]
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
@@ -24,7 +24,7 @@ int main(int argc, char** argv) {
   CLI::App app{"mcq_flight: MCQ onboard flight stack (mapping, frontiers, D*+, APF, NMPC) over Fast DDS"};
   std::string log_dir, log_file;
   int domain = -1;
-  double resolution = 0.2, max_range = 30.0, latency = 0.1, nmpc_cap_s = 0.02;
+  double resolution = 0.2, max_range = 30.0, latency = 0.1, nmpc_cap_s = 0.02, snapshot_every_s = 0.0;
   app.add_option("--log-dir", log_dir, "mission log folder (flight_log.csv, events.csv, map.bt, summary.txt)");
   app.add_option("--log-file", log_file, "also write the process log to this file");
   app.add_option("--domain", domain, "DDS domain id (default $MCQ_DOMAIN or 0)")->check(CLI::Range(0, 232));
@@ -36,6 +36,10 @@ int main(int argc, char** argv) {
   auto* max_range_opt =
       app.add_option("--max-range", max_range, "sensor range R used for mapping, m (overrides the tuning file)")
           ->check(CLI::Range(1.0, 200.0));
+  app.add_option("--map-snapshot-every-s", snapshot_every_s,
+                 "write the map every S s of mission time to LOG_DIR/map_snapshots/map_SSSSS.bt (0 = off)")
+      ->check(CLI::Number)
+      ->check(CLI::Range(0.0, 1e6));
   app.add_option("--latency", latency, "exploration result latency after a scan, s")->check(CLI::Range(0.01, 2.0));
   std::string clock_name = "sim";
   app.add_option("--clock", clock_name,
@@ -58,8 +62,10 @@ int main(int argc, char** argv) {
 
     mcq::flight::FlightNodeConfig cfg;
     cfg.domain_id = domain >= 0 ? domain : mcq::dds::domainIdFromEnv(0);
-    cfg.log_dir = log_dir;
-    cfg.exploration_latency_s = latency;
+    cfg.onboard.recorder.log_dir = log_dir;
+    cfg.onboard.recorder.map_snapshot_every_s = snapshot_every_s;
+    mcq::onboard::validate(cfg.onboard.recorder);  // a fractional second below 1 s is refused here
+    cfg.onboard.exploration.latency_s = latency;
 
     // The tuning: compiled defaults, then the file, then the command line's
     // map options (flight_tuning.hpp; flight/config/tuning.yaml lists every key).

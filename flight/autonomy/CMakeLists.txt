@@ -1,7 +1,7 @@
-# flight/autonomy: the flight stack as plain C++ (mission supervisor, path
-# following, APF, control chain, exploration pipeline, mission log).
+# flight/autonomy: the flight stack as plain C++ (mission executive, reference
+# generator, flight record, control chain, exploration pipeline, mission log).
 # The DDS wiring is flight/app.
 mcq_library(mcq_autonomy
-  SOURCES flight_stack.cpp exploration_pipeline.cpp path_follower.cpp mission_log.cpp trajectory.cpp
-          execution_gate.cpp
+  SOURCES flight_stack.cpp mission_executive.cpp reference_generator.cpp flight_record.cpp
+          exploration_pipeline.cpp path_follower.cpp mission_log.cpp trajectory.cpp execution_gate.cpp
   PUBLIC_LIBS mcq_control mcq_mission mcq_mapping mcq_explorer mcq_planner Eigen3::Eigen)

@@ -1,446 +1,72 @@
 #include "autonomy/flight_stack.hpp"
 
 #include <algorithm>
-#include <cmath>
-
-#include "autonomy/direction_of_travel.hpp"
-#include "mission/energy.hpp"
 
 namespace mcq::autonomy {
 
-using mission::Phase;
-
 namespace {
-double yawOf(const Eigen::Quaterniond& q) {
-  return std::atan2(2.0 * (q.w() * q.z() + q.x() * q.y()), 1.0 - 2.0 * (q.y() * q.y() + q.z() * q.z()));
+ReferenceGeneratorConfig referenceConfig(const FlightStackConfig& c) {
+  ReferenceGeneratorConfig r;
+  r.apf = c.apf;
+  r.crop_m = c.apf_crop_m;
+  r.hold_at_equilibrium = c.apf_hold_at_equilibrium;
+  r.from_sensor = c.apf_from_sensor;
+  return r;
 }
-bool following(Phase p) { return p == Phase::Explore || p == Phase::Reposition || p == Phase::Homing; }
-bool holds(Phase p) { return p == Phase::Paused || p == Phase::Failsafe; }
-bool descends(Phase p) { return p == Phase::Landing || p == Phase::Aborted; }
 }  // namespace
 
 FlightStack::FlightStack(const FlightStackConfig& config)
-    : config_(config),
-      supervisor_(config.supervisor),
+    : executive_(config),
+      reference_(referenceConfig(config)),
       controller_(config.controller),
-      apf_(config.apf),
-      follower_(config.follower),
-      return_energy_(config.energy) {}
+      record_(config.near_hover_speed_m_s) {}
 
 mission::PlanDecision FlightStack::offerPlan(const mission::MissionPlan& plan, double t_s) {
-  auto d = supervisor_.offerPlan(plan, t_s);
-  if (d.accepted) {
-    controller_.setMaxSpeed(plan.max_speed_m_s);
-    gate_ = ExecutionGate({plan.exploration.stop_and_plan, plan.exploration.stop_planning_s,
-                           plan.exploration.stop_segment_m});
-    return_energy_.setPlanSpeed(plan.max_speed_m_s);  // the way home is flown under this limit
-  }
+  auto d = executive_.offerPlan(plan, t_s);
+  if (d.accepted) controller_.setMaxSpeed(plan.max_speed_m_s);
   return d;
 }
 
-mission::CommandDecision FlightStack::command(mission::CommandKind kind, double t_s) {
-  return supervisor_.command(kind, t_s);
-}
-
-void FlightStack::onBattery(const BatteryReading& battery) { battery_ = battery; }
-
-void FlightStack::onScan(double t_s, const std::vector<Eigen::Vector3f>& points_W,
-                         const Eigen::Vector3d& origin_W) {
-  last_scan_t_s_ = t_s;
-  // The APF only needs the points near the vehicle: crop once per scan (10 Hz)
-  // instead of walking 28,800 points at the control rate.
-  apf_points_W_.clear();
-  ++apf_scan_seq_;
-  // The lidar's offset from the body origin, if rho is taken from the lidar (the paper's).
-  apf_sensor_W_ = config_.apf_from_sensor && has_estimate_ ? Eigen::Vector3d(origin_W - last_est_.p_W)
-                                                          : Eigen::Vector3d::Zero();
-  const float r2 = static_cast<float>(config_.apf_crop_m * config_.apf_crop_m);
-  const Eigen::Vector3f o = origin_W.cast<float>();
-  for (const auto& p : points_W)
-    if ((p - o).squaredNorm() <= r2) apf_points_W_.push_back(p);
-}
-
-bool FlightStack::flyingTrajectory() const {
-  return supervisor_.hasPlan() && !supervisor_.plan().trajectory.empty();
-}
-
-void FlightStack::fillExplorationRequest(ExplorationInput& in) {
-  const Phase ph = supervisor_.phase();
-  // A trajectory plan maps (the map is still made and logged) but does not explore.
-  in.explore = (ph == Phase::Explore || ph == Phase::Reposition) && !flyingTrajectory();
-  in.plan_home = ph == Phase::Homing;
-  // Fly home at take-off height; the landing happens below it.
-  in.home_W = supervisor_.home_W() + Eigen::Vector3d(0, 0, supervisor_.hasPlan() ? supervisor_.plan().takeoff_height_m : 0.0);
-  if (supervisor_.hasPlan()) {
-    in.params = supervisor_.plan().exploration;
-    in.geofence = supervisor_.plan().geofence;
-  }
-  in.p_W = last_est_.p_W;
-  // Direction of travel (paper Eq. 2): the estimated velocity, horizontal; the
-  // heading at (near) hover or in a vertical climb (direction_of_travel.hpp says why).
-  v_fwd_W_ = directionOfTravel(last_est_.v_W, yawOf(last_est_.q_WB), config_.explore_speed_floor_m_s);
-  in.v_fwd_W = v_fwd_W_;
-}
-
-void FlightStack::applyExploration(const ExplorationOutput& out) {
-  // Stop-and-plan baseline: a result is not taken while a goal is flown, nor
-  // before the vehicle has stopped for the planning time (execution_gate.hpp).
-  const bool homing = out.kind == GoalKind::Home || supervisor_.phase() == Phase::Homing;
-  if (!gate_.admit(homing, out.t_s)) return;
-  const bool was_reposition = has_exploration_ && last_exploration_.kind == GoalKind::Reposition;
-  last_exploration_ = out;
-  has_exploration_ = true;
-  // Landing (at home or in place): no plan steers the vehicle any more; a
-  // "no goal" result arriving now must not move the hold to where the
-  // vehicle happens to be (the demo's landing went 0.7 m off home that way).
-  if (descends(supervisor_.phase())) return;
-  if (out.kind == GoalKind::None) {
-    if (!holding_) {
-      hold_W_ = last_est_.p_W;
-      holding_ = true;
-    }
-    follower_.clear();
-    following_ = GoalKind::None;
-    return;
-  }
-  if (!out.path_W.empty()) {
-    const bool truncate = gate_.config().stop_and_plan && !homing;
-    follower_.setPath(truncate ? firstSegment(out.path_W, gate_.config().segment_m) : out.path_W, last_est_.p_W);
-    holding_ = false;
-    following_ = out.kind;
-  }
-  // A re-position is an episode: counted when the vehicle switches to one
-  // whose goal is not the one it was already re-positioning to.
-  if (out.kind == GoalKind::Reposition && !was_reposition &&
-      (!has_reposition_goal_ || (out.goal_W - last_reposition_goal_W_).norm() > config_.reposition_same_goal_m)) {
-    ++repositions_;
-    last_reposition_goal_W_ = out.goal_W;
-    has_reposition_goal_ = true;
-  }
-}
-
-bool FlightStack::detectLanded(const VehicleEstimate& est) {
-  const bool vertical_only = est.dead_reckoned || est.attitude_predicted;
-  const bool still = vertical_only ? std::abs(est.v_W.z()) < config_.landed_vertical_speed_dead_reckoned_m_s
-                                   : est.v_W.norm() < config_.landed_speed_m_s;
-  if (still) {
-    if (slow_since_t_s_ < 0) slow_since_t_s_ = est.t_s;
-    return est.t_s - slow_since_t_s_ >= config_.landed_confirm_s;
-  }
-  slow_since_t_s_ = -1.0;
-  return false;
-}
-
-Eigen::Vector3d FlightStack::referenceFor(const VehicleEstimate& est, double dt_s, double& yaw_ref,
-                                          Eigen::Vector3d& v_ref) {
-  const Phase ph = supervisor_.phase();
-  const double yaw = yawOf(est.q_WB);
-  yaw_ref = yaw_hold_;
-  v_ref.setZero();
-  if (ph == Phase::Explore && flyingTrajectory() && trajectory_tau_s_ >= 0.0) {
-    // A control test manoeuvre is flown as given, without the APF (which would
-    // turn it into a 1 m carrot): the plan is for known free space, inside the
-    // geofence; the heading is the plan's, else held (yaw costs energy on a
-    // coaxial vehicle).
-    const Eigen::Vector3d origin = start_W_ + Eigen::Vector3d(0, 0, supervisor_.plan().takeoff_height_m);
-    const TrajectorySample r =
-        sampleTrajectory(supervisor_.plan().trajectory, origin, trajectory_tau_s_, &trajectory_yaw_rad_);
-    yaw_ref = r.yaw_rad;
-    v_ref = r.v_W;
-    return r.p_W;
-  }
-  if (ph == Phase::TakeOff) {
-    yaw_ref = start_yaw_;
-    return start_W_ + Eigen::Vector3d(0, 0, supervisor_.plan().takeoff_height_m);
-  }
-  if (descends(ph)) {
-    if (landing_align_) {
-      const bool over_home = (est.p_W - hold_W_).head<2>().norm() <= config_.landing_align_m;
-      const bool timed_out = est.t_s - landing_align_since_t_s_ >= config_.landing_align_timeout_s;
-      if (!over_home && !timed_out) return hold_W_;  // at the height homing ended, over home
-      if (!over_home) hold_W_.head<2>() = est.p_W.head<2>();
-      landing_align_ = false;
-    }
-    return Eigen::Vector3d(hold_W_.x(), hold_W_.y(), est.p_W.z() - config_.landing_descent_m);
-  }
-  Eigen::Vector3d target = hold_W_;
-  const bool on_path = following(ph) && follower_.hasPath() && !holding_;
-  if (on_path) {
-    target = follower_.carrot(est.p_W);
-    const Eigen::Vector3d dir = follower_.direction();
-    // Heading along the path when it is clearly horizontal; otherwise keep
-    // the yaw: on a coaxial vehicle every yaw manoeuvre costs energy.
-    if (dir.head<2>().norm() > 0.5) yaw_hold_ = std::atan2(dir.y(), dir.x());
-    yaw_ref = yaw_hold_;
-  } else if (holds(ph) || following(ph)) {
-    yaw_ref = yaw_hold_;
-  } else {
-    yaw_ref = yaw;
-  }
-  // Reactive avoidance reacts to the scan in hand: once scans stop (older
-  // than scan_timeout_s, the scans-lost failsafe's own test) the cloud is
-  // dropped. A held cloud only fed the vehicle's own motion back: in a 3 m
-  // tube both walls sit just inside the 3 m influence radius, their
-  // repulsion cancels at the centre but its gradient is about 3.6 m per m, so
-  // the scans-lost hold (p_ref = hold + F_r(p)) swung +-0.3 m at 0.6 Hz
-  // (test_integration_bad_samples ScansLostHoldThenLandInPlace, session 5).
-  if (!scansFresh(est.t_s) && !apf_points_W_.empty()) {
-    apf_points_W_.clear();
-    ++apf_scan_seq_;
-  }
-  if (!on_path && config_.apf_hold_at_equilibrium) return holdReference(est, dt_s);
-  // On a path F_r stays at the vehicle (the paper's form; what this leaves is
-  // in docs/control.md, "Loop gain").
-  apf_rel_.resize(apf_points_W_.size());
-  const Eigen::Vector3f p = (est.p_W + apf_sensor_W_).cast<float>();
-  for (std::size_t i = 0; i < apf_points_W_.size(); ++i) apf_rel_[i] = apf_points_W_[i] - p;
-  return apf_.update(est.p_W, target, apf_rel_, dt_s).p_ref_W;
-}
-
-// A hold (Paused, Failsafe, stop-and-plan, no path): F = F_a + F_r with F_r
-// at the hold's equilibrium p* = hold + F_r(p*) (PotentialField::holdEquilibrium),
-// not at the vehicle. With F_r(p) the reference hold + F_r(p) moved with the
-// vehicle by dF_r/dp, several times 1 between two walls within r_F
-// (docs/control.md, "Loop gain"): off the axis of the 6 m wide tube the hold
-// swung +-0.27 m at 0.3 Hz. p* does not depend on where the vehicle is; it
-// changes with a new scan (an obstacle appears) or a new hold point.
-Eigen::Vector3d FlightStack::holdReference(const VehicleEstimate& est, double dt_s) {
-  const bool same_hold = apf_hold_for_W_ == hold_W_;
-  if (apf_hold_seq_ != apf_scan_seq_ || !same_hold) {
-    apf_rel_.resize(apf_points_W_.size());
-    const Eigen::Vector3d hold_sensor_W = hold_W_ + apf_sensor_W_;  // the body origin or the lidar
-    const Eigen::Vector3f h = hold_sensor_W.cast<float>();
-    for (std::size_t i = 0; i < apf_points_W_.size(); ++i) apf_rel_[i] = apf_points_W_[i] - h;
-    // The same hold: start from the last scan's p* (stay in the same minimum of U).
-    apf_hold_ = apf_.holdEquilibrium(hold_sensor_W, apf_rel_,
-                                     same_hold ? apf_hold_.repulsive_W : Eigen::Vector3d::Zero());
-    apf_hold_seq_ = apf_scan_seq_;
-    apf_hold_for_W_ = hold_W_;
-  }
-  return apf_.update(est.p_W, hold_W_, apf_hold_.repulsive_W, apf_hold_.points_used, dt_s).p_ref_W;
-}
-
-void FlightStack::updateStatistics(const VehicleEstimate& est, double dt_s) {
-  const Phase ph = supervisor_.phase();
-  if ((ph == Phase::Explore || ph == Phase::Reposition) && dt_s > 0) {
-    const bool frontiers_remain = has_exploration_ && (last_exploration_.frontiers_direct +
-                                                       last_exploration_.frontiers_indirect) > 0;
-    if (frontiers_remain) {
-      explore_time_s_ += dt_s;
-      if (est.v_W.norm() < config_.near_hover_speed_m_s) near_hover_time_s_ += dt_s;
-    }
-  }
-  // Acceleration from the velocity at 10 Hz (per-step differences of a noisy
-  // estimate would be noise).
-  if (accel_t_s_ < 0) {
-    accel_t_s_ = est.t_s;
-    prev_v_W_ = est.v_W;
-  } else if (est.t_s - accel_t_s_ >= 0.1) {
-    accel_m_s2_ = (est.v_W - prev_v_W_).norm() / (est.t_s - accel_t_s_);
-    prev_v_W_ = est.v_W;
-    accel_t_s_ = est.t_s;
-  }
-  if (mission::isAirborne(ph)) {
-    // What the way home will cost per metre: low-passed power, and the speed
-    // while a path is followed (as it will be home); not during a trajectory
-    // plan's manoeuvre, nor in the last metres of a path: the way home is one
-    // long path, while exploring ends many, and a goal the vehicle hovers
-    // next to (demo, session 5: 19 s at a re-position goal it could not get
-    // closer to) pulled the speed down to 0.56 m/s against the 0.79 m/s it
-    // then flew home at, pricing the way home 1.4x too slow.
-    const bool on_path = following(ph) && follower_.hasPath() && !holding_ && !flyingTrajectory() &&
-                         follower_.remainingLength_m(est.p_W, config_.energy_speed_min_remaining_m) >=
-                             config_.energy_speed_min_remaining_m;
-    return_energy_.update(est.t_s, battery_.power_W, est.v_W.norm(), on_path);
-  }
+void FlightStack::onScan(double t_s, const std::vector<Eigen::Vector3f>& points_W, const Eigen::Vector3d& origin_W) {
+  executive_.scanIn(t_s);
+  reference_.onScan(points_W, origin_W, executive_.hasEstimate() ? &executive_.lastEstimate().p_W : nullptr);
 }
 
 std::array<double, 8> FlightStack::step(const VehicleEstimate& est) {
   const double dt_s = prev_step_t_s_ < 0 ? 0.005 : std::max(0.0, est.t_s - prev_step_t_s_);
   prev_step_t_s_ = est.t_s;
-  last_est_ = est;
-  has_estimate_ = true;
-  updateStatistics(est, dt_s);
-
-  const Phase before = supervisor_.phase();
-  if (before == Phase::Explore || before == Phase::Reposition) {
-    const bool exploring_goal = following_ == GoalKind::Direct || following_ == GoalKind::Reposition;
-    const bool en_route = exploring_goal && follower_.hasPath() && !holding_ && !follower_.arrived(est.p_W);
-    gate_.onStep(est.t_s, en_route, est.v_W.norm());
-    // Stop-and-plan: at the end of its path the vehicle stops where it is
-    // and hovers until the next plan is taken.
-    if (gate_.holdsPosition() && exploring_goal && !holding_) {
-      hold_W_ = est.p_W;
-      holding_ = true;
-    }
-  }
-  mission::SupervisorInput in;
-  in.t_s = est.t_s;
-  in.p_W = est.p_W;
-  const double h = supervisor_.hasPlan() ? supervisor_.plan().takeoff_height_m : 0.0;
-  in.takeoff_height_reached = started_ && est.p_W.z() >= start_W_.z() + h - config_.takeoff_tolerance_m;
-  in.landed = landed_;
-  in.no_reachable_frontier = has_exploration_ && last_exploration_.no_reachable_frontier;
-  in.reposition_active = following_ == GoalKind::Reposition;
-  in.trajectory_complete = flyingTrajectory() && trajectory_tau_s_ >= 0.0 &&
-                           trajectory_tau_s_ >= supervisor_.plan().trajectory.back().t_s;
-  // What the power system says is left: state of charge times capacity, so a
-  // pack that did not start full, or lost a string in flight, is seen as it
-  // is (capacity - energy used would assume a full, intact pack). Without a
-  // reported capacity: the configured one less the energy used.
-  in.energy_remaining_J = battery_.capacity_J > 0
-                              ? battery_.soc * battery_.capacity_J
-                              : config_.supervisor.battery_capacity_J - battery_.energy_used_J;
-  in.energy_capacity_J = battery_.capacity_J;
-  const double home_len = has_exploration_ && last_exploration_.home_path_length_m >= 0
-                              ? last_exploration_.home_path_length_m
-                              : 1.5 * (est.p_W - supervisor_.home_W()).norm();
-  // Priced at the low-passed power (an instantaneous sample at a climb or yaw
-  // manoeuvre, 340 W against 205 W on average in the demo, made it 2.1x too
-  // high); the present sample only until the average exists.
-  const double cruise_power_W = return_energy_.power_W() > 0 ? return_energy_.power_W() : battery_.power_W;
-  in.energy_to_home_J = mission::energyToHome_J(home_len, cruise_power_W, return_energy_.model());
-  in.power_W = battery_.power_W;
-  in.estimate_ok = !est.dead_reckoned && !est.attitude_predicted;
-  in.scans_ok = !mission::isAirborne(before) || scansFresh(est.t_s);
-  supervisor_.update(in);
-  last_energy_to_home_J_ = in.energy_to_home_J;
-
-  const Phase ph = supervisor_.phase();
-  if (ph != prev_phase_) {
-    hold_W_ = est.p_W;
-    yaw_hold_ = yawOf(est.q_WB);
-    slow_since_t_s_ = -1.0;
-    if (ph == Phase::TakeOff) {
-      start_W_ = est.p_W;
-      start_yaw_ = yaw_hold_;
-      started_ = true;
-      landed_ = false;
-      controller_.reset();
-      has_u_prev_ = false;
-      apf_.reset();
-      trajectory_tau_s_ = -1.0;
-    }
-    if (ph == Phase::Homing) follower_.clear();  // the next plan is the way home
-    landing_align_ = supervisor_.landingAtHome();
-    if (landing_align_) {
-      hold_W_.head<2>() = supervisor_.home_W().head<2>();
-      landing_align_since_t_s_ = est.t_s;
-    }
-    prev_phase_ = ph;
-  }
-  // Trajectory time runs while the trajectory is flown (a pause or failsafe
-  // hold stops it), from 0 when take-off height is first reached.
-  if (ph == Phase::Explore && flyingTrajectory()) {
-    if (trajectory_tau_s_ < 0.0) {
-      trajectory_tau_s_ = 0.0;
-      // Points without a heading keep the one held when the trajectory began.
-      trajectory_yaw_rad_ = resolveTrajectoryYaw(supervisor_.plan().trajectory, yaw_hold_);
-    } else {
-      trajectory_tau_s_ += dt_s;
-    }
-  }
-  if (mission::isAirborne(ph)) airborne_seen_ = true;
-
-  if (landing_align_)
-    slow_since_t_s_ = -1.0;  // hovering still over home is not standing on the floor
-  else if (descends(ph) && !landed_ && detectLanded(est))
-    landed_ = true;
-  if (ph == Phase::Idle || ph == Phase::Landed || (descends(ph) && landed_)) {
+  // The statistics are of the phase flown since the last step (before this
+  // step's decisions).
+  record_.onStep(est, dt_s, executive_.exploringWithFrontiers());
+  const MissionExecutive::Decision d = executive_.update(est, dt_s);
+  if (d.took_off || d.rotors_off) {
     controller_.reset();
-    has_u_prev_ = false;
-    std::array<double, 8> off{};
-    return off;
+    record_.controllerReset();
   }
+  if (d.took_off) reference_.reset();
+  if (d.rotors_off) return {};
 
-  double yaw_ref = 0.0;
-  Eigen::Vector3d v_ref = Eigen::Vector3d::Zero();
+  const Reference r = reference_.reference(executive_.request(est), est, dt_s);
   control::FlightController::Input ci;
   ci.t_s = est.t_s;
   ci.p_W = est.p_W;
   ci.v_W = est.v_W;
   ci.q_WB = est.q_WB;
   ci.w_B = est.w_B;
-  ci.p_ref_W = referenceFor(est, dt_s, yaw_ref, v_ref);
-  ci.v_ref_W = v_ref;
-  ci.yaw_ref_rad = yaw_ref;
+  ci.p_ref_W = r.p_W;
+  ci.v_ref_W = r.v_W;
+  ci.yaw_ref_rad = r.yaw_rad;
   p_ref_W_ = ci.p_ref_W;
   const auto omega = controller_.update(ci);
-  recordControl();
+  record_.onControl(controller_);
   return omega;
-}
-
-void FlightStack::recordControl() {
-  const long solves = controller_.nmpcStatistics().solves;
-  if (solves == nmpc_solves_seen_) return;
-  nmpc_solves_seen_ = solves;
-  // The input the controller applies (u0 after its rate clamp), per NMPC step.
-  const control::NmpcInput u = controller_.lastNmpcResult().u0;
-  const double tilt = std::max(std::abs(u(1)), std::abs(u(2)));
-  const double step = has_u_prev_ ? (u.tail<2>() - u_prev_.tail<2>()).cwiseAbs().maxCoeff() : 0.0;
-  u_prev_ = u;
-  has_u_prev_ = true;
-  if (!has_extremes_) {
-    thrust_min_ = thrust_max_ = u(0);
-    tilt_max_ = tilt;
-    tilt_step_max_ = step;
-    has_extremes_ = true;
-    return;
-  }
-  thrust_min_ = std::min(thrust_min_, u(0));
-  thrust_max_ = std::max(thrust_max_, u(0));
-  tilt_max_ = std::max(tilt_max_, tilt);
-  tilt_step_max_ = std::max(tilt_step_max_, step);
-}
-
-void FlightStack::clearControlExtremes() { has_extremes_ = false; }
-
-bool FlightStack::missionEnded() const {
-  const Phase ph = supervisor_.phase();
-  return started_ && airborne_seen_ && landed_ && (ph == Phase::Landed || ph == Phase::Aborted);
 }
 
 FlightStatus FlightStack::status() const {
   FlightStatus s;
-  s.t_s = last_est_.t_s;
-  s.phase = supervisor_.phase();
-  s.mission_time_s = supervisor_.missionTime_s();
-  if (supervisor_.hasPlan()) {
-    s.time_budget_s = supervisor_.plan().time_budget_s;
-    s.plan_id = supervisor_.plan().plan_id;
-    s.plan_version = supervisor_.plan().version;
-  }
-  s.estimate = last_est_;
-  s.yaw_rad = yawOf(last_est_.q_WB);
-  const Eigen::Vector3d heading(std::cos(s.yaw_rad), std::sin(s.yaw_rad), 0.0);
-  s.forward_speed_m_s = last_est_.v_W.dot(heading);
-  s.accel_m_s2 = accel_m_s2_;
-  s.yaw_rate_rad_s = (last_est_.q_WB * last_est_.w_B).z();
-  s.battery = battery_;
-  s.energy_to_home_J = last_energy_to_home_J_;
-  s.explored_volume_m3 = has_exploration_ ? last_exploration_.explored_volume_m3 : 0.0;
-  s.distance_from_base_m = (last_est_.p_W - supervisor_.home_W()).norm();
-  s.goal_valid = has_exploration_ && last_exploration_.kind != GoalKind::None;
-  if (s.goal_valid) {
-    s.goal_W = last_exploration_.goal_W;
-    s.goal_kind = last_exploration_.kind;
-  }
-  if (has_exploration_) {
-    s.frontiers_direct = last_exploration_.frontiers_direct;
-    s.frontiers_indirect = last_exploration_.frontiers_indirect;
-  }
-  s.repositions = repositions_;
-  s.rejected_samples = rejected_samples_;
-  s.near_hover_frac = explore_time_s_ > 0 ? near_hover_time_s_ / explore_time_s_ : 0.0;
-  s.reason = supervisor_.lastReason();
+  executive_.fill(s);
+  record_.fill(s);
   s.p_ref_W = p_ref_W_;
-  s.trajectory_time_s = supervisor_.phase() == Phase::Explore ? trajectory_tau_s_ : -1.0;
-  if (has_extremes_) {
-    s.thrust_min_m_s2 = thrust_min_;
-    s.thrust_max_m_s2 = thrust_max_;
-    s.tilt_ref_max_rad = tilt_max_;
-    s.tilt_ref_step_max_rad = tilt_step_max_;
-  }
   return s;
 }
 
