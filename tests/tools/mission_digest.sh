@@ -12,30 +12,37 @@
 # The files are those a lockstep run writes identically for a seed: the
 # ground's telemetry.csv, events.csv and verdict.txt, the flight's mission log
 # (flight_log.csv, events.csv), its map.bt and tuning.yaml, and the
-# simulator's truth trajectory. Two of them are normalised first: in the
-# events the commanding ground process is named with its pid
-# ("start from ground-12345"), masked as ground-PID; the simulator records the
-# held first step once per wall-clock poll until the start comes, so repeated
-# identical rows are counted once (uniq). Left out, because they carry wall
+# simulator's truth trajectory. The events and the truth are normalised
+# first: they are cut at the mission's end (the flight's mission_end event;
+# what follows, such as the ground's map request, depends on when the
+# processes are stopped), the commanding ground process, named with its pid
+# in the events ("start from ground-12345"), is masked as ground-PID, and the
+# held first step, which the simulator records once per wall-clock poll
+# until the start comes, is counted once (uniq). Left out, because they carry wall
 # time, pids or the arrival order of samples: battery.csv, both summary.txt,
 # the map the ground fetches after the end (map.bt, .pcd, .xyz at the top),
-# logs/, inputs/ and the report. docs/onboard.md ("Tests") lists the digests
-# of the demo and of the two-branch mission and the command that made them.
+# logs/, inputs/ and the report. tests/tools/digests/ holds the digests
+# of the demo and of the two-branch mission (docs/onboard.md, "Tests").
 set -euo pipefail
 
 FILES=(telemetry.csv events.csv verdict.txt flight/flight_log.csv flight/events.csv flight/map.bt
        flight/tuning.yaml sim/sim_truth.csv)
 
+# Rows up to the mission's end (first column: time, s).
+untilEnd() { awk -F, -v end="$END_T" 'NR == 1 || end == "" || $1 + 0 <= end + 0' "$1"; }
+
 normalised() {
   case "$2" in
-    *events.csv) sed -E 's/ground-[0-9]+/ground-PID/g' "$1" ;;
-    sim/sim_truth.csv) uniq "$1" ;;
+    *events.csv) untilEnd "$1" | sed -E 's/ground-[0-9]+/ground-PID/g' ;;
+    sim/sim_truth.csv) untilEnd "$1" | uniq ;;
     *) cat "$1" ;;
   esac
 }
 
 digest() {
   local run="$1"
+  END_T=""
+  [ -f "$run/flight/events.csv" ] && END_T="$(awk -F, '$2 == "mission_end" { print $1; exit }' "$run/flight/events.csv")"
   for f in "${FILES[@]}"; do
     if [ -f "$run/$f" ]; then
       printf '%s  %s\n' "$(normalised "$run/$f" "$f" | sha256sum | cut -d' ' -f1)" "$f"
