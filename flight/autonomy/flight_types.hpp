@@ -48,7 +48,7 @@ struct FlightStackConfig {
   double near_hover_speed_m_s = 0.15;  // "near hover" for the plan-while-flying statistic
   double apf_crop_m = 4.0;           // scan points kept for the APF (around the sensor)
   // A hold's F_r at its equilibrium p* = hold + F_r(p*), recomputed on each
-  // scan, not at the vehicle (false: at the vehicle, as before session 6;
+  // scan, not at the vehicle (false: at the vehicle, the earlier form;
   // docs/control.md "Loop gain").
   bool apf_hold_at_equilibrium = true;
   // rho relative to the lidar (the paper's rho), not to the body origin 0.15 m
