@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "autonomy/incremental_frontier_strategy.hpp"
+
 namespace mcq::autonomy {
 
 const char* toString(GoalKind kind) {
@@ -32,8 +34,9 @@ ExplorationPipelineConfig withViewPointClearance(ExplorationPipelineConfig c) {
 ExplorationPipeline::ExplorationPipeline(const ExplorationPipelineConfig& config)
     : config_(withViewPointClearance(config)),
       mapper_(std::make_unique<mapping::Mapper>(config_.mapper)),
-      progress_(config_.goal_progress),
+      strategy_(makeGoalStrategy(mission::kStrategyIncremental, config_)),
       explorer_ptr_(std::make_unique<explorer::Explorer>(config_.explorer)) {
+  goal_.progress = GoalProgress(config_.goal_progress);
   makePlanners();
 }
 
@@ -75,7 +78,10 @@ void ExplorationPipeline::applyParams(const mission::ExplorationParams& p) {
   // loses a few scans of the pad).
   mapper_ = std::make_unique<mapping::Mapper>(config_.mapper);
   makePlanners();  // the layer referred to the old map
-  has_goal_ = false;
+  // A fresh strategy too (the graph-based one keeps graphs of the old map).
+  std::unique_ptr<GoalStrategy> strategy = makeGoalStrategy(p.strategy, config_);
+  if (strategy) strategy_ = std::move(strategy);
+  goal_.has_goal = false;
   home_planned_ = false;
   home_path_length_m_ = -1.0;
   params_ = p;
@@ -108,18 +114,6 @@ void ExplorationPipeline::updateHomePath(const ExplorationInput& in, bool force)
     home_path_W_ = path.waypoints_W;
     home_path_length_m_ = pathLength_m(home_path_W_);
   }
-}
-
-namespace {
-bool insideShrunk(const mission::Geofence& g, const Eigen::Vector3d& p_W, double margin_m) {
-  return (p_W.array() >= g.min_W.array() + margin_m).all() && (p_W.array() <= g.max_W.array() - margin_m).all();
-}
-}  // namespace
-
-bool ExplorationPipeline::clusterNear(const Eigen::Vector3d& p_W, double radius_m) const {
-  for (const auto& c : explorer_ptr_->classified())
-    if ((c.cluster.view_point_W - p_W).norm() < radius_m) return true;
-  return false;
 }
 
 bool ExplorationPipeline::planGoal(const Eigen::Vector3d& p_W, const Eigen::Vector3d& goal_W, bool same_goal,
@@ -160,98 +154,13 @@ bool ExplorationPipeline::planGoal(const Eigen::Vector3d& p_W, const Eigen::Vect
   return false;
 }
 
-void ExplorationPipeline::explore(const ExplorationInput& in, explorer::ExplorationResult& r,
-                                  ExplorationOutput& out) {
-  // Alg. 2 declares a dead end when D is empty. A single scan's D can be
-  // empty for reasons that pass within a scan or two (the direction of travel
-  // swinging while the vehicle turns, the frontier it flies to just seen,
-  // cells of the lidar's vertical blind zone close by): measured in the
-  // straight tube, the phase flipped explore <-> reposition every 0.1-0.5 s.
-  // So a dead end is confirmed only when D stays empty for
-  // dead_end_confirm_s; until then the vehicle keeps its direct goal while
-  // that goal is still a frontier and not reached.
-  if (r.kind == explorer::GoalKind::Direct) last_direct_t_s_ = in.t_s;
-  // The goal flown has not come closer for a while (goal_progress.hpp): set
-  // its frontier aside and choose again, as for a goal the planner refuses.
-  if (has_goal_ && progress_.stalled(in.t_s, (in.p_W - goal_W_).norm())) {
-    out.goal_stalled = true;
-    out.stalled_goal_W = goal_W_;
-    ++stalled_goals_;
-    explorer_ptr_->markInaccessible(goal_W_);
-    has_goal_ = false;
-    progress_.stop();
-    explorer_ptr_->classifyAndSelect(*mapper_, in.p_W, in.v_fwd_W, r);
-    out.frontiers_direct = r.num_direct;
-    out.frontiers_indirect = r.num_indirect;
-    if (r.kind == explorer::GoalKind::Direct) last_direct_t_s_ = in.t_s;
-  }
-  const explorer::ExplorationResult selected = r;
-  bool kept_direct = false;
-  if (r.kind == explorer::GoalKind::Reposition && goal_kind_ == GoalKind::Direct && has_goal_ &&
-      in.t_s - last_direct_t_s_ < config_.dead_end_confirm_s &&
-      (in.p_W - goal_W_).norm() > config_.reposition_reached_m &&
-      clusterNear(goal_W_, config_.explorer.cluster_size_m)) {
-    r.kind = explorer::GoalKind::Direct;
-    r.goal_W = goal_W_;
-    kept_direct = true;
-  }
-  // A global re-position is a commitment: keep flying to its frontier while
-  // it is still a frontier and no directly accessible one has appeared, or
-  // the choice by Eq. 3 flips between clusters as the vehicle moves and it
-  // goes nowhere.
-  if (r.kind == explorer::GoalKind::Reposition && goal_kind_ == GoalKind::Reposition && has_goal_ &&
-      (in.p_W - goal_W_).norm() > config_.reposition_reached_m &&
-      clusterNear(goal_W_, config_.explorer.cluster_size_m)) {
-    r.goal_W = goal_W_;
-  }
-  // A goal the planner cannot reach, or outside the plan's geofence, is
-  // marked inaccessible and the next best one is tried, a few times per scan
-  // at most (bounded work).
-  for (int attempt = 0; attempt < 4; ++attempt) {
-    if (r.kind == explorer::GoalKind::None) {
-      out.kind = GoalKind::None;
-      out.no_reachable_frontier = true;
-      out.note = r.num_clusters == 0 ? "no frontier left" : "no reachable frontier left";
-      has_goal_ = false;
-      return;
-    }
-    if (in.geofence && in.geofence->enabled && !insideShrunk(*in.geofence, r.goal_W, config_.geofence_margin_m)) {
-      explorer_ptr_->markInaccessible(r.cluster_id);
-      explorer_ptr_->classifyAndSelect(*mapper_, in.p_W, in.v_fwd_W, r);
-      out.frontiers_direct = r.num_direct;
-      out.frontiers_indirect = r.num_indirect;
-      continue;
-    }
-    const bool same_goal = has_goal_ && (r.goal_W - goal_W_).norm() < config_.goal_change_m;
-    planner::Path path;
-    if (planGoal(in.p_W, r.goal_W, same_goal, path) && !path.waypoints_W.empty()) {
-      out.kind = r.kind == explorer::GoalKind::Direct ? GoalKind::Direct : GoalKind::Reposition;
-      out.goal_W = r.goal_W;
-      out.path_W = std::move(path.waypoints_W);
-      out.new_goal = !same_goal;
-      if (!same_goal) {
-        goal_W_ = r.goal_W;
-        progress_.start(in.t_s, (in.p_W - goal_W_).norm());
-      }
-      has_goal_ = true;
-      return;
-    }
-    if (kept_direct) {
-      // The kept goal is no longer reachable: take Alg. 2's choice after all
-      // (the kept goal's cluster is not the one r names, so nothing is marked).
-      r = selected;
-      kept_direct = false;
-      has_goal_ = false;
-      continue;
-    }
-    out.note = std::string("frontier refused by the planner: ") + goal_planner_->lastStats().reason;
-    explorer_ptr_->markInaccessible(r.cluster_id);
-    has_goal_ = false;
-    explorer_ptr_->classifyAndSelect(*mapper_, in.p_W, in.v_fwd_W, r);
-    out.frontiers_direct = r.num_direct;
-    out.frontiers_indirect = r.num_indirect;
-  }
-  out.kind = GoalKind::None;  // tried enough for this scan; the next scan goes on
+std::string ExplorationPipeline::plannerReason() const { return goal_planner_->lastStats().reason; }
+
+planner::CostMap& ExplorationPipeline::sharedCostLayer() {
+  // The same test as the planners' own first plan(): built from the whole
+  // map, then kept up to date by run() with the changed cells.
+  if (!cost_layer_->built() || cost_layer_->map() != &mapper_->tree()) cost_layer_->build(mapper_->tree());
+  return *cost_layer_;
 }
 
 ExplorationOutput ExplorationPipeline::run(const ExplorationInput& in) {
@@ -261,12 +170,13 @@ ExplorationOutput ExplorationPipeline::run(const ExplorationInput& in) {
                                   in.params->height_band_m == params_->height_band_m &&
                                   in.params->w_angle == params_->w_angle &&
                                   in.params->w_height == params_->w_height &&
-                                  in.params->w_distance == params_->w_distance)))
+                                  in.params->w_distance == params_->w_distance &&
+                                  in.params->strategy == params_->strategy)))
     applyParams(*in.params);
 
   ExplorationOutput out;
   out.t_s = in.t_s;
-  out.stalled_goals = stalled_goals_;
+  out.stalled_goals = goal_.stalled_goals;
   ++scans_;
 
   // Part timing for the record only (config_.stopwatch_s from the process layer).
@@ -319,22 +229,26 @@ ExplorationOutput ExplorationPipeline::run(const ExplorationInput& in) {
     out.kind = GoalKind::Home;
     out.goal_W = in.home_W;
     out.path_W = home_path_W_;
-    out.new_goal = goal_kind_ != GoalKind::Home;
-    if (home_path_W_.empty()) out.note = "no path home yet: " + home_planner_->lastStats().reason;
-    goal_kind_ = GoalKind::Home;
-    has_goal_ = false;
+    out.new_goal = goal_.kind != GoalKind::Home;
+    if (home_path_W_.empty()) {
+      out.note = "no path home yet: " + home_planner_->lastStats().reason;
+      // The strategy's own way home, if it keeps one (the graph-based planner's global graph).
+      if (auto p = strategy_->homePath(*this, in.p_W, in.home_W)) out.path_W = std::move(*p);
+    }
+    goal_.kind = GoalKind::Home;
+    goal_.has_goal = false;
     return out;
   }
   if (!in.explore) {
     out.kind = GoalKind::None;
-    goal_kind_ = GoalKind::None;
-    has_goal_ = false;
+    goal_.kind = GoalKind::None;
+    goal_.has_goal = false;
     return out;
   }
-  explore(in, r, out);
-  out.stalled_goals = stalled_goals_;
+  strategy_->explore(*this, in, r, out);
+  out.stalled_goals = goal_.stalled_goals;
   lap_ms(out.timing.goal_ms);
-  goal_kind_ = out.kind;
+  goal_.kind = out.kind;
   return out;
 }
 

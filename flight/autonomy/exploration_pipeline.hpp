@@ -2,7 +2,10 @@
 // The exploration step of the paper's autonomy framework (Fig. "autonomy"):
 // scan -> OctoMap (mapping) -> frontiers on the changed cells (Alg. 1) ->
 // classification into D and I (Alg. 2) -> goal (least alpha in D, else
-// Eq. 3 in I: a re-position) -> D*+ path to it. Also keeps a D*+ search
+// Eq. 3 in I: a re-position) -> D*+ path to it. The goal choice is the plan's
+// exploration.strategy (goal_strategy.hpp: the paper's, or one of the two
+// baselines of docs/baselines.md); everything else here is shared by all
+// three. Also keeps a D*+ search
 // rooted at home, whose path length prices the energy-aware return. Both
 // D*+ planners search one shared cost layer (one map, one risk layer, one
 // fixed-size cost cache), updated once per scan.
@@ -20,15 +23,14 @@
 #include <Eigen/Core>
 
 #include "autonomy/goal_progress.hpp"
+#include "autonomy/goal_strategy.hpp"
+#include "autonomy/nearest_frontier_strategy.hpp"
 #include "explorer/explorer.hpp"
 #include "mission/plan.hpp"
 #include "mapping/mapper.hpp"
 #include "planner/dstar_plus.hpp"
 
 namespace mcq::autonomy {
-
-enum class GoalKind { None, Direct, Reposition, Home };
-const char* toString(GoalKind kind);
 
 struct ExplorationPipelineConfig {
   mapping::MapperConfig mapper;
@@ -45,6 +47,7 @@ struct ExplorationPipelineConfig {
   double dead_end_confirm_s = 1.0;
   double geofence_margin_m = 1.0;     // goals stay this far inside the geofence
   GoalProgressConfig goal_progress;   // a goal not come closer to is given up (goal_progress.hpp)
+  NearestFrontierConfig nearest;      // strategy nearest_frontier (docs/baselines.md)
   // Optional: the process layer supplies a clock (s; wall or thread CPU) to time the
   // step's parts for the performance record (ExplorationOutput::timing);
   // never a decision. The library reads no clock itself.
@@ -112,25 +115,33 @@ struct ExplorationOutput {
   std::uint64_t stalled_goals = 0;       // goals given up for no progress, since construction
 };
 
-class ExplorationPipeline {
+class ExplorationPipeline : private GoalServices {
  public:
   explicit ExplorationPipeline(const ExplorationPipelineConfig& config);
   ExplorationOutput run(const ExplorationInput& in);
 
-  const mapping::Mapper& mapper() const { return *mapper_; }
+  const mapping::Mapper& mapper() const override { return *mapper_; }
   const PlannerCounters& plannerCounters() const { return counters_; }
   const planner::CostMap& costLayer() const { return *cost_layer_; }
   bool writeMap(const std::string& path_bt) const { return mapper_->writeBinary(path_bt); }
+  // The goal strategy flown (the plan's exploration.strategy; the paper's before a plan).
+  const char* strategyName() const { return strategy_->name(); }
 
  private:
+  // GoalServices, lent to the strategy.
+  explorer::Explorer& explorer() override { return *explorer_ptr_; }
+  const ExplorationPipelineConfig& config() const override { return config_; }
+  GoalState& goal() override { return goal_; }
+  bool planGoal(const Eigen::Vector3d& p_W, const Eigen::Vector3d& goal_W, bool same_goal,
+                planner::Path& path) override;
+  std::string plannerReason() const override;
+  planner::CostMap& sharedCostLayer() override;
+
   void applyParams(const mission::ExplorationParams& params);
   void makePlanners();
   bool goalPlan(const Eigen::Vector3d& p_W, const Eigen::Vector3d& goal_W, planner::Path& path);
   void countCap(const planner::DStarPlus& p, bool goal);
   void updateHomePath(const ExplorationInput& in, bool force);
-  bool clusterNear(const Eigen::Vector3d& p_W, double radius_m) const;
-  bool planGoal(const Eigen::Vector3d& p_W, const Eigen::Vector3d& goal_W, bool same_goal, planner::Path& path);
-  void explore(const ExplorationInput& in, explorer::ExplorationResult& r, ExplorationOutput& out);
 
   ExplorationPipelineConfig config_;
   std::unique_ptr<mapping::Mapper> mapper_;
@@ -139,12 +150,8 @@ class ExplorationPipeline {
   PlannerCounters counters_;
   std::unique_ptr<planner::DStarPlus> goal_planner_;   // rooted at the current goal
   std::unique_ptr<planner::DStarPlus> home_planner_;   // rooted at home
-  bool has_goal_ = false;
-  Eigen::Vector3d goal_W_ = Eigen::Vector3d::Zero();
-  double last_direct_t_s_ = -1e300;  // stamp of the last scan whose D was not empty
-  GoalKind goal_kind_ = GoalKind::None;
-  GoalProgress progress_;            // towards goal_W_
-  std::uint64_t stalled_goals_ = 0;
+  GoalState goal_;
+  std::unique_ptr<GoalStrategy> strategy_;
   bool home_planned_ = false;
   Eigen::Vector3d home_W_ = Eigen::Vector3d::Zero();
   double home_path_length_m_ = -1.0;

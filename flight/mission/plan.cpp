@@ -8,7 +8,7 @@ bool sameParams(const ExplorationParams& a, const ExplorationParams& b) {
          a.fov_h_rad == b.fov_h_rad && a.height_band_m == b.height_band_m &&
          a.w_angle == b.w_angle && a.w_height == b.w_height && a.w_distance == b.w_distance &&
          a.stop_and_plan == b.stop_and_plan && a.stop_planning_s == b.stop_planning_s &&
-         a.stop_segment_m == b.stop_segment_m;
+         a.stop_segment_m == b.stop_segment_m && a.strategy == b.strategy;
 }
 bool sameTrajectory(const std::vector<TrajectoryPoint>& a, const std::vector<TrajectoryPoint>& b) {
   if (a.size() != b.size()) return false;
@@ -19,6 +19,10 @@ bool sameTrajectory(const std::vector<TrajectoryPoint>& a, const std::vector<Tra
   return true;
 }
 }  // namespace
+
+bool knownStrategy(const std::string& name) {
+  return name == kStrategyIncremental || name == kStrategyNearest || name == kStrategyGraph;
+}
 
 bool samePlanContent(const MissionPlan& a, const MissionPlan& b) {
   return a.plan_id == b.plan_id && a.version == b.version && a.time_budget_s == b.time_budget_s &&

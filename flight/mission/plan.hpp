@@ -28,7 +28,16 @@ struct ExplorationParams {
   bool stop_and_plan = false;
   double stop_planning_s = 2.0;   // s, [0, 60]
   double stop_segment_m = 5.0;    // path flown per plan, m, (0, 1000]
+  // Where to go (docs/baselines.md): kStrategyIncremental (the paper),
+  // kStrategyNearest (Yamauchi's nearest frontier) or kStrategyGraph (after GBPlanner).
+  std::string strategy = "incremental_frontier";
 };
+
+inline constexpr const char* kStrategyIncremental = "incremental_frontier";
+inline constexpr const char* kStrategyNearest = "nearest_frontier";
+inline constexpr const char* kStrategyGraph = "graph_based";
+// True for the three names above.
+bool knownStrategy(const std::string& name);
 
 struct Geofence {
   Eigen::Vector3d min_W{-1000.0, -1000.0, -100.0};  // m

@@ -120,6 +120,9 @@ std::vector<PlanIssue> validatePlan(const MissionPlan& p) {
     c.add("exploration", "weights w_angle, w_height, w_distance must not all be zero (Eq. 3 cost)");
   c.range("exploration.stop_planning_s", e.stop_planning_s, 0.0, kMaxStopPlanning_s, false, "s");
   c.range("exploration.stop_segment_m", e.stop_segment_m, 0.0, 1000.0, true, "m");
+  if (!knownStrategy(e.strategy))
+    c.add("exploration.strategy", std::string("must be ") + kStrategyIncremental + ", " + kStrategyNearest + " or " +
+                                      kStrategyGraph + ", got '" + e.strategy + "'");
 
   const bool home_ok = c.finite3("home_W", p.home_W);
   const bool min_ok = c.finite3("geofence.min_W", p.geofence.min_W);

@@ -73,6 +73,9 @@ Scenario applyOverrides(Scenario s, const ScenarioOptions& o) {
     s.flight_config = fs::absolute(o.flight_config_override).string();
   }
   if (o.seed) s.seed = *o.seed;
+  if (!o.strategy.empty() && !mission::knownStrategy(o.strategy))
+    throw std::runtime_error(std::string("--strategy: must be ") + mission::kStrategyIncremental + ", " +
+                             mission::kStrategyNearest + " or " + mission::kStrategyGraph + ", got '" + o.strategy + "'");
   if (o.wall_limit_s) {
     if (!std::isfinite(*o.wall_limit_s) || *o.wall_limit_s <= 0.0)
       throw std::runtime_error("--wall-limit must be a positive number of seconds");
@@ -203,6 +206,15 @@ int runScenario(const ScenarioOptions& options, std::FILE* out, std::FILE* log,
   copyInput(options.scenario_path, L.inputs_dir, "scenario", log);
   copyInput(sc.plan, L.inputs_dir, "plan", log);
   copyInput(sc.world, L.inputs_dir, "world", log);
+  if (!options.strategy.empty()) {
+    // --strategy: the plan flown is the scenario's with exploration.strategy
+    // replaced, written beside the inputs and uploaded instead.
+    mission::MissionPlan p = loadPlanYaml(sc.plan);
+    p.exploration.strategy = options.strategy;
+    const std::string path = (fs::path(L.inputs_dir) / ("plan-" + options.strategy + ".yaml")).string();
+    std::ofstream(path) << "# " << sc.plan << " with --strategy " << options.strategy << "\n" << planToYaml(p);
+    sc.plan = path;
+  }
   // The plan as flown, self-contained: a trajectory's CSV pieces are files
   // beside the plan, so the copy alone would not reproduce the run; this one
   // has every point expanded (and the defaults filled in) and loads as is.

@@ -49,6 +49,7 @@ void readExploration(detail::MapReader& m, mission::ExplorationParams& e, detail
   }
   m.number("stop_planning_s", e.stop_planning_s);
   m.number("stop_segment_m", e.stop_segment_m);
+  m.text("strategy", e.strategy);  // checked by validatePlan (docs/baselines.md)
   m.finish();
 }
 
@@ -164,6 +165,7 @@ std::string planToYaml(const mission::MissionPlan& p) {
     << "  execution: " << (e.stop_and_plan ? "stop_and_plan" : "plan_while_flying") << "\n"
     << "  stop_planning_s: " << num(e.stop_planning_s) << "\n"
     << "  stop_segment_m: " << num(e.stop_segment_m) << "\n"
+    << "  strategy: " << e.strategy << "\n"
     << "world: " << quoted(p.world) << "\n"
     << "vehicle: " << quoted(p.vehicle) << "\n";
   if (!p.trajectory.empty()) {

@@ -32,6 +32,7 @@ inline msg::MissionPlan planToMsg(const mission::MissionPlan& p, std::int64_t st
   e.stop_and_plan(p.exploration.stop_and_plan);
   e.stop_planning_s(p.exploration.stop_planning_s);
   e.stop_segment_m(p.exploration.stop_segment_m);
+  e.strategy(p.exploration.strategy);
   m.exploration(e);
   m.battery_reserve_frac(p.battery_reserve_frac);
   m.home_at_start(p.home_at_start);
@@ -73,6 +74,7 @@ inline mission::MissionPlan planFromMsg(const msg::MissionPlan& m) {
   p.exploration.stop_and_plan = m.exploration().stop_and_plan();
   p.exploration.stop_planning_s = m.exploration().stop_planning_s();
   p.exploration.stop_segment_m = m.exploration().stop_segment_m();
+  p.exploration.strategy = m.exploration().strategy();
   p.battery_reserve_frac = m.battery_reserve_frac();
   p.home_at_start = m.home_at_start();
   p.home_W = vec3FromMsg(m.home_W());
