@@ -10,3 +10,6 @@ mcq_test(test_autonomy_return_speed SOURCES test_flight_stack_return_speed.cpp L
 if(TARGET mcq_sim_engine)
   mcq_test(test_autonomy_apf_hold SOURCES test_apf_hold.cpp LIBS mcq_autonomy mcq_sim_engine LABELS unit)
 endif()
+# Goal strategies (docs/baselines.md) on hand-built maps.
+mcq_test(test_autonomy_strategies SOURCES test_nearest_frontier.cpp LIBS mcq_autonomy LABELS unit)
+target_include_directories(test_autonomy_strategies PRIVATE ${PROJECT_SOURCE_DIR}/tests/flight/explorer)
