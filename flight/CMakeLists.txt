@@ -1,1 +1,1 @@
-mcq_components(mission control mapping explorer planner autonomy app)
+mcq_components(mission control mapping explorer planner gbplanner autonomy app)

@@ -2,7 +2,7 @@
 # real processes over Fast DDS; bench/ holds the Google Benchmark programs
 # (each registered by the test folder of its component).
 foreach(dir simulator/dynamics simulator/world simulator/sensors simulator/faults simulator/engine
-            flight/mission flight/control flight/mapping flight/explorer flight/planner
+            flight/mission flight/control flight/mapping flight/explorer flight/planner flight/gbplanner
             flight/autonomy flight/app ground/plan ground/report integration scenarios)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt
      AND (MCQ_ONLY STREQUAL "" OR "${dir}" IN_LIST MCQ_ONLY))

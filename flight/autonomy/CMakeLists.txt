@@ -3,5 +3,5 @@
 # The DDS wiring is flight/app.
 mcq_library(mcq_autonomy
   SOURCES flight_stack.cpp exploration_pipeline.cpp path_follower.cpp mission_log.cpp trajectory.cpp
-          execution_gate.cpp goal_strategy.cpp incremental_frontier_strategy.cpp nearest_frontier_strategy.cpp
-  PUBLIC_LIBS mcq_control mcq_mission mcq_mapping mcq_explorer mcq_planner Eigen3::Eigen)
+          execution_gate.cpp goal_strategy.cpp incremental_frontier_strategy.cpp nearest_frontier_strategy.cpp graph_based_strategy.cpp
+  PUBLIC_LIBS mcq_control mcq_mission mcq_mapping mcq_explorer mcq_planner mcq_gbplanner Eigen3::Eigen)

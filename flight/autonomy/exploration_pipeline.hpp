@@ -24,6 +24,7 @@
 
 #include "autonomy/goal_progress.hpp"
 #include "autonomy/goal_strategy.hpp"
+#include "autonomy/graph_based_strategy.hpp"
 #include "autonomy/nearest_frontier_strategy.hpp"
 #include "explorer/explorer.hpp"
 #include "mission/plan.hpp"
@@ -48,6 +49,7 @@ struct ExplorationPipelineConfig {
   double geofence_margin_m = 1.0;     // goals stay this far inside the geofence
   GoalProgressConfig goal_progress;   // a goal not come closer to is given up (goal_progress.hpp)
   NearestFrontierConfig nearest;      // strategy nearest_frontier (docs/baselines.md)
+  GraphBasedConfig graph;             // strategy graph_based (docs/baselines.md)
   // Optional: the process layer supplies a clock (s; wall or thread CPU) to time the
   // step's parts for the performance record (ExplorationOutput::timing);
   // never a decision. The library reads no clock itself.

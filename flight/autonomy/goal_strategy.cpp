@@ -1,6 +1,7 @@
 #include "autonomy/goal_strategy.hpp"
 
 #include "autonomy/exploration_pipeline.hpp"
+#include "autonomy/graph_based_strategy.hpp"
 #include "autonomy/incremental_frontier_strategy.hpp"
 #include "autonomy/nearest_frontier_strategy.hpp"
 
@@ -9,6 +10,11 @@ namespace mcq::autonomy {
 std::unique_ptr<GoalStrategy> makeGoalStrategy(const std::string& name, const ExplorationPipelineConfig& config) {
   if (name == mission::kStrategyIncremental) return std::make_unique<IncrementalFrontierStrategy>();
   if (name == mission::kStrategyNearest) return std::make_unique<NearestFrontierStrategy>(config.nearest);
+  if (name == mission::kStrategyGraph) {
+    GraphBasedConfig g = config.graph;
+    g.planner.gain.range_m = config.mapper.max_range_m;  // what a view there can add to the map
+    return std::make_unique<GraphBasedStrategy>(g);
+  }
   return nullptr;
 }
 

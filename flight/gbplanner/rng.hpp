@@ -1,0 +1,27 @@
+#pragma once
+// A seeded random number generator whose sequence is the same on every
+// platform and standard library (SplitMix64; std::uniform_real_distribution
+// is not specified bit for bit), so lockstep runs stay deterministic.
+#include <cstdint>
+
+namespace mcq::gbplanner {
+
+class Rng {
+ public:
+  explicit Rng(std::uint64_t seed = 1) : state_(seed) {}
+  std::uint64_t next() {
+    std::uint64_t z = (state_ += 0x9E3779B97F4A7C15ull);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    return z ^ (z >> 31);
+  }
+  // Uniform in [0, 1).
+  double uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
+  // Uniform in [lo, hi).
+  double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
+
+ private:
+  std::uint64_t state_;
+};
+
+}  // namespace mcq::gbplanner
