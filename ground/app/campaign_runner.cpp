@@ -54,6 +54,7 @@ int runCampaign(const CampaignOptions& o, std::FILE* out, std::FILE* log, const 
       if (run.seed) so.seed = *run.seed;
       if (!run.world.empty()) so.world_override = run.world;
       if (!run.flight_config.empty()) so.flight_config_override = run.flight_config;
+      if (!run.strategy.empty()) so.strategy = run.strategy;
       std::fprintf(log, "mcq_campaign: run '%s' (%s) into %s\n", run.label.c_str(), run.scenario.c_str(),
                    res.run_dir.c_str());
       std::fflush(log);

@@ -5,6 +5,7 @@
 #include <limits>
 #include <set>
 
+#include "mission/plan.hpp"
 #include "plan/path_resolve.hpp"
 #include "plan/yaml_fields.hpp"
 
@@ -63,6 +64,12 @@ Campaign parseCampaignYaml(const std::string& text, const std::string& dir, cons
         }
         m.text("world", r.world);
         m.text("flight_config", r.flight_config);
+        m.text("strategy", r.strategy);
+        if (!r.strategy.empty() && !mission::knownStrategy(r.strategy))
+          report.add(p + ".strategy",
+                     std::string("must be ") + mission::kStrategyIncremental + ", " + mission::kStrategyNearest + " or " +
+                         mission::kStrategyGraph + ", got '" + r.strategy + "'",
+                     m.line());
         m.finish();
         r.scenario = detail::resolvePath(p + ".scenario", r.scenario, dir, root_dir, true, report);
         r.world = detail::resolvePath(p + ".world", r.world, dir, root_dir, true, report);

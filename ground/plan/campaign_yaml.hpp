@@ -18,6 +18,7 @@ struct CampaignRun {
   std::optional<std::uint64_t> seed;  // instead of the scenario's
   std::string world;                  // instead of the scenario's (resolved; empty: the scenario's)
   std::string flight_config;          // flight tuning file instead of the scenario's (resolved; empty: the scenario's)
+  std::string strategy;               // exploration.strategy instead of the plan's (docs/baselines.md; empty: the plan's)
 };
 
 struct CampaignBaseline {
