@@ -72,7 +72,9 @@ void GraphBasedStrategy::explore(GoalServices& s, const ExplorationInput& in, ex
     }
     g.has_goal = false;
   }
+  const double ceiling_m = goalCeiling_m(s.mapper(), config.planner.cost.vehicle_radius_m);
   const auto inside = [&](const Eigen::Vector3d& p) {
+    if (p.z() > ceiling_m) return false;
     return !(in.geofence && in.geofence->enabled) || insideShrunk(*in.geofence, p, config.geofence_margin_m);
   };
   if (exploring_dir_W_.squaredNorm() == 0.0) exploring_dir_W_ = in.v_fwd_W;

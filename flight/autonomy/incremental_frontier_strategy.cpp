@@ -10,6 +10,12 @@ bool clusterNear(const explorer::Explorer& e, const Eigen::Vector3d& p_W, double
   return false;
 }
 
+double goalCeiling_m(const mapping::Mapper& mapper, double clearance_m) {
+  double x = 0.0, y = 0.0, z = 0.0;
+  mapper.tree().getMetricMax(x, y, z);
+  return z - clearance_m;
+}
+
 bool insideShrunk(const mission::Geofence& g, const Eigen::Vector3d& p_W, double margin_m) {
   return (p_W.array() >= g.min_W.array() + margin_m).all() && (p_W.array() <= g.max_W.array() - margin_m).all();
 }

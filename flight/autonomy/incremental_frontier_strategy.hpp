@@ -20,6 +20,14 @@ class IncrementalFrontierStrategy final : public GoalStrategy {
 // view point within radius_m of p_W (the goal flown is still a frontier).
 bool clusterNear(const explorer::Explorer& e, const Eigen::Vector3d& p_W, double radius_m);
 
+// The baselines' ceiling: the top of the known map less the clearance. The
+// open top of a skylight shaft is the one place a goal can get there (the
+// sky returns no lidar hit, so it stays unknown and its frontiers never
+// close; both baselines climbed the default tube's shaft and touched its
+// rim at z = 15 m); no goal above this, so the vehicle's sphere stays under
+// every surface the map knows. Walks the tree's leaves: call it when choosing.
+double goalCeiling_m(const mapping::Mapper& mapper, double clearance_m);
+
 // A geofence shrunk by margin_m on every side contains p_W.
 bool insideShrunk(const mission::Geofence& g, const Eigen::Vector3d& p_W, double margin_m);
 

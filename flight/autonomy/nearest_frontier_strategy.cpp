@@ -128,10 +128,11 @@ void NearestFrontierStrategy::explore(GoalServices& s, const ExplorationInput& i
   std::vector<Candidate> cands;
   std::vector<planner::CellIndex> targets;
   planner::CostMap& layer = s.sharedCostLayer();
+  const double ceiling_m = goalCeiling_m(mapper, config.planner.cost.vehicle_radius_m);
   const auto& classified = ex.classified();
   for (std::size_t i = 0; i < classified.size(); ++i) {
     const auto& cc = classified[i];
-    if (cc.cluster.num_cells < config_.min_cluster_cells) continue;
+    if (cc.cluster.num_cells < config_.min_cluster_cells || cc.cluster.view_point_W.z() > ceiling_m) continue;
     if (in.geofence && in.geofence->enabled &&
         !insideShrunk(*in.geofence, cc.cluster.view_point_W, config.geofence_margin_m)) {
       ex.markInaccessible(cc.cluster.id);
