@@ -1,1 +1,1 @@
-mcq_components(mission control mapping explorer planner autonomy onboard app)
+mcq_components(mission control mapping explorer planner gbplanner autonomy onboard app)
