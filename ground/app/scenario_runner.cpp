@@ -10,6 +10,7 @@
 #include <ctime>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 #include <stdexcept>
 #include <thread>
@@ -255,6 +256,16 @@ int runScenario(const ScenarioOptions& options, std::FILE* out, std::FILE* log,
     sim.args.push_back("--faults");
     sim.args.push_back(fs::absolute(sc.faults_file).string());
   }
+  if (!sc.vehicle.empty()) {
+    // The run's own copy of the vehicle file (inside the run folder, which a
+    // container sees too); the scenario loader has checked it already.
+    const std::string copy = (fs::path(L.inputs_dir) / ("vehicle-" + fs::path(sc.vehicle).filename().string())).string();
+    std::error_code ec;
+    fs::copy_file(sc.vehicle, copy, fs::copy_options::overwrite_existing, ec);
+    if (ec) throw ProcessError("cannot copy vehicle " + sc.vehicle + " into " + L.inputs_dir + ": " + ec.message());
+    sim.args.push_back("--vehicle");
+    sim.args.push_back(copy);
+  }
   sum.faults = sc.fault_count;
   if (sc.sim_time_limit_s > 0) {
     sim.args.push_back("--duration");
@@ -292,6 +303,21 @@ int runScenario(const ScenarioOptions& options, std::FILE* out, std::FILE* log,
     flight.args.push_back("--config");
     flight.args.push_back(copy);
     sum.flight_config = copy;
+  }
+  if (sc.map_snapshot_every_s > 0.0) {
+    // Map snapshots for coverage over time, if this flight build has them;
+    // without, the run goes on with the final map only (and says so).
+    const std::string help_log = (fs::path(L.logs_dir) / "flight-help.log").string();
+    runToEnd(SpawnSpec{flight_exe, {"--help"}, help_log, {}}, 30.0);
+    std::ifstream in(help_log);
+    const std::string help((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    if (help.find("--map-snapshot-every-s") != std::string::npos) {
+      flight.args.push_back("--map-snapshot-every-s");
+      flight.args.push_back(fmt(sc.map_snapshot_every_s));
+    } else {
+      std::fprintf(log, "[scenario] warning: map_snapshot_every_s %s: this mcq_flight has no --map-snapshot-every-s; "
+                   "only the final map is saved\n", fmt(sc.map_snapshot_every_s).c_str());
+    }
   }
   std::string podman;
   std::vector<std::string> containers;  // names, removed at the end

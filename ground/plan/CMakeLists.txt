@@ -10,6 +10,6 @@ mcq_library(mcq_ground_plan
     campaign_yaml.cpp
   PUBLIC_LIBS mcq_mission
   # The scenario's fault list is checked with the simulator's own parser.
-  PRIVATE_LIBS yaml-cpp mcq_sim_faults)
+  PRIVATE_LIBS yaml-cpp mcq_sim_faults mcq_vehicle_params)
 # Fallback root for repo-relative paths in scenario files.
 target_compile_definitions(mcq_ground_plan PRIVATE MCQ_GROUND_REPO_ROOT="${PROJECT_SOURCE_DIR}")

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <limits>
 
+#include "dynamics/vehicle_params.hpp"
 #include "faults/fault_yaml.hpp"
 #include "mission/command.hpp"
 #include "plan/plan_yaml.hpp"
@@ -30,6 +31,8 @@ Scenario parseScenarioYaml(const std::string& text, const std::string& scenario_
       top.text("world", s.world, true);
       top.text("plan", s.plan, true);
       top.text("flight_config", s.flight_config);
+      top.text("vehicle", s.vehicle);
+      top.number("map_snapshot_every_s", s.map_snapshot_every_s);
       long long seed = static_cast<long long>(s.seed);
       top.integer("seed", seed, 0, std::numeric_limits<long long>::max());
       s.seed = static_cast<std::uint64_t>(seed);
@@ -102,12 +105,29 @@ Scenario parseScenarioYaml(const std::string& text, const std::string& scenario_
       if (!std::isfinite(v) || v <= 0.0)
         report.add(f, "must be a finite number > 0 s, got " + std::to_string(v), line(f));
     }
+    if (!std::isfinite(s.map_snapshot_every_s) || s.map_snapshot_every_s < 0.0 ||
+        (s.map_snapshot_every_s > 0.0 && s.map_snapshot_every_s < 1.0) || s.map_snapshot_every_s > 3600.0)
+      report.add("map_snapshot_every_s",
+                 "must be 0 (off) or 1 to 3600 s of mission time, got " + std::to_string(s.map_snapshot_every_s),
+                 line("map_snapshot_every_s"));
     const std::string root = detail::findRepoRoot(scenario_dir, options.repo_root);
     s.world = detail::resolvePath("world", s.world, scenario_dir, root, options.require_files, report);
     s.plan = detail::resolvePath("plan", s.plan, scenario_dir, root, options.require_files, report);
     if (!s.flight_config.empty())
       s.flight_config =
           detail::resolvePath("flight_config", s.flight_config, scenario_dir, root, options.require_files, report);
+    if (!s.vehicle.empty()) {
+      const std::size_t before = report.issues.size();
+      s.vehicle = detail::resolvePath("vehicle", s.vehicle, scenario_dir, root, options.require_files, report);
+      if (report.issues.size() == before && options.require_files) {
+        // The simulator's own parser: the same file:line errors here as mcq_sim would give.
+        try {
+          (void)dynamics::VehicleParams::fromYaml(s.vehicle);
+        } catch (const dynamics::ParamsError& e) {
+          report.add("vehicle", e.what(), line("vehicle"));
+        }
+      }
+    }
   }
   if (!report.issues.empty()) throw ScenarioError(source, std::move(report.issues));
   return s;

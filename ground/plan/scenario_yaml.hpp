@@ -41,6 +41,15 @@ struct Scenario {
   // The flight stack's tuning file (mcq_flight --config; flight/config/tuning.yaml
   // lists every key). Resolved path; empty: the compiled defaults.
   std::string flight_config;
+  // The simulated vehicle's numbers (mcq_sim --vehicle; docs/vehicle.md and
+  // simulator/dynamics/params/mcq_baseline.yaml list every key): battery
+  // capacity, mass, rotors, air density, ... Resolved path, checked with the
+  // simulator's own parser at load; empty: the Mars baseline.
+  std::string vehicle;
+  // > 0: the flight saves its map every this many mission seconds
+  // (mcq_flight --map-snapshot-every-s), for coverage over time
+  // (mcq_ground coverage). 0: only the final map.
+  double map_snapshot_every_s = 0.0;
   std::uint64_t seed = 1;          // for every std::mt19937_64 of the run
   bool lockstep = true;            // simulator steps only when the flight stack is done
   double wall_time_limit_s = 3600.0;  // the run is stopped after this much real time

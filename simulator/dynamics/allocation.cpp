@@ -5,9 +5,9 @@
 namespace mcq::dynamics {
 
 Eigen::Matrix<double, 4, 8> allocationMatrix(const VehicleParams& params) {
-  const double kt = params.K_T_N_s2;
+  const double kt = params.thrustCoefficient_N_s2();
   const double dkt = params.arm_m * kt;
-  const double kd = params.K_D_Nm_s2;
+  const double kd = params.dragTorqueCoefficient_Nm_s2();
   Eigen::Matrix<double, 4, 8> A;
   // paper Eq. 1, row by row, rotors 1..8
   A << kt,  kt,  kt,  kt,  kt,  kt,  kt,   kt,

@@ -50,16 +50,31 @@ Eigen::Matrix3d readInertia(const YAML::Node& n, const std::string& field) {
 
 using Setter = std::function<void(const YAML::Node&, const std::string&)>;
 
-// Applies every key of `map` via its setter; unknown keys are errors.
+int lineOf(const YAML::Node& n) { return n.Mark().line >= 0 ? n.Mark().line + 1 : 0; }
+
+// Where each field was read (1-based line), so that a value refused later by
+// validate() is reported at its line too.
+using FieldLines = std::map<std::string, int>;
+
+// Applies every key of `map` via its setter; unknown keys are errors. Every
+// error carries the file and the line of the offending key or value.
 void applyMap(const YAML::Node& map, const std::string& prefix,
-              const std::map<std::string, Setter>& setters) {
-  if (!map.IsMap()) throw ParamsError(prefix.empty() ? "<root>" : prefix, "expected a mapping");
+              const std::map<std::string, Setter>& setters, const std::string& file, FieldLines& lines) {
+  if (!map.IsMap())
+    throw ParamsError(prefix.empty() ? "<root>" : prefix, "expected a mapping", file, lineOf(map));
   for (const auto& kv : map) {
     const std::string key = kv.first.as<std::string>();
     const std::string field = joinKey(prefix, key);
     const auto it = setters.find(key);
-    if (it == setters.end()) throw ParamsError(field, "unknown field (typo?)");
-    it->second(kv.second, field);
+    if (it == setters.end()) throw ParamsError(field, "unknown field (typo?)", file, lineOf(kv.first));
+    if (lines.count(field) != 0) throw ParamsError(field, "given twice", file, lineOf(kv.first));
+    lines[field] = lineOf(kv.first);
+    try {
+      it->second(kv.second, field);
+    } catch (const ParamsError& e) {
+      if (e.line() > 0) throw;
+      throw ParamsError(e.field(), e.reason(), file, lineOf(kv.second));
+    }
   }
 }
 
@@ -78,8 +93,9 @@ VehicleParams VehicleParams::fromYaml(const std::string& path) {
   try {
     root = YAML::LoadFile(path);
   } catch (const YAML::Exception& e) {
-    throw ParamsError("<file>", "cannot parse '" + path + "': " + e.what());
+    throw ParamsError("<file>", "cannot parse: " + e.msg, path, e.mark.line >= 0 ? e.mark.line + 1 : 0);
   }
+  FieldLines lines;
   VehicleParams p = marsBaseline();
   if (root.IsNull()) {
     p.validate();
@@ -107,6 +123,7 @@ VehicleParams VehicleParams::fromYaml(const std::string& path) {
       {"rotor_radius_m", scalar(p.rotor_radius_m)},
       {"K_T_N_s2", scalar(p.K_T_N_s2)},
       {"K_D_Nm_s2", scalar(p.K_D_Nm_s2)},
+      {"coefficients_rho_kg_m3", scalar(p.coefficients_rho_kg_m3)},
       {"rotor_inertia_kg_m2", scalar(p.rotor_inertia_kg_m2)},
       {"motor_tau_s", scalar(p.motor_tau_s)},
       {"omega_min_rad_s", scalar(p.omega_min_rad_s)},
@@ -120,13 +137,19 @@ VehicleParams VehicleParams::fromYaml(const std::string& path) {
       {"p_B_lidar_m",
        [&p](const YAML::Node& n, const std::string& f) { p.p_B_lidar_m = readVector3(n, f); }},
       {"atmosphere",
-       [&atmosphere](const YAML::Node& n, const std::string& f) { applyMap(n, f, atmosphere); }},
-      {"motor", [&motor](const YAML::Node& n, const std::string& f) { applyMap(n, f, motor); }},
-      {"battery",
-       [&battery](const YAML::Node& n, const std::string& f) { applyMap(n, f, battery); }},
+       [&](const YAML::Node& n, const std::string& f) { applyMap(n, f, atmosphere, path, lines); }},
+      {"motor", [&](const YAML::Node& n, const std::string& f) { applyMap(n, f, motor, path, lines); }},
+      {"battery", [&](const YAML::Node& n, const std::string& f) { applyMap(n, f, battery, path, lines); }},
   };
-  applyMap(root, "", top);
-  p.validate();
+  applyMap(root, "", top, path, lines);
+  try {
+    p.validate();
+  } catch (const ParamsError& e) {
+    // A value refused as a whole is reported at the line it was given on
+    // (nothing: the baseline's own value broke a rule together with another).
+    const auto it = lines.find(e.field());
+    throw ParamsError(e.field(), e.reason(), path, it == lines.end() ? 0 : it->second);
+  }
   return p;
 }
 

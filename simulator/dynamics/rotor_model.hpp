@@ -6,8 +6,8 @@
 namespace mcq::dynamics {
 
 struct RotorLoads {
-  double thrust_N = 0.0;          // T = K_T Omega^2 (paper Eq. 1 row 1)
-  double drag_torque_Nm = 0.0;    // Q_aero = K_D Omega^2 (paper Eq. 1 row 4)
+  double thrust_N = 0.0;          // T = K_T(rho) Omega^2 (paper Eq. 1 row 1), K_T(rho) = K_T rho / rho_coefficients
+  double drag_torque_Nm = 0.0;    // Q_aero = K_D(rho) Omega^2 (paper Eq. 1 row 4)
   double motor_torque_Nm = 0.0;   // Q_m = Q_aero + J dOmega/dt (torque the motor applies)
   double electrical_power_W = 0.0;
 };

@@ -7,7 +7,15 @@
 namespace mcq::dynamics {
 
 ParamsError::ParamsError(const std::string& field, const std::string& what)
-    : std::runtime_error("vehicle params: field '" + field + "': " + what), field_(field) {}
+    : std::runtime_error("vehicle params: field '" + field + "': " + what), field_(field), what_(what) {}
+
+ParamsError::ParamsError(const std::string& field, const std::string& what, const std::string& file, int line)
+    : std::runtime_error(file + (line > 0 ? ":" + std::to_string(line) : std::string()) + ": vehicle params: field '" +
+                         field + "': " + what),
+      field_(field),
+      what_(what),
+      file_(file),
+      line_(line) {}
 
 double Atmosphere::speedOfSound_m_s() const { return std::sqrt(gamma * R_J_kgK * T_K); }
 
@@ -19,7 +27,7 @@ double VehicleParams::rotorDiskArea_m2() const {
 
 double VehicleParams::hoverOmega_rad_s() const {
   // paper Eq. 1 row 1: m g = K_T * 8 * Omega_h^2
-  return std::sqrt(weight_N() / (8.0 * K_T_N_s2));
+  return std::sqrt(weight_N() / (8.0 * thrustCoefficient_N_s2()));
 }
 
 double VehicleParams::idealHoverPowerPerRotor_W() const {
@@ -74,6 +82,7 @@ void VehicleParams::validate() const {
   if (K_D_Nm_s2 > K_T_N_s2 * rotor_radius_m) {
     throw ParamsError("K_D_Nm_s2", "drag torque larger than thrust times rotor radius is unphysical");
   }
+  requirePositive(coefficients_rho_kg_m3, "coefficients_rho_kg_m3");
   requirePositive(rotor_inertia_kg_m2, "rotor_inertia_kg_m2");
   requirePositive(motor_tau_s, "motor_tau_s");
   requireNonNegative(omega_min_rad_s, "omega_min_rad_s");

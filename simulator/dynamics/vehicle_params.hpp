@@ -16,10 +16,16 @@ namespace mcq::dynamics {
 class ParamsError : public std::runtime_error {
  public:
   ParamsError(const std::string& field, const std::string& what);
+  // The same error located in a file: "FILE:LINE: vehicle params: field ...".
+  ParamsError(const std::string& field, const std::string& what, const std::string& file, int line);
   const std::string& field() const { return field_; }
+  const std::string& reason() const { return what_; }
+  const std::string& file() const { return file_; }
+  int line() const { return line_; }  // 1-based; 0 = unknown
 
  private:
-  std::string field_;
+  std::string field_, what_, file_;
+  int line_ = 0;
 };
 
 // Mars surface atmosphere (paper Table 1).
@@ -57,8 +63,13 @@ struct VehicleParams {
   Eigen::Matrix3d inertia_kg_m2 = Eigen::Vector3d(0.12, 0.12, 0.20).asDiagonal();
   double arm_m = 0.60;                  // d: centre to each coaxial pair
   double rotor_radius_m = 0.40;         // R_r
+  // K_T, K_D and the body drag below are stated at the air density
+  // coefficients_rho_kg_m3; the dynamics scale them at run time by
+  // atmosphere.rho_kg_m3 / coefficients_rho_kg_m3 (thrust, rotor drag torque
+  // and body drag are all proportional to the density: T = C_T rho A (Omega R)^2).
   double K_T_N_s2 = 1.6407e-5;          // T_i = K_T Omega_i^2 (Omega in rad/s), = C_T rho A R_r^2, C_T = 0.012
   double K_D_Nm_s2 = 1.06e-6;           // Q_i = K_D Omega_i^2 (aerodynamic drag torque)
+  double coefficients_rho_kg_m3 = 0.017;  // density at which K_T, K_D and the body drag are given
   double rotor_inertia_kg_m2 = 4.24e-4; // J, paper Table 1 (rotor + motor rotor, about spin axis)
   double motor_tau_s = 0.05;            // first-order closed-loop speed response of motor+ESC
   double omega_min_rad_s = 0.0;
@@ -83,9 +94,15 @@ struct VehicleParams {
   void validate() const;
 
   double weight_N() const { return mass_kg * atmosphere.g_m_s2; }
+  // atmosphere.rho_kg_m3 / coefficients_rho_kg_m3: exactly 1 at the stated density.
+  double densityRatio() const { return atmosphere.rho_kg_m3 / coefficients_rho_kg_m3; }
+  // The coefficients at the current air density (what the dynamics use).
+  double thrustCoefficient_N_s2() const { return K_T_N_s2 * densityRatio(); }
+  double dragTorqueCoefficient_Nm_s2() const { return K_D_Nm_s2 * densityRatio(); }
+  Eigen::Vector3d bodyDrag_N_s_m() const { return linear_drag_N_s_m * densityRatio(); }
   double rotorDiskArea_m2() const;
   // Rotor speed at which the 8 equal rotors carry the weight:
-  // Omega_h = sqrt(m g / (8 K_T))  (paper Eq. 1 row 1 with all Omega_i equal).
+  // Omega_h = sqrt(m g / (8 K_T(rho)))  (paper Eq. 1 row 1 with all Omega_i equal).
   double hoverOmega_rad_s() const;
   // Ideal (momentum theory) induced power of one isolated rotor at hover,
   // P = T^1.5 / sqrt(2 rho A)  (momentum theory, Leishman ch. 2).

@@ -183,7 +183,7 @@ struct VehicleSimulator::Impl {
     const Eigen::Vector3d w_B(x[kW], x[kW + 1], x[kW + 2]);
     const Eigen::Vector3d v_B = R_WB.transpose() * v_W;
     const Eigen::Vector3d F_B = Eigen::Vector3d(0.0, 0.0, thrust_N) -
-                                p.linear_drag_N_s_m.cwiseProduct(v_B);
+                                p.bodyDrag_N_s_m().cwiseProduct(v_B);
     const Eigen::Vector3d a_W = R_WB * F_B / p.mass_kg - Eigen::Vector3d(0.0, 0.0, g);
     for (int k = 0; k < 3; ++k) {
       xd[kP + k] = v_W[k];
@@ -216,7 +216,7 @@ struct VehicleSimulator::Impl {
   double upwardThrustMinusWeight(const double* x) const {
     double thrust_N = 0.0;
     for (int i = 0; i < kNumRotors; ++i) {
-      thrust_N += p.K_T_N_s2 * x[kOm + i] * std::abs(x[kOm + i]);
+      thrust_N += p.thrustCoefficient_N_s2() * x[kOm + i] * std::abs(x[kOm + i]);
     }
     const Eigen::Quaterniond q(x[kQ], x[kQ + 1], x[kQ + 2], x[kQ + 3]);
     const double up = (q.normalized() * Eigen::Vector3d::UnitZ()).z();
@@ -447,6 +447,13 @@ Eigen::Vector3d VehicleSimulator::acceleration_W() const {
   return impl_->derived.a_W;
 }
 void VehicleSimulator::setSupportHeight(double z_W) { impl_->setSupport(z_W); }
+void VehicleSimulator::setAirDensity(double rho_kg_m3) {
+  if (!std::isfinite(rho_kg_m3) || rho_kg_m3 <= 0.0)
+    throw DynamicsError("VehicleSimulator::setAirDensity: density must be finite and > 0 kg/m^3, got " +
+                        std::to_string(rho_kg_m3));
+  impl_->cfg.vehicle.atmosphere.rho_kg_m3 = rho_kg_m3;
+}
+double VehicleSimulator::airDensity() const { return impl_->p.atmosphere.rho_kg_m3; }
 double VehicleSimulator::supportHeight() const { return impl_->z_support_W; }
 bool VehicleSimulator::landed() const { return impl_->is_landed; }
 const VehicleSimulator::Config& VehicleSimulator::config() const { return impl_->cfg; }

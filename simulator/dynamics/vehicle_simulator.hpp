@@ -106,6 +106,11 @@ class VehicleSimulator {
   // rests there (no penetration, no sliding). Thrust > weight lifts it off.
   // -infinity (the default) disables the support.
   void setSupportHeight(double z_W);
+  // Air density used from the next step on (thrust, rotor drag torque and
+  // body drag scale with it, VehicleParams::densityRatio). Starts at the
+  // vehicle's atmosphere.rho_kg_m3. Throws DynamicsError unless finite and > 0.
+  void setAirDensity(double rho_kg_m3);
+  double airDensity() const;
   double supportHeight() const;
   bool landed() const;
 

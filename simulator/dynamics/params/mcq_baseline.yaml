@@ -6,6 +6,7 @@ arm_m: 0.60
 rotor_radius_m: 0.40
 K_T_N_s2: 1.6407e-5                   # C_T rho A R^2 with C_T = 0.012
 K_D_Nm_s2: 1.06e-6
+coefficients_rho_kg_m3: 0.017          # the density K_T, K_D and the body drag are given at
 rotor_inertia_kg_m2: 4.24e-4          # paper Table 1
 motor_tau_s: 0.05
 omega_min_rad_s: 0.0

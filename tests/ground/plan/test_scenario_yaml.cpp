@@ -67,6 +67,50 @@ TEST_F(ScenarioTest, FlightConfigIsOptionalAndResolvedLikeThePlan) {
   }
 }
 
+// vehicle: a vehicle file checked at load with the simulator's own parser;
+// its errors name the scenario's field and line and the vehicle file's line.
+TEST_F(ScenarioTest, VehicleFileIsResolvedAndCheckedAtLoad) {
+  write(dir / "big-battery.yaml", "battery:\n  capacity_Wh: 120\n");
+  write(dir / "sub" / "s.yaml", "name: s\nworld: w.yaml\nplan: p.yaml\nvehicle: big-battery.yaml\n"
+                                "map_snapshot_every_s: 30\n");
+  ScenarioLoadOptions o;
+  o.repo_root = dir.string();
+  const Scenario s = loadScenarioYaml((dir / "sub" / "s.yaml").string(), o);
+  EXPECT_EQ(fs::path(s.vehicle), (dir / "big-battery.yaml").lexically_normal());
+  EXPECT_DOUBLE_EQ(s.map_snapshot_every_s, 30.0);
+  write(dir / "sub" / "t.yaml", "name: t\nworld: w.yaml\nplan: p.yaml\n");
+  const Scenario t = loadScenarioYaml((dir / "sub" / "t.yaml").string(), o);
+  EXPECT_EQ(t.vehicle, "") << "the baseline";
+  EXPECT_DOUBLE_EQ(t.map_snapshot_every_s, 0.0) << "final map only";
+
+  write(dir / "bad-vehicle.yaml", "mass_kg: 2.5\nbattery:\n  capacity_Wh: -3\n");
+  write(dir / "sub" / "u.yaml", "name: u\nworld: w.yaml\nplan: p.yaml\nseed: 2\nvehicle: bad-vehicle.yaml\n");
+  try {
+    loadScenarioYaml((dir / "sub" / "u.yaml").string(), o);
+    FAIL() << "a bad vehicle file was accepted";
+  } catch (const ScenarioError& e) {
+    ASSERT_EQ(e.issues().size(), 1u) << e.what();
+    EXPECT_EQ(e.issues()[0].field, "vehicle");
+    EXPECT_EQ(e.issues()[0].line, 5);
+    const std::string at = (dir / "bad-vehicle.yaml").lexically_normal().string() + ":3:";
+    EXPECT_NE(e.issues()[0].message.find(at), std::string::npos) << e.issues()[0].message;
+    EXPECT_NE(e.issues()[0].message.find("battery.capacity_Wh"), std::string::npos) << e.issues()[0].message;
+  }
+  write(dir / "sub" / "v.yaml", "name: v\nworld: w.yaml\nplan: p.yaml\nvehicle: missing.yaml\n");
+  EXPECT_THROW(loadScenarioYaml((dir / "sub" / "v.yaml").string(), o), ScenarioError);
+  for (const char* bad : {"-1", "0.5", "1e9", "often"}) {
+    write(dir / "sub" / "x.yaml", std::string("name: x\nworld: w.yaml\nplan: p.yaml\nmap_snapshot_every_s: ") + bad + "\n");
+    try {
+      loadScenarioYaml((dir / "sub" / "x.yaml").string(), o);
+      ADD_FAILURE() << "map_snapshot_every_s " << bad << " accepted";
+    } catch (const ScenarioError& e) {
+      ASSERT_EQ(e.issues().size(), 1u) << e.what();
+      EXPECT_EQ(e.issues()[0].field, "map_snapshot_every_s") << e.what();
+      EXPECT_EQ(e.issues()[0].line, 4) << e.what();
+    }
+  }
+}
+
 TEST_F(ScenarioTest, MissingFileNamesFieldAndLine) {
   write(dir / "s.yaml", "name: s\nworld: nowhere.yaml\nplan: p.yaml\n");
   ScenarioLoadOptions o;

@@ -115,5 +115,49 @@ TEST(DynamicsParams, MissingOrBrokenFileIsReported) {
   std::remove(path.c_str());
 }
 
+// Every error of a file names the file and the line of the bad key or value,
+// also a value that only validate() refuses (checked after the whole file).
+TEST(DynamicsParams, FileErrorsNameFileAndLine) {
+  struct Case {
+    const char* name;
+    const char* text;
+    const char* field;
+    int line;
+  };
+  const Case cases[] = {
+      {"line_type", "mass_kg: 2.5\narm_m: 0.6\nmotor_tau_s: fast\n", "motor_tau_s", 3},
+      {"line_unknown", "mass_kg: 2.5\nbattery:\n  capacity_Wh: 90\n  capacty: 1\n", "battery.capacty", 4},
+      {"line_validate", "mass_kg: 2.5\natmosphere:\n  g_m_s2: 3.721\n  rho_kg_m3: -0.01\n",
+       "atmosphere.rho_kg_m3", 4},
+      {"line_twice", "mass_kg: 2.5\nmass_kg: 2.6\n", "mass_kg", 2},
+      {"line_density_ref", "coefficients_rho_kg_m3: 0\n", "coefficients_rho_kg_m3", 1},
+  };
+  for (const auto& c : cases) {
+    const std::string path = writeTemp(c.name, c.text);
+    try {
+      VehicleParams::fromYaml(path);
+      ADD_FAILURE() << "no error for " << c.name;
+    } catch (const ParamsError& e) {
+      EXPECT_EQ(e.field(), c.field) << e.what();
+      EXPECT_EQ(e.line(), c.line) << e.what();
+      EXPECT_EQ(e.file(), path);
+      const std::string prefix = path + ":" + std::to_string(c.line) + ": ";
+      EXPECT_EQ(std::string(e.what()).rfind(prefix, 0), 0u) << e.what();
+    }
+    std::remove(path.c_str());
+  }
+}
+
+TEST(DynamicsParams, BiggerBatteryAndThinnerAirLoad) {
+  const std::string path = writeTemp("bigger", "battery:\n  capacity_Wh: 120\natmosphere:\n  rho_kg_m3: 0.0085\n");
+  const VehicleParams p = VehicleParams::fromYaml(path);
+  EXPECT_DOUBLE_EQ(p.battery.capacity_Wh, 120.0);
+  EXPECT_DOUBLE_EQ(p.densityRatio(), 0.5);
+  EXPECT_DOUBLE_EQ(p.thrustCoefficient_N_s2(), 0.5 * p.K_T_N_s2);
+  // Half the density: the hover speed grows by sqrt(2) (m g = 8 K_T rho/rho0 Omega^2).
+  EXPECT_NEAR(p.hoverOmega_rad_s(), std::sqrt(2.0) * VehicleParams::marsBaseline().hoverOmega_rad_s(), 1e-9);
+  std::remove(path.c_str());
+}
+
 }  // namespace
 }  // namespace mcq::dynamics

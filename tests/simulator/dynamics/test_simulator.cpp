@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "dynamics/allocation.hpp"
+#include "dynamics/rotor_model.hpp"
 #include "dynamics/vehicle_simulator.hpp"
 
 namespace mcq::dynamics {
@@ -96,6 +97,46 @@ TEST(DynamicsSimulator, HoverEnergyMatchesPowerModel) {
   // The baseline hovers on 160-190 W (docs/vehicle.md).
   EXPECT_GT(P_total, 160.0);
   EXPECT_LT(P_total, 190.0);
+}
+
+// Thrust, rotor drag torque and body drag follow the density at run time:
+// T = K_T (rho / rho0) Omega^2. Halving the density at the same rotor speeds
+// halves the thrust (the specific force drops from g to g/2), the aerodynamic
+// rotor power and the body drag; at the stated density nothing changes.
+TEST(DynamicsSimulator, HalvingAirDensityHalvesThrustDragAndRotorPower) {
+  const VehicleParams base = VehicleParams::marsBaseline();
+  const double wh = base.hoverOmega_rad_s();
+  RigidBodyState s;
+  s.p_W = {0.0, 0.0, 50.0};
+  s.omega_rad_s = filled(wh);
+  VehicleSimulator full, half;
+  full.reset(s);
+  half.reset(s);
+  EXPECT_DOUBLE_EQ(half.airDensity(), 0.017);
+  half.setAirDensity(0.0085);
+  EXPECT_DOUBLE_EQ(half.airDensity(), 0.0085);
+  const double g = base.atmosphere.g_m_s2;
+  EXPECT_NEAR(full.specificForce_B().z(), g, 1e-12);
+  EXPECT_NEAR(half.specificForce_B().z(), 0.5 * g, 1e-12);
+  EXPECT_NEAR(half.acceleration_W().z(), -0.5 * g, 1e-12);
+  run(full, 0.5);
+  run(half, 0.5);
+  EXPECT_NEAR(full.state().v_W.z(), 0.0, 1e-7);
+  EXPECT_NEAR(half.state().v_W.z(), -0.5 * g * 0.5, 1e-2);  // body drag is small over 0.5 s
+
+  // Rotor loads: thrust and drag torque halve at the same speed.
+  VehicleParams thin = base;
+  thin.atmosphere.rho_kg_m3 = 0.0085;
+  const RotorLoads lf = rotorLoads(base, wh, 0.0), lh = rotorLoads(thin, wh, 0.0);
+  EXPECT_NEAR(lh.thrust_N, 0.5 * lf.thrust_N, 1e-15);
+  EXPECT_NEAR(lh.drag_torque_Nm, 0.5 * lf.drag_torque_Nm, 1e-15);
+  EXPECT_LT(lh.electrical_power_W, 0.6 * lf.electrical_power_W);
+  EXPECT_NEAR(thin.bodyDrag_N_s_m().x(), 0.5 * base.linear_drag_N_s_m.x(), 1e-15);
+  // At the stated density the coefficients are the stated ones, bit for bit.
+  EXPECT_EQ(base.thrustCoefficient_N_s2(), base.K_T_N_s2);
+  EXPECT_EQ(base.dragTorqueCoefficient_Nm_s2(), base.K_D_Nm_s2);
+  EXPECT_THROW(half.setAirDensity(0.0), DynamicsError);
+  EXPECT_THROW(half.setAirDensity(std::nan("")), DynamicsError);
 }
 
 TEST(DynamicsSimulator, FreeFallMatchesHalfGTSquared) {
