@@ -34,7 +34,7 @@ mcq_library(mcq_ground_map_export
 
 add_executable(mcq_ground main_ground.cpp)
 target_link_libraries(mcq_ground PRIVATE mcq_ground_app_dds mcq_ground_map_export mcq_ground_plan
-                                         mcq_ground_report CLI11::CLI11)
+                                         mcq_ground_report mcq_map_coverage CLI11::CLI11)
 target_compile_options(mcq_ground PRIVATE ${MCQ_WARNINGS})
 
 add_executable(mcq_scenario main_scenario.cpp)

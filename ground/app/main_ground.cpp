@@ -7,14 +7,18 @@
 //   mcq_ground map get OUT.bt [--pcd OUT.pcd] [--xyz OUT.xyz] [--timeout S]
 //   mcq_ground report RUN_DIR
 //   mcq_ground compare [LABEL=]RUN... --out DIR [--title T]
+//   mcq_ground coverage RUN_DIR --truth TRUTH.bt [--out DIR] [--free-only] [--z-max Z]
 // Exit codes: 0 ok, 1 invalid or rejected, 2 no answer in time, 3 mission
 // did not end in time (record --until-end). See docs/ground-station.md.
 #include <unistd.h>
 
 #include <atomic>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <fstream>
+#include <limits>
+#include <optional>
 
 #include <CLI/CLI.hpp>
 
@@ -25,6 +29,7 @@
 #include "dds/node.hpp"
 #include "plan/plan_yaml.hpp"
 #include "report/comparison.hpp"
+#include "report/map_coverage.hpp"
 #include "report/report.hpp"
 
 namespace {
@@ -124,6 +129,17 @@ int main(int argc, char** argv) {
   compare->add_option("--out", compare_out, "output directory (comparison.csv, .md, .html)")->required();
   compare->add_option("--title", compare_title, "title of comparison.html");
 
+  std::string cov_run, cov_truth, cov_out;
+  bool cov_free_only = false;
+  double cov_z_max = std::numeric_limits<double>::infinity();
+  auto* coverage = app.add_subcommand(
+      "coverage", "coverage of the run's map snapshots (else its final map) against the truth, over time");
+  coverage->add_option("run_dir", cov_run, "run directory (mcq_scenario's)")->required();
+  coverage->add_option("--truth", cov_truth, "truth .bt at the map's resolution (mcq_sim --export-truth)")->required();
+  coverage->add_option("--out", cov_out, "output folder for coverage.csv and coverage_summary.txt (default: RUN_DIR)");
+  coverage->add_flag("--free-only", cov_free_only, "count the truth's free cells only (default: free and occupied)");
+  coverage->add_option("--z-max", cov_z_max, "leave out truth cells above this height, m");
+
   CLI11_PARSE(app, argc, argv);
 
   try {
@@ -150,6 +166,30 @@ int main(int argc, char** argv) {
       }
       std::printf("%s\n", out_path.c_str());
       return kExitOk;
+    }
+
+    if (coverage->parsed()) {
+      try {
+        CoverageOptions o;
+        o.count_occupied = !cov_free_only;
+        o.z_max_m = cov_z_max;
+        const auto truth = TruthCells::load(cov_truth, o);
+        const auto c = computeRunCoverage(cov_run, truth);
+        writeRunCoverage(c, cov_out.empty() ? cov_run : cov_out);
+        auto pct = [](const std::optional<double>& t) {
+          return t ? std::to_string(static_cast<long long>(std::lround(*t))) + " s" : std::string("not reached");
+        };
+        std::printf("coverage: %zu of %zu truth cells known at the end (%.2f %%), %zu samples from %s; "
+                    "90 %%: %s, 95 %%: %s, 99 %%: %s\n",
+                    c.rows.empty() ? 0 : c.rows.back().known_truth_cells, c.truth_cells, 100.0 * c.finalFraction(),
+                    c.rows.size(), c.from_snapshots ? "snapshots" : "the final map", pct(c.timeTo(0.90)).c_str(),
+                    pct(c.timeTo(0.95)).c_str(), pct(c.timeTo(0.99)).c_str());
+        for (const auto& n : c.notes) std::printf("note: %s\n", n.c_str());
+        return kExitOk;
+      } catch (const std::exception& e) {
+        std::fprintf(stderr, "coverage failed: %s\n", e.what());
+        return kExitRejected;
+      }
     }
 
     if (compare->parsed()) {

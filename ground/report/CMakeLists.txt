@@ -20,3 +20,8 @@ endforeach()
 target_compile_definitions(mcq_ground_report PRIVATE
   MCQ_REPORT_SCRIPT_DEFAULT="${CMAKE_CURRENT_SOURCE_DIR}/make_report.py"
   MCQ_COMPARISON_SCRIPT_DEFAULT="${CMAKE_CURRENT_SOURCE_DIR}/make_comparison.py")
+# Coverage of flight maps against the simulator's truth (OctoMap), apart from
+# the report library so that only its users compile and link OctoMap.
+mcq_library(mcq_map_coverage
+  SOURCES map_coverage.cpp
+  PRIVATE_LIBS mcq::octomap)

@@ -10,7 +10,7 @@ mcq_test(test_integration_flight SOURCES test_flight_waypoints.cpp LIBS mcq_miss
   LABELS integration TIMEOUT 900)
 
 mcq_test(test_integration_exploration SOURCES test_exploration_two_branch.cpp
-  LIBS mcq_mission_harness mcq::octomap LABELS integration TIMEOUT 1200)
+  LIBS mcq_mission_harness mcq_map_coverage LABELS integration TIMEOUT 1200)
 target_compile_definitions(test_integration_exploration PRIVATE MCQ_SIM_BIN="$<TARGET_FILE:mcq_sim>")
 
 # Issue 4: energy-aware return in a tube too long for a small battery.

@@ -7,46 +7,11 @@
 #include <cmath>
 #include <filesystem>
 
-#include <octomap/OcTree.h>
-
 #include "../child_process.hpp"
 #include "mission_harness.hpp"
+#include "report/map_coverage.hpp"
 
 namespace {
-
-struct Coverage {
-  std::size_t truth_free = 0;
-  std::size_t known = 0;
-  double fraction() const { return truth_free ? static_cast<double>(known) / truth_free : 0.0; }
-};
-
-// Truth free voxels below z_max (the skylight shaft above the tubes is not
-// part of the tubes) that the flight map knows (free or occupied).
-Coverage coverage(const std::string& truth_bt, const std::string& map_bt, double z_max) {
-  octomap::OcTree truth(0.1), map(0.1);
-  EXPECT_TRUE(truth.readBinary(truth_bt)) << truth_bt;
-  EXPECT_TRUE(map.readBinary(map_bt)) << map_bt;
-  EXPECT_DOUBLE_EQ(truth.getResolution(), map.getResolution());
-  Coverage c;
-  for (auto it = truth.begin_leafs(); it != truth.end_leafs(); ++it) {
-    if (truth.isNodeOccupied(*it)) continue;
-    const double size = it.getSize();
-    const int n = static_cast<int>(std::lround(size / truth.getResolution()));
-    // Pruned leaves stand for n^3 voxels: count each.
-    for (int i = 0; i < n; ++i)
-      for (int j = 0; j < n; ++j)
-        for (int k = 0; k < n; ++k) {
-          const double r = truth.getResolution();
-          const octomap::point3d p(static_cast<float>(it.getX() - size / 2 + (i + 0.5) * r),
-                                   static_cast<float>(it.getY() - size / 2 + (j + 0.5) * r),
-                                   static_cast<float>(it.getZ() - size / 2 + (k + 0.5) * r));
-          if (p.z() > z_max) continue;
-          ++c.truth_free;
-          if (map.search(p) != nullptr) ++c.known;
-        }
-  }
-  return c;
-}
 
 TEST(ExplorationMission, TwoBranchWorldExploredWithRepositionAndReturn) {
   mcq::testing::MissionRunOptions o;
@@ -77,10 +42,17 @@ TEST(ExplorationMission, TwoBranchWorldExploredWithRepositionAndReturn) {
   mcq::testing::ChildProcess exp({MCQ_SIM_BIN, "--world", o.world, "--export-truth", truth, "--resolution", "0.2"},
                                  o.run_dir + "/truth.log");
   ASSERT_EQ(exp.wait(std::chrono::seconds(120)), 0);
-  const auto c = coverage(truth, o.run_dir + "/flight/map.bt", 5.0);
-  std::printf("coverage: %zu of %zu truth free voxels known (%.1f %%), %u re-positions, %.0f s wall\n", c.known,
-              c.truth_free, 100.0 * c.fraction(), r.status.back().repositions, r.wall_s);
-  EXPECT_GE(c.fraction(), 0.95);
+  // Truth free voxels below z = 5 m (the skylight shaft above the tubes is
+  // not part of the tubes) that the flight map knows (free or occupied).
+  mcq::ground::CoverageOptions co;
+  co.count_occupied = false;
+  co.z_max_m = 5.0;
+  const auto cells = mcq::ground::TruthCells::load(truth, co);
+  const std::size_t known = cells.knownIn(o.run_dir + "/flight/map.bt");
+  const double fraction = static_cast<double>(known) / static_cast<double>(cells.size());
+  std::printf("coverage: %zu of %zu truth free voxels known (%.1f %%), %u re-positions, %.0f s wall\n", known,
+              cells.size(), 100.0 * fraction, r.status.back().repositions, r.wall_s);
+  EXPECT_GE(fraction, 0.95);
 }
 
 }  // namespace
