@@ -65,7 +65,9 @@ std::string metricsCsv(const std::vector<RunMetrics>& runs) {
   o << "label,samples,duration_s,exploring_s,explored_final_m3,explored_at_600s_m3,explored_at_900s_m3,"
        "explored_rate_m3_s,max_distance_from_base_m,path_length_m,forward_mean_m_s,forward_std_m_s,"
        "forward_median_m_s,forward_p05_m_s,forward_p95_m_s,forward_max_m_s,near_hover_frac,accel_mean_m_s2,"
-       "accel_std_m_s2,accel_median_m_s2,low_accel_frac,energy_used_J,energy_per_m3_J,repositions,source\n";
+       "accel_std_m_s2,accel_median_m_s2,low_accel_frac,energy_used_J,energy_per_m3_J,repositions,"
+       "fwd_accel_mean_m_s2,fwd_accel_std_m_s2,fwd_accel_p05_m_s2,fwd_accel_p95_m_s2,fwd_accel_near_zero_frac,"
+       "yaw_total_rad,yaw_time_frac,yaw_energy_frac,source\n";
   for (const auto& m : runs) {
     o << m.label << ',' << m.samples << ',' << num(m.duration_s, 2) << ',' << num(m.exploring_s, 2) << ','
       << opt(m.explored_final_m3, 1) << ',' << opt(m.explored_at_600s_m3, 1) << ','
@@ -75,7 +77,10 @@ std::string metricsCsv(const std::vector<RunMetrics>& runs) {
       << num(m.forward.p95, 4) << ',' << num(m.forward.max, 4) << ',' << num(m.near_hover_frac, 4) << ','
       << num(m.accel.mean, 4) << ',' << num(m.accel.stddev, 4) << ',' << num(m.accel.median, 4) << ','
       << num(m.low_accel_frac, 4) << ',' << opt(m.energy_used_J, 0) << ',' << opt(m.energy_per_m3_J, 2) << ','
-      << opt(m.repositions, 0) << ",\"" << m.source << "\"\n";
+      << opt(m.repositions, 0) << ',' << num(m.fwd_accel.mean, 4) << ',' << num(m.fwd_accel.stddev, 4) << ','
+      << num(m.fwd_accel.p05, 4) << ',' << num(m.fwd_accel.p95, 4) << ',' << num(m.fwd_accel_near_zero_frac, 4)
+      << ',' << opt(m.yaw_total_rad, 3) << ',' << opt(m.yaw_time_frac, 4) << ',' << opt(m.yaw_energy_frac, 4)
+      << ",\"" << m.source << "\"\n";
   }
   return o.str();
 }
@@ -111,7 +116,7 @@ std::string seriesCsv(const RunSeries& s) {
   std::ostringstream o;
   o.precision(9);
   o << "t_s,exploring,x_m,y_m,z_m,forward_speed_m_s,accel_m_s2,explored_volume_m3,distance_from_base_m,"
-       "energy_used_J\n";
+       "energy_used_J,fwd_accel_m_s2,yaw_rate_rad_s\n";
   // A column the run does not record (an empty series) is written as nan.
   auto at = [](const std::vector<double>& v, std::size_t i) {
     return i < v.size() ? v[i] : std::numeric_limits<double>::quiet_NaN();
@@ -119,7 +124,8 @@ std::string seriesCsv(const RunSeries& s) {
   for (std::size_t i = 0; i < s.t_s.size(); ++i)
     o << s.t_s[i] << ',' << (s.exploring[i] ? 1 : 0) << ',' << at(s.x_m, i) << ',' << at(s.y_m, i) << ','
       << at(s.z_m, i) << ',' << at(s.forward_m_s, i) << ',' << at(s.accel_m_s2, i) << ',' << at(s.explored_m3, i)
-      << ',' << at(s.distance_m, i) << ',' << at(s.energy_J, i) << '\n';
+      << ',' << at(s.distance_m, i) << ',' << at(s.energy_J, i) << ',' << at(s.fwd_accel_m_s2, i) << ','
+      << at(s.yaw_rate_rad_s, i) << '\n';
   return o.str();
 }
 

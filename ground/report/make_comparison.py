@@ -22,7 +22,7 @@ from report_common import ReportError, column, finite_pairs, import_pyplot, read
 from report_common import fail as _fail
 
 SERIES_COLUMNS = ["t_s", "exploring", "x_m", "y_m", "forward_speed_m_s", "accel_m_s2",
-                  "explored_volume_m3", "distance_from_base_m", "energy_used_J"]
+                  "explored_volume_m3", "distance_from_base_m", "energy_used_J", "fwd_accel_m_s2"]
 
 
 def fail(msg, code):
@@ -100,8 +100,10 @@ def make_figures(plt, runs, out_dir):
     over_time("cmp_energy.png", "Energy used", "energy_used_J", "energy [kJ]", scale=1e-3)
     histogram("cmp_forward_velocity_hist.png", "Forward-velocity samples while exploring",
               "forward_speed_m_s", "v_fwd [m/s]")
-    histogram("cmp_acceleration_hist.png", "Acceleration samples while exploring", "accel_m_s2",
-              "acceleration [m/s^2]")
+    # The paper's acceleration samples: the signed change of forward velocity
+    # between samples over the time between them (not the 3-D magnitude).
+    histogram("cmp_acceleration_hist.png", "Acceleration samples while exploring (dv_fwd / dT)",
+              "fwd_accel_m_s2", "dv_fwd / dT [m/s^2]")
 
     fig, ax = plt.subplots(figsize=(7, 6))
     for r in runs:

@@ -184,7 +184,23 @@ def make_figures(plt, cols, rows, map_xy, out_dir):
          mean_window_s=10.0)
     hist("forward_velocity_hist.png", "Forward-velocity samples", "forward_speed_m_s",
          "v_fwd [m/s]")
-    hist("acceleration_hist.png", "Acceleration samples", "accel_m_s2", "acceleration [m/s^2]")
+    # The paper's acceleration samples: the signed change of forward velocity
+    # between samples over the time between them (dv_fwd / dT), not |a|.
+    title = "Acceleration samples (dv_fwd / dT)"
+    if not missing(title, "forward_speed_m_s"):
+        t, v = column(rows, "t_s"), column(rows, "forward_speed_m_s")
+        acc = [(v[i] - v[i - 1]) / (t[i] - t[i - 1]) for i in range(1, len(t))
+               if t[i] > t[i - 1] and math.isfinite(v[i]) and math.isfinite(v[i - 1])]
+        fig, ax = plt.subplots(figsize=(7, 3.5))
+        ax.hist(acc, bins=40)
+        ax.set_xlabel("dv_fwd / dT [m/s^2]")
+        ax.set_ylabel("samples")
+        ax.set_title(title)
+        ax.grid(True, alpha=0.3)
+        fig.tight_layout()
+        fig.savefig(os.path.join(out_dir, "acceleration_hist.png"), dpi=100)
+        plt.close(fig)
+        figs.append((title, "acceleration_hist.png", ""))
 
     title = "Energy"
     if not missing(title, "energy_used_J"):

@@ -134,6 +134,24 @@ RunSeries seriesFromTable(const CsvTable& t, const std::string& label, const std
     r.notes.push_back("no accel_m_s2 column: |dv/dt| between samples");
   }
 
+  // The paper's acceleration samples: signed change of forward velocity per second.
+  r.fwd_accel_m_s2.assign(rows.size(), kNan);
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    const double dt = r.t_s[i] - r.t_s[i - 1];
+    if (dt > 0.0) r.fwd_accel_m_s2[i] = (r.forward_m_s[i] - r.forward_m_s[i - 1]) / dt;
+  }
+  if (auto c = t.column("yaw_rate_rad_s")) {
+    r.yaw_rate_rad_s = numbers(t, *c, rows);
+  } else if (auto cy = t.column("yaw_rad")) {
+    const auto yaw = numbers(t, *cy, rows);
+    r.yaw_rate_rad_s.assign(rows.size(), kNan);
+    for (std::size_t i = 1; i < rows.size(); ++i) {
+      const double dt = r.t_s[i] - r.t_s[i - 1];
+      const double d = std::remainder(yaw[i] - yaw[i - 1], 2.0 * M_PI);  // shortest turn
+      if (dt > 0.0) r.yaw_rate_rad_s[i] = d / dt;
+    }
+  }
+
   if (auto c = t.column("explored_volume_m3")) r.explored_m3 = numbers(t, *c, rows);
   else r.notes.push_back("no explored_volume_m3 column: volume figures n/a");
   if (auto c = t.column("distance_from_base_m")) {
@@ -220,7 +238,7 @@ RunMetrics computeRunMetrics(const RunSeries& r) {
   m.source = r.source;
   m.samples = r.t_s.size();
   m.duration_s = r.t_s.back() - r.t_s.front();
-  std::vector<double> fwd, acc;
+  std::vector<double> fwd, acc, facc;
   for (std::size_t i = 0; i < r.t_s.size(); ++i) {
     if (i > 0) {
       // A sample's phase holds until the next one (the recorder samples it).
@@ -233,6 +251,46 @@ RunMetrics computeRunMetrics(const RunSeries& r) {
     if (r.exploring[i]) {
       fwd.push_back(r.forward_m_s[i]);
       acc.push_back(r.accel_m_s2[i]);
+      // A change across a phase boundary (into exploring) is not an exploring sample.
+      if (i > 0 && r.exploring[i - 1] && i < r.fwd_accel_m_s2.size()) facc.push_back(r.fwd_accel_m_s2[i]);
+    }
+  }
+  m.fwd_accel = sampleStats(facc);
+  {
+    std::size_t near = 0, n = 0;
+    for (double a : facc)
+      if (std::isfinite(a)) {
+        ++n;
+        near += std::abs(a) < 0.1 ? 1 : 0;
+      }
+    m.fwd_accel_near_zero_frac = n ? static_cast<double>(near) / static_cast<double>(n) : 0.0;
+  }
+  if (r.yaw_rate_rad_s.size() == r.t_s.size()) {
+    // Over each interval the rate at its end (the sample describes it); the
+    // energy of the interval is the difference of the energy-used column.
+    double yaw = 0.0, e_all = 0.0, e_yaw = 0.0, t_all = 0.0, t_yaw = 0.0;
+    bool any = false;
+    const bool energy = r.energy_J.size() == r.t_s.size();
+    for (std::size_t i = 1; i < r.t_s.size(); ++i) {
+      const double dt = r.t_s[i] - r.t_s[i - 1], w = r.yaw_rate_rad_s[i];
+      if (!(dt > 0.0) || !std::isfinite(w)) continue;
+      any = true;
+      yaw += std::abs(w) * dt;
+      const bool yawing = std::abs(w) > 0.1;
+      t_all += dt;
+      if (yawing) t_yaw += dt;
+      if (energy) {
+        const double de = r.energy_J[i] - r.energy_J[i - 1];
+        if (std::isfinite(de) && de >= 0.0) {
+          e_all += de;
+          if (yawing) e_yaw += de;
+        }
+      }
+    }
+    if (any) {
+      m.yaw_total_rad = yaw;
+      if (t_all > 0.0) m.yaw_time_frac = t_yaw / t_all;
+      if (energy && e_all > 0.0) m.yaw_energy_frac = e_yaw / e_all;
     }
   }
   m.forward = sampleStats(fwd);

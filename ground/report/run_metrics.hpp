@@ -20,7 +20,14 @@ struct RunSeries {
   std::vector<bool> exploring;  // phase explore/reposition (all true without a phase column)
   std::vector<double> x_m, y_m, z_m;
   std::vector<double> forward_m_s;         // along the heading (see derivedForward)
-  std::vector<double> accel_m_s2;          // |dv/dt|, nan where unknown
+  std::vector<double> accel_m_s2;          // |dv/dt| (3-D magnitude), nan where unknown
+  // The paper's acceleration samples ("change in forward velocity over dT"):
+  // the signed change of forward velocity from the previous sample divided by
+  // the time between them, m/s^2; nan for the first sample and where unknown.
+  std::vector<double> fwd_accel_m_s2;
+  // Yaw rate, rad/s: the column, else differences of the unwrapped yaw_rad
+  // (used for the yaw metrics only); empty when the run records neither.
+  std::vector<double> yaw_rate_rad_s;
   std::vector<double> explored_m3;         // empty when the run does not record it
   std::vector<double> distance_m;          // from base: the column, else from the first sample
   std::vector<double> energy_J;            // empty when not recorded
@@ -59,6 +66,16 @@ struct RunMetrics {
   double near_hover_frac = 0.0;     // share of exploring samples with |v_fwd| < 0.1 m/s
   SampleStats accel;                // while exploring
   double low_accel_frac = 0.0;      // share of exploring samples with |a| < 0.1 m/s^2
+  SampleStats fwd_accel;            // signed dv_fwd/dT while exploring (the paper's histogram)
+  double fwd_accel_near_zero_frac = 0.0;  // share of those with |dv_fwd/dT| < 0.1 m/s^2
+  // Yaw: the angle turned over the mission (integral of |yaw rate|), and the
+  // share of the energy used while yawing (|yaw rate| > 0.1 rad/s over the
+  // interval). The records carry no per-rotor speeds or yaw torque, so the
+  // energy the yaw itself costs cannot be split from the rest: this is the
+  // share of energy spent during yaw manoeuvres. nullopt without the columns.
+  std::optional<double> yaw_total_rad;
+  std::optional<double> yaw_energy_frac;
+  std::optional<double> yaw_time_frac;  // share of the mission's time spent yawing
   std::optional<double> energy_used_J;
   std::optional<double> energy_per_m3_J;
   std::optional<double> repositions;

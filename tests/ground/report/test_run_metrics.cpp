@@ -32,6 +32,50 @@ std::string missionCsv() {
   return s;
 }
 
+// The paper's acceleration samples are the signed change of forward velocity
+// between samples over dT: a vehicle that speeds up at +0.2 m/s^2 and slows
+// down at -0.4 m/s^2 gives those two values (the 3-D |dv/dt| would give only
+// positive ones); yaw turned and the energy spent while yawing are integrated.
+TEST(RunMetrics, ForwardAccelerationIsSignedAndYawEnergyIsShared) {
+  // 10 Hz: 0-10 s cruise at 0.5 m/s heading +x, 10-15 s speed up to 1.5 m/s,
+  // 15-17.5 s slow down to 0.5 m/s, then cruise; from 20 s to 30 s the
+  // vehicle turns at 0.5 rad/s (power 300 W then, 200 W otherwise).
+  std::string csv = "t_s,phase,x_m,y_m,z_m,yaw_rad,forward_speed_m_s,energy_used_J\n";
+  double x = 0.0, e = 0.0, yaw = 0.0;
+  for (int i = 0; i <= 400; ++i) {
+    const double t = 0.1 * i;
+    const double v = t <= 10.0 ? 0.5 : t <= 15.0 ? 0.5 + 0.2 * (t - 10.0) : t <= 17.5 ? 1.5 - 0.4 * (t - 15.0) : 0.5;
+    if (i > 0) {
+      const bool turning = t > 20.0 + 1e-9 && t <= 30.0 + 1e-9;
+      if (turning) yaw += 0.05;
+      e += (turning ? 300.0 : 200.0) * 0.1;
+      x += v * 0.1;
+    }
+    char row[160];
+    std::snprintf(row, sizeof row, "%.1f,explore,%.4f,0,1.5,%.6f,%.6f,%.3f\n", t, x, std::remainder(yaw, 2 * M_PI), v, e);
+    csv += row;
+  }
+  const auto run = seriesFromTable(parseCsv(csv), "signed", "signed.csv");
+  ASSERT_EQ(run.fwd_accel_m_s2.size(), run.t_s.size());
+  EXPECT_TRUE(std::isnan(run.fwd_accel_m_s2[0]));
+  EXPECT_NEAR(run.fwd_accel_m_s2[120], 0.2, 1e-6);   // t = 12 s
+  EXPECT_NEAR(run.fwd_accel_m_s2[160], -0.4, 1e-6);  // t = 16 s
+  EXPECT_NEAR(run.fwd_accel_m_s2[50], 0.0, 1e-9);
+  const auto m = computeRunMetrics(run);
+  EXPECT_NEAR(m.fwd_accel.max, 0.2, 1e-6);
+  EXPECT_NEAR(m.fwd_accel.p05, -0.4, 1e-6) << "decelerations are negative samples";
+  // 75 of 400 changes are accelerating or braking.
+  EXPECT_NEAR(m.fwd_accel_near_zero_frac, 325.0 / 400.0, 1e-9);
+  ASSERT_TRUE(m.yaw_total_rad);
+  EXPECT_NEAR(*m.yaw_total_rad, 5.0, 1e-3) << "10 s at 0.5 rad/s, across the +-pi wrap";
+  ASSERT_TRUE(m.yaw_time_frac);
+  EXPECT_NEAR(*m.yaw_time_frac, 10.0 / 40.0, 1e-9);
+  ASSERT_TRUE(m.yaw_energy_frac);
+  EXPECT_NEAR(*m.yaw_energy_frac, 3000.0 / (3000.0 + 6000.0), 1e-6);
+  const std::string table = metricsCsv({m});
+  EXPECT_NE(table.find("fwd_accel_near_zero_frac,yaw_total_rad,yaw_time_frac,yaw_energy_frac,source"), std::string::npos);
+}
+
 TEST(RunMetrics, KnownMissionGivesItsFigures) {
   const auto run = seriesFromTable(parseCsv(missionCsv()), "ours", "mission.csv");
   ASSERT_EQ(run.t_s.front(), 0.0) << "time starts with the mission, not on the pad";
