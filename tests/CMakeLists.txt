@@ -3,7 +3,7 @@
 # (each registered by the test folder of its component).
 foreach(dir simulator/dynamics simulator/world simulator/sensors simulator/faults simulator/engine
             flight/mission flight/control flight/mapping flight/explorer flight/planner
-            flight/autonomy flight/app ground/plan ground/report integration scenarios)
+            flight/autonomy flight/app ground/plan ground/report integration scenarios study)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt
      AND (MCQ_ONLY STREQUAL "" OR "${dir}" IN_LIST MCQ_ONLY))
     add_subdirectory(${dir})
