@@ -178,5 +178,17 @@ TEST(ExampleScenarios, PointAtTheRepoFiles) {
             fs::path(kRepo + "/simulator/worlds/two-branch.yaml").lexically_normal());
 }
 
+// The paper's full mission: a 30-minute budget (within the plan's limits) and
+// a vehicle file with the energy for it, checked at load.
+TEST(ExampleScenarios, ThirtyMinutesFliesTheBiggerBattery) {
+  const Scenario s = loadScenarioYaml(kRepo + "/ground/scenarios/thirty-minutes.yaml");
+  EXPECT_EQ(fs::path(s.vehicle), fs::path(kRepo + "/simulator/dynamics/params/mcq-120wh.yaml").lexically_normal());
+  EXPECT_DOUBLE_EQ(s.map_snapshot_every_s, 60.0);
+  const auto plan = loadScenarioPlan(s);
+  EXPECT_DOUBLE_EQ(plan.time_budget_s, 1800.0);
+  EXPECT_TRUE(mission::validatePlan(plan).empty()) << mission::formatIssues(mission::validatePlan(plan));
+  EXPECT_GT(s.sim_time_limit_s, plan.time_budget_s + 300.0) << "time to come home and land";
+}
+
 }  // namespace
 }  // namespace mcq::ground

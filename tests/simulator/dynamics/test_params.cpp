@@ -148,6 +148,14 @@ TEST(DynamicsParams, FileErrorsNameFileAndLine) {
   }
 }
 
+TEST(DynamicsParams, ShippedBigBatteryVehicleIsTheBaselineWithTwiceTheEnergy) {
+  const VehicleParams p = VehicleParams::fromYaml(std::string(MCQ_DYNAMICS_PARAMS_DIR) + "/mcq-120wh.yaml");
+  const VehicleParams b = VehicleParams::marsBaseline();
+  EXPECT_DOUBLE_EQ(p.battery.capacity_Wh, 2.0 * b.battery.capacity_Wh);
+  EXPECT_DOUBLE_EQ(p.mass_kg, b.mass_kg);
+  EXPECT_DOUBLE_EQ(p.hoverOmega_rad_s(), b.hoverOmega_rad_s());
+}
+
 TEST(DynamicsParams, BiggerBatteryAndThinnerAirLoad) {
   const std::string path = writeTemp("bigger", "battery:\n  capacity_Wh: 120\natmosphere:\n  rho_kg_m3: 0.0085\n");
   const VehicleParams p = VehicleParams::fromYaml(path);

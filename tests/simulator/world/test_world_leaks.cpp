@@ -51,7 +51,7 @@ TEST(WorldLeaks, RandomRaysDoNotLeak) {
   // Before session 6 (the seams cut 1 mm inside the other piece's air and
   // straight across corners) these settings found 1 leak in the lava tube
   // (0 in two-branch); with 8000 origins x 500 rays, 29 and 20 of 4.0 M.
-  for (const std::string name : {"lava-tube", "two-branch"}) {
+  for (const std::string name : {"lava-tube", "two-branch", "loop", "descent"}) {
     LeakProbe p;
     p.origins = 400;
     p.rays_each = 250;
@@ -65,7 +65,7 @@ TEST(WorldLeaks, RandomRaysDoNotLeak) {
 TEST(WorldLeaks, RaysAroundEveryJunctionDoNotLeak) {
   // Origins within the node's largest radius + 2 m of each junction, bend and
   // the skylight.
-  for (const std::string name : {"lava-tube", "two-branch", "long-tube"}) {
+  for (const std::string name : {"lava-tube", "two-branch", "long-tube", "loop", "descent"}) {
     LeakProbe base;
     base.origins = 100;
     base.rays_each = 200;
@@ -82,7 +82,7 @@ TEST(WorldLeaks, RaysAtTwoWallSeamsDoNotLeak) {
   // Where one piece's triangles sagged past another's 1 mm cut: before
   // session 6, 158 of these 60,000 rays leaked at straight's shaft seam and 22
   // in two-branch (0 in long-tube and the lava tube).
-  for (const std::string name : {"straight", "long-tube", "two-branch", "lava-tube"}) {
+  for (const std::string name : {"straight", "long-tube", "two-branch", "lava-tube", "loop", "descent"}) {
     SeamProbe p;
     p.targets = 3000;
     p.rays_each = 20;
@@ -96,7 +96,7 @@ TEST(WorldLeaks, RaysWhereThreeOrFourWallsMeetDoNotLeak) {
   // Before session 6 the cut ran straight across the corner where two covers
   // meet: 134 of these 60,000 rays leaked in two-branch (at j1), 203 in the
   // lava tube (at j1 and the four-way j2).
-  for (const std::string name : {"two-branch", "lava-tube"}) {
+  for (const std::string name : {"two-branch", "lava-tube", "loop", "descent"}) {
     SeamProbe p;
     p.targets = 3000;
     p.rays_each = 20;
