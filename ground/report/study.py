@@ -20,9 +20,10 @@ time (mcq_ground coverage), compares each world and budget's runs
     results.md                ours against each baseline with ratios, where ours loses, the commands
     study.txt                 what was flown, skipped and failed
 
-Exit codes: 0 every run flown and the results written and consistent; 1 bad
-study file, a failed run or an inconsistent result (the message says which);
-2 bad command line.
+Exit codes (those of ./mcq): 0 every run flown and passed, the results written
+and consistent; 1 a run failed or the results are inconsistent (each named on
+stderr); 2 a bad study file or command line; 3 the harness could not run (a
+missing program, a failed truth export).
 """
 import argparse
 import csv
@@ -921,7 +922,7 @@ def main(argv):
         s = load_study(a.config, REPO_ROOT)
     except StudyError as e:
         print(f"study: {e}", file=sys.stderr)
-        return 1
+        return 2
     if a.fresh and os.path.isdir(out):
         if os.listdir(out) and not (os.path.isdir(os.path.join(out, "inputs")) or
                                     os.path.isfile(os.path.join(out, "study.txt"))):
@@ -938,7 +939,7 @@ def main(argv):
         flown = fly(s, out, os.path.abspath(a.bin_dir), a.resume, log)
     except StudyError as e:
         print(f"study: {e}", file=sys.stderr)
-        return 1
+        return 3
     rows = run_metrics(s, flown)
     agg = aggregate(s, rows)
     cov, dist = over_time(s, rows, a.grid_s or s["map_snapshot_every_s"])
