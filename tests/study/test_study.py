@@ -152,6 +152,43 @@ class ResultsCheck(unittest.TestCase):
         self.assertEqual(study.check_results(self.out), ["missing histograms.csv"])
 
 
+class ResultsMarkdown(unittest.TestCase):
+    def test_ours_against_each_baseline_with_ratios_and_losses(self):
+        s = {"name": "t", "description": "", "path": "/x/study.yaml", "ours": "incremental_frontier",
+             "strategies": ["incremental_frontier", "nearest_frontier", "graph_based"],
+             "worlds": [{"label": "w"}], "budgets_s": [600.0]}
+        runs = []
+        for st, vol, energy in (("incremental_frontier", 1000.0, 5.0), ("nearest_frontier", 800.0, 4.0),
+                                ("graph_based", 500.0, 6.0)):
+            for seed in (1, 2):
+                runs.append({"strategy": st, "world": "w", "budget_s": 600.0, "outcome": "landed",
+                             "collisions": 0.0, "explored_final_m3": vol + seed, "energy_per_m3_J": energy})
+        agg = study.aggregate(s, runs)
+        self.assertEqual(len(agg), 3)
+        self.assertAlmostEqual(agg[0]["explored_final_m3_mean"], 1001.5)
+        self.assertAlmostEqual(agg[0]["explored_final_m3_std"], 0.7071067811865476)
+        flown = {"flown": s["strategies"], "skipped": [], "runs": [], "truths": {}, "comparisons": {}}
+        md = study.results_markdown(s, flown, runs, agg, "", ["./mcq", "study"])
+        self.assertIn("| metric | incremental_frontier (ours) | nearest_frontier | graph_based | "
+                      "ours / nearest_frontier | ours / graph_based |", md)
+        self.assertIn("| explored volume at the end [m^3] | 1,002 +- 0.707 (n=2) | 802 +- 0.707 (n=2) | "
+                      "502 +- 0.707 (n=2) | 1.25 | 2.00 |", md)
+        # Ours spends more energy per m^3 than nearest-frontier: said plainly.
+        losses = md[md.index("## Where ours loses"):]
+        self.assertIn("energy per explored m^3: ours 5.00 against nearest_frontier 4.00", losses)
+        self.assertNotIn("against graph_based", losses.split("## Commands")[0])
+        self.assertIn("| runs landed / with contact | 2 of 2 / 0 | 2 of 2 / 0 | 2 of 2 / 0 |", md)
+
+    def test_skipped_strategies_are_named(self):
+        s = {"name": "t", "description": "", "path": "/x/study.yaml", "ours": "incremental_frontier",
+             "strategies": ["incremental_frontier", "graph_based"], "worlds": [{"label": "w"}], "budgets_s": [60.0]}
+        flown = {"flown": ["incremental_frontier"], "skipped": ["graph_based"], "runs": [], "truths": {},
+                 "comparisons": {}}
+        md = study.results_markdown(s, flown, [], [], "", ["./mcq", "study"])
+        self.assertIn("**Skipped strategies:** graph_based", md)
+        self.assertIn("No baseline was flown", md)
+
+
 class Aggregation(unittest.TestCase):
     def test_mean_and_sample_spread_over_seeds(self):
         m, sd, n, lo, hi = study.mean_std([1.0, 2.0, 3.0, float("nan")])
