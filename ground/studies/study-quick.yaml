@@ -11,7 +11,7 @@ worlds:
   - {label: lava-tube, world: simulator/worlds/lava-tube.yaml}
 seeds: [1]
 budgets_s: [600]
-map_snapshot_every_s: 30
+map_snapshot_every_s: 60
 truth_resolution_m: 0.2
 return_allowance_s: 300
 wall_time_limit_s: 1800

@@ -29,4 +29,4 @@ tubes:
   - {from: l2, to: end_l2a, radius: [5.0, 3.5]}
   - {from: l2, to: end_l2b, radius: [5.0, 4.0]}
 skylight: skylight
-start: {pos: [5, 0, -0.5], yaw: 0}
+start: {pos: [3, 0, 0], yaw: 0}

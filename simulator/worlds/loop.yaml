@@ -25,4 +25,4 @@ tubes:
   - {from: j3, to: end_east, radius: [4.5, 3.5]}
   - {from: j4, to: end_west, radius: [4.0, 3.5]}
 skylight: skylight
-start: {pos: [5, 0, -0.5], yaw: 0}
+start: {pos: [3, 0, 0], yaw: 0}
