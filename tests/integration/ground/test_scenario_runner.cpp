@@ -144,5 +144,58 @@ TEST(ScenarioRunner, FlightConfigIsCheckedByTheFlightThenPassedAsItsCopy) {
   if (!HasFailure()) fs::remove_all(dir);
 }
 
+// vehicle: the simulator flies the run's copy of the vehicle file;
+// map_snapshot_every_s: passed to a flight that has --map-snapshot-every-s,
+// and a flight without it flies on with a warning (final map only).
+TEST(ScenarioRunner, VehicleFileAndMapSnapshotsArePassedOn) {
+  const fs::path dir = fs::temp_directory_path() / ("mcq_scenario_vehicle_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  const fs::path bin = dir / "bin";
+  fs::create_directories(bin);
+  writeScript(bin / "mcq_sim", "sim");
+  fs::create_symlink(MCQ_GROUND_EXE, bin / "mcq_ground");
+  auto flight = [&](bool snapshots) {
+    std::ofstream(bin / "mcq_flight", std::ios::trunc)
+        << "#!/bin/sh\n"
+           "case \"$*\" in *--help*) echo '  --log-dir TEXT'; "
+        << (snapshots ? "echo '  --map-snapshot-every-s FLOAT';" : "") << " exit 0;; esac\n"
+        << "echo \"$@\" > \"$(dirname \"$0\")/flight.args\"\n"
+           "trap 'exit 0' TERM\n"
+           "while :; do sleep 0.05; done\n";
+    fs::permissions(bin / "mcq_flight", fs::perms::owner_all);
+  };
+  std::ofstream(dir / "world.yaml") << "name: stand-in\n";
+  std::ofstream(dir / "plan.yaml") << "plan_id: vehicle-test\nversion: 1\n";
+  std::ofstream(dir / "big.yaml") << "battery:\n  capacity_Wh: 120\n";
+  std::ofstream(dir / "scenario.yaml") << "name: vehicle-test\nworld: world.yaml\nplan: plan.yaml\n"
+                                          "vehicle: big.yaml\nmap_snapshot_every_s: 20\nlockstep: false\n"
+                                          "wall_time_limit_s: 60\n";
+  const fs::path run = dir / "run";
+  const std::string log = (dir / "scenario.log").string();
+  ground::app::SpawnSpec spec{MCQ_SCENARIO_EXE,
+                              {(dir / "scenario.yaml").string(), "--out", run.string(), "--bin-dir", bin.string(),
+                               "--upload-timeout", "1", "--map-timeout", "1", "--domain",
+                               std::to_string(testDomain())},
+                              log,
+                              {}};
+  flight(false);
+  EXPECT_EQ(ground::app::runToEnd(spec, 60.0), 1) << readAll(log);
+  const fs::path copy = run / "inputs" / "vehicle-big.yaml";
+  EXPECT_EQ(readAll(copy.string()), "battery:\n  capacity_Wh: 120\n");
+  const std::string sim_args = readAll((bin / "sim.args").string());
+  EXPECT_NE(sim_args.find("--vehicle " + copy.string()), std::string::npos) << sim_args;
+  EXPECT_EQ(readAll((bin / "flight.args").string()).find("--map-snapshot-every-s"), std::string::npos);
+  EXPECT_NE(readAll(log).find("has no --map-snapshot-every-s; only the final map is saved"), std::string::npos)
+      << readAll(log);
+
+  flight(true);
+  fs::remove_all(run);
+  fs::remove(bin / "flight.args");
+  EXPECT_EQ(ground::app::runToEnd(spec, 60.0), 1) << readAll(log);
+  const std::string flight_args = readAll((bin / "flight.args").string());
+  EXPECT_NE(flight_args.find("--map-snapshot-every-s 20"), std::string::npos) << flight_args;
+  if (!HasFailure()) fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace mcq::testing
