@@ -436,8 +436,10 @@ def fly(s, out, bin_dir, resume, log):
     comparisons = {}
     for w in s["worlds"]:
         for b in s["budgets_s"]:
+            # Only runs that left a record (a run that never flew would fail the whole comparison).
             group = [r for r in runs if r["world"] == w["label"] and r["budget_s"] == b
-                     and os.path.isdir(os.path.join(r["run_dir"], "flight"))]
+                     and (os.path.isfile(os.path.join(r["run_dir"], "flight", "flight_log.csv"))
+                          or os.path.isfile(os.path.join(r["run_dir"], "telemetry.csv")))]
             if not group:
                 continue
             cdir = os.path.join(out, "comparisons", f"{w['label']}-{b:g}s")
