@@ -103,6 +103,8 @@ std::vector<MapSnapshot> listMapSnapshots(const std::string& dir) {
 }
 
 std::optional<double> RunCoverage::timeTo(double fraction) const {
+  // The final map alone says the share was reached by the end, not when.
+  if (!from_snapshots) return std::nullopt;
   for (const auto& r : rows)
     if (r.coverage_fraction >= fraction) return r.t_s;
   return std::nullopt;

@@ -72,7 +72,8 @@ struct RunCoverage {
   std::string final_map;          // the final map compared (may be "")
   std::vector<std::string> notes;
   // First time the coverage reached the fraction (to the snapshot period:
-  // the first snapshot at or above it), nullopt if never.
+  // the first snapshot at or above it, or the final map), nullopt if never,
+  // and nullopt without snapshots (the final map alone does not say when).
   std::optional<double> timeTo(double fraction) const;
   double finalFraction() const { return rows.empty() ? 0.0 : rows.back().coverage_fraction; }
 };

@@ -120,6 +120,7 @@ TEST_F(MapCoverage, WithoutSnapshotsTheFinalMapAloneAndSaysSo) {
   EXPECT_EQ(c.rows[0].known_truth_cells, 264u);
   ASSERT_FALSE(c.notes.empty());
   EXPECT_NE(c.notes.back().find("final map only"), std::string::npos);
+  EXPECT_FALSE(c.timeTo(0.5)) << "the final map alone does not say when 50 % was reached";
 }
 
 TEST_F(MapCoverage, BadInputsAreNamed) {
