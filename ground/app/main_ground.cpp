@@ -176,7 +176,8 @@ int main(int argc, char** argv) {
         const auto truth = TruthCells::load(cov_truth, o);
         const auto c = computeRunCoverage(cov_run, truth);
         writeRunCoverage(c, cov_out.empty() ? cov_run : cov_out);
-        auto pct = [](const std::optional<double>& t) {
+        auto pct = [&c](const std::optional<double>& t) {
+          if (!c.from_snapshots) return std::string("n/a (no snapshots)");
           return t ? std::to_string(static_cast<long long>(std::lround(*t))) + " s" : std::string("not reached");
         };
         std::printf("coverage: %zu of %zu truth cells known at the end (%.2f %%), %zu samples from %s; "
