@@ -1,5 +1,5 @@
 #pragma once
-// The exploration step of the paper's autonomy framework (Fig. "autonomy"):
+// The exploration step of the paper's autonomy framework (Sec. 6.1, Fig. 7):
 // scan -> OctoMap (mapping) -> frontiers on the changed cells (Alg. 1) ->
 // classification into D and I (Alg. 2) -> goal (least alpha in D, else
 // Eq. 3 in I: a re-position) -> D*+ path to it. The goal choice is the plan's
@@ -43,7 +43,7 @@ struct ExplorationPipelineConfig {
   double goal_change_m = 3.0;
   int home_path_every_scans = 10;   // re-price the way home every this many scans (1 s)
   double reposition_reached_m = 1.5;  // a re-position goal is kept until this close
-  // A dead end (D empty, Alg. 2) must last this long before a global
+  // A dead end (D empty after Alg. 2; Sec. 6) must last this long before a global
   // re-position replaces the current direct goal, s (0 = at the first empty D).
   double dead_end_confirm_s = 1.0;
   double geofence_margin_m = 1.0;     // goals stay this far inside the geofence

@@ -3,7 +3,7 @@
 // mission log: the time spent near hover while frontiers remain (the
 // paper's hovering statistic), the acceleration at 10 Hz, and the extremes
 // of the NMPC input applied between two log rows (thrust, tilt, the tilt
-// reference's step per NMPC step: paper Eq. 5). Counts the samples the
+// reference's step per NMPC step: paper Eqs. 5-6). Counts the samples the
 // process layer refused. Writes nothing itself (the onboard recorder does).
 
 #include <cstdint>

@@ -112,7 +112,7 @@ struct FlightStatus {
   // controller, the trajectory time (-1 outside a trajectory plan's flight),
   // and the extremes of the applied NMPC input u0 = [T, phi_ref, theta_ref]
   // since the last clearControlExtremes(): thrust and tilt bounds, and the
-  // per-NMPC-step change of phi_ref/theta_ref (paper Eq. 5).
+  // per-NMPC-step change of phi_ref/theta_ref (paper Eqs. 5-6).
   Eigen::Vector3d p_ref_W = Eigen::Vector3d::Zero();
   double trajectory_time_s = -1.0;
   double thrust_min_m_s2 = 0.0, thrust_max_m_s2 = 0.0;

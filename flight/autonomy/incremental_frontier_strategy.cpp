@@ -26,7 +26,7 @@ void IncrementalFrontierStrategy::explore(GoalServices& s, const ExplorationInpu
   explorer::Explorer& ex = s.explorer();
   const mapping::Mapper& mapper = s.mapper();
   GoalState& g = s.goal();
-  // Alg. 2 declares a dead end when D is empty. A single scan's D can be
+  // A dead end is an empty D after Alg. 2 (Sec. 6). A single scan's D can be
   // empty for reasons that pass within a scan or two (the direction of travel
   // swinging while the vehicle turns, the frontier it flies to just seen,
   // cells of the lidar's vertical blind zone close by): measured in the

@@ -1,6 +1,6 @@
 #pragma once
 // Exploration metrics of one recorded run, the figures the paper compares
-// planners on (Section "Simulation": explored volume over a 10 and a 15 minute
+// planners on (Sec. 7 "Lava Tube Simulated Exploration Mission": explored volume over a 10 and a 15 minute
 // mission, distance from base, forward-velocity and acceleration samples while
 // exploring, near-hover share). Works on our own records and on a run of
 // another planner exported to the same column names (docs/comparison.md).

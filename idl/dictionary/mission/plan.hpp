@@ -11,8 +11,10 @@ namespace mcq::mission {
 
 // Parameters of the incremental frontier exploration (paper Sec. "Incremental
 // Frontiers Based Exploration", Algorithms 1 and 2, Eq. 3). The paper gives no
-// numbers; the defaults are those of mcq::explorer::ExplorerConfig (tuned for a
-// 5-15 m wide tube mapped at 0.2 m) so a plan that omits them changes nothing.
+// numbers; the defaults are tuned for a 5-15 m wide tube mapped at 0.2 m and
+// equal mcq::explorer::ExplorerConfig's except W_h (3 /m here, the value every
+// shipped plan flies; the explorer's own default, 1 /m, applies only before a
+// plan arrives).
 struct ExplorationParams {
   int n_neighbours = 3;           // n: neighbours a frontier needs (1..26); the explorer
                                   // counts unknown ones (occupied ones are excluded anyway)

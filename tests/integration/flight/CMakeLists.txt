@@ -13,10 +13,10 @@ mcq_test(test_integration_exploration SOURCES test_exploration_two_branch.cpp
   LIBS mcq_mission_harness mcq_map_coverage LABELS integration TIMEOUT 1200)
 target_compile_definitions(test_integration_exploration PRIVATE MCQ_SIM_BIN="$<TARGET_FILE:mcq_sim>")
 
-# Issue 4: energy-aware return in a tube too long for a small battery.
+# Energy-aware return in a tube too long for a small battery.
 mcq_test(test_integration_energy_return SOURCES test_energy_return.cpp LIBS mcq_mission_harness
   LABELS integration TIMEOUT 1000)
-# Issue 3 over DDS: the control manoeuvres (trajectory plan) and bad samples / scan loss.
+# Over DDS: the control manoeuvres (trajectory plan) and bad samples / scan loss.
 mcq_test(test_integration_control SOURCES test_control_manoeuvres.cpp LIBS mcq_mission_harness mcq_control
   LABELS integration TIMEOUT 900)
 mcq_test(test_integration_bad_samples SOURCES test_bad_samples.cpp LIBS mcq_mission_harness
