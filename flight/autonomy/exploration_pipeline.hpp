@@ -115,6 +115,10 @@ struct ExplorationOutput {
   bool goal_stalled = false;             // this step gave up the goal flown: no progress towards it
   Eigen::Vector3d stalled_goal_W = Eigen::Vector3d::Zero();  // which
   std::uint64_t stalled_goals = 0;       // goals given up for no progress, since construction
+  // Non-empty: the step threw (e.g. parameters a library refused); nothing
+  // else of this output is valid and the flight treats it as "no reachable
+  // frontier" (home), never as a crash.
+  std::string error;
 };
 
 class ExplorationPipeline : private GoalServices {

@@ -1,5 +1,6 @@
 #include "onboard/exploration_stage.hpp"
 
+#include <exception>
 #include <filesystem>
 #include <system_error>
 #include <utility>
@@ -30,7 +31,17 @@ void ExplorationStage::runJob() {
   for (const auto& path : snapshots_) writeMapAtomically(pipeline_, path);
   const double w0 = config_.wall_s ? config_.wall_s() : 0.0;
   const double c0 = config_.cpu_s ? config_.cpu_s() : 0.0;
-  out_ = pipeline_.run(in_);
+  // A job that throws must not take the process with it: the result says
+  // what failed and the flight reacts safely (Onboard::applyResult).
+  try {
+    out_ = pipeline_.run(in_);
+  } catch (const std::exception& e) {
+    out_ = autonomy::ExplorationOutput{};
+    out_.t_s = in_.t_s;
+    out_.no_reachable_frontier = true;
+    out_.error = e.what();
+    out_.note = std::string("exploration step failed: ") + e.what();
+  }
   if (config_.wall_s) wall_ms_.push_back(1e3 * (config_.wall_s() - w0));
   if (config_.cpu_s) cpu_ms_.push_back(1e3 * (config_.cpu_s() - c0));
   timings_.push_back(out_.timing);

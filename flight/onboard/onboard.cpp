@@ -145,6 +145,14 @@ void Onboard::watch(double now_s) {
 }
 
 void Onboard::applyResult(const autonomy::ExplorationOutput& out) {
+  if (!out.error.empty()) {
+    // Reported each time it changes, not at every scan.
+    if (out.error != last_exploration_error_)
+      post("exploration_failed", "exploration step failed: " + out.error + " (no goal; homing)", true);
+    last_exploration_error_ = out.error;
+  } else {
+    last_exploration_error_.clear();
+  }
   last_planner_ = out.planner;
   stalled_goals_ = out.stalled_goals;
   const auto before = stack_.status();

@@ -137,6 +137,7 @@ class Onboard {
   ExplorationStage exploration_;
   FlightRecorder recorder_;
   double goal_stall_s_;
+  std::string last_exploration_error_;  // the last failed step's error (reported once)
   double now_s_ = 0.0;  // the mission time of the call in progress (stamps events)
 
   LidarScanSample scan_;  // the newest scan not yet started

@@ -37,6 +37,15 @@ class Checker {
     return true;
   }
 
+  bool within(const std::string& field, const Eigen::Vector3d& v, double max_abs) {
+    if (v.cwiseAbs().maxCoeff() > max_abs) {
+      add(field, "every coordinate must be within +-" + num(max_abs) + " m, got [" + num(v.x()) + ", " +
+                     num(v.y()) + ", " + num(v.z()) + "]");
+      return false;
+    }
+    return true;
+  }
+
   bool finite3(const std::string& field, const Eigen::Vector3d& v) {
     if (!v.allFinite()) {
       add(field, "must contain finite numbers, got [" + num(v.x()) + ", " + num(v.y()) + ", " +
@@ -111,7 +120,9 @@ std::vector<PlanIssue> validatePlan(const MissionPlan& p) {
   if (e.n_neighbours < 1 || e.n_neighbours > 26)
     c.add("exploration.n_neighbours", "must be in [1, 26], got " + std::to_string(e.n_neighbours));
   c.range("exploration.known_radius_m", e.known_radius_m, 0.0, kInf, true, "m");
-  c.range("exploration.fov_h_rad", e.fov_h_rad, 0.0, kTwoPi + 1e-9, true, "rad");
+  // Exactly the explorer's bound (fov_theta_rad <= 2 pi): 360 deg converts to
+  // 2 pi exactly; anything above is refused here, not by the flight's worker.
+  c.range("exploration.fov_h_rad", e.fov_h_rad, 0.0, kTwoPi, true, "rad");
   c.range("exploration.height_band_m", e.height_band_m, 0.0, kInf, true, "m");
   const bool wa = c.range("exploration.w_angle", e.w_angle, 0.0, kInf, false, "");
   const bool wh = c.range("exploration.w_height", e.w_height, 0.0, kInf, false, "");
@@ -124,9 +135,13 @@ std::vector<PlanIssue> validatePlan(const MissionPlan& p) {
     c.add("exploration.strategy", std::string("must be ") + kStrategyIncremental + ", " + kStrategyNearest + " or " +
                                       kStrategyGraph + ", got '" + e.strategy + "'");
 
-  const bool home_ok = c.finite3("home_W", p.home_W);
-  const bool min_ok = c.finite3("geofence.min_W", p.geofence.min_W);
-  const bool max_ok = c.finite3("geofence.max_W", p.geofence.max_W);
+  // Positions within kMaxCoordinate_m of the origin: the flight refuses
+  // estimates farther away, and energy and path figures stay finite.
+  const bool home_ok = c.finite3("home_W", p.home_W) && c.within("home_W", p.home_W, kMaxCoordinate_m);
+  const bool min_ok = c.finite3("geofence.min_W", p.geofence.min_W) &&
+                      c.within("geofence.min_W", p.geofence.min_W, kMaxCoordinate_m);
+  const bool max_ok = c.finite3("geofence.max_W", p.geofence.max_W) &&
+                      c.within("geofence.max_W", p.geofence.max_W, kMaxCoordinate_m);
   if (p.geofence.enabled && min_ok && max_ok) {
     if (!(p.geofence.min_W.array() < p.geofence.max_W.array()).all()) {
       c.add("geofence", "min_W must be below max_W on every axis");

@@ -17,6 +17,7 @@ struct PlanIssue {
 // Limits (documented in docs/mission.md).
 constexpr double kMaxTimeBudget_s = 3600.0;
 constexpr double kMaxSpeed_m_s = 3.0;
+constexpr double kMaxCoordinate_m = 1e4;   // home and geofence corners, |x|, |y|, |z| (a lava tube is km long at most)
 constexpr double kMaxReserveFrac = 0.9;
 constexpr double kMaxTakeoffHeight_m = 50.0;
 constexpr double kMaxStopPlanning_s = 60.0;  // stop-and-plan baseline: planning time, s

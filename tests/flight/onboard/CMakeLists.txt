@@ -2,3 +2,4 @@
 # the flight process's worker thread, which has no DDS either).
 mcq_test(test_onboard SOURCES test_onboard.cpp LIBS mcq_onboard mcq_flight_tuning Threads::Threads LABELS unit)
 mcq_test(test_onboard_map_snapshots SOURCES test_map_snapshots.cpp LIBS mcq_onboard mcq_flight_tuning LABELS unit)
+mcq_test(test_onboard_exploration_stage SOURCES test_exploration_stage.cpp LIBS mcq_onboard LABELS unit)

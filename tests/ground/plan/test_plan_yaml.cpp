@@ -92,6 +92,12 @@ INSTANTIATE_TEST_SUITE_P(
                 "exploration.known_radius_m", 4, ""},
         BadCase{"fov_deg_over", kHead + "exploration:\n  fov_h_deg: 400\n",
                 "exploration.fov_h_rad", 4, ""},
+        BadCase{"fov_deg_just_over", kHead + "exploration:\n  fov_h_deg: 360.00000003\n",
+                "exploration.fov_h_rad", 4, "6.283185307"},
+        BadCase{"home_absurd", kHead + "home_at_start: false\nhome_W: [1e300, 0, 0]\n", "home_W", 4, "within"},
+        BadCase{"geofence_absurd",
+                kHead + "geofence:\n  enabled: true\n  min_W: [-1e9, -10, -10]\n  max_W: [10, 10, 10]\n",
+                "geofence.min_W", -1, "within"},
         BadCase{"fov_both", kHead + "exploration:\n  fov_h_deg: 90\n  fov_h_rad: 1.5\n",
                 "exploration.fov_h_rad", -1, "not both"},
         BadCase{"weights_zero",
@@ -177,6 +183,12 @@ TEST(PlanYaml, ReportsAllIssuesAtOnce) {
   EXPECT_EQ(issues[1].field, "max_speed_m_s");
   EXPECT_EQ(issues[2].field, "exploration.r");
   EXPECT_EQ(issues[3].field, "bogus");
+}
+
+TEST(PlanYaml, AFullCircleOfViewIsAccepted) {
+  // 360 deg is exactly 2 pi, the explorer's own upper bound: the plan flies.
+  const auto issues = issuesOf(kHead + "exploration:\n  fov_h_deg: 360\n");
+  EXPECT_TRUE(issues.empty()) << dump(issues);
 }
 
 TEST(PlanYaml, MinimalPlanGetsDefaults) {
