@@ -18,4 +18,15 @@ std::unique_ptr<GoalStrategy> makeGoalStrategy(const std::string& name, const Ex
   return nullptr;
 }
 
+bool setAsideIfStalled(GoalState& g, explorer::Explorer& ex, const ExplorationInput& in, ExplorationOutput& out) {
+  if (!g.has_goal || !g.progress.stalled(in.t_s, (in.p_W - g.goal_W).norm())) return false;
+  out.goal_stalled = true;
+  out.stalled_goal_W = g.goal_W;
+  ++g.stalled_goals;
+  ex.markInaccessible(g.goal_W);
+  g.has_goal = false;
+  g.progress.stop();
+  return true;
+}
+
 }  // namespace mcq::autonomy

@@ -83,4 +83,9 @@ class GoalStrategy {
 // nullptr for an unknown name (validatePlan refuses those first).
 std::unique_ptr<GoalStrategy> makeGoalStrategy(const std::string& name, const ExplorationPipelineConfig& config);
 
+// The rule every frontier strategy shares (goal_progress.hpp): a goal the
+// vehicle has not come closer to for a while is given up, its frontier set
+// aside as one the planner refused. True if it was (the caller chooses again).
+bool setAsideIfStalled(GoalState& g, explorer::Explorer& ex, const ExplorationInput& in, ExplorationOutput& out);
+
 }  // namespace mcq::autonomy

@@ -37,13 +37,7 @@ void IncrementalFrontierStrategy::explore(GoalServices& s, const ExplorationInpu
   if (r.kind == explorer::GoalKind::Direct) g.last_direct_t_s = in.t_s;
   // The goal flown has not come closer for a while (goal_progress.hpp): set
   // its frontier aside and choose again, as for a goal the planner refuses.
-  if (g.has_goal && g.progress.stalled(in.t_s, (in.p_W - g.goal_W).norm())) {
-    out.goal_stalled = true;
-    out.stalled_goal_W = g.goal_W;
-    ++g.stalled_goals;
-    ex.markInaccessible(g.goal_W);
-    g.has_goal = false;
-    g.progress.stop();
+  if (setAsideIfStalled(g, ex, in, out)) {
     ex.classifyAndSelect(mapper, in.p_W, in.v_fwd_W, r);
     out.frontiers_direct = r.num_direct;
     out.frontiers_indirect = r.num_indirect;

@@ -81,15 +81,7 @@ void NearestFrontierStrategy::explore(GoalServices& s, const ExplorationInput& i
     out.frontiers_indirect = r.num_indirect;
   };
   // A goal not come closer to is set aside, as for the paper's method.
-  if (g.has_goal && g.progress.stalled(in.t_s, (in.p_W - g.goal_W).norm())) {
-    out.goal_stalled = true;
-    out.stalled_goal_W = g.goal_W;
-    ++g.stalled_goals;
-    ex.markInaccessible(g.goal_W);
-    g.has_goal = false;
-    g.progress.stop();
-    reclassify();
-  }
+  if (setAsideIfStalled(g, ex, in, out)) reclassify();
   // The goal flown is kept while it is still a frontier and not reached. One
   // reached that is still a frontier is not cleared by being there (cells in
   // the lidar's vertical blind zone, +-15 deg): it is set aside, or the
