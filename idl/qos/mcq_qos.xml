@@ -201,20 +201,24 @@
       <topic><historyQos><kind>KEEP_LAST</kind><depth>256</depth></historyQos></topic>
     </data_reader>
 
-    <!-- Battery telemetry (10 Hz): reliable, newest only. -->
+    <!-- Battery telemetry (10 Hz): reliable and kept, like status: the
+         recorder must have every sample, in a lockstep run that outpaces it
+         too (256 held at the reader), and a reader that joins late (the
+         recorder) gets the last 32 (3.2 s), so a run's first sample is
+         recorded however discovery went. -->
     <data_writer profile_name="mcq.telemetry">
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
-        <durability><kind>VOLATILE</kind></durability>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>
-      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>32</depth></historyQos></topic>
     </data_writer>
     <data_reader profile_name="mcq.telemetry">
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
-        <durability><kind>VOLATILE</kind></durability>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>
-      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>256</depth></historyQos></topic>
     </data_reader>
   </profiles>
 </dds>
