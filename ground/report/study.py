@@ -507,6 +507,16 @@ def last_collisions(path):
         return float("nan")
 
 
+def runs_by_configuration(s, rows):
+    """Each configuration (world, budget, strategy) in the study's order, with its runs over seeds (none: skipped)."""
+    for w in s["worlds"]:
+        for b in s["budgets_s"]:
+            for st in s["strategies"]:
+                group = [r for r in rows if r["strategy"] == st and r["world"] == w["label"] and r["budget_s"] == b]
+                if group:
+                    yield w, b, st, group
+
+
 def mean_std(values):
     v = [x for x in values if isinstance(x, (int, float)) and math.isfinite(x)]
     if not v:
@@ -519,20 +529,15 @@ def mean_std(values):
 def aggregate(s, rows):
     """One row per configuration (strategy, world, budget): mean, std, n over seeds."""
     out = []
-    for w in s["worlds"]:
-        for b in s["budgets_s"]:
-            for st in s["strategies"]:
-                group = [r for r in rows if r["strategy"] == st and r["world"] == w["label"] and r["budget_s"] == b]
-                if not group:
-                    continue
-                a = {"strategy": st, "world": w["label"], "budget_s": b, "runs": len(group),
-                     "landed": sum(1 for r in group if r["outcome"] == "landed"),
-                     "with_contact": sum(1 for r in group if math.isfinite(r["collisions"]) and r["collisions"] > 0)}
-                for col, _, _, _ in METRICS:
-                    m, sd, n, lo, hi = mean_std([r.get(col, float("nan")) for r in group])
-                    a[col + "_mean"], a[col + "_std"], a[col + "_n"] = m, sd, n
-                    a[col + "_min"], a[col + "_max"] = lo, hi
-                out.append(a)
+    for w, b, st, group in runs_by_configuration(s, rows):
+        a = {"strategy": st, "world": w["label"], "budget_s": b, "runs": len(group),
+             "landed": sum(1 for r in group if r["outcome"] == "landed"),
+             "with_contact": sum(1 for r in group if math.isfinite(r["collisions"]) and r["collisions"] > 0)}
+        for col, _, _, _ in METRICS:
+            m, sd, n, lo, hi = mean_std([r.get(col, float("nan")) for r in group])
+            a[col + "_mean"], a[col + "_std"], a[col + "_n"] = m, sd, n
+            a[col + "_min"], a[col + "_max"] = lo, hi
+        out.append(a)
     return out
 
 
@@ -573,31 +578,26 @@ def interp_at(ts, vs, t):
 def over_time(s, rows, step_s):
     """Coverage and distance from base on a common time grid, per configuration."""
     cov, dist = [], []
-    for w in s["worlds"]:
-        for b in s["budgets_s"]:
-            for st in s["strategies"]:
-                group = [r for r in rows if r["strategy"] == st and r["world"] == w["label"] and r["budget_s"] == b]
-                if not group:
-                    continue
-                cseries = [time_series(os.path.join(r["run_dir"], "coverage.csv"), "t_s", "coverage_fraction")
-                           for r in group]
-                dseries = []
-                for r in group:
-                    ts, vs = run_series(r, "distance_from_base_m")
-                    dseries.append((ts, vs))
-                t_end = max([c[0][-1] for c in cseries if c[0]] + [d[0][-1] for d in dseries if d[0]] + [0.0])
-                n = int(math.floor(t_end / step_s)) + 1
-                for i in range(n + 1):
-                    t = min(i * step_s, t_end)
-                    m, sd, k, lo, hi = mean_std([step_at(ts, vs, t) for ts, vs in cseries])
-                    cov.append({"strategy": st, "world": w["label"], "budget_s": b, "t_s": t,
-                                "coverage_mean": m, "coverage_std": sd, "coverage_min": lo, "coverage_max": hi,
-                                "seeds": k})
-                    m, sd, k, lo, hi = mean_std([interp_at(ts, vs, t) for ts, vs in dseries])
-                    dist.append({"strategy": st, "world": w["label"], "budget_s": b, "t_s": t,
-                                 "distance_mean_m": m, "distance_std_m": sd, "seeds": k})
-                    if t >= t_end:
-                        break
+    for w, b, st, group in runs_by_configuration(s, rows):
+        cseries = [time_series(os.path.join(r["run_dir"], "coverage.csv"), "t_s", "coverage_fraction")
+                   for r in group]
+        dseries = []
+        for r in group:
+            ts, vs = run_series(r, "distance_from_base_m")
+            dseries.append((ts, vs))
+        t_end = max([c[0][-1] for c in cseries if c[0]] + [d[0][-1] for d in dseries if d[0]] + [0.0])
+        n = int(math.floor(t_end / step_s)) + 1
+        for i in range(n + 1):
+            t = min(i * step_s, t_end)
+            m, sd, k, lo, hi = mean_std([step_at(ts, vs, t) for ts, vs in cseries])
+            cov.append({"strategy": st, "world": w["label"], "budget_s": b, "t_s": t,
+                        "coverage_mean": m, "coverage_std": sd, "coverage_min": lo, "coverage_max": hi,
+                        "seeds": k})
+            m, sd, k, lo, hi = mean_std([interp_at(ts, vs, t) for ts, vs in dseries])
+            dist.append({"strategy": st, "world": w["label"], "budget_s": b, "t_s": t,
+                         "distance_mean_m": m, "distance_std_m": sd, "seeds": k})
+            if t >= t_end:
+                break
     return cov, dist
 
 
@@ -608,32 +608,27 @@ def run_series(r, col):
 
 def histograms(s, rows):
     out = []
-    for w in s["worlds"]:
-        for b in s["budgets_s"]:
-            for st in s["strategies"]:
-                group = [r for r in rows if r["strategy"] == st and r["world"] == w["label"] and r["budget_s"] == b]
-                if not group:
-                    continue
-                for name, col, bins in (("forward_velocity_m_s", "forward_speed_m_s", FWD_BINS),
-                                        ("fwd_accel_m_s2", "fwd_accel_m_s2", ACC_BINS)):
-                    values = []
-                    for r in group:
-                        ts, vs = run_series_exploring(r, col)
-                        values += vs
-                    counts = [0] * (len(bins) + 1)  # [below, bins..., above]
-                    for v in values:
-                        if v < bins[0]:
-                            counts[0] += 1
-                        elif v >= bins[-1]:
-                            counts[-1] += 1
-                        else:
-                            counts[1 + min(len(bins) - 2, int((v - bins[0]) / (bins[1] - bins[0])))] += 1
-                    total = max(1, len(values))
-                    edges = [(-math.inf, bins[0])] + [(bins[i], bins[i + 1]) for i in range(len(bins) - 1)] + \
-                            [(bins[-1], math.inf)]
-                    for (lo, hi), c in zip(edges, counts):
-                        out.append({"strategy": st, "world": w["label"], "budget_s": b, "quantity": name,
-                                    "lo": lo, "hi": hi, "samples": c, "share": c / total})
+    for w, b, st, group in runs_by_configuration(s, rows):
+        for name, col, bins in (("forward_velocity_m_s", "forward_speed_m_s", FWD_BINS),
+                                ("fwd_accel_m_s2", "fwd_accel_m_s2", ACC_BINS)):
+            values = []
+            for r in group:
+                ts, vs = run_series_exploring(r, col)
+                values += vs
+            counts = [0] * (len(bins) + 1)  # [below, bins..., above]
+            for v in values:
+                if v < bins[0]:
+                    counts[0] += 1
+                elif v >= bins[-1]:
+                    counts[-1] += 1
+                else:
+                    counts[1 + min(len(bins) - 2, int((v - bins[0]) / (bins[1] - bins[0])))] += 1
+            total = max(1, len(values))
+            edges = [(-math.inf, bins[0])] + [(bins[i], bins[i + 1]) for i in range(len(bins) - 1)] + \
+                    [(bins[-1], math.inf)]
+            for (lo, hi), c in zip(edges, counts):
+                out.append({"strategy": st, "world": w["label"], "budget_s": b, "quantity": name,
+                            "lo": lo, "hi": hi, "samples": c, "share": c / total})
     return out
 
 

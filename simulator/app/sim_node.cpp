@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <fstream>
+#include <optional>
 #include <thread>
 
 #include <spdlog/spdlog.h>
@@ -41,8 +42,7 @@ struct SimNode::Impl {
   long long last_battery_ns = -1;
   std::uint64_t rejected_samples = 0;
   std::ofstream truth_csv;
-  bool truth_recorded = false;
-  std::uint64_t truth_step = 0;  // step of the last truth row
+  std::optional<std::uint64_t> truth_step;  // step of the last truth row
 
   Impl(const SimNodeConfig& c, std::unique_ptr<Simulation> s)
       : config(c),
@@ -110,8 +110,7 @@ struct SimNode::Impl {
   void recordTruth() {
     if (!truth_csv) return;
     // A step re-offered while the first command is awaited is one row.
-    if (truth_recorded && sim->step() == truth_step) return;
-    truth_recorded = true;
+    if (truth_step == sim->step()) return;
     truth_step = sim->step();
     const auto& s = sim->truth();
     const auto& e = sim->energy();

@@ -19,7 +19,9 @@ using mcq::mission::Phase;
 using mcq::testing::MotionStats;
 using mcq::testing::TubeFlight;
 
-FlightStackConfig beforeSession6() {
+// The hold reference taken at the vehicle (hold + F_r(p)) and rho from the
+// body origin: the alternative the equilibrium hold is compared with.
+FlightStackConfig holdAtTheVehicleRhoFromBody() {
   FlightStackConfig c;
   c.apf_hold_at_equilibrium = false;
   c.apf_from_sensor = false;
@@ -68,7 +70,7 @@ TEST(ApfHold, OffTheAxisOfA6mWideTubeTheHoldIsStill) {
 // The same flight with the reference hold + F_r(p) (and rho from the body
 // origin): the bounds above fail (a limit cycle of about 0.3 Hz).
 TEST(ApfHold, WithFrAtTheVehicleTheSameHoldSwings) {
-  const HoldRun r = holdOffAxis(beforeSession6(), "hold + F_r(p)");
+  const HoldRun r = holdOffAxis(holdAtTheVehicleRhoFromBody(), "hold + F_r(p)");
   ASSERT_GT(r.pause_W.y(), 0.3) << "the hold is meant to be off the axis, where dF_r/dp is steep";
   EXPECT_GT(r.m.peakToPeak().y(), 3.0 * kHoldSpread_m);
   EXPECT_GT(r.m.max_speed_m_s, 2.0 * kHoldSpeed_m_s);
@@ -140,7 +142,7 @@ TEST(ApfHold, OnTheAxisOfNarrowerTubesTheHoldIsStill) {
     EXPECT_LT(r.m.peakToPeak().z(), 2.0 * kHoldSpread_m) << radius;
     EXPECT_LT(r.m.max_speed_m_s, 2.0 * kHoldSpeed_m_s) << radius;
     EXPECT_GT(r.m.min_W.z(), -radius + 1.0) << radius;  // the bounding sphere off the floor
-    const HoldRun b = holdOnAxis(radius, beforeSession6(), "hold + F_r(p)");
+    const HoldRun b = holdOnAxis(radius, holdAtTheVehicleRhoFromBody(), "hold + F_r(p)");
     EXPECT_TRUE(b.m.peakToPeak().y() > 0.5 || b.m.min_W.z() < -radius + 0.5) << radius;
   }
 }
