@@ -4,6 +4,22 @@
 # dictionary/: the mission dictionary (no DDS), the bottom library of every process.
 add_subdirectory(dictionary)
 
+# tool/: what every mcq program shares as a tool: --version (the version and
+# the source commit, written at every build by cmake/WriteVersionInfo.cmake),
+# --help, and the exit-code convention (tool/exit_codes.hpp).
+set(MCQ_VERSION_INFO ${PROJECT_BINARY_DIR}/generated/version_info.cpp)
+add_custom_target(mcq_version_info
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUT=${MCQ_VERSION_INFO}
+          -DVERSION=${PROJECT_VERSION} -P ${PROJECT_SOURCE_DIR}/cmake/WriteVersionInfo.cmake
+  BYPRODUCTS ${MCQ_VERSION_INFO}
+  COMMENT "version and source commit"
+  VERBATIM)
+add_library(mcq_tool STATIC tool/cli.cpp ${MCQ_VERSION_INFO})
+add_dependencies(mcq_tool mcq_version_info)
+target_include_directories(mcq_tool PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(mcq_tool PUBLIC CLI11::CLI11)
+target_compile_options(mcq_tool PRIVATE ${MCQ_WARNINGS})
+
 mcq_idl_library(mcq_msgs IDLS
   mcq_common.idl mcq_sim.idl mcq_vehicle.idl mcq_lidar.idl mcq_mission.idl)
 
@@ -19,5 +35,5 @@ configure_file(qos/mcq_qos.xml ${PROJECT_BINARY_DIR}/share/mcq/mcq_qos.xml COPYO
 
 # The topic table of docs/interfaces.md, printed from dds/topology.hpp.
 add_executable(mcq_topology_table dds/topology_table.cpp)
-target_link_libraries(mcq_topology_table PRIVATE mcq_dds)
+target_link_libraries(mcq_topology_table PRIVATE mcq_dds mcq_tool)
 target_compile_options(mcq_topology_table PRIVATE ${MCQ_WARNINGS})

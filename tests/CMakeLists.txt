@@ -14,6 +14,11 @@ endforeach()
 # The ./mcq entry point's conventions (help, exit codes, set-up without root).
 add_test(NAME mcq_script COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_mcq_script.sh)
 set_tests_properties(mcq_script PROPERTIES LABELS "unit")
+# Every program's --version, --help and exit codes (README, "Exit codes").
+add_test(NAME tools.conventions
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_tool_conventions.sh ${PROJECT_SOURCE_DIR}
+                 ${PROJECT_BINARY_DIR}/bin)
+set_tests_properties(tools.conventions PROPERTIES LABELS "unit" TIMEOUT 120)
 
 # Every test of the tree (those added by add_test directly too) has a tier.
 find_program(MCQ_PYTHON3 python3 REQUIRED)

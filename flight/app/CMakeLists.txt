@@ -16,5 +16,5 @@ target_link_libraries(mcq_flight_node PUBLIC mcq_flight_clock mcq_onboard mcq_dd
 target_compile_options(mcq_flight_node PRIVATE ${MCQ_WARNINGS})
 
 add_executable(mcq_flight main.cpp)
-target_link_libraries(mcq_flight PRIVATE mcq_flight_node mcq_flight_tuning CLI11::CLI11)
+target_link_libraries(mcq_flight PRIVATE mcq_flight_node mcq_flight_tuning mcq_tool)
 target_compile_options(mcq_flight PRIVATE ${MCQ_WARNINGS})

@@ -6,7 +6,6 @@
 #include <filesystem>
 #include <fstream>
 
-#include <CLI/CLI.hpp>
 #include <spdlog/sinks/basic_file_sink.h>
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
@@ -14,6 +13,8 @@
 #include "app/flight_node.hpp"
 #include "app/flight_tuning.hpp"
 #include "dds/node.hpp"
+#include "tool/cli.hpp"
+#include "tool/exit_codes.hpp"
 
 namespace {
 std::atomic<bool> g_stop{false};
@@ -51,8 +52,12 @@ int main(int argc, char** argv) {
   bool print_tuning = false;
   app.add_flag("--print-tuning", print_tuning,
                "print the effective tuning (defaults, --config, map options) as YAML and exit");
-  CLI11_PARSE(app, argc, argv);
+  mcq::tool::addVersionFlag(app, "mcq_flight");
+  if (const auto rc = mcq::tool::parseCommandLine(app, argc, argv)) return *rc;
 
+  // Exit codes (tool/exit_codes.hpp): what fails before the stack runs is
+  // the input (tuning file, options: 2); what fails after is 3.
+  bool running = false;
   try {
     auto logger = spdlog::stderr_color_mt("flight");
     if (!log_file.empty())
@@ -99,10 +104,11 @@ int main(int argc, char** argv) {
 
     std::signal(SIGINT, onSignal);
     std::signal(SIGTERM, onSignal);
+    running = true;
     mcq::flight::FlightNode node(cfg, clock, stack, pipeline);
     return node.run(g_stop);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "mcq_flight: error: %s\n", e.what());
-    return 1;
+    return running ? mcq::tool::kExitRuntimeFailure : mcq::tool::kExitBadInput;
   }
 }

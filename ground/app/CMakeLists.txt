@@ -15,7 +15,7 @@ mcq_library(mcq_ground_app_core
     container_spec.cpp
     scenario_runner.cpp
     campaign_runner.cpp
-  PUBLIC_LIBS mcq_ground_report mcq_dictionary Eigen3::Eigen)
+  PUBLIC_LIBS mcq_ground_report mcq_dictionary mcq_tool Eigen3::Eigen)
 # dds/domain_lock.hpp (header-only, no Fast DDS): the runner reserves its domain.
 target_include_directories(mcq_ground_app_core PUBLIC ${PROJECT_SOURCE_DIR}/idl)
 
@@ -34,13 +34,13 @@ mcq_library(mcq_ground_map_export
 
 add_executable(mcq_ground main_ground.cpp)
 target_link_libraries(mcq_ground PRIVATE mcq_ground_app_dds mcq_ground_map_export mcq_ground_plan
-                                         mcq_ground_report mcq_map_coverage CLI11::CLI11)
+                                         mcq_ground_report mcq_map_coverage mcq_tool)
 target_compile_options(mcq_ground PRIVATE ${MCQ_WARNINGS})
 
 add_executable(mcq_scenario main_scenario.cpp)
-target_link_libraries(mcq_scenario PRIVATE mcq_ground_app_core mcq_ground_plan CLI11::CLI11)
+target_link_libraries(mcq_scenario PRIVATE mcq_ground_app_core mcq_ground_plan mcq_tool)
 target_compile_options(mcq_scenario PRIVATE ${MCQ_WARNINGS})
 
 add_executable(mcq_campaign main_campaign.cpp)
-target_link_libraries(mcq_campaign PRIVATE mcq_ground_app_core mcq_ground_plan CLI11::CLI11)
+target_link_libraries(mcq_campaign PRIVATE mcq_ground_app_core mcq_ground_plan mcq_tool)
 target_compile_options(mcq_campaign PRIVATE ${MCQ_WARNINGS})

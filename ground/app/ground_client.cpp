@@ -59,7 +59,7 @@ Outcome GroundClient::upload(const mission::MissionPlan& plan, double timeout_s)
   // matches while this writer lives -- so it lives until the ack arrives.
   const std::int64_t written_ns = wallNs();
   msg::MissionPlan m = dds::planToMsg(plan, written_ns);
-  if (!writer.write(m)) return {kExitRejected, "could not publish the plan (DDS write failed)"};
+  if (!writer.write(m)) return {kExitFailed, "could not publish the plan (DDS write failed)"};
 
   // The ack topic is latched too: an ack of an earlier upload of the same
   // (plan_id, version) may arrive first, and may not fit this upload (same
@@ -116,7 +116,7 @@ Outcome GroundClient::command(mission::CommandKind kind, double timeout_s) {
   cmd.command_id(nextCommandId());
   cmd.issuer(config_.issuer);
   cmd.kind(dds::commandToMsg(kind));
-  if (!writer.write(cmd)) return {kExitRejected, "could not publish the command (DDS write failed)"};
+  if (!writer.write(cmd)) return {kExitFailed, "could not publish the command (DDS write failed)"};
 
   msg::CommandAck ack;
   bool got = false;
@@ -151,7 +151,7 @@ MapResult GroundClient::fetchMap(double timeout_s) {
   req.request_id(nextCommandId());
   req.issuer(config_.issuer);
   if (!writer.write(req)) {
-    result.outcome = {kExitRejected, "could not publish the map request (DDS write failed)"};
+    result.outcome = {kExitFailed, "could not publish the map request (DDS write failed)"};
     return result;
   }
 
@@ -177,7 +177,7 @@ MapResult GroundClient::fetchMap(double timeout_s) {
   });
   result.chunks = assembler.received();
   if (failed) {
-    result.outcome = {kExitRejected, "map transfer failed: " + assembler.error()};
+    result.outcome = {kExitFailed, "map transfer failed: " + assembler.error()};
   } else if (!assembler.complete()) {
     result.outcome = {kExitNoAnswer, late + " (" + std::to_string(assembler.received()) + " of " +
                                          (assembler.count() ? std::to_string(assembler.count()) : "?") +

@@ -7,10 +7,11 @@
 #include <csignal>
 #include <cstdio>
 
-#include <CLI/CLI.hpp>
 
 #include "app/campaign_runner.hpp"
 #include "plan/plan_error.hpp"
+#include "tool/cli.hpp"
+#include "tool/exit_codes.hpp"
 
 namespace {
 std::atomic<bool> g_stop{false};
@@ -33,7 +34,9 @@ int main(int argc, char** argv) {
   int domain = -1;
   auto* domain_opt = app.add_option("--domain", domain, "DDS domain of every run (default: a free one of 1..232, locked for the run)")
                          ->check(CLI::Range(0, 232));
-  CLI11_PARSE(app, argc, argv);
+  mcq::tool::addVersionFlag(app, "mcq_campaign");
+  if (const auto rc = mcq::tool::parseCommandLine(app, argc, argv)) return *rc;
+  o.scenario.command_line = mcq::tool::commandLineOf(argc, argv);
   if (*domain_opt) o.scenario.domain = domain;
   if (*wall_opt) o.scenario.wall_limit_s = wall;
 
@@ -43,9 +46,12 @@ int main(int argc, char** argv) {
     return app::runCampaign(o, stdout, stderr, g_stop);
   } catch (const PlanError& e) {
     std::fprintf(stderr, "mcq_campaign: %s is invalid:\n%s", e.source().c_str(), issueLines(e).c_str());
-    return 1;
+    return mcq::tool::kExitBadInput;
+  } catch (const mcq::tool::BadInputError& e) {
+    std::fprintf(stderr, "mcq_campaign: %s\n", e.what());
+    return mcq::tool::kExitBadInput;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "mcq_campaign: error: %s\n", e.what());
-    return 1;
+    return mcq::tool::kExitRuntimeFailure;
   }
 }

@@ -8,8 +8,11 @@
 //   mcq_ground report RUN_DIR
 //   mcq_ground compare [LABEL=]RUN... --out DIR [--title T]
 //   mcq_ground coverage RUN_DIR --truth TRUTH.bt [--out DIR] [--free-only] [--z-max Z]
-// Exit codes: 0 ok, 1 invalid or rejected, 2 no answer in time, 3 mission
-// did not end in time (record --until-end). See docs/ground-station.md.
+// Exit codes (tool/exit_codes.hpp): 0 ok; 1 a check said no (an invalid plan
+// in validate, the flight refused a plan or a command); 2 usage or bad input
+// (an unreadable or invalid file named on the command line); 3 a runtime
+// failure (no answer in time, the mission did not end in time, a failed
+// transfer or write). See docs/ground-station.md.
 #include <cctype>
 #include <unistd.h>
 
@@ -32,6 +35,7 @@
 #include "report/comparison.hpp"
 #include "report/map_coverage.hpp"
 #include "report/report.hpp"
+#include "tool/cli.hpp"
 
 namespace {
 
@@ -56,7 +60,7 @@ int writeFile(const std::string& path, const std::vector<std::uint8_t>& bytes) {
   out.close();
   if (!out) {
     std::fprintf(stderr, "cannot write %s\n", path.c_str());
-    return kExitRejected;
+    return kExitFailed;
   }
   return kExitOk;
 }
@@ -84,11 +88,11 @@ int main(int argc, char** argv) {
 
   std::string plan_path;
   auto* validate = app.add_subcommand("validate", "check a plan file (no DDS): OK or every issue");
-  validate->add_option("plan", plan_path, "plan YAML")->required();
+  validate->add_option("plan", plan_path, "plan YAML")->required()->check(CLI::ExistingFile);
 
   double upload_timeout = 10.0;
   auto* upload = app.add_subcommand("upload", "validate and send a plan, wait for the flight's answer");
-  upload->add_option("plan", plan_path, "plan YAML")->required();
+  upload->add_option("plan", plan_path, "plan YAML")->required()->check(CLI::ExistingFile);
   upload->add_option("--timeout", upload_timeout, "seconds to wait for the plan ack")->check(CLI::PositiveNumber);
 
   double cmd_timeout = 5.0;
@@ -153,7 +157,8 @@ int main(int argc, char** argv) {
   coverage->add_flag("--free-only", cov_free_only, "count the truth's free cells only (default: free and occupied)");
   coverage->add_option("--z-max", cov_z_max, "leave out truth cells above this height, m");
 
-  CLI11_PARSE(app, argc, argv);
+  mcq::tool::addVersionFlag(app, "mcq_ground");
+  if (const auto rc = mcq::tool::parseCommandLine(app, argc, argv)) return *rc;
 
   try {
     if (validate->parsed()) {
@@ -175,7 +180,7 @@ int main(int argc, char** argv) {
       const int rc = buildReport(run_dir, out_path, error);
       if (rc != kReportOk) {
         std::fprintf(stderr, "report failed: %s\n", error.c_str());
-        return kExitRejected;
+        return rc == kReportBadInput ? kExitBadInput : kExitFailed;
       }
       std::printf("%s\n", out_path.c_str());
       return kExitOk;
@@ -202,7 +207,7 @@ int main(int argc, char** argv) {
         return kExitOk;
       } catch (const std::exception& e) {
         std::fprintf(stderr, "coverage failed: %s\n", e.what());
-        return kExitRejected;
+        return kExitBadInput;
       }
     }
 
@@ -217,13 +222,13 @@ int main(int argc, char** argv) {
         std::printf("%s\n%s\n", res.csv_path.c_str(), res.markdown_path.c_str());
         if (res.html_path.empty()) {
           std::fprintf(stderr, "compare: tables written, figures not: %s\n", res.figures_error.c_str());
-          return kExitRejected;
+          return kExitFailed;
         }
         std::printf("%s\n", res.html_path.c_str());
         return kExitOk;
       } catch (const std::exception& e) {
         std::fprintf(stderr, "compare failed: %s\n", e.what());
-        return kExitRejected;
+        return kExitBadInput;
       }
     }
 
@@ -250,7 +255,7 @@ int main(int argc, char** argv) {
         plan = loadPlanYaml(plan_path);
       } catch (const PlanError& e) {
         printIssues(e);
-        return kExitRejected;
+        return kExitBadInput;
       }
       GroundClient client(client_cfg);
       return finish(client.upload(plan, upload_timeout));
@@ -273,7 +278,7 @@ int main(int argc, char** argv) {
         const auto ex = exportOccupied(bt_out, pcd_out, xyz_out);
         if (!ex.ok) {
           std::fprintf(stderr, "map export failed: %s\n", ex.error.c_str());
-          return kExitRejected;
+          return kExitFailed;
         }
         std::printf("%zu occupied voxels (%.3f m)%s%s%s%s\n", ex.occupied, ex.resolution_m,
                     pcd_out.empty() ? "" : " -> ", pcd_out.c_str(), xyz_out.empty() ? "" : " -> ",
@@ -283,8 +288,8 @@ int main(int argc, char** argv) {
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "mcq_ground: error: %s\n", e.what());
-    return kExitRejected;
+    return kExitFailed;
   }
   std::fprintf(stderr, "mcq_ground: nothing to do\n");
-  return kExitRejected;
+  return kExitBadInput;
 }

@@ -3,16 +3,18 @@
 // Starts mcq_sim, mcq_flight and `mcq_ground record` on a fresh DDS domain,
 // uploads the plan, starts the mission, waits for its end, fetches the map,
 // stops everything and builds the report; the last line printed is the
-// report's path. Exit 0 only if the mission ended cleanly (landed).
+// report's path. Exit codes (tool/exit_codes.hpp): 0 landed (every check
+// held), 1 not landed or a check failed, 2 bad input, 3 a runtime failure.
 #include <atomic>
 #include <csignal>
 #include <cstdio>
 
-#include <CLI/CLI.hpp>
 
 #include "app/process.hpp"
 #include "app/scenario_runner.hpp"
 #include "plan/plan_error.hpp"
+#include "tool/cli.hpp"
+#include "tool/exit_codes.hpp"
 
 namespace {
 std::atomic<bool> g_stop{false};
@@ -50,7 +52,9 @@ int main(int argc, char** argv) {
   int domain = -1;
   auto* domain_opt = app.add_option("--domain", domain, "DDS domain for the whole run (default: a free one of 1..232, locked for the run)")
                          ->check(CLI::Range(0, 232));
-  CLI11_PARSE(app, argc, argv);
+  mcq::tool::addVersionFlag(app, "mcq_scenario");
+  if (const auto rc = mcq::tool::parseCommandLine(app, argc, argv)) return *rc;
+  o.command_line = mcq::tool::commandLineOf(argc, argv);
   if (*domain_opt) o.domain = domain;
   if (*seed_opt) o.seed = seed;
   if (*wall_opt) o.wall_limit_s = wall;
@@ -63,9 +67,12 @@ int main(int argc, char** argv) {
     return app::runScenario(o, stdout, stderr, g_stop);
   } catch (const PlanError& e) {
     std::fprintf(stderr, "mcq_scenario: %s is invalid:\n%s", e.source().c_str(), issueLines(e).c_str());
-    return 1;
+    return mcq::tool::kExitBadInput;
+  } catch (const mcq::tool::BadInputError& e) {
+    std::fprintf(stderr, "mcq_scenario: %s\n", e.what());
+    return mcq::tool::kExitBadInput;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "mcq_scenario: error: %s\n", e.what());
-    return 1;
+    return mcq::tool::kExitRuntimeFailure;
   }
 }

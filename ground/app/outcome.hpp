@@ -1,17 +1,19 @@
 #pragma once
 // What a ground-station operation ends with: the process exit code and the
-// sentence printed for the operator. Exit codes are part of the CLI contract
-// (docs/ground-station.md).
+// sentence printed for the operator. The codes are the tools' one convention
+// (tool/exit_codes.hpp; docs/ground-station.md lists them per command).
 #include <string>
+
+#include "tool/exit_codes.hpp"
 
 namespace mcq::ground::app {
 
-enum ExitCode : int {
-  kExitOk = 0,          // done / accepted
-  kExitRejected = 1,    // invalid input, or the flight said no (reason printed)
-  kExitNoAnswer = 2,    // nobody answered within the timeout
-  kExitTimeout = 3,     // record --until-end: the mission did not end in time
-};
+inline constexpr int kExitOk = tool::kExitOk;
+inline constexpr int kExitRejected = tool::kExitCheckFailed;   // a check said no: the plan is invalid, the flight refused
+inline constexpr int kExitBadInput = tool::kExitBadInput;      // a file named on the command line is unreadable or invalid
+inline constexpr int kExitNoAnswer = tool::kExitRuntimeFailure;  // nobody answered within the timeout
+inline constexpr int kExitTimeout = tool::kExitRuntimeFailure;   // record --until-end: the mission did not end in time
+inline constexpr int kExitFailed = tool::kExitRuntimeFailure;    // a DDS write, a transfer or a file write failed
 
 struct Outcome {
   int exit_code = kExitOk;

@@ -21,6 +21,8 @@
 #include "app/process.hpp"
 #include "report/expectations.hpp"
 #include "report/run_files.hpp"
+#include "tool/exit_codes.hpp"
+#include "tool/version.hpp"
 
 namespace fs = std::filesystem;
 
@@ -65,21 +67,21 @@ void RunLayout::create() const {
 Scenario applyOverrides(Scenario s, const ScenarioOptions& o) {
   if (!o.world_override.empty()) {
     if (!fs::is_regular_file(o.world_override))
-      throw std::runtime_error("--world: no such file: " + o.world_override);
+      throw tool::BadInputError("--world: no such file: " + o.world_override);
     s.world = fs::absolute(o.world_override).string();
   }
   if (!o.flight_config_override.empty()) {
     if (!fs::is_regular_file(o.flight_config_override))
-      throw std::runtime_error("--flight-config: no such file: " + o.flight_config_override);
+      throw tool::BadInputError("--flight-config: no such file: " + o.flight_config_override);
     s.flight_config = fs::absolute(o.flight_config_override).string();
   }
   if (o.seed) s.seed = *o.seed;
   if (!o.strategy.empty() && !mission::knownStrategy(o.strategy))
-    throw std::runtime_error(std::string("--strategy: must be ") + mission::kStrategyIncremental + ", " +
+    throw tool::BadInputError(std::string("--strategy: must be ") + mission::kStrategyIncremental + ", " +
                              mission::kStrategyNearest + " or " + mission::kStrategyGraph + ", got '" + o.strategy + "'");
   if (o.wall_limit_s) {
     if (!std::isfinite(*o.wall_limit_s) || *o.wall_limit_s <= 0.0)
-      throw std::runtime_error("--wall-limit must be a positive number of seconds");
+      throw tool::BadInputError("--wall-limit must be a positive number of seconds");
     s.wall_time_limit_s = *o.wall_limit_s;
   }
   return s;
@@ -128,6 +130,9 @@ std::string formatSummary(const RunSummary& s) {
   char wall[32];
   std::snprintf(wall, sizeof wall, "%.1f", s.wall_time_s);
   o << "scenario: " << s.scenario_name << "\n"
+    << "command: " << (s.command_line.empty() ? "(not from a command line)" : s.command_line) << "\n"
+    << "mcq_version: " << tool::version() << "\n"
+    << "source_commit: " << tool::sourceCommit() << "\n"
     << "scenario_file: " << s.scenario_path << "\n"
     << "world: " << s.world << "\n"
     << "plan: " << s.plan << "\n"
@@ -250,6 +255,7 @@ int runScenario(const ScenarioOptions& options, std::FILE* out, std::FILE* log,
 
   RunSummary sum;
   sum.scenario_name = sc.name;
+  sum.command_line = options.command_line;
   sum.scenario_path = fs::absolute(options.scenario_path).string();
   sum.world = sc.world;
   sum.plan = sc.plan;
@@ -301,7 +307,7 @@ int runScenario(const ScenarioOptions& options, std::FILE* out, std::FILE* log,
       std::string line, last;
       while (std::getline(in, line))
         if (!line.empty()) last = line;
-      throw ProcessError("flight_config " + sc.flight_config + " rejected: " + last);
+      throw tool::BadInputError("flight_config " + sc.flight_config + " rejected: " + last);
     }
     {
       // The printed tuning without the log's command line ("==> ...").
@@ -402,20 +408,22 @@ int runScenario(const ScenarioOptions& options, std::FILE* out, std::FILE* log,
   const int up_rc = runToEnd(upload, options.upload_timeout_s + 10.0);
   sum.steps[kUpload].exit_code = up_rc;
   if (up_rc != 0) {
-    outcome = up_rc == 1 ? "plan rejected" : "plan upload unanswered";
+    outcome = up_rc == tool::kExitCheckFailed ? "plan rejected"
+              : up_rc == tool::kExitBadInput  ? "plan invalid"
+                                              : "plan upload unanswered";
   } else {
     // The flight may still be coming up (e.g. no vehicle state yet while the
     // simulator loads a large world) and say so by rejecting the start: ask
     // again for a while. Only on a rejection (exit 1): after an unanswered
-    // start (exit 2) it may have been executed, so it is never repeated.
+    // start (exit 3) it may have been executed, so it is never repeated.
     const auto start_t0 = std::chrono::steady_clock::now();
     int st_rc = runToEnd(start, options.command_timeout_s + 10.0);
-    while (st_rc == 1 && secondsSince(start_t0) < options.start_retry_s && !stop.load()) {
+    while (st_rc == tool::kExitCheckFailed && secondsSince(start_t0) < options.start_retry_s && !stop.load()) {
       std::this_thread::sleep_for(std::chrono::seconds(2));
       st_rc = runToEnd(start, options.command_timeout_s + 10.0);
     }
     sum.steps[kStart].exit_code = st_rc;
-    if (st_rc != 0) outcome = st_rc == 1 ? "start rejected" : "start unanswered";
+    if (st_rc != 0) outcome = st_rc == tool::kExitCheckFailed ? "start rejected" : "start unanswered";
   }
   std::fprintf(log, "[scenario] upload exit %d%s\n", up_rc, outcome.empty() ? ", mission started" : "");
 
@@ -488,11 +496,8 @@ int runScenario(const ScenarioOptions& options, std::FILE* out, std::FILE* log,
   else
     std::fprintf(out, "report not built (see %s); run dir %s\n", L.ground_log.c_str(), L.root.c_str());
   std::fflush(out);
-  if (sc.expect.any()) {
-    if (!allPass(checks)) return kExitVerdictFailed;
-    return rep_rc == 0 ? 0 : 1;
-  }
-  return sum.clean && rep_rc == 0 ? 0 : 1;
+  if (sc.expect.any() ? !allPass(checks) : !sum.clean) return tool::kExitCheckFailed;
+  return rep_rc == 0 ? tool::kExitOk : tool::kExitRuntimeFailure;
 }
 
 }  // namespace mcq::ground::app

@@ -46,6 +46,7 @@ struct ScenarioOptions {
   double start_retry_s = 60.0;             // a rejected start is asked again for this long
   double map_timeout_s = 60.0;
   double stop_grace_s = 10.0;
+  std::string command_line;                // the command that asked for the run, for summary.txt
 };
 
 // The scenario with the command-line overrides applied. Throws
@@ -63,6 +64,7 @@ std::string lastPhase(const std::string& telemetry_csv);
 
 struct RunSummary {
   std::string scenario_name, scenario_path, world, plan;
+  std::string command_line;   // the exact command (ScenarioOptions::command_line)
   std::string flight_config;  // the tuning file as flown (the run's copy), "" = defaults
   std::uint64_t seed = 0;
   bool lockstep = true;
@@ -82,16 +84,13 @@ struct RunSummary {
   RunLayout layout;
 };
 
-// Exit code of runScenario when the scenario's expectations are not met.
-inline constexpr int kExitVerdictFailed = 4;
-
 // The text of summary.txt ("key: value" lines).
 std::string formatSummary(const RunSummary& s);
 
-// Runs everything; progress to `log`; returns the process exit code: without
-// expectations 0 only if the mission ended cleanly (landed) and the report was
-// built; with expectations 0 if every check passed and the report was built,
-// kExitVerdictFailed if a check failed. The last line printed to `out` is the
+// Runs everything; progress to `log`; returns the process exit code
+// (tool/exit_codes.hpp): 0 when the mission ended cleanly (landed) -- with
+// expectations, when every check held -- and the report was built; 1 when
+// it did not land or a check failed; 3 when only the report failed. The last line printed to `out` is the
 // report's path (after the verdict line, if any). `stop` (SIGINT/SIGTERM) ends the wait early; the children
 // are still stopped and the run dir still completed.
 int runScenario(const ScenarioOptions& options, std::FILE* out, std::FILE* log,

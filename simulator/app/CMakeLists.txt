@@ -5,5 +5,5 @@ target_link_libraries(mcq_sim_node PUBLIC mcq_sim_engine mcq_dds spdlog::spdlog)
 target_compile_options(mcq_sim_node PRIVATE ${MCQ_WARNINGS})
 
 add_executable(mcq_sim main.cpp)
-target_link_libraries(mcq_sim PRIVATE mcq_sim_node CLI11::CLI11)
+target_link_libraries(mcq_sim PRIVATE mcq_sim_node mcq_tool)
 target_compile_options(mcq_sim PRIVATE ${MCQ_WARNINGS})

@@ -6,7 +6,6 @@
 #include <filesystem>
 #include <memory>
 
-#include <CLI/CLI.hpp>
 #include <spdlog/sinks/basic_file_sink.h>
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
@@ -14,6 +13,8 @@
 #include "app/sim_node.hpp"
 #include "dds/node.hpp"
 #include "faults/fault_yaml.hpp"
+#include "tool/cli.hpp"
+#include "tool/exit_codes.hpp"
 #include "world/truth_export.hpp"
 #include "world/world.hpp"
 
@@ -74,8 +75,12 @@ int main(int argc, char** argv) {
                                    "write the voxelised ground truth (.bt) and exit");
   app.add_option("--resolution", resolution, "truth export resolution, m")
       ->check(CLI::Range(0.02, 5.0))->needs(truth_opt);
-  CLI11_PARSE(app, argc, argv);
+  mcq::tool::addVersionFlag(app, "mcq_sim");
+  if (const auto rc = mcq::tool::parseCommandLine(app, argc, argv)) return *rc;
 
+  // Exit codes (tool/exit_codes.hpp): what fails before the simulation runs
+  // is the input (world, vehicle, faults: 2); what fails after is 3.
+  bool running = false;
   try {
     auto console = spdlog::stderr_color_mt("sim");
     if (!log_file.empty()) {
@@ -123,10 +128,11 @@ int main(int argc, char** argv) {
 
     std::signal(SIGINT, onSignal);
     std::signal(SIGTERM, onSignal);
+    running = true;
     mcq::sim::SimNode node(node_cfg, std::make_unique<mcq::sim::Simulation>(cfg, world));
     return node.run(g_stop);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "mcq_sim: error: %s\n", e.what());
-    return 1;
+    return running ? mcq::tool::kExitRuntimeFailure : mcq::tool::kExitBadInput;
   }
 }

@@ -18,5 +18,5 @@ mcq_library(mcq_world
 
 # mcq_world_tool: build a world's mesh (OBJ) and truth (.bt) from the command line.
 add_executable(mcq_world_tool world_tool.cpp)
-target_link_libraries(mcq_world_tool PRIVATE mcq_world CLI11::CLI11)
+target_link_libraries(mcq_world_tool PRIVATE mcq_world mcq_tool)
 target_compile_options(mcq_world_tool PRIVATE ${MCQ_WARNINGS})

@@ -13,7 +13,8 @@
 #include <string>
 #include <vector>
 
-#include <CLI/CLI.hpp>
+#include "tool/cli.hpp"
+#include "tool/exit_codes.hpp"
 
 #include "world/leak_finder.hpp"
 #include "world/map_check.hpp"
@@ -84,7 +85,8 @@ int main(int argc, char** argv) {
   app.add_option("--check-map", check_map,
                  "count a flight map's (.bt) free cells that are rock deeper than --depth from the mesh");
   app.add_option("--list", leak_list, "leak finder: print at most this many leaks per probe");
-  CLI11_PARSE(app, argc, argv);
+  mcq::tool::addVersionFlag(app, "mcq_world_tool");
+  if (const auto rc = mcq::tool::parseCommandLine(app, argc, argv)) return *rc;
   try {
     const auto world = mcq::world::World::fromYaml(world_path);
     const auto& b = world.bounds();
@@ -142,8 +144,10 @@ int main(int argc, char** argv) {
                   s.free_volume_m3, s.free_voxels, s.occupied_volume_m3, s.occupied_voxels);
     }
   } catch (const std::exception& e) {
+    // A world file that does not load is the usual cause; every failure
+    // here is about the input named on the command line.
     std::fprintf(stderr, "error: %s\n", e.what());
-    return 1;
+    return mcq::tool::kExitBadInput;
   }
-  return 0;
+  return mcq::tool::kExitOk;
 }

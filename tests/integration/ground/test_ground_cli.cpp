@@ -58,7 +58,7 @@ TEST_F(GroundCli, ValidateNamesFieldAndLineOfEveryIssue) {
 
 TEST_F(GroundCli, ValidateMissingFileIsAnErrorInWords) {
   const auto r = run({"validate", path("nope.yaml")});
-  EXPECT_EQ(r.code, 1) << r.output;
+  EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_NE(r.output.find("nope.yaml"), std::string::npos) << r.output;
 }
 
@@ -115,14 +115,14 @@ TEST_F(GroundCli, UploadOfAnInvalidPlanNeverLeavesTheGround) {
   auto p = testPlan();
   p.time_budget_s = -5.0;
   const auto r = run({"upload", writePlan(p), "--timeout", "5"});
-  EXPECT_EQ(r.code, 1) << r.output;
+  EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_NE(r.output.find("time_budget_s"), std::string::npos) << r.output;
   EXPECT_TRUE(flight.plans().empty());
 }
 
-TEST_F(GroundCli, UploadWithNoFlightStackExits2InWords) {
+TEST_F(GroundCli, UploadWithNoFlightStackExits3InWords) {
   const auto r = run({"upload", writePlan(testPlan()), "--timeout", "1"});
-  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_EQ(r.code, 3) << r.output;
   EXPECT_NE(r.output.find("no flight stack answered within 1 s"), std::string::npos) << r.output;
 }
 
@@ -164,21 +164,21 @@ TEST_F(GroundCli, RejectedCommandPrintsTheReason) {
   EXPECT_NE(r.output.find("start rejected: no plan accepted"), std::string::npos) << r.output;
 }
 
-TEST_F(GroundCli, CommandNotAcknowledgedExits2AndIsNeverAssumed) {
+TEST_F(GroundCli, CommandNotAcknowledgedExits3AndIsNeverAssumed) {
   FakeFlightConfig cfg;
   cfg.answer_commands = false;
   FakeFlight flight(testDomain(), cfg);
   // 5 s: a reliable sample that races the match is repaired at the next
   // heartbeat (3 s by default), so the command does arrive within it.
   const auto r = run({"start", "--timeout", "5"});
-  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_EQ(r.code, 3) << r.output;
   EXPECT_NE(r.output.find("command 'start' not acknowledged within 5 s"), std::string::npos) << r.output;
   EXPECT_EQ(flight.commands().size(), 1u);  // it was sent, just not answered
 }
 
-TEST_F(GroundCli, CommandWithNoFlightStackExits2) {
+TEST_F(GroundCli, CommandWithNoFlightStackExits3) {
   const auto r = run({"land", "--timeout", "1"});
-  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_EQ(r.code, 3) << r.output;
   EXPECT_NE(r.output.find("command 'land' not acknowledged within 1 s"), std::string::npos) << r.output;
 }
 
@@ -289,9 +289,9 @@ TEST_F(GroundCli, WatchOnceShowsTheLatchedStatus) {
   EXPECT_NE(r.output.find("78%"), std::string::npos) << r.output;
 }
 
-TEST_F(GroundCli, WatchOnceWithoutStatusExits2) {
+TEST_F(GroundCli, WatchOnceWithoutStatusExits3) {
   const auto r = run({"watch", "--once", "--timeout", "1"});
-  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_EQ(r.code, 3) << r.output;
   EXPECT_NE(r.output.find("no mission status within 1 s"), std::string::npos) << r.output;
 }
 
@@ -353,24 +353,24 @@ TEST_F(GroundCli, MapGetWritesOccupiedVoxelsAsPcd) {
   EXPECT_EQ(lineCount(path("map.xyz")), static_cast<std::size_t>(occupied));
 }
 
-TEST_F(GroundCli, MapGetWithNoFlightStackExits2) {
+TEST_F(GroundCli, MapGetWithNoFlightStackExits3) {
   const auto r = run({"map", "get", path("map.bt"), "--timeout", "1"});
-  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_EQ(r.code, 3) << r.output;
   EXPECT_FALSE(fs::exists(path("map.bt")));
 }
 
 TEST_F(GroundCli, ReportOfAMissingTelemetryIsAnErrorInWords) {
   fs::create_directories(path("empty_run"));
   const auto r = run({"report", path("empty_run")});
-  EXPECT_NE(r.code, 0) << r.output;
+  EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_NE(r.output.find("telemetry"), std::string::npos) << r.output;
 }
 
 TEST_F(GroundCli, UnknownSubcommandFails) {
   const auto r = run({"fly-to-the-moon"});
-  EXPECT_NE(r.code, 0) << r.output;
+  EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_FALSE(r.output.empty());
-  EXPECT_NE(run({}).code, 0);
+  EXPECT_EQ(run({}).code, 2);
 }
 
 }  // namespace

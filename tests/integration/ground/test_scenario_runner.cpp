@@ -60,9 +60,16 @@ TEST(ScenarioRunner, UnansweredUploadStillLeavesACompleteRunDir) {
   EXPECT_NE(summary.find("outcome: plan upload unanswered\n"), std::string::npos) << summary;
   EXPECT_NE(summary.find("seed: 9\n"), std::string::npos) << summary;  // --seed overrides 7
   EXPECT_NE(summary.find("mode: realtime\n"), std::string::npos) << summary;
-  EXPECT_NE(summary.find("exit_upload: 2\n"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("exit_upload: 3\n"), std::string::npos) << summary;  // unanswered
   EXPECT_NE(summary.find("exit_start: not run\n"), std::string::npos) << summary;
-  EXPECT_NE(summary.find("exit_map: 2\n"), std::string::npos) << summary;  // nobody sent a map
+  EXPECT_NE(summary.find("exit_map: 3\n"), std::string::npos) << summary;  // nobody sent a map
+  // The exact command and the build it ran.
+  EXPECT_NE(summary.find("command: " + spec.exe + " " + (dir / "scenario.yaml").string() + " --out " +
+                         run.string() + " --bin-dir " + bin.string() + " --seed 9 "),
+            std::string::npos)
+      << summary;
+  EXPECT_NE(summary.find("mcq_version: "), std::string::npos) << summary;
+  EXPECT_NE(summary.find("source_commit: "), std::string::npos) << summary;
   EXPECT_NE(summary.find("exit_sim: 0\n"), std::string::npos) << summary;  // stopped by SIGTERM
   EXPECT_NE(summary.find("clean_end: no\n"), std::string::npos) << summary;
   EXPECT_NE(summary.find("dds_domain: " + std::to_string(testDomain()) + "\n"), std::string::npos) << summary;
