@@ -31,6 +31,7 @@ int main(int argc, char** argv) {
   app.add_flag("--containers", o.scenario.containers, "run mcq_sim and mcq_flight as podman containers");
   app.add_flag("--allow-stale-images", o.scenario.allow_stale_images,
                "with --containers: fly images even if their binaries are not this build's");
+  app.add_flag("--quiet", o.scenario.quiet, "no progress line during each run");
   int domain = -1;
   auto* domain_opt = app.add_option("--domain", domain, "DDS domain of every run (default: a free one of 1..232, locked for the run)")
                          ->check(CLI::Range(0, 232));

@@ -49,6 +49,9 @@ int main(int argc, char** argv) {
   app.add_flag("--allow-stale-images", o.allow_stale_images,
                "with --containers: fly images even if their binaries are not this build's");
   app.add_option("--flight-image", o.flight_image, "flight-stack image for --containers");
+  app.add_flag("--quiet", o.quiet, "no progress line (mission time, phase, volume, battery, speed-up)");
+  app.add_option("--progress-every", o.progress_every_s, "wall s between progress updates (default 0.5 on a terminal, 10 otherwise)")
+      ->check(CLI::PositiveNumber);
   int domain = -1;
   auto* domain_opt = app.add_option("--domain", domain, "DDS domain for the whole run (default: a free one of 1..232, locked for the run)")
                          ->check(CLI::Range(0, 232));

@@ -19,6 +19,7 @@
 #include "dds/domain_lock.hpp"
 #include "plan/plan_yaml.hpp"
 #include "app/process.hpp"
+#include "app/run_progress.hpp"
 #include "report/expectations.hpp"
 #include "report/run_files.hpp"
 #include "tool/exit_codes.hpp"
@@ -224,10 +225,13 @@ int runScenario(const ScenarioOptions& options, std::FILE* out, std::FILE* log,
   // The plan as flown, self-contained: a trajectory's CSV pieces are files
   // beside the plan, so the copy alone would not reproduce the run; this one
   // has every point expanded (and the defaults filled in) and loads as is.
+  double time_budget_s = 0.0;  // for the progress line
   try {
+    const mission::MissionPlan flown = loadPlanYaml(sc.plan);
+    time_budget_s = flown.time_budget_s;
     std::ofstream(fs::path(L.inputs_dir) / "plan-expanded.yaml")
         << "# " << sc.plan << " as uploaded (planToYaml: trajectory pieces expanded)\n"
-        << planToYaml(loadPlanYaml(sc.plan));
+        << planToYaml(flown);
   } catch (const std::exception& e) {
     std::fprintf(log, "[scenario] warning: plan-expanded.yaml not written: %s\n", e.what());
   }
@@ -428,8 +432,14 @@ int runScenario(const ScenarioOptions& options, std::FILE* out, std::FILE* log,
   std::fprintf(log, "[scenario] upload exit %d%s\n", up_rc, outcome.empty() ? ", mission started" : "");
 
   if (outcome.empty()) {
+    const ProgressMode mode = progressModeFor(log, options.quiet);
+    ProgressReporter progress(log, mode, L.telemetry_csv, time_budget_s,
+                              options.progress_every_s > 0        ? options.progress_every_s
+                              : mode == ProgressMode::kInPlace ? 0.5
+                                                                 : 10.0);
     // Wait for the recorder (mission end), a dead process, or the wall limit.
     for (;;) {
+      progress.poll(secondsSince(t0));
       if (!rec.running()) break;
       if (!simc.running() || !flc.running()) {
         // Give the recorder a moment to see the last status, then stop.
@@ -447,6 +457,7 @@ int runScenario(const ScenarioOptions& options, std::FILE* out, std::FILE* log,
       }
       std::this_thread::sleep_for(std::chrono::milliseconds(100));
     }
+    progress.finish();
     if (outcome.empty()) {
       const std::string phase = lastPhase(L.telemetry_csv);
       if (rec.exitCode() == 0)

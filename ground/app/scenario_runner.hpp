@@ -47,6 +47,8 @@ struct ScenarioOptions {
   double map_timeout_s = 60.0;
   double stop_grace_s = 10.0;
   std::string command_line;                // the command that asked for the run, for summary.txt
+  bool quiet = false;                      // --quiet: no progress line
+  double progress_every_s = 0.0;           // wall s between progress updates (0: 0.5 on a terminal, 10 otherwise)
 };
 
 // The scenario with the command-line overrides applied. Throws
