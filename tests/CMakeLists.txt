@@ -19,6 +19,11 @@ add_test(NAME tools.conventions
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_tool_conventions.sh ${PROJECT_SOURCE_DIR}
                  ${PROJECT_BINARY_DIR}/bin)
 set_tests_properties(tools.conventions PROPERTIES LABELS "unit" TIMEOUT 120)
+# Two lockstep runs of one scenario: every file but machine.txt and logs/ the same.
+add_test(NAME scenario.every_file_the_same_for_a_seed
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_run_determinism.sh ${PROJECT_BINARY_DIR}/bin
+                 ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/nominal-straight.yaml)
+set_tests_properties(scenario.every_file_the_same_for_a_seed PROPERTIES LABELS "scenario" TIMEOUT 600)
 
 # Every test of the tree (those added by add_test directly too) has a tier.
 find_program(MCQ_PYTHON3 python3 REQUIRED)

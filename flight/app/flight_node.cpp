@@ -141,6 +141,10 @@ struct FlightNode::Impl final : onboard::OnboardOutputs {
     command_out.step(step);
     command_out.stamp(stampOf(t_s));
     for (std::size_t i = 0; i < 8; ++i) command_out.omega_rad_s()[i] = omega[i];
+    // Once the mission is over (down, rotors off, logs and map written) no
+    // further step is needed: the lockstep simulator holds its clock, so the
+    // run's records end at this step on any machine.
+    command_out.release(onboard.missionOver());
     actuators_w.write(command_out);
   }
   void status(const autonomy::FlightStatus& s) override {

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <stdexcept>
 
 namespace mcq::onboard {
@@ -77,6 +78,12 @@ std::vector<std::string> FlightRecorder::snapshotsAtEnd(double t_s) {
   auto paths = snapshotsUpTo(t_s - start_t_s_, true);
   snapshots_on_ = false;
   return paths;
+}
+
+void FlightRecorder::machine(const std::string& text) const {
+  if (!on()) return;
+  std::ofstream out(config_.log_dir + "/machine.txt");
+  out << "# of the machine, not of the mission: the exploration steps' wall and CPU times, ms\n" << text;
 }
 
 }  // namespace mcq::onboard

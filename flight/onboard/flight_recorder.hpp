@@ -2,7 +2,9 @@
 // What the vehicle keeps of a mission, on simulated time: flight_log.csv
 // rows every log_period_s while a mission is flown, events.csv, map.bt every
 // map_save_period_s, summary.txt at the end (autonomy::MissionLog writes the
-// files), and map snapshots for coverage-over-time studies:
+// files), machine.txt beside it (what depends on the machine: the
+// exploration steps' wall and CPU times; every other file of a lockstep run
+// is the same for a seed), and map snapshots for coverage-over-time studies:
 //
 //   <log dir>/map_snapshots/map_SSSSS.bt   SSSSS = mission seconds, 5 digits
 //
@@ -58,6 +60,8 @@ class FlightRecorder {
   std::vector<std::string> snapshotsAtEnd(double t_s);
 
   void summary(const autonomy::FlightStatus& status, const std::string& extra) { log_->summary(status, extra); }
+  // machine.txt: "key: value" lines of the machine's times.
+  void machine(const std::string& text) const;
 
  private:
   std::vector<std::string> snapshotsUpTo(double mission_s, bool inclusive);

@@ -262,21 +262,21 @@ void Onboard::shutdown(double now_s) {
 void Onboard::finish() {
   if (!recorder_.on()) return;
   saveMap();
-  std::ostringstream extra;
+  std::ostringstream extra, machine;
   auto d = exploration_.wallMs();
   if (!d.empty()) {
     std::sort(d.begin(), d.end());
-    extra << "exploration_steps: " << d.size() << "\n"
-          << "exploration_step_ms_median: " << d[d.size() / 2] << "\n"
-          << "exploration_step_ms_p95: " << d[d.size() * 95 / 100] << "\n"
-          << "exploration_step_ms_max: " << d.back() << "\n";
+    extra << "exploration_steps: " << d.size() << "\n";
+    machine << "exploration_step_ms_median: " << d[d.size() / 2] << "\n"
+            << "exploration_step_ms_p95: " << d[d.size() * 95 / 100] << "\n"
+            << "exploration_step_ms_max: " << d.back() << "\n";
     // Where the time went: the worker thread's CPU time of the step and of
     // each part (median, p95; the parts' medians need not add up to the step's).
-    const auto stat = [&extra](const std::string& name, std::vector<double> v) {
+    const auto stat = [&machine](const std::string& name, std::vector<double> v) {
       if (v.empty()) return;
       std::sort(v.begin(), v.end());
-      extra << name << "_median: " << v[v.size() / 2] << "\n"
-            << name << "_p95: " << v[v.size() * 95 / 100] << "\n";
+      machine << name << "_median: " << v[v.size() / 2] << "\n"
+              << name << "_p95: " << v[v.size() * 95 / 100] << "\n";
     };
     stat("exploration_step_cpu_ms", exploration_.cpuMs());
     const auto& parts = exploration_.timings();
@@ -314,6 +314,7 @@ void Onboard::finish() {
         << "planner_layer_mb_max: " << last_planner_.max_layer_bytes / 1e6 << "\n"
         << "planner_search_mb_max: " << last_planner_.max_search_bytes / 1e6 << "\n";
   recorder_.summary(stack_.status(), extra.str());
+  recorder_.machine(machine.str());
 }
 
 }  // namespace mcq::onboard

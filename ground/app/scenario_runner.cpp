@@ -45,6 +45,7 @@ RunLayout RunLayout::at(const std::string& root) {
   l.events_csv = p(kEventsCsv);
   l.report_html = p(kReportHtml);
   l.summary_txt = p("summary.txt");
+  l.machine_txt = p("machine.txt");
   l.verdict_txt = p("verdict.txt");
   l.logs_dir = p("logs");
   l.sim_log = p("logs/sim.log");
@@ -126,10 +127,23 @@ std::string lastPhase(const std::string& telemetry_csv) {
   return last.substr(a + 1, b == std::string::npos ? std::string::npos : b - a - 1);
 }
 
+namespace {
+// `cmd` with "MCQ_DOMAIN=<d>" and "--domain <d>" written as $DOMAIN.
+std::string withSymbolicDomain(std::string cmd, int domain) {
+  const std::string d = std::to_string(domain);
+  for (const std::string& key : {std::string("MCQ_DOMAIN="), std::string("--domain ")}) {
+    for (std::size_t at = cmd.find(key + d); at != std::string::npos; at = cmd.find(key + d, at + 1)) {
+      const std::size_t end = at + key.size() + d.size();
+      if (end < cmd.size() && cmd[end] != ' ') continue;  // 15 in "--domain 157"
+      cmd.replace(at + key.size(), d.size(), "$DOMAIN");
+    }
+  }
+  return cmd;
+}
+}  // namespace
+
 std::string formatSummary(const RunSummary& s) {
   std::ostringstream o;
-  char wall[32];
-  std::snprintf(wall, sizeof wall, "%.1f", s.wall_time_s);
   o << "scenario: " << s.scenario_name << "\n"
     << "command: " << (s.command_line.empty() ? "(not from a command line)" : s.command_line) << "\n"
     << "mcq_version: " << tool::version() << "\n"
@@ -140,12 +154,10 @@ std::string formatSummary(const RunSummary& s) {
     << "flight_config: " << (s.flight_config.empty() ? "(defaults)" : s.flight_config) << "\n"
     << "seed: " << s.seed << "\n"
     << "mode: " << (s.lockstep ? "lockstep" : "realtime") << "\n"
-    << "dds_domain: " << s.domain << "\n"
     << "outcome: " << s.outcome << "\n"
     << "clean_end: " << (s.clean ? "yes" : "no") << "\n"
     << "faults: " << s.faults << "\n"
-    << "verdict: " << (s.verdict.empty() ? "(no expectations)" : s.verdict) << "\n"
-    << "wall_time_s: " << wall << "\n";
+    << "verdict: " << (s.verdict.empty() ? "(no expectations)" : s.verdict) << "\n";
   for (const auto& step : s.steps) {
     o << "exit_" << step.name << ": ";
     if (step.exit_code)
@@ -154,7 +166,9 @@ std::string formatSummary(const RunSummary& s) {
       o << "not run";
     o << "\n";
   }
-  for (const auto& step : s.steps) o << "command_" << step.name << ": " << step.command << "\n";
+  // The domain is the machine's (the first free one): shown as $DOMAIN here,
+  // literally in machine.txt.
+  for (const auto& step : s.steps) o << "command_" << step.name << ": " << withSymbolicDomain(step.command, s.domain) << "\n";
   const auto& l = s.layout;
   o << "run_dir: " << l.root << "\n"
     << "telemetry: " << l.telemetry_csv << "\n"
@@ -162,7 +176,22 @@ std::string formatSummary(const RunSummary& s) {
     << "map_bt: " << l.map_bt << "\n"
     << "map_pcd: " << l.map_pcd << "\n"
     << "report: " << (s.report_path.empty() ? "(not built)" : s.report_path) << "\n"
-    << "logs: " << l.logs_dir << "\n";
+    << "logs: " << l.logs_dir << "\n"
+    << "machine: " << l.machine_txt << "\n";
+  return o.str();
+}
+
+std::string formatMachine(const RunSummary& s) {
+  std::ostringstream o;
+  char wall[32];
+  std::snprintf(wall, sizeof wall, "%.1f", s.wall_time_s);
+  char host[256] = "";
+  if (::gethostname(host, sizeof host - 1) != 0) std::snprintf(host, sizeof host, "unknown");
+  o << "# of the machine, not of the mission (summary.txt is the same for a seed)\n"
+    << "host: " << host << "\n"
+    << "dds_domain: " << s.domain << "\n"
+    << "wall_time_s: " << wall << "\n";
+  for (const auto& step : s.steps) o << "command_" << step.name << ": " << step.command << "\n";
   return o.str();
 }
 
@@ -499,6 +528,8 @@ int runScenario(const ScenarioOptions& options, std::FILE* out, std::FILE* log,
   {
     std::ofstream s(L.summary_txt);
     s << formatSummary(sum);
+    std::ofstream m(L.machine_txt);
+    m << formatMachine(sum);
   }
   std::fprintf(log, "[scenario] summary: %s\n", L.summary_txt.c_str());
   if (!sum.verdict.empty()) std::fprintf(out, "verdict: %s (%s)\n", sum.verdict.c_str(), L.verdict_txt.c_str());

@@ -19,7 +19,7 @@ namespace mcq::ground::app {
 
 struct RunLayout {
   std::string root;
-  std::string map_bt, map_pcd, map_xyz, telemetry_csv, events_csv, report_html, summary_txt, verdict_txt;
+  std::string map_bt, map_pcd, map_xyz, telemetry_csv, events_csv, report_html, summary_txt, machine_txt, verdict_txt;
   std::string logs_dir, sim_log, sim_console_log, flight_log, ground_log;
   std::string sim_dir, flight_dir, inputs_dir;
   static RunLayout at(const std::string& root);
@@ -86,8 +86,12 @@ struct RunSummary {
   RunLayout layout;
 };
 
-// The text of summary.txt ("key: value" lines).
+// The text of summary.txt ("key: value" lines): what a lockstep run gives
+// the same for a seed (and the same command).
 std::string formatSummary(const RunSummary& s);
+// The text of machine.txt: what depends on the machine (DDS domain, wall
+// time, host).
+std::string formatMachine(const RunSummary& s);
 
 // Runs everything; progress to `log`; returns the process exit code
 // (tool/exit_codes.hpp): 0 when the mission ended cleanly (landed) -- with

@@ -43,6 +43,7 @@ struct SimNode::Impl {
   std::uint64_t rejected_samples = 0;
   std::ofstream truth_csv;
   std::optional<std::uint64_t> truth_step;  // step of the last truth row
+  bool released = false;                    // lockstep: the flight asked for no further step
 
   Impl(const SimNodeConfig& c, std::unique_ptr<Simulation> s)
       : config(c),
@@ -163,6 +164,7 @@ struct SimNode::Impl {
           return 0;  // keep the previous command: the step goes on
         }
         applyCommand(command_msg);
+        released = command_msg.release();
         return 0;
       }
       node.wait(std::chrono::milliseconds(50));
@@ -188,6 +190,15 @@ struct SimNode::Impl {
     return 1;
   }
 
+  // The flight released the lockstep (its mission is over): the clock stays
+  // at this step, the participants stay up (the ground may still fetch the
+  // map), and the run ends when the process is stopped.
+  void holdUntilStopped(const std::atomic<bool>& stop) {
+    spdlog::info("the flight stack released the lockstep at step {} (t = {:.2f} s): holding until stopped",
+                 sim->step(), sim->time_s());
+    while (!stop.load()) node.wait(std::chrono::milliseconds(100));
+  }
+
   int run(const std::atomic<bool>& stop) {
     const auto wall0 = Clock::now();
     bool first = true;
@@ -201,6 +212,10 @@ struct SimNode::Impl {
         rc = awaitCommand(stop, first);
         if (rc != 0) break;
         first = false;
+        if (released) {
+          holdUntilStopped(stop);
+          break;
+        }
       } else {
         while (command_r.take(command_msg)) {
           if (validCommand(command_msg)) applyCommand(command_msg);

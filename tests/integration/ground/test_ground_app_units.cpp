@@ -290,8 +290,20 @@ TEST(ScenarioRunner, SummaryNamesOutcomeExitCodesAndPaths) {
   s.outcome = "landed";
   s.clean = true;
   s.layout = RunLayout::at("/r");
-  s.steps = {{"sim", "mcq_sim --world w", 0}, {"map", "mcq_ground map get", std::nullopt}};
+  s.domain = 15;
+  s.steps = {{"sim", "MCQ_DOMAIN=15 mcq_sim --world w --domain 15", 0},
+             {"map", "MCQ_DOMAIN=15 mcq_ground map get --domain 157", std::nullopt}};
   const auto text = formatSummary(s);
+  // The domain is the machine's: symbolic here, literal in machine.txt.
+  EXPECT_NE(text.find("command_sim: MCQ_DOMAIN=$DOMAIN mcq_sim --world w --domain $DOMAIN\n"), std::string::npos)
+      << text;
+  EXPECT_NE(text.find("command_map: MCQ_DOMAIN=$DOMAIN mcq_ground map get --domain 157\n"), std::string::npos)
+      << text;
+  EXPECT_EQ(text.find("dds_domain"), std::string::npos) << text;
+  const auto machine = formatMachine(s);
+  EXPECT_NE(machine.find("dds_domain: 15\n"), std::string::npos) << machine;
+  EXPECT_NE(machine.find("command_sim: MCQ_DOMAIN=15 mcq_sim --world w --domain 15\n"), std::string::npos)
+      << machine;
   EXPECT_NE(text.find("scenario: default\n"), std::string::npos);
   EXPECT_NE(text.find("seed: 5\n"), std::string::npos);
   EXPECT_NE(text.find("outcome: landed\n"), std::string::npos);

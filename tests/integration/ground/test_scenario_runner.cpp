@@ -72,7 +72,12 @@ TEST(ScenarioRunner, UnansweredUploadStillLeavesACompleteRunDir) {
   EXPECT_NE(summary.find("source_commit: "), std::string::npos) << summary;
   EXPECT_NE(summary.find("exit_sim: 0\n"), std::string::npos) << summary;  // stopped by SIGTERM
   EXPECT_NE(summary.find("clean_end: no\n"), std::string::npos) << summary;
-  EXPECT_NE(summary.find("dds_domain: " + std::to_string(testDomain()) + "\n"), std::string::npos) << summary;
+  // What depends on the machine is in machine.txt, not in summary.txt.
+  const std::string machine = readAll((run / "machine.txt").string());
+  EXPECT_NE(machine.find("dds_domain: " + std::to_string(testDomain()) + "\n"), std::string::npos) << machine;
+  EXPECT_NE(machine.find("wall_time_s: "), std::string::npos) << machine;
+  EXPECT_EQ(summary.find("dds_domain"), std::string::npos) << summary;
+  EXPECT_EQ(summary.find("wall_time"), std::string::npos) << summary;
 
   const std::string expanded = readAll((run / "inputs/plan-expanded.yaml").string());
   EXPECT_EQ(expanded.find("legs.csv"), std::string::npos) << "self-contained: " << expanded;
