@@ -1,5 +1,6 @@
 #include "app/flight_node.hpp"
 
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -409,23 +410,73 @@ struct FlightNode::Impl final : onboard::OnboardOutputs {
     return true;
   }
 
+  // Where the loop's time went (appended to <log dir>/machine.txt at the
+  // end): waiting for samples, taking them, and the control steps (wall time
+  // includes a lockstep wait for an exploration result that is due; the
+  // thread's CPU time does not).
+  struct LoopTimes {
+    double wait_wall_s = 0.0, take_wall_s = 0.0, take_cpu_s = 0.0, step_wall_s = 0.0, step_cpu_s = 0.0;
+    std::uint64_t steps = 0;
+  };
+  LoopTimes loop_times;
+  template <class F>
+  void timeInto(double& wall_s, double& cpu_s, F&& f) {
+    const double w0 = Clock::wall_s(), c0 = ThreadJobRunner::threadCpu_s();
+    f();
+    wall_s += Clock::wall_s() - w0;
+    cpu_s += ThreadJobRunner::threadCpu_s() - c0;
+  }
+  void writeLoopTimes(double wall_s) const {
+    const std::string& dir = config.onboard.recorder.log_dir;
+    if (dir.empty()) return;
+    rusage ru{};
+    ::getrusage(RUSAGE_SELF, &ru);
+    const double cpu_s = static_cast<double>(ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) +
+                         1e-6 * static_cast<double>(ru.ru_utime.tv_usec + ru.ru_stime.tv_usec);
+    const LoopTimes& t = loop_times;
+    std::ofstream(dir + "/machine.txt", std::ios::app)
+        << "# the flight process's loop, s\n"
+        << "wall_s: " << wall_s << "\n"
+        << "process_cpu_s: " << cpu_s << "\n"
+        << "control_steps: " << t.steps << "\n"
+        << "loop_wait_for_samples_wall_s: " << t.wait_wall_s << "\n"
+        << "loop_take_samples_wall_s: " << t.take_wall_s << "\n"
+        << "loop_take_samples_cpu_s: " << t.take_cpu_s << "\n"
+        << "loop_control_steps_wall_s: " << t.step_wall_s << "\n"
+        << "loop_control_steps_cpu_s: " << t.step_cpu_s << "\n";
+  }
+
   int run(const std::atomic<bool>& stop) {
     spdlog::info("flight stack up on domain {}, {}", config.domain_id,
                  clock->known() ? "on the system clock" : "waiting for the simulator clock");
-    while (!stop.load()) {
-      node.wait(std::chrono::milliseconds(20));
+    const double wall0 = Clock::wall_s();
+    LoopTimes& lt = loop_times;
+    const auto take = [&] {
       handleGround();
       takeVehicleSamples();
+    };
+    while (!stop.load()) {
+      const double w0 = Clock::wall_s();
+      node.wait(std::chrono::milliseconds(20));
+      lt.wait_wall_s += Clock::wall_s() - w0;
+      timeInto(lt.take_wall_s, lt.take_cpu_s, take);
       for (;;) {
         if (readyToAnswer()) {
-          if (!answerImuStep()) break;
+          bool answered = false;
+          timeInto(lt.step_wall_s, lt.step_cpu_s, [&] { answered = answerImuStep(); });
+          if (!answered) break;
+          ++lt.steps;
         } else if (imuFailedStepDue()) {
-          onboard.stepWithoutImu(static_cast<double>(failed_imu_ns) * 1e-9, request(failed_imu_step, failed_imu_ns));
+          timeInto(lt.step_wall_s, lt.step_cpu_s, [&] {
+            onboard.stepWithoutImu(static_cast<double>(failed_imu_ns) * 1e-9,
+                                   request(failed_imu_step, failed_imu_ns));
+          });
+          ++lt.steps;
           answered_ns = failed_imu_ns;
         } else {
           break;
         }
-        takeVehicleSamples();
+        timeInto(lt.take_wall_s, lt.take_cpu_s, [&] { takeVehicleSamples(); });
       }
       if (sim_stopped) {
         spdlog::info("simulator stopped: flight stack ends");
@@ -439,6 +490,7 @@ struct FlightNode::Impl final : onboard::OnboardOutputs {
         if (const auto now = clock->now_s()) onboard.watch(*now);
     }
     onboard.shutdown(now_s());
+    writeLoopTimes(Clock::wall_s() - wall0);
     return 0;
   }
 };

@@ -1,6 +1,7 @@
 // mcq_sim: the high-fidelity MCQ simulator process.
 //   mcq_sim --world FILE [--lockstep|--realtime] [--seed N] [--duration S] ...
 //   mcq_sim --world FILE --export-truth OUT.bt --resolution R
+#include <chrono>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
@@ -101,6 +102,10 @@ int main(int argc, char** argv) {
 
     mcq::sim::SimulationConfig cfg;
     cfg.dt_s = 1.0 / rate_hz;
+    // Stage times for <record dir>/machine.txt (wall: the lidar runs on two threads).
+    cfg.stopwatch_s = [] {
+      return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+    };
     cfg.vehicle.vehicle = vehicle_path.empty() ? mcq::dynamics::VehicleParams::marsBaseline()
                                                : mcq::dynamics::VehicleParams::fromYaml(vehicle_path);
     cfg.lidar.seed = seed;

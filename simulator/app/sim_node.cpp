@@ -1,5 +1,7 @@
 #include "app/sim_node.hpp"
 
+#include <sys/resource.h>
+
 #include <chrono>
 #include <cmath>
 #include <fstream>
@@ -44,6 +46,9 @@ struct SimNode::Impl {
   std::ofstream truth_csv;
   std::optional<std::uint64_t> truth_step;  // step of the last truth row
   bool released = false;                    // lockstep: the flight asked for no further step
+  // Where the wall time went (machine.txt): publishing, the wait for the
+  // flight's command (the first step's, until the start, apart), the hold.
+  double publish_wall_s = 0.0, wait_wall_s = 0.0, start_wait_wall_s = 0.0, hold_wall_s = 0.0;
 
   Impl(const SimNodeConfig& c, std::unique_ptr<Simulation> s)
       : config(c),
@@ -199,6 +204,37 @@ struct SimNode::Impl {
     while (!stop.load()) node.wait(std::chrono::milliseconds(100));
   }
 
+  // <record dir>/machine.txt: where the wall time went, stage by stage (the
+  // simulation's stages on its stopwatch, publishing and the wait for the
+  // flight's commands here), and the process's CPU time. Of the machine,
+  // not of the mission.
+  void writeMachine(double wall_s) const {
+    if (config.record_dir.empty()) return;
+    std::ofstream out(config.record_dir + "/machine.txt");
+    const auto& t = sim->stageTimes();
+    rusage ru{};
+    ::getrusage(RUSAGE_SELF, &ru);
+    const double cpu_s = static_cast<double>(ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) +
+                         1e-6 * static_cast<double>(ru.ru_utime.tv_usec + ru.ru_stime.tv_usec);
+    const double staged = t.dynamics_s + t.contact_s + t.outputs_s + t.lidar_s + publish_wall_s + wait_wall_s +
+                          start_wait_wall_s + hold_wall_s;
+    out << "# of the machine, not of the mission: the simulator's wall time by stage, s\n"
+        << "simulated_s: " << sim->time_s() << "\n"
+        << "steps: " << t.steps << "\n"
+        << "scans: " << t.scans << "\n"
+        << "wall_s: " << wall_s << "\n"
+        << "process_cpu_s: " << cpu_s << "\n"
+        << "stage_dynamics_wall_s: " << t.dynamics_s << "\n"
+        << "stage_contact_wall_s: " << t.contact_s << "\n"
+        << "stage_outputs_wall_s: " << t.outputs_s << "\n"
+        << "stage_lidar_wall_s: " << t.lidar_s << "\n"
+        << "stage_publish_wall_s: " << publish_wall_s << "\n"
+        << "stage_wait_for_flight_wall_s: " << wait_wall_s << "\n"
+        << "wait_for_start_wall_s: " << start_wait_wall_s << "\n"
+        << "hold_after_release_wall_s: " << hold_wall_s << "\n"
+        << "stage_other_wall_s: " << wall_s - staged << "\n";
+  }
+
   int run(const std::atomic<bool>& stop) {
     const auto wall0 = Clock::now();
     bool first = true;
@@ -207,13 +243,19 @@ struct SimNode::Impl {
                  config.lockstep ? "lockstep" : "real-time", sim->config().dt_s, sim->world().name());
     while (!stop.load()) {
       if (config.duration_s > 0 && sim->time_s() >= config.duration_s) break;
+      const auto p0 = Clock::now();
       publishStep();
+      const auto p1 = Clock::now();
+      publish_wall_s += std::chrono::duration<double>(p1 - p0).count();
       if (config.lockstep) {
         rc = awaitCommand(stop, first);
+        (first ? start_wait_wall_s : wait_wall_s) += std::chrono::duration<double>(Clock::now() - p1).count();
         if (rc != 0) break;
         first = false;
         if (released) {
+          const auto h0 = Clock::now();
           holdUntilStopped(stop);
+          hold_wall_s = std::chrono::duration<double>(Clock::now() - h0).count();
           break;
         }
       } else {
@@ -235,6 +277,7 @@ struct SimNode::Impl {
     clock_w.waitForAcknowledgments(std::chrono::milliseconds(2000));
     event_w.waitForAcknowledgments(std::chrono::milliseconds(2000));
     const double wall = std::chrono::duration<double>(Clock::now() - wall0).count();
+    writeMachine(wall);
     spdlog::info("simulator stopped at t = {:.2f} s after {:.1f} s wall ({:.1f}x real time), "
                  "{} collisions, {} rejected commands",
                  sim->time_s(), wall, wall > 0 ? sim->time_s() / wall : 0.0, sim->collisions(),

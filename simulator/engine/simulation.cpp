@@ -77,13 +77,24 @@ bool Simulation::commandRotors() {
 }
 
 void Simulation::advance() {
+  const auto& clock = config_.stopwatch_s;
   const double t_prev = time_s();
+  const double c0 = clock ? clock() : 0.0;
   updateSupport();
   vehicle_.step(config_.dt_s);
   ++step_;
+  const double c1 = clock ? clock() : 0.0;
   checkContact();
+  const double c2 = clock ? clock() : 0.0;
   applyFaults(t_prev);
+  const double lidar_before = times_.lidar_s;
   produceOutputs();
+  if (clock) {
+    times_.dynamics_s += c1 - c0;
+    times_.contact_s += c2 - c1;
+    times_.outputs_s += clock() - c2 - (times_.lidar_s - lidar_before);
+  }
+  ++times_.steps;
 }
 
 // Faults starting or ending in (t_prev, now] become events; a rotor fault
@@ -149,7 +160,10 @@ void Simulation::produceOutputs() {
     const Eigen::Isometry3d T_W_B = Eigen::Translation3d(s.p_W) * s.q_WB;
     Eigen::Isometry3d T_B_L = Eigen::Isometry3d::Identity();
     T_B_L.translation() = config_.vehicle.vehicle.p_B_lidar_m;
+    const double c0 = config_.stopwatch_s ? config_.stopwatch_s() : 0.0;
     lidar_.scan(T_W_B * T_B_L, scan_);
+    if (config_.stopwatch_s) times_.lidar_s += config_.stopwatch_s() - c0;
+    ++times_.scans;
     ++scan_seq_;
   }
 }

@@ -7,6 +7,7 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -41,6 +42,18 @@ struct SimulationConfig {
   sensors::ImuConfig imu;
   // Test-bench faults on simulated time (empty: a healthy vehicle).
   FaultSchedule faults;
+  // Where the time goes (stageTimes()): a clock the process layer gives (the
+  // library reads none); empty: nothing is timed. Never decided on.
+  std::function<double()> stopwatch_s;
+};
+
+// Time spent in each stage of advance(), in the stopwatch's seconds.
+struct SimulationStageTimes {
+  double dynamics_s = 0.0;  // support height + the CVODE step
+  double contact_s = 0.0;   // collision check against the world
+  double outputs_s = 0.0;   // estimate, IMU, battery, faults (the scan not included)
+  double lidar_s = 0.0;     // the lidar scans
+  std::uint64_t steps = 0, scans = 0;
 };
 
 // The step's IMU sample: the AHRS's attitude and rate (the estimator's noisy
@@ -99,6 +112,7 @@ class Simulation {
   bool inContact() const { return in_contact_; }
   std::uint64_t collisions() const { return collisions_; }
   std::uint64_t rejectedCommands() const { return rejected_commands_; }
+  const SimulationStageTimes& stageTimes() const { return times_; }
   const world::World& world() const { return *world_; }
   const SimulationConfig& config() const { return config_; }
 
@@ -136,6 +150,7 @@ class Simulation {
   double remaining_J_ = 0.0;            // energy left in the pack, J
   double last_energy_used_J_ = 0.0;
   double capacity_lost_fraction_ = 0.0;
+  SimulationStageTimes times_;
 };
 
 }  // namespace mcq::sim

@@ -19,3 +19,6 @@ set_tests_properties(compile.typed_topic_wrong_pairing PROPERTIES
   PASS_REGULAR_EXPRESSION "error: cannot convert [^\n]*Topic<mcq::msg::SimClock>[^\n]* to [^\n]*Topic<mcq::msg::ImuSample>")
 
 add_subdirectory(dictionary)
+
+# The lockstep handshake alone, two processes (docs/performance.md).
+mcq_bench(bench_lockstep SOURCES ../bench/bench_lockstep.cpp LIBS mcq_dds)

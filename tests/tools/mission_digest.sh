@@ -16,7 +16,7 @@
 # first: they are cut at the mission's end (the flight's mission_end event;
 # what follows, such as the ground's map request, depends on when the
 # processes are stopped), the commanding ground process, named with its pid
-# in the events ("start from ground-12345"), is masked as ground-PID, and the
+# in the events ("start from ground-12345", or "from ground", mcq_scenario's issuer), is masked as ground-PID, and the
 # held first step, which the simulator records once per wall-clock poll
 # until the start comes, is counted once (uniq). Left out, because they carry wall
 # time, pids or the arrival order of samples: battery.csv, both summary.txt,
@@ -33,7 +33,7 @@ untilEnd() { awk -F, -v end="$END_T" 'NR == 1 || end == "" || $1 + 0 <= end + 0'
 
 normalised() {
   case "$2" in
-    *events.csv) untilEnd "$1" | sed -E 's/ground-[0-9]+/ground-PID/g' ;;
+    *events.csv) untilEnd "$1" | sed -E 's/ground-[0-9]+/ground-PID/g; s/from ground:/from ground-PID:/g' ;;
     sim/sim_truth.csv) untilEnd "$1" | uniq ;;
     *) cat "$1" ;;
   esac
