@@ -17,6 +17,15 @@ endif()
 
 set(MCQ_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor)
 
+# A libFuzzer tree (./mcq fuzz: clang, -DMCQ_FUZZ=ON): every object with the
+# fuzzer's coverage and AddressSanitizer + UBSan; tests/fuzz links the targets
+# with libFuzzer's main.
+option(MCQ_FUZZ "Build the fuzz targets with libFuzzer (clang only)" OFF)
+if(MCQ_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 # mcq_library(NAME SOURCES ... [PUBLIC_LIBS ...] [PRIVATE_LIBS ...])
 # A plain C++ library of one component; its headers are included as
 # "<component>/<header>.hpp" from the component's parent directory.
@@ -38,7 +47,9 @@ endfunction()
 #   integration  the real processes over real Fast DDS
 #   scenario     whole missions flown by mcq_scenario (tests/scenarios)
 #   compile      builds that must succeed or must be refused by the compiler
-set(MCQ_TEST_TIERS unit closed-loop integration scenario compile)
+#   fuzz         a fuzz target on its seed corpus and fixed mutations of it
+#                (tests/fuzz; ./mcq fuzz fuzzes for real)
+set(MCQ_TEST_TIERS unit closed-loop integration scenario compile fuzz)
 string(REPLACE ";" "|" MCQ_TEST_TIERS_REGEX "${MCQ_TEST_TIERS}")
 
 # mcq_test(NAME SOURCES ... LIBS ... LABELS tier [label ...] [TIMEOUT s])

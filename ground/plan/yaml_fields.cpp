@@ -1,5 +1,7 @@
 #include "plan/yaml_fields.hpp"
 
+#include <yaml-cpp/eventhandler.h>
+
 #include <algorithm>
 #include <cerrno>
 #include <cstring>
@@ -9,6 +11,20 @@
 namespace mcq::ground {
 
 namespace {
+
+// Counts documents without building them (events are ignored).
+class DocumentCounter : public YAML::EventHandler {
+ public:
+  void OnDocumentStart(const YAML::Mark&) override {}
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+};
 std::string describeIssues(const std::string& source, const std::vector<Issue>& issues) {
   std::string s = source + ": " + std::to_string(issues.size()) + " issue(s): ";
   s += mission::formatIssues(issues);
@@ -128,13 +144,19 @@ std::optional<YAML::Node> parseDocument(const std::string& text, Report& report)
   }
   YAML::Node root;
   try {
-    const std::vector<YAML::Node> docs = YAML::LoadAll(text);
-    if (docs.size() > 1) {
-      report.add("file", "holds " + std::to_string(docs.size()) + " YAML documents, expected one",
-                 -1);
+    // Not YAML::LoadAll: on some malformed texts its document loop never
+    // ends and fills the memory (found by tests/fuzz). At most two documents
+    // are looked for, then the first one is loaded.
+    std::istringstream in(text);
+    YAML::Parser parser(in);
+    DocumentCounter counter;
+    int docs = 0;
+    while (docs < 2 && parser.HandleNextDocument(counter)) ++docs;
+    if (docs > 1) {
+      report.add("file", "holds more than one YAML document, expected one", -1);
       return std::nullopt;
     }
-    if (!docs.empty()) root = docs.front();
+    if (docs == 1) root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     report.add("yaml", "syntax error: " + e.msg, e.mark.is_null() ? -1 : e.mark.line + 1);
     return std::nullopt;
