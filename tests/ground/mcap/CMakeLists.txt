@@ -1,0 +1,1 @@
+mcq_test(test_mcap_writer SOURCES test_mcap_writer.cpp LIBS mcq_mcap_writer LABELS unit)
