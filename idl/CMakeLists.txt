@@ -23,6 +23,24 @@ target_compile_options(mcq_tool PRIVATE ${MCQ_WARNINGS})
 mcq_idl_library(mcq_msgs IDLS
   mcq_common.idl mcq_sim.idl mcq_vehicle.idl mcq_lidar.idl mcq_mission.idl)
 
+# The IDL text of every message file, includes inlined (the MCAP schemas of
+# the mission log, docs/mcap.md), written at build time from the .idl files.
+set(MCQ_IDL_FILES mcq_common.idl mcq_sim.idl mcq_vehicle.idl mcq_lidar.idl mcq_mission.idl)
+set(MCQ_IDL_SCHEMAS ${PROJECT_BINARY_DIR}/generated/idl_schemas.cpp)
+set(idl_inputs)
+foreach(idl ${MCQ_IDL_FILES})
+  list(APPEND idl_inputs ${CMAKE_CURRENT_SOURCE_DIR}/${idl})
+endforeach()
+string(REPLACE ";" "," idl_list "${MCQ_IDL_FILES}")
+add_custom_command(OUTPUT ${MCQ_IDL_SCHEMAS}
+  COMMAND ${CMAKE_COMMAND} -DIDL_DIR=${CMAKE_CURRENT_SOURCE_DIR} -DOUT=${MCQ_IDL_SCHEMAS}
+          -DIDLS=${idl_list} -P ${PROJECT_SOURCE_DIR}/cmake/EmbedIdl.cmake
+  DEPENDS ${idl_inputs} ${PROJECT_SOURCE_DIR}/cmake/EmbedIdl.cmake
+  COMMENT "IDL text of the MCAP schemas" VERBATIM)
+add_library(mcq_idl_schemas STATIC ${MCQ_IDL_SCHEMAS})
+target_include_directories(mcq_idl_schemas PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(mcq_idl_schemas PRIVATE ${MCQ_WARNINGS})
+
 add_library(mcq_dds STATIC dds/node.cpp)
 target_include_directories(mcq_dds PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mcq_dds PUBLIC mcq_msgs mcq_dictionary fastrtps fastcdr Threads::Threads)

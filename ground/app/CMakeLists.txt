@@ -26,7 +26,7 @@ mcq_library(mcq_ground_app_dds
     ground_client.cpp
     recorder.cpp
     watcher.cpp
-  PUBLIC_LIBS mcq_ground_app_core mcq_dds)
+  PUBLIC_LIBS mcq_ground_app_core mcq_dds mcq_mcap_writer mcq_idl_schemas)
 
 # OctoMap + PCL in one translation unit (see McqDependencies for pcl_io).
 mcq_library(mcq_ground_map_export

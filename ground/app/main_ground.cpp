@@ -3,7 +3,7 @@
 //   mcq_ground upload PLAN.yaml [--timeout S]
 //   mcq_ground start|pause|resume|home|land|abort [--timeout S]
 //   mcq_ground watch [--once] [--timeout S]
-//   mcq_ground record --out DIR [--until-end] [--timeout S]
+//   mcq_ground record --out DIR [--until-end] [--timeout S] [--no-mcap] [--realtime]
 //   mcq_ground map get OUT.bt [--pcd OUT.pcd] [--xyz OUT.xyz] [--timeout S]
 //   mcq_ground report RUN_DIR
 //   mcq_ground compare [LABEL=]RUN... --out DIR [--title T]
@@ -121,6 +121,10 @@ int main(int argc, char** argv) {
   record->add_flag("--until-end", rec_cfg.until_end, "exit 0 when the mission ended (landed or aborted)");
   record->add_option("--timeout", rec_cfg.timeout_s, "stop after S s (with --until-end: exit 3)")
       ->check(CLI::NonNegativeNumber);
+  bool no_mcap = false;
+  record->add_flag("--no-mcap", no_mcap, "do not write DIR/mission.mcap (every topic's samples, docs/mcap.md)");
+  record->add_flag("--realtime", rec_cfg.realtime,
+                   "the simulator runs in real time: read scans best effort (default: lockstep, reliable)");
 
   std::string bt_out, pcd_out, xyz_out;
   double map_timeout = 30.0;
@@ -243,6 +247,7 @@ int main(int argc, char** argv) {
     }
     if (record->parsed()) {
       rec_cfg.domain_id = domain_id;
+      rec_cfg.mcap = !no_mcap;
       return finish(runRecorder(rec_cfg, g_stop));
     }
 

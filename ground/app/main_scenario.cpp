@@ -50,6 +50,8 @@ int main(int argc, char** argv) {
                "with --containers: fly images even if their binaries are not this build's");
   app.add_option("--flight-image", o.flight_image, "flight-stack image for --containers");
   app.add_flag("--quiet", o.quiet, "no progress line (mission time, phase, volume, battery, speed-up)");
+  bool no_mcap = false;
+  app.add_flag("--no-mcap", no_mcap, "the recorder writes no mission.mcap (every topic's samples, docs/mcap.md)");
   app.add_option("--progress-every", o.progress_every_s, "wall s between progress updates (default 0.5 on a terminal, 10 otherwise)")
       ->check(CLI::PositiveNumber);
   int domain = -1;
@@ -58,6 +60,7 @@ int main(int argc, char** argv) {
   mcq::tool::addVersionFlag(app, "mcq_scenario");
   if (const auto rc = mcq::tool::parseCommandLine(app, argc, argv)) return *rc;
   o.command_line = mcq::tool::commandLineOf(argc, argv);
+  o.mcap = !no_mcap;
   if (*domain_opt) o.domain = domain;
   if (*seed_opt) o.seed = seed;
   if (*wall_opt) o.wall_limit_s = wall;

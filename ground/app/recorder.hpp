@@ -1,6 +1,9 @@
 #pragma once
 // `mcq_ground record`: subscribes MissionStatus, both Event topics and
-// BatteryState and hands every sample to a RecordSink as it arrives.
+// BatteryState and hands every sample to a RecordSink as it arrives; with
+// the mission log on (the default) it also subscribes every other topic of
+// the mission and writes every sample of all of them to RUN/mission.mcap
+// (app/mission_log.hpp, docs/mcap.md).
 #include <atomic>
 #include <string>
 
@@ -14,6 +17,8 @@ struct RecorderConfig {
   bool until_end = false;     // stop (exit 0) when the mission ended
   double timeout_s = 0.0;     // > 0: stop after this wall time (exit 3 with until_end)
   double link_lost_after_s = 3.0;  // no status this long -> a "link_lost" event row
+  bool mcap = true;           // write mission.mcap (--no-mcap: off)
+  bool realtime = false;      // the simulator paces to the wall clock: best-effort scan reader
 };
 
 // Runs until `stop` is set (exit 0), the mission ends (until_end, exit 0) or

@@ -403,6 +403,8 @@ int runScenario(const ScenarioOptions& options, std::FILE* out, std::FILE* log,
     flight = containerized(flight, {podman, options.flight_image, containers[1], {L.root}, {}});
   }
   SpawnSpec record{ground_exe, {"record", "--out", L.root, "--until-end"}, L.ground_log, env};
+  if (!sc.lockstep) record.args.push_back("--realtime");  // best-effort scans, as the simulator writes them
+  if (!options.mcap) record.args.push_back("--no-mcap");
   // One issuer for every ground command of the run: the flight's events name it,
   // and a run's records must not depend on process ids.
   auto ground = [&](std::vector<std::string> args) {

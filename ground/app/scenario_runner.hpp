@@ -49,6 +49,7 @@ struct ScenarioOptions {
   std::string command_line;                // the command that asked for the run, for summary.txt
   bool quiet = false;                      // --quiet: no progress line
   double progress_every_s = 0.0;           // wall s between progress updates (0: 0.5 on a terminal, 10 otherwise)
+  bool mcap = true;                        // --no-mcap: the recorder writes no mission.mcap (docs/mcap.md)
 };
 
 // The scenario with the command-line overrides applied. Throws

@@ -59,22 +59,22 @@ inline constexpr Process kGround = Process::Ground;
 
 // clang-format off
 inline constexpr std::array kRoutes{
-  route(topics::kClock,         "",          {kSim, ""},                    {kFlight, ""}),
-  route(topics::kVehicleState,  "",          {kSim, "(estimator)"},         {kFlight, ""}),
-  route(topics::kImu,           "",          {kSim, "(IMU + AHRS)"},        {kFlight, ""}),
-  route(topics::kLidar,         "real time", {kSim, ""},                    {kFlight, ""}),
-  route(topics::kLidarLockstep, "lockstep",  {kSim, ""},                    {kFlight, ""}),
+  route(topics::kClock,         "",          {kSim, ""},                    {kFlight, ""}, {kGround, "record"}),
+  route(topics::kVehicleState,  "",          {kSim, "(estimator)"},         {kFlight, ""}, {kGround, "record"}),
+  route(topics::kImu,           "",          {kSim, "(IMU + AHRS)"},        {kFlight, ""}, {kGround, "record"}),
+  route(topics::kLidar,         "real time", {kSim, ""},                    {kFlight, ""}, {kGround, "record"}),
+  route(topics::kLidarLockstep, "lockstep",  {kSim, ""},                    {kFlight, ""}, {kGround, "record"}),
   route(topics::kBattery,       "",          {kSim, ""},                    {kFlight, ""}, {kGround, "record"}),
   route(topics::kSimEvent,      "",          {kSim, ""},                    {kGround, "record"}),
-  route(topics::kActuators,     "",          {kFlight, ""},                 {kSim, ""}),
-  route(topics::kPlan,          "",          {kGround, "upload"},           {kFlight, ""}),
-  route(topics::kPlanAck,       "",          {kFlight, ""},                 {kGround, "upload"}),
-  route(topics::kCommand,       "",          {kGround, "(start, pause, ...)"}, {kFlight, ""}),
-  route(topics::kCommandAck,    "",          {kFlight, ""},                 {kGround, "(start, pause, ...)"}),
+  route(topics::kActuators,     "",          {kFlight, ""},                 {kSim, ""}, {kGround, "record"}),
+  route(topics::kPlan,          "",          {kGround, "upload"},           {kFlight, ""}, {kGround, "record"}),
+  route(topics::kPlanAck,       "",          {kFlight, ""},                 {kGround, "upload / record"}),
+  route(topics::kCommand,       "",          {kGround, "(start, pause, ...)"}, {kFlight, ""}, {kGround, "record"}),
+  route(topics::kCommandAck,    "",          {kFlight, ""},                 {kGround, "(start, pause, ...) / record"}),
   route(topics::kStatus,        "",          {kFlight, "(2 Hz)"},           {kGround, "watch / record"}),
   route(topics::kFlightEvent,   "",          {kFlight, ""},                 {kGround, "record"}),
-  route(topics::kMapRequest,    "",          {kGround, "map get"},          {kFlight, ""}),
-  route(topics::kMapChunk,      "",          {kFlight, ""},                 {kGround, "map get"}),
+  route(topics::kMapRequest,    "",          {kGround, "map get"},          {kFlight, ""}, {kGround, "record"}),
+  route(topics::kMapChunk,      "",          {kFlight, ""},                 {kGround, "map get / record"}),
 };
 // clang-format on
 

@@ -34,10 +34,12 @@ static_assert(topology::publishes(Process::Flight, topics::kActuators.name));
 static_assert(topology::subscribes(Process::Sim, topics::kActuators.name));
 static_assert(topology::subscribes(Process::Ground, topics::kBattery.name));
 static_assert(topology::subscribes(Process::Flight, topics::kBattery.name));
-static_assert(!topology::subscribes(Process::Ground, topics::kImu.name));
-// The ground station and the simulator never talk to each other directly but
-// for the simulator's events and battery, which the ground records.
+// The ground's recorder takes every topic for the mission log (docs/mcap.md).
+static_assert(topology::subscribes(Process::Ground, topics::kImu.name));
+static_assert(topology::subscribes(Process::Ground, topics::kLidarLockstep.name));
+// The simulator hears the flight stack alone: nothing of the ground's.
 static_assert(!topology::subscribes(Process::Sim, topics::kPlan.name));
+static_assert(!topology::subscribes(Process::Sim, topics::kCommand.name));
 
 TEST(Topology, HasOneRouteForEachTopicConstantOfTheManifest) {
   // Every `inline constexpr Topic<msg::T> kName{"name", "profile"};` of topics.hpp.
@@ -64,8 +66,12 @@ TEST(Topology, EachTopicHasOneTypeAndOnePublisherProcess) {
   }
   for (const auto& r : topology::kRoutes) {
     ASSERT_GE(r.subscriber_count, 1u) << r.topic;
-    for (std::size_t i = 0; i < r.subscriber_count; ++i)
+    // The ground's recorder (`mcq_ground record`, a process of its own) takes
+    // the ground's commands too, for the mission log: the one exception.
+    for (std::size_t i = 0; i < r.subscriber_count; ++i) {
+      if (r.subscribers[i].role == "record") continue;
       EXPECT_NE(r.subscribers[i].process, r.publisher.process) << r.topic << ": a process talking to itself";
+    }
   }
 }
 
@@ -101,7 +107,7 @@ TEST(Topology, TheInterfacesDocumentHasTheGeneratedTopicTable) {
 
 TEST(Topology, TheTableHasARowPerRouteWithTypeAndProfile) {
   const std::string t = topology::markdownTable();
-  EXPECT_NE(t.find("| `mcq/sim/clock` | `SimClock` (mcq_sim) | `mcq.control` | mcq_sim | mcq_flight |\n"),
+  EXPECT_NE(t.find("| `mcq/sim/clock` | `SimClock` (mcq_sim) | `mcq.control` | mcq_sim | mcq_flight, mcq_ground record |\n"),
             std::string::npos)
       << t;
   EXPECT_NE(t.find("| `mcq/vehicle/battery` | `BatteryState` (mcq_sim) | `mcq.telemetry` | mcq_sim | mcq_flight, "

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Every file of a lockstep run is the same for a seed, except what is of the
 # machine: machine.txt (the run's, the flight's, the simulator's: wall and CPU times, DDS
-# domain, host) and the process logs (logs/). The scenario is flown twice
+# domain, host), the process logs (logs/) and mission.mcap (its log times
+# are the recorder's wall-clock receive times, docs/mcap.md). The scenario is flown twice
 # into the same folder (the first run moved aside), and every other file is
 # compared byte for byte.
 #   test_run_determinism.sh BIN_DIR SCENARIO
@@ -17,7 +18,7 @@ fly; mv "$tmp/run" "$tmp/first"
 fly
 fail=0; compared=0
 while IFS= read -r f; do
-  case "$f" in */machine.txt|./logs/*) continue ;; esac
+  case "$f" in */machine.txt|./logs/*|./mission.mcap) continue ;; esac
   compared=$((compared + 1))
   if [ ! -f "$tmp/run/$f" ]; then echo "FAIL: $f only in the first run"; fail=1; continue; fi
   if ! cmp -s "$tmp/first/$f" "$tmp/run/$f"; then
@@ -26,10 +27,10 @@ while IFS= read -r f; do
 done < <(cd "$tmp/first" && find . -type f | sort)
 extra="$(cd "$tmp/run" && find . -type f | sort | while read -r f; do [ -f "$tmp/first/$f" ] || echo "$f"; done)"
 [ -z "$extra" ] || { echo "FAIL: only in the second run: $extra"; fail=1; }
-for f in machine.txt flight/machine.txt sim/machine.txt; do
+for f in machine.txt flight/machine.txt sim/machine.txt mission.mcap; do
   [ -s "$tmp/run/$f" ] || { echo "FAIL: no $f"; fail=1; }
 done
 echo "compared $compared files"
 [ "$compared" -ge 20 ] || { echo "FAIL: too few files compared"; fail=1; }
-[ $fail -eq 0 ] && echo "ok: every file but machine.txt and logs/ is the same"
+[ $fail -eq 0 ] && echo "ok: every file but machine.txt, logs/ and mission.mcap is the same"
 exit $fail
