@@ -116,7 +116,7 @@ int main(int argc, char** argv) {
   watch->add_flag("--lines", watch_lines, "one line per update instead of refreshing in place");
 
   RecorderConfig rec_cfg;
-  auto* record = app.add_subcommand("record", "record telemetry and events to DIR/telemetry.csv, events.csv");
+  auto* record = app.add_subcommand("record", "record telemetry and events to DIR/telemetry.csv, events.csv, battery.csv; every topic to DIR/mission.mcap");
   record->add_option("--out", rec_cfg.out_dir, "run directory")->required();
   record->add_flag("--until-end", rec_cfg.until_end, "exit 0 when the mission ended (landed or aborted)");
   record->add_option("--timeout", rec_cfg.timeout_s, "stop after S s (with --until-end: exit 3)")
