@@ -50,6 +50,9 @@ int main(int argc, char** argv) {
                "with --containers: fly images even if their binaries are not this build's");
   app.add_option("--flight-image", o.flight_image, "flight-stack image for --containers");
   app.add_flag("--quiet", o.quiet, "no progress line (mission time, phase, volume, battery, speed-up)");
+  app.add_flag("--mcap", o.mcap,
+               "the recorder also writes mission.mcap, every topic's samples (docs/mcap.md; about 270 MB a "
+               "simulated minute with the scans)");
   app.add_option("--progress-every", o.progress_every_s, "wall s between progress updates (default 0.5 on a terminal, 10 otherwise)")
       ->check(CLI::PositiveNumber);
   int domain = -1;
