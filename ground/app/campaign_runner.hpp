@@ -1,7 +1,8 @@
 #pragma once
 // mcq_campaign: flies every run of a campaign file (ground/plan/campaign_yaml.hpp)
-// one after the other with the scenario runner, then compares them, with any
-// baselines of other planners, into <out>/comparison (ground/report/comparison.hpp).
+// with the scenario runner, `jobs` at a time (each on a DDS domain of its
+// own), then compares them, with any baselines of other planners, into
+// <out>/comparison (ground/report/comparison.hpp).
 #include <atomic>
 #include <cstdio>
 #include <string>
@@ -16,11 +17,14 @@ struct CampaignOptions {
   std::string out_dir;             // empty: runs/<campaign>-<UTC time>
   std::vector<std::string> only;   // labels to fly (empty: all); the others' earlier runs are reused if present
   ScenarioOptions scenario;        // bin dir, containers, wall limit, timeouts: applied to every run
+  int jobs = 1;                    // --jobs: runs flown at once (> 1: each run's output in <out>/<label>.log)
+  bool resume = false;             // --resume: a run whose folder has a summary.txt with an outcome is kept
 };
 
 struct CampaignRunResult {
   std::string label, run_dir;
   int exit_code = -1;     // of the scenario runner; -1: not flown
+  bool kept = false;      // --resume: an earlier run's folder was kept
   std::string outcome;    // summary.txt "outcome:" of the run dir
   std::string verdict;    // summary.txt "verdict:"
 };

@@ -32,6 +32,9 @@ int main(int argc, char** argv) {
   app.add_flag("--allow-stale-images", o.scenario.allow_stale_images,
                "with --containers: fly images even if their binaries are not this build's");
   app.add_flag("--quiet", o.scenario.quiet, "no progress line during each run");
+  app.add_option("--jobs", o.jobs, "runs flown at once, each on a DDS domain of its own (default 1)")
+      ->check(CLI::Range(1, 64));
+  app.add_flag("--resume", o.resume, "keep the runs whose folder in --out already has a summary.txt with an outcome");
   int domain = -1;
   auto* domain_opt = app.add_option("--domain", domain, "DDS domain of every run (default: a free one of 1..232, locked for the run)")
                          ->check(CLI::Range(0, 232));

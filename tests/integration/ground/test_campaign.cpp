@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include "app/campaign_runner.hpp"
 #include "app/process.hpp"
 #include "report/csv_reader.hpp"
 #include "test_domain.hpp"
@@ -61,14 +62,23 @@ TEST(Campaign, FliesEveryRunAndComparesThemWithTheBaseline) {
                                           "    run: other-planner.csv\n";
   const fs::path out = dir / "out";
   const std::string log = (dir / "campaign.log").string();
+  // Two runs at a time, each on a domain of its own (the domain locks keep
+  // them off every other run's and test's).
   ground::app::SpawnSpec spec{MCQ_CAMPAIGN_EXE,
-                              {(dir / "campaign.yaml").string(), "--out", out.string(), "--domain",
-                               std::to_string(testDomain())},
+                              {(dir / "campaign.yaml").string(), "--out", out.string(), "--jobs", "2"},
                               log,
                               {}};
   const int code = ground::app::runToEnd(spec, 900.0);
   const std::string text = readAll(log);
   ASSERT_EQ(code, 0) << text;
+  for (const char* label : {"seed-3", "seed-4", "stop-and-plan"}) {
+    EXPECT_NE(text.find(std::string("mcq_campaign: run '") + label + "' ended, exit 0"), std::string::npos) << text;
+    EXPECT_TRUE(fs::exists(out / (std::string(label) + ".log"))) << label;
+  }
+  const auto domainOf = [&](const char* label) {
+    return ground::app::summaryValue((out / label / "machine.txt").string(), "dds_domain");
+  };
+  EXPECT_NE(domainOf("seed-3"), domainOf("seed-4")) << "runs flown at once never share a domain";
 
   const std::string summary = readAll((out / "campaign.txt").string());
   EXPECT_NE(summary.find("run seed-3: exit 0, outcome landed, verdict PASS"), std::string::npos) << summary;
@@ -104,6 +114,20 @@ TEST(Campaign, FliesEveryRunAndComparesThemWithTheBaseline) {
   EXPECT_NEAR(std::stod(table.rows[3][vol]), 3000.0, 1e-6);
   EXPECT_NEAR(std::stod(table.rows[3][fwd]), 0.4, 1e-3);
   EXPECT_TRUE(fs::is_regular_file(out / "comparison" / "comparison.html")) << summary;
+
+  // --resume keeps every run that has an outcome: nothing is flown again,
+  // the comparison is rebuilt from the same runs.
+  const auto before = fs::last_write_time(out / "seed-3" / "summary.txt");
+  ground::app::SpawnSpec again{MCQ_CAMPAIGN_EXE,
+                               {(dir / "campaign.yaml").string(), "--out", out.string(), "--resume"},
+                               (dir / "resume.log").string(),
+                               {}};
+  ASSERT_EQ(ground::app::runToEnd(again, 300.0), 0) << readAll((dir / "resume.log").string());
+  const std::string resumed = readAll((out / "campaign.txt").string());
+  EXPECT_NE(resumed.find("run seed-3: kept, exit 0, outcome landed, verdict PASS"), std::string::npos) << resumed;
+  EXPECT_NE(resumed.find("run stop-and-plan: kept, exit 0, outcome landed"), std::string::npos) << resumed;
+  EXPECT_EQ(fs::last_write_time(out / "seed-3" / "summary.txt"), before);
+  EXPECT_EQ(ground::readCsvFile((out / "comparison" / "comparison.csv").string()).rows.size(), 4u);
   fs::remove_all(dir);
 }
 
