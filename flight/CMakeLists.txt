@@ -1,1 +1,1 @@
-mcq_components(mission control mapping explorer planner gbplanner autonomy onboard app)
+mcq_components(map_core mission control mapping explorer planner gbplanner autonomy onboard app)

@@ -3,7 +3,7 @@
 # (each registered by the test folder of its component). Every test carries
 # one tier label (MCQ_TEST_TIERS, cmake/McqOptions.cmake).
 foreach(dir idl simulator/dynamics simulator/world simulator/sensors simulator/engine
-            flight/mission flight/control flight/mapping flight/explorer flight/planner flight/gbplanner
+            flight/map_core flight/mission flight/control flight/mapping flight/explorer flight/planner flight/gbplanner
             flight/autonomy flight/onboard flight/app ground/plan ground/report integration scenarios study)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt
      AND (MCQ_ONLY STREQUAL "" OR "${dir}" IN_LIST MCQ_ONLY))

@@ -13,6 +13,9 @@ bottom; flight/, simulator/ and ground/ above it, none of them using another.
   - links: LINK_GRAPH (written by CMake, cmake/McqLayering.cmake) lists each
     target's folder and direct link libraries; the libraries a target reaches
     must lie in its layer or in idl/. The ground must reach the dictionary.
+Inside a layer, a bottom component (BOTTOM) uses nothing of the project but
+itself: flight/map_core, the keys, hash map and block index that mapping,
+explorer and planner share, so none of them can pull it upwards.
 """
 import os
 import re
@@ -20,6 +23,7 @@ import sys
 import tempfile
 
 LAYERS = ("idl", "flight", "simulator", "ground")
+BOTTOM = ("flight/map_core",)
 INCLUDE = re.compile(r'^\s*#\s*include\s+"([^"]+)"', re.M)
 SOURCES = (".hpp", ".h", ".cpp", ".cc")
 
@@ -31,6 +35,16 @@ def layer_of(rel):
 
 def allowed(src_layer, dst_layer):
     return dst_layer == src_layer or dst_layer == "idl"
+
+
+def bottom_of(rel):
+    """The bottom component holding a repository path, or None."""
+    return next((b for b in BOTTOM if rel == b or rel.startswith(b + "/")), None)
+
+
+def bottom_allows(src_rel, dst_rel):
+    src = bottom_of(src_rel)
+    return src is None or bottom_of(dst_rel) == src
 
 
 def resolve(root, rel_file, name):
@@ -62,6 +76,8 @@ def include_errors(root):
                     dst = layer_of(target)
                     if dst is not None and not allowed(layer, dst):
                         errors.append(f"{rel}: includes \"{name}\" ({target}): {layer}/ must not use {dst}/")
+                    elif dst is not None and not bottom_allows(rel, target):
+                        errors.append(f"{rel}: includes \"{name}\" ({target}): {bottom_of(rel)} is a bottom component")
     return errors
 
 
@@ -98,6 +114,8 @@ def link_errors(graph):
             dst = layer_of(graph[d][0])
             if dst is not None and not allowed(layer, dst):
                 errors.append(f"target {target} ({folder}) links {d} ({graph[d][0]}): {layer}/ must not use {dst}/")
+            elif dst is not None and not bottom_allows(folder, graph[d][0]):
+                errors.append(f"target {target} ({folder}) links {d} ({graph[d][0]}): {bottom_of(folder)} is a bottom component")
         if layer == "ground" and "mcq_dictionary" in seen:
             ground_reaches_dictionary = True
     if any(layer_of(f) == "ground" for f, _ in graph.values()) and not ground_reaches_dictionary:
@@ -135,6 +153,23 @@ def self_test():
         errors = link_errors(read_graph(graph))
         if len(errors) != 1 or "mcq_ground_app" not in errors[0]:
             failures.append(f"ground linking flight/mission: {errors}")
+        # The bottom component: used by the layer above, using nothing of it.
+        write("flight/map_core/keys.hpp")
+        write("flight/mapping/mapper.hpp", '#include "map_core/keys.hpp"\n')
+        write("flight/map_core/block_index.hpp", '#include "map_core/keys.hpp"\n')
+        write("graph.txt", "mcq_map_core\tflight/map_core\tmcq::octomap\n"
+                           "mcq_mapping\tflight/mapping\tmcq_map_core\n")
+        if link_errors(read_graph(graph)):
+            failures.append("the map core used from above was refused: " + "; ".join(link_errors(read_graph(graph))))
+        write("flight/map_core/bad.hpp", '#include "mapping/mapper.hpp"\n')
+        write("graph.txt", "mcq_map_core\tflight/map_core\tmcq_mapping\n"
+                           "mcq_mapping\tflight/mapping\t\n")
+        errors = [e for e in include_errors(root) if "bottom component" in e]
+        if len(errors) != 1 or not errors[0].startswith("flight/map_core/bad.hpp"):
+            failures.append(f"the map core including mapping: {errors}")
+        errors = link_errors(read_graph(graph))
+        if len(errors) != 1 or "mcq_map_core" not in errors[0]:
+            failures.append(f"the map core linking mapping: {errors}")
     for f in failures:
         print("self-test: " + f)
     print("self-test: " + ("FAILED" if failures else "passed"))

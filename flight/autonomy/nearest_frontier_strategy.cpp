@@ -8,7 +8,7 @@
 
 #include "autonomy/exploration_pipeline.hpp"
 #include "autonomy/incremental_frontier_strategy.hpp"
-#include "planner/flat_map.hpp"
+#include "map_core/hash_map.hpp"
 
 namespace mcq::autonomy {
 
@@ -21,7 +21,7 @@ std::vector<double> pathCostsFrom(planner::CostMap& layer, const Eigen::Vector3d
   planner::CellIndex start;
   if (targets.empty() || !layer.validPoint(p_W) || !layer.snap(layer.cellOf(p_W), snap_radius_m, start)) return out;
   // Which targets sit in a cell (several view points may share one).
-  planner::FlatMap<std::uint32_t> first_target(2 * targets.size() + 16);
+  map_core::HashMap<std::uint32_t> first_target(2 * targets.size() + 16);
   std::vector<std::uint32_t> next_target(targets.size(), ~0u);
   for (std::uint32_t i = 0; i < targets.size(); ++i) {
     auto [slot, fresh] = first_target.insert(planner::packCell(targets[i]), i);
@@ -31,7 +31,7 @@ std::vector<double> pathCostsFrom(planner::CostMap& layer, const Eigen::Vector3d
     }
   }
   std::size_t left = targets.size();
-  planner::FlatMap<double> g(1 << 14);
+  map_core::HashMap<double> g(1 << 14);
   using Item = std::pair<double, std::uint64_t>;  // ties: the lower packed cell first (deterministic)
   std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
   g.insert(planner::packCell(start), 0.0);

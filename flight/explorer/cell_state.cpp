@@ -7,15 +7,13 @@ namespace mcq::explorer {
 CellStateReader::CellStateReader(const octomap::OcTree& tree) : tree_(tree) {}
 
 void CellStateReader::invalidate() {
-  index_.clear();
-  recent_.clear();
-  used_ = 0;  // the chunks are kept and reused
+  index_.clear();  // the chunks are kept and reused
   last_key_ = ~0ull;
   last_block_ = nullptr;
 }
 
 const CellState* CellStateReader::lookup(std::uint64_t bk, const octomap::OcTreeKey& key) {
-  if (const std::uint32_t* slot = slotOf(bk)) {
+  if (const std::uint32_t* slot = index_.find(bk)) {
     last_key_ = bk;
     last_slot_ = *slot;
     last_block_ = slotData(*slot);
@@ -23,13 +21,11 @@ const CellState* CellStateReader::lookup(std::uint64_t bk, const octomap::OcTree
   }
   // Bounded memory: start afresh. Callers that hold block pointers make room
   // first (neighbourhoodAcross), so none is held here.
-  if (used_ >= kMaxBlocks) invalidate();
-  const auto slot = static_cast<std::uint32_t>(used_++);
+  if (index_.slots() >= kMaxBlocks) invalidate();
+  bool added = false;
+  const std::uint32_t slot = index_.insert(bk, added);  // new: the next slot (no erasures)
   if (slot / kChunkBlocks >= chunks_.size())
     chunks_.push_back(std::make_unique<CellState[]>(kChunkBlocks * kBlockCells));
-  bool inserted = false;
-  index_.emplace(bk, slot, inserted);
-  recent_.put(bk, slot);
   ++fills_;
   CellState* data = slotData(slot);
   std::fill(data, data + kBlockCells, CellState::Unknown);
@@ -110,11 +106,11 @@ void CellStateReader::fillRecurs(CellState* out, const octomap::OcTreeNode* node
 }
 
 void CellStateReader::patchOne(const octomap::OcTreeKey& key, bool occupied) {
-  const std::uint32_t* found = slotOf(blockKeyOf(key));
+  const std::uint32_t* found = index_.find(map_core::blockKey(key));
   if (found == nullptr) return;
   const std::uint32_t slot = *found;
   const CellState st = occupied ? CellState::Occupied : CellState::Free;  // logged cells are known
-  const std::size_t i = inBlock(key[0] & kMask, key[1] & kMask, key[2] & kMask);
+  const std::size_t i = map_core::indexInBlock(key);
   CellState& cell = slotData(slot)[i];
   std::uint64_t& word = occupied_bits_[slot].w[i >> 6];
   word = (word & ~(std::uint64_t{1} << (i & 63u))) |
@@ -155,7 +151,7 @@ void CellStateReader::neighbourhoodAcross(const octomap::OcTreeKey& key, CellSta
   }
   // Up to 2 blocks an axis: the one of key - 1 and the next. Make room first so
   // that no block met below starts the cache afresh while others are held.
-  if (used_ + 8 > kMaxBlocks) invalidate();
+  if (index_.slots() + 8 > kMaxBlocks) invalidate();
   unsigned sel[3][3], loc[3][3], nblk[3];
   for (int a = 0; a < 3; ++a) {
     const unsigned lo = key[a] - 1u;

@@ -14,7 +14,8 @@
 
 #include <octomap/OcTree.h>
 
-#include "explorer/flat_key_map.hpp"
+#include "map_core/block_index.hpp"
+#include "map_core/keys.hpp"
 
 namespace mcq::explorer {
 
@@ -28,7 +29,7 @@ class CellStateReader {
   explicit CellStateReader(const octomap::OcTree& tree);
 
   CellState state(const octomap::OcTreeKey& key) {
-    return block(key)[inBlock(key[0] & kMask, key[1] & kMask, key[2] & kMask)];
+    return block(key)[map_core::indexInBlock(key)];
   }
   /// States of the 3x3x3 cells around key (index (dx+1)*9 + (dy+1)*3 + (dz+1));
   /// cells off the key range are Unknown.
@@ -39,8 +40,9 @@ class CellStateReader {
     block(key);
     return occupied_[last_slot_] == 0 && (allow_unknown || unknown_[last_slot_] == 0);
   }
-  /// Cells a block spans per axis (blocks are aligned to multiples of it).
-  static constexpr unsigned kBlockEdge = 8;
+  /// Cells a block spans per axis (blocks are aligned to multiples of it):
+  /// the map core's blocks (map_core/keys.hpp).
+  static constexpr unsigned kBlockEdge = map_core::kBlockEdge;
   /// The occupied cells of key's block as 8 words, word x & 7, bit (y & 7) << 3 |
   /// (z & 7) (inBlock's order); nullptr if it has none. A search for the occupied
   /// cells near a point reads them a row of z at a time, with no lookup or
@@ -50,9 +52,7 @@ class CellStateReader {
     return occupied_[last_slot_] == 0 ? nullptr : occupied_bits_[last_slot_].w;
   }
   /// Cell index inside a block: x major, z minor (neighbourhood order).
-  static std::size_t inBlock(unsigned x, unsigned y, unsigned z) {
-    return (static_cast<std::size_t>(x) << (2 * kBlockBits)) | (y << kBlockBits) | z;
-  }
+  static std::size_t inBlock(unsigned x, unsigned y, unsigned z) { return map_core::indexInBlock(x, y, z); }
   /// Forget the cached blocks (after a tree change not given cell by cell).
   void invalidate();
   /// The cells of one insertion's change log changed in the tree, each to the
@@ -65,43 +65,30 @@ class CellStateReader {
     for (It it = begin; it != end; ++it) patchOne(key_of(*it), occupied_of(*it));
   }
   /// Blocks held; beyond kMaxBlocks (16 MB of states) the cache starts afresh.
-  std::size_t blocksCached() const { return used_; }
+  std::size_t blocksCached() const { return index_.slots(); }
   static constexpr std::size_t kMaxBlocks = 32768;
   const octomap::OcTree& tree() const { return tree_; }
   /// Blocks copied out of the tree so far (for benchmarks).
   std::size_t blocksFilled() const { return fills_; }
 
  private:
-  static constexpr unsigned kBlockBits = 3;  // 8 cells a side (4 and 16 measured no better)
-  static constexpr unsigned kEdge = 1u << kBlockBits;
-  static_assert(kEdge == kBlockEdge, "kBlockEdge is the block edge");
-  static constexpr unsigned kMask = kEdge - 1u;
-  static constexpr std::size_t kBlockCells = std::size_t{1} << (3 * kBlockBits);
+  static constexpr unsigned kBlockBits = map_core::kBlockBits;  // 8 cells a side (4 and 16 measured no better)
+  static constexpr unsigned kEdge = map_core::kBlockEdge;
+  static constexpr unsigned kMask = map_core::kBlockMask;
+  static constexpr std::size_t kBlockCells = map_core::kBlockCells;
   // Blocks live in chunks that never move, so a pointer to a block stays valid
   // until invalidate() (a neighbourhood holds up to 8 at once).
   static constexpr std::size_t kChunkBlocks = 64;
-  static std::uint64_t blockKeyOf(const octomap::OcTreeKey& k) {
-    return static_cast<std::uint64_t>(k[0] >> kBlockBits) |
-           (static_cast<std::uint64_t>(k[1] >> kBlockBits) << 16) |
-           (static_cast<std::uint64_t>(k[2] >> kBlockBits) << 32);
-  }
   CellState* slotData(std::uint32_t slot) {
     return chunks_[slot / kChunkBlocks].get() + (slot % kChunkBlocks) * kBlockCells;
   }
   /// The block's states, copied out of the tree on first use (valid until invalidate()).
   const CellState* block(const octomap::OcTreeKey& key) {
-    const std::uint64_t bk = blockKeyOf(key);
+    const std::uint64_t bk = map_core::blockKey(key);
     if (bk == last_key_) return last_block_;  // last_slot_ is its slot
     return lookup(bk, key);
   }
   const CellState* lookup(std::uint64_t bk, const octomap::OcTreeKey& key);
-  /// The slot of a cached block, nullptr if it is not cached.
-  const std::uint32_t* slotOf(std::uint64_t bk) {
-    if (const std::uint32_t* s = recent_.find(bk)) return s;
-    const std::uint32_t* s = index_.find(bk);
-    if (s != nullptr) recent_.put(bk, *s);
-    return s;
-  }
   void neighbourhoodAcross(const octomap::OcTreeKey& key, CellState out[27]);
   void neighbourhoodAtKeyLimit(const octomap::OcTreeKey& key, CellState out[27]);
   void fill(CellState* out, const octomap::OcTreeKey& base);
@@ -112,10 +99,8 @@ class CellStateReader {
                       unsigned size);
 
   const octomap::OcTree& tree_;
-  FlatKeyMap<std::uint32_t> index_;   // block key -> slot
-  RecentBlocks recent_;               // in front of index_ (cleared with it)
+  map_core::BlockIndex<> index_;      // block key -> slot (slots since the last invalidate())
   std::vector<std::unique_ptr<CellState[]>> chunks_;  // kChunkBlocks blocks each, reused
-  std::size_t used_ = 0;              // slots handed out since the last invalidate()
   std::uint64_t last_key_ = ~0ull;    // the block of the previous query
   const CellState* last_block_ = nullptr;
   std::uint32_t last_slot_ = 0;

@@ -7,17 +7,8 @@
 
 namespace mcq::explorer {
 
-namespace {
-std::uint64_t packKey(const octomap::OcTreeKey& k) {
-  return static_cast<std::uint64_t>(k[0]) | (static_cast<std::uint64_t>(k[1]) << 16) |
-         (static_cast<std::uint64_t>(k[2]) << 32);
-}
-octomap::OcTreeKey unpackKey(std::uint64_t p) {
-  return octomap::OcTreeKey(static_cast<octomap::key_type>(p & 0xFFFFu),
-                            static_cast<octomap::key_type>((p >> 16) & 0xFFFFu),
-                            static_cast<octomap::key_type>((p >> 32) & 0xFFFFu));
-}
-}  // namespace
+using map_core::packKey;
+using map_core::unpackKey;
 
 void ExplorerConfig::validate() const {
   detector.validate();

@@ -16,7 +16,7 @@
 #include "explorer/frontier_detector.hpp"
 #include "explorer/frontier_store.hpp"
 #include "explorer/segment_check.hpp"
-#include "mapping/flat_key_set.hpp"
+#include "map_core/key_set.hpp"
 #include "mapping/mapper.hpp"
 
 namespace mcq::explorer {
@@ -120,7 +120,7 @@ class Explorer {
   std::uint64_t last_scan_count_ = ~0ull;
   std::uint64_t last_epoch_ = ~0ull;
   std::size_t last_log_size_ = 0;
-  mapping::FlatKeySet candidates_;
+  map_core::KeySet candidates_;
   struct Deferred {
     octomap::OcTreeKey key;
     bool frontier;

@@ -8,13 +8,8 @@ namespace mcq::explorer {
 
 namespace {
 constexpr long kBucketOffset = 1L << 20;  // 21 bits a coordinate
-std::uint64_t blockKey(const octomap::OcTreeKey& k) {
-  return static_cast<std::uint64_t>(k[0] >> 3) | (static_cast<std::uint64_t>(k[1] >> 3) << 16) |
-         (static_cast<std::uint64_t>(k[2] >> 3) << 32);
-}
-unsigned cellIndex(const octomap::OcTreeKey& k) {
-  return ((k[0] & 7u) << 6) | ((k[1] & 7u) << 3) | (k[2] & 7u);
-}
+using map_core::blockKey;
+unsigned cellIndex(const octomap::OcTreeKey& k) { return static_cast<unsigned>(map_core::indexInBlock(k)); }
 octomap::key_type keyOf(double coord_m, double res_m) {
   // OcTree::coordToKey at full depth, clamped to the key range.
   const double k = std::floor(coord_m / res_m) + 32768.0;
@@ -79,15 +74,8 @@ FrontierStore::Bucket* FrontierStore::bucket(ClusterId id) {
   return i ? &buckets_[*i] : nullptr;
 }
 
-const std::uint32_t* FrontierStore::blockIndex(std::uint64_t block_key) {
-  if (const std::uint32_t* i = recent_blocks_.find(block_key)) return i;
-  const std::uint32_t* i = block_index_.find(block_key);
-  if (i != nullptr) recent_blocks_.put(block_key, *i);
-  return i;
-}
-
 FrontierStore::Block* FrontierStore::blockOf(const octomap::OcTreeKey& key) {
-  const std::uint32_t* i = blockIndex(blockKey(key));
+  const std::uint32_t* i = block_index_.find(blockKey(key));
   return i ? &blocks_[*i] : nullptr;
 }
 
@@ -97,10 +85,12 @@ const FrontierStore::Block* FrontierStore::blockOf(const octomap::OcTreeKey& key
 
 bool FrontierStore::add(const octomap::OcTreeKey& key, int unknown_neighbours) {
   bool new_block = false;
-  std::uint32_t& bi = block_index_.emplace(blockKey(key), 0, new_block);
-  if (new_block) {
-    bi = takeSlot(blocks_, free_blocks_);
-    recent_blocks_.put(blockKey(key), bi);
+  const std::uint32_t bi = block_index_.insert(blockKey(key), new_block);
+  if (new_block) {  // a fresh block: a released slot (reset) or the next one
+    if (bi == blocks_.size())
+      blocks_.emplace_back();
+    else
+      blocks_[bi] = Block{};
   }
   Block& blk = blocks_[bi];
   const unsigned c = cellIndex(key);
@@ -112,8 +102,8 @@ bool FrontierStore::add(const octomap::OcTreeKey& key, int unknown_neighbours) {
   ++num_cells_;
   const Eigen::Vector3d p = centreOf(key);
   const ClusterId id = bucketOf(p);
-  bool new_bucket = false;
-  std::uint32_t& ui = bucket_index_.emplace(id, 0, new_bucket);
+  auto [ui_ptr, new_bucket] = bucket_index_.insert(id, 0);
+  std::uint32_t& ui = *ui_ptr;
   if (new_bucket) {
     ui = takeSlot(buckets_, free_buckets_);
     buckets_[ui].info.id = id;
@@ -228,7 +218,7 @@ bool FrontierStore::storedNeighbourhood(const octomap::OcTreeKey& key, std::int8
 }
 
 bool FrontierStore::remove(const octomap::OcTreeKey& key) {
-  const std::uint32_t* found = blockIndex(blockKey(key));
+  const std::uint32_t* found = block_index_.find(blockKey(key));
   if (found == nullptr) return false;
   const std::uint32_t bi = *found;
   Block& blk = blocks_[bi];
@@ -238,9 +228,7 @@ bool FrontierStore::remove(const octomap::OcTreeKey& key) {
   blk.bits[c >> 6] &= ~bit;
   --num_cells_;
   if (--blk.members == 0) {
-    free_blocks_.push_back(bi);
-    block_index_.erase(blockKey(key));
-    recent_blocks_.drop(blockKey(key));
+    block_index_.erase(blockKey(key));  // bi is handed out again
   }
   const Eigen::Vector3d p = centreOf(key);
   const ClusterId id = bucketOf(p);
@@ -262,9 +250,8 @@ void FrontierStore::forEachIn(const octomap::OcTreeKey& lo, const octomap::OcTre
   for (unsigned bx = lo[0] >> 3; bx <= static_cast<unsigned>(hi[0] >> 3); ++bx)
     for (unsigned by = lo[1] >> 3; by <= static_cast<unsigned>(hi[1] >> 3); ++by)
       for (unsigned bz = lo[2] >> 3; bz <= static_cast<unsigned>(hi[2] >> 3); ++bz) {
-        const std::uint32_t* bi = block_index_.find(
-            static_cast<std::uint64_t>(bx) | (static_cast<std::uint64_t>(by) << 16) |
-            (static_cast<std::uint64_t>(bz) << 32));
+        const std::uint32_t* bi = block_index_.find(map_core::packCell(
+            {static_cast<std::int32_t>(bx), static_cast<std::int32_t>(by), static_cast<std::int32_t>(bz)}));
         if (bi == nullptr) continue;
         const Block& b = blocks_[*bi];
         for (unsigned w = 0; w < 8; ++w) {
@@ -308,19 +295,13 @@ void FrontierStore::noteMapChange(const Eigen::Vector3d& p_W) {
     ++last_cube_pending_;
     return;
   }
-  if (last_cube_pending_ > 0) {
-    bool ins = false;
-    cube_changes_.emplace(last_cube_, 0, ins) += last_cube_pending_;
-  }
+  if (last_cube_pending_ > 0) *cube_changes_.insert(last_cube_, 0).first += last_cube_pending_;
   last_cube_ = id;
   last_cube_pending_ = 1;
 }
 
 void FrontierStore::flushMapChanges() {
-  if (last_cube_pending_ > 0) {
-    bool ins = false;
-    cube_changes_.emplace(last_cube_, 0, ins) += last_cube_pending_;
-  }
+  if (last_cube_pending_ > 0) *cube_changes_.insert(last_cube_, 0).first += last_cube_pending_;
   last_cube_ = ~0ull;
   last_cube_pending_ = 0;
   if (cube_changes_.size() == 0) return;

@@ -19,8 +19,9 @@
 #include <octomap/OcTree.h>
 
 #include "explorer/cell_state.hpp"
-#include "explorer/flat_key_map.hpp"
 #include "explorer/view_point.hpp"
+#include "map_core/block_index.hpp"
+#include "map_core/hash_map.hpp"
 
 namespace mcq::explorer {
 
@@ -123,13 +124,9 @@ class FrontierStore {
   double vp_resolution_m_ = 0.0;
   double resolution_m_ = 0.2;
   std::size_t num_cells_ = 0;
-  FlatKeyMap<std::uint32_t> block_index_;  // block (key >> 3) -> index into blocks_
-  RecentBlocks recent_blocks_;             // in front of block_index_ (kept with it)
-  /// Index into blocks_ of a stored block, nullptr if none.
-  const std::uint32_t* blockIndex(std::uint64_t block_key);
+  map_core::BlockIndex<> block_index_;  // block key -> index into blocks_ (erased blocks' reused)
   std::vector<Block> blocks_;
-  std::vector<std::uint32_t> free_blocks_;
-  FlatKeyMap<std::uint32_t> bucket_index_;  // cluster id -> index into buckets_
+  map_core::HashMap<std::uint32_t> bucket_index_{1u << 12};  // cluster id -> index into buckets_
   std::vector<Bucket> buckets_;
   std::vector<std::uint32_t> free_buckets_;
   std::vector<std::uint32_t> dirty_;  // refresh()'s changed clusters (reused)
@@ -137,7 +134,7 @@ class FrontierStore {
   // is empty too, so a cluster that reappears in the same cube stays marked.
   std::unordered_map<ClusterId, int> inaccessible_;
   // Changed cells per cube since the last flushMapChanges() (only while marks exist).
-  FlatKeyMap<int> cube_changes_;
+  map_core::HashMap<int> cube_changes_{1u << 12};
   ClusterId last_cube_ = ~0ull;  // consecutive changes in one cube are counted here first
   int last_cube_pending_ = 0;
 };

@@ -7,7 +7,7 @@
 
 #include <boost/pool/pool.hpp>
 
-#include "mapping/key_utils.hpp"
+#include "map_core/keys.hpp"
 
 namespace mcq::mapping {
 
@@ -65,7 +65,7 @@ bool rangeFull(const std::uint64_t* w, unsigned bit0, unsigned n) {
 struct LocalKeys {
   std::uint64_t packed[ScanBricks::kCells];
   LocalKeys() {
-    for (unsigned bit = 0; bit < ScanBricks::kCells; ++bit) packed[bit] = packKey(keyFromMorton(bit));
+    for (unsigned bit = 0; bit < ScanBricks::kCells; ++bit) packed[bit] = map_core::packKey(map_core::keyFromMorton(bit));
   }
 };
 const LocalKeys& localKeys() {
@@ -171,7 +171,7 @@ struct MapTree::BrickView {
   const std::uint64_t* free;
   const std::uint64_t* occupied;
   std::uint64_t base;  // Morton code of the brick's first cell
-  std::uint64_t base_key;  // its packed key (mapping/key_utils.hpp)
+  std::uint64_t base_key;  // its packed key (map_core/keys.hpp)
   const std::uint64_t* local;  // localKeys().packed
 };
 
@@ -202,7 +202,7 @@ MapTree::BatchStats MapTree::applyBricks(const ScanBricks& bricks) {
 MapTree::BatchStats MapTree::applySortedUpdates(const std::vector<std::uint64_t>& codes) {
   code_bricks_.clear();
   for (std::uint64_t c : codes) {
-    const octomap::OcTreeKey k = keyFromMorton(c & kMortonMask);
+    const octomap::OcTreeKey k = map_core::keyFromMorton(c & kMortonMask);
     if (c & kOccupiedBit)
       code_bricks_.setOccupied(k);
     else
@@ -246,7 +246,7 @@ void MapTree::updateLeaf(octomap::OcTreeNode* leaf, bool just_created, std::uint
   if (just_created) ++stats.leaves_created;
   const bool flipped = !just_created && occ_before != isNodeOccupied(leaf);
   if (!just_created && !flipped) return;
-  const octomap::OcTreeKey key = unpackKey(packed_key);
+  const octomap::OcTreeKey key = map_core::unpackKey(packed_key);
   if (just_created || flipped_.insert(packed_key))
     change_log_.push_back(ChangedCell{key, just_created, isNodeOccupied(leaf)});
   if (!use_change_detection) return;
@@ -273,7 +273,7 @@ void MapTree::fillFresh(octomap::OcTreeNode* node, const BrickView& b, unsigned 
   const bool now_occupied = isNodeOccupied(node);
   for (unsigned i = bit0; i < bit0 + n; ++i) {
     if (at_clamp) clamped_.set(b.base | i, occupied);
-    const octomap::OcTreeKey key = unpackKey(b.base_key + b.local[i]);
+    const octomap::OcTreeKey key = map_core::unpackKey(b.base_key + b.local[i]);
     change_log_.push_back(ChangedCell{key, true, now_occupied});
     if (use_change_detection) changed_keys.insert(std::make_pair(key, true));
   }
@@ -303,7 +303,7 @@ void MapTree::newLeaves(octomap::OcTreeNode* node, const BrickView& b, unsigned 
     children[idx] = leaf;
     ++count;
     if (o ? fresh_hit_clamped_ : fresh_miss_clamped_) clamped_.set(b.base | (bit0 + idx), o);
-    const octomap::OcTreeKey key = unpackKey(b.base_key + b.local[bit0 + idx]);
+    const octomap::OcTreeKey key = map_core::unpackKey(b.base_key + b.local[bit0 + idx]);
     change_log_.push_back(ChangedCell{key, true, isNodeOccupied(leaf)});
     if (use_change_detection) changed_keys.insert(std::make_pair(key, true));
   }
@@ -320,7 +320,7 @@ bool MapTree::applyTop(octomap::OcTreeNode* node, bool just_created, unsigned de
     const ScanBricks::Brick& b = bricks.brick(begin->slot);
     const std::uint64_t base = begin->code << (3 * ScanBricks::kSideBits);
     return applyInBrick(node, just_created, depth,
-                        BrickView{b.free, b.occupied, base, packKey(keyFromMorton(base)),
+                        BrickView{b.free, b.occupied, base, map_core::packKey(map_core::keyFromMorton(base)),
                                   localKeys().packed},
                         0, stats);
   }

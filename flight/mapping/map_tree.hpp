@@ -8,12 +8,12 @@
 
 #include <octomap/OcTree.h>
 
-#include "mapping/flat_key_set.hpp"
+#include "map_core/key_set.hpp"
 #include "mapping/scan_bricks.hpp"
 
 namespace mcq::mapping {
 
-/// One leaf update is a 64-bit code: the key's Morton code (mapping/key_utils.hpp)
+/// One leaf update is a 64-bit code: the key's Morton code (map_core/keys.hpp)
 /// in bits 0..47, and kOccupiedBit set for a hit (clear for a miss).
 constexpr std::uint64_t kOccupiedBit = 1ull << 63;
 constexpr std::uint64_t kMortonMask = (1ull << 48) - 1;
@@ -116,7 +116,7 @@ class MapTree : private octomap::OcTree {
   std::unique_ptr<Pools> pools_;
 
   std::vector<ChangedCell> change_log_;
-  FlatKeySet flipped_;  // cells already in change_log_ because they flipped
+  map_core::KeySet flipped_;  // cells already in change_log_ because they flipped
   ScanBricks code_bricks_;  // scratch of applySortedUpdates
   // Every cell at the lower clamp (free bitmap) or the upper one (occupied bitmap).
   // Never cleared: only this class updates the tree, updateLeaf keeps it in step.

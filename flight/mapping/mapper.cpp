@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "mapping/key_utils.hpp"
+#include "map_core/keys.hpp"
 #include "mapping/voxel_filter.hpp"
 
 namespace mcq::mapping {
@@ -115,7 +115,7 @@ InsertStats Mapper::insertScan(const std::vector<Eigen::Vector3f>& points_W,
       // Truncated ray: free space up to the range limit, no hit (as insertPointCloud).
       const Eigen::Vector3f e = o + d * (max_r / r);
       if (!tree_->coordToKeyChecked(octomap::point3d(e.x(), e.y(), e.z()), key)) continue;
-      if (maxrange_keys_.insert(packKey(key))) truncated_.push_back(e);
+      if (maxrange_keys_.insert(map_core::packKey(key))) truncated_.push_back(e);
     }
   }
   stats.end_voxels = ray_ends_.size();

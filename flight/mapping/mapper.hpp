@@ -11,7 +11,7 @@
 #include <Eigen/Core>
 #include <octomap/OcTree.h>
 
-#include "mapping/flat_key_set.hpp"
+#include "map_core/key_set.hpp"
 #include "mapping/map_tree.hpp"
 #include "mapping/ray_tracer.hpp"
 #include "mapping/scan_bricks.hpp"
@@ -123,7 +123,7 @@ class Mapper {
   std::uint64_t change_epoch_ = 0;
   // Scratch reused across scans so the steady state does not allocate.
   ScanBricks bricks_;         // this scan's free and occupied cells
-  FlatKeySet maxrange_keys_;  // distinct end voxels of truncated rays
+  map_core::KeySet maxrange_keys_;  // distinct end voxels of truncated rays
   std::vector<Eigen::Vector3f> ray_ends_;
   std::vector<Eigen::Vector3f> truncated_;
   std::vector<Eigen::Vector3f> filtered_;

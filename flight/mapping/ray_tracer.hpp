@@ -11,7 +11,7 @@
 
 #include <Eigen/Core>
 
-#include "mapping/key_utils.hpp"
+#include "map_core/keys.hpp"
 #include "mapping/scan_bricks.hpp"
 
 namespace mcq::mapping {
@@ -64,7 +64,7 @@ void RayTracer::walk(const Eigen::Vector3d& origin_W, const Eigen::Vector3d& end
   if (cur[0] == goal[0] && cur[1] == goal[1] && cur[2] == goal[2]) return;  // same cell
   if (len <= 0.0) return;
   auto mortonOf = [this](const int c[3]) {
-    return mortonCode(octomap::OcTreeKey(static_cast<octomap::key_type>(c[0] + tree_max_val_),
+    return map_core::mortonCode(octomap::OcTreeKey(static_cast<octomap::key_type>(c[0] + tree_max_val_),
                                          static_cast<octomap::key_type>(c[1] + tree_max_val_),
                                          static_cast<octomap::key_type>(c[2] + tree_max_val_)));
   };

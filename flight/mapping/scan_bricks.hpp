@@ -15,6 +15,8 @@
 
 #include <octomap/OcTreeKey.h>
 
+#include "map_core/block_index.hpp"
+
 namespace mcq::mapping {
 
 class ScanBricks {
@@ -23,7 +25,7 @@ class ScanBricks {
   static constexpr unsigned kLevels = kSideBits;  ///< tree levels inside a brick
   static constexpr unsigned kCells = 1u << (3 * kSideBits);  ///< 4096
   static constexpr unsigned kWords = kCells / 64;
-  /// Bits of a 48-bit Morton code (mapping/key_utils.hpp) along each key axis.
+  /// Bits of a 48-bit Morton code (map_core/keys.hpp) along each key axis.
   static constexpr std::uint64_t kAxisMask[3] = {0x249249249249ull, 0x492492492492ull,
                                                  0x924924924924ull};
 
@@ -74,23 +76,19 @@ class ScanBricks {
   std::size_t finalize();
   const std::vector<Entry>& sorted() const { return sorted_; }
   const Brick& brick(std::uint32_t slot) const { return *bricks_[slot]; }
-  std::size_t brickCount() const { return used_; }
+  std::size_t brickCount() const { return index_.slots(); }
 
  private:
   std::uint32_t slotFor(std::uint64_t brick_code) {
     return brick_code == last_key_ ? last_slot_ : lookup(brick_code);
   }
   std::uint32_t lookup(std::uint64_t brick_code);
-  std::uint32_t insertSlow(std::uint64_t brick_key);
-  void grow();
 
-  static constexpr std::uint64_t kEmpty = ~0ull;
-  std::vector<std::unique_ptr<Brick>> bricks_;  // stable addresses, reused scan after scan
-  std::vector<std::uint64_t> brick_keys_;       // brick code by slot
-  std::size_t used_ = 0;
-  std::vector<std::uint64_t> table_keys_;       // open addressing: brick key -> slot
-  std::vector<std::uint32_t> table_slots_;
-  unsigned shift_ = 0;
+  static constexpr std::uint64_t kEmpty = map_core::kNoKey;
+  std::vector<std::unique_ptr<Brick>> bricks_;  // by slot: stable addresses, reused scan after scan
+  // Brick code -> slot. Consecutive rays cross the same few bricks; a scan
+  // meets a few hundred of them, and clear() forgets them in O(bricks).
+  map_core::BlockIndex<map_core::MortonBlockKeys> index_{1u << 12};
   std::uint64_t last_key_ = kEmpty;  // one-entry cache: consecutive lookups hit one brick
   std::uint32_t last_slot_ = 0;
   std::vector<Entry> sorted_;

@@ -2,4 +2,4 @@
 # baseline on OctoMap. Pure C++, no DDS.
 mcq_library(mcq_planner
   SOURCES cost_map.cpp path_builder.cpp astar.cpp dstar_plus.cpp
-  PUBLIC_LIBS mcq::octomap Eigen3::Eigen)
+  PUBLIC_LIBS mcq_map_core mcq::octomap Eigen3::Eigen)

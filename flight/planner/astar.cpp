@@ -12,7 +12,7 @@ namespace mcq::planner {
 namespace {
 struct Node {
   double g = CostMap::kInf;
-  std::uint64_t parent = FlatMap<int>::kEmpty;
+  std::uint64_t parent = map_core::kNoKey;
   bool closed = false;
 };
 struct Entry {
@@ -65,7 +65,7 @@ bool AStarPlanner::plan(CostMap& costs, const Eigen::Vector3d& start_W,
   const double res = costs.resolution();
   auto h = [&](const CellIndex& c) { return gridDistance(c, goal) * res * (1.0 - 1e-9); };
 
-  FlatMap<Node> nodes(1 << 14);
+  map_core::HashMap<Node> nodes(1 << 14);
   std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
   const std::uint64_t start_key = packCell(start), goal_key = packCell(goal);
   nodes.insert(start_key, Node{}).first->g = 0.0;
@@ -106,7 +106,7 @@ bool AStarPlanner::plan(CostMap& costs, const Eigen::Vector3d& start_W,
     return false;
   }
   std::vector<CellIndex> cells;
-  for (std::uint64_t k = goal_key; k != FlatMap<int>::kEmpty; k = nodes.find(k)->parent)
+  for (std::uint64_t k = goal_key; k != map_core::kNoKey; k = nodes.find(k)->parent)
     cells.push_back(unpackCell(k));
   std::reverse(cells.begin(), cells.end());
   stats_.path_cells = cells.size();

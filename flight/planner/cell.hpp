@@ -1,5 +1,5 @@
 #pragma once
-// Planning-grid cell index and the 26-neighbourhood.
+// Planning-grid cells: grid distance and the 26-neighbourhood.
 // A planning cell is an octree node at the planning depth (see cost_map.hpp);
 // its signed index c satisfies centre_W = (c + 0.5) * resolution_m.
 #include <array>
@@ -8,33 +8,14 @@
 #include <cstdlib>
 #include <utility>
 
+#include "map_core/keys.hpp"
+
 namespace mcq::planner {
 
-struct CellIndex {
-  std::int32_t x = 0;
-  std::int32_t y = 0;
-  std::int32_t z = 0;
-
-  friend bool operator==(const CellIndex& a, const CellIndex& b) {
-    return a.x == b.x && a.y == b.y && a.z == b.z;
-  }
-  friend bool operator!=(const CellIndex& a, const CellIndex& b) { return !(a == b); }
-  CellIndex operator+(const CellIndex& o) const { return {x + o.x, y + o.y, z + o.z}; }
-};
-
-// 21 bits per axis (octree keys are 16 bits, so any planning depth fits).
-inline std::uint64_t packCell(const CellIndex& c) {
-  constexpr std::int64_t kOff = 1 << 20;
-  return (static_cast<std::uint64_t>(c.x + kOff) << 42) |
-         (static_cast<std::uint64_t>(c.y + kOff) << 21) | static_cast<std::uint64_t>(c.z + kOff);
-}
-inline CellIndex unpackCell(std::uint64_t k) {
-  constexpr std::int64_t kOff = 1 << 20;
-  constexpr std::uint64_t kMask = (1u << 21) - 1;
-  return {static_cast<std::int32_t>(static_cast<std::int64_t>((k >> 42) & kMask) - kOff),
-          static_cast<std::int32_t>(static_cast<std::int64_t>((k >> 21) & kMask) - kOff),
-          static_cast<std::int32_t>(static_cast<std::int64_t>(k & kMask) - kOff)};
-}
+// The cell index and its packing are the map core's (map_core/keys.hpp).
+using map_core::CellIndex;
+using map_core::packCell;
+using map_core::unpackCell;
 
 // Length, in cells, of the shortest 26-connected path between a and b
 // (steps of length 1, sqrt 2, sqrt 3): with sorted |d| p >= q >= r it is

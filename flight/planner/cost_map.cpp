@@ -68,25 +68,23 @@ CostMap::CostMap(const CostConfig& config) : config_(config), stamp_(256), proce
 }
 
 namespace {
-inline std::uint64_t blockKey(const CellIndex& c) {
-  return packCell({c.x >> 3, c.y >> 3, c.z >> 3});  // arithmetic shift: floor division
-}
-inline std::size_t localIndex(const CellIndex& c) {
-  return static_cast<std::size_t>((c.x & 7) | ((c.y & 7) << 3) | ((c.z & 7) << 6));
-}
+using map_core::blockKey;  // floor division of the cell index by 8
+inline std::size_t localIndex(const CellIndex& c) { return map_core::indexInBlock(c); }
 }  // namespace
 
 std::uint16_t* CostMap::distSlot(const CellIndex& c, bool create) {
   const std::uint64_t bk = blockKey(c);
-  std::uint32_t* bi = block_of_.find(bk);
-  if (bi == nullptr) {
-    if (!create) return nullptr;
-    Block b;
-    b.fill(kNoDist);
-    blocks_.push_back(b);
-    bi = block_of_.insert(bk, static_cast<std::uint32_t>(blocks_.size() - 1)).first;
+  if (!create) {
+    const std::uint32_t* bi = block_of_.find(bk);
+    return bi != nullptr ? &blocks_[*bi][localIndex(c)] : nullptr;
   }
-  return &blocks_[*bi][localIndex(c)];
+  bool added = false;
+  const std::uint32_t bi = block_of_.insert(bk, added);
+  if (added) {  // the next slot: blocks are never erased
+    blocks_.emplace_back();
+    blocks_.back().fill(kNoDist);
+  }
+  return &blocks_[bi][localIndex(c)];
 }
 
 bool CostMap::validPoint(const Eigen::Vector3d& p_W) const {
@@ -236,7 +234,7 @@ void CostMap::build(const octomap::OcTree& map) {
 void CostMap::addOccupied(const CellIndex& c, std::vector<CellIndex>* touched) {
   // Offsets in x, y, z order: consecutive cells mostly share a block, so the
   // block is looked up once per run instead of once per cell.
-  std::uint64_t last = FlatMap<int>::kEmpty;
+  std::uint64_t last = map_core::kNoKey;
   std::uint16_t* base = nullptr;
   for (const Offset& o : offsets_xyz_) {
     const CellIndex n = c + o.d;
@@ -260,7 +258,7 @@ void CostMap::recomputeAround(const CellIndex& c, std::vector<CellIndex>& touche
   // such a cell than c was (its stored distance is the minimum), so the
   // scan starts at that distance. Offsets in x, y, z order: the distance
   // block is looked up once per run of cells (as in addOccupied).
-  std::uint64_t last = FlatMap<int>::kEmpty;
+  std::uint64_t last = map_core::kNoKey;
   std::uint16_t* base = nullptr;
   for (const Offset& o : offsets_xyz_) {
     const CellIndex n = c + o.d;

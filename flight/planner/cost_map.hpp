@@ -20,7 +20,9 @@
 #include <octomap/OcTreeKey.h>
 
 #include "planner/cell.hpp"
-#include "planner/flat_map.hpp"
+#include "map_core/block_index.hpp"
+#include "map_core/hash_map.hpp"
+#include "map_core/keys.hpp"
 
 namespace octomap {
 class OcTree;
@@ -86,10 +88,10 @@ class CostMap {
   // resident cache block with the cell's cost filled in.
   double cost(const CellIndex& c) {
     if (map_ == nullptr || !inBound(c)) return kInf;  // not cached: the bound may grow
-    const std::uint64_t bk = packCell({c.x >> 3, c.y >> 3, c.z >> 3});
+    const std::uint64_t bk = map_core::blockKey(c);
     const CacheBlock& b = cache_[slotOf(bk)];
     if (b.key == bk) {
-      const float v = b.cost[static_cast<std::size_t>((c.x & 7) | ((c.y & 7) << 3) | ((c.z & 7) << 6))];
+      const float v = b.cost[map_core::indexInBlock(c)];
       if (v >= 0.0f) return v;  // kUncached is negative
     }
     return costSlow(c);
@@ -138,11 +140,11 @@ class CostMap {
     int dist_sq;
   };
   static constexpr std::uint16_t kNoDist = 0xFFFF;  // beyond the layer radius
-  static constexpr std::size_t kBlockCells = 512;   // 8^3 cells per layer block
+  static constexpr std::size_t kBlockCells = map_core::kBlockCells;  // the map core's 8^3 blocks
   using Block = std::array<std::uint16_t, kBlockCells>;
   // Cost cache block: the costs of one 8^3 block of cells (kUncachedCost: to
   // be computed); key kNoBlock: slot empty.
-  static constexpr std::uint64_t kNoBlock = ~std::uint64_t{0};
+  static constexpr std::uint64_t kNoBlock = map_core::kNoKey;
   struct CacheBlock {
     std::uint64_t key = kNoBlock;
     std::array<float, kBlockCells> cost;
@@ -186,15 +188,15 @@ class CostMap {
   int layer_radius_sq_ = 0;      // strict upper bound of stored dist_sq
   int blocked_dist_sq_ = 0;      // dist_sq < this -> not traversable
   CellIndex bound_min_, bound_max_;
-  FlatMap<std::uint8_t> occupied_;    // 1 occupied, 0 formerly occupied
+  map_core::HashMap<std::uint8_t> occupied_;    // 1 occupied, 0 formerly occupied
   // Distance layer (squared cells to the nearest occupied cell): sparse
   // 8^3 blocks so that dilation writes arrays instead of hashing every cell.
-  FlatMap<std::uint32_t> block_of_;   // packed block index -> blocks_ index
+  map_core::BlockIndex<> block_of_{1024};  // block key -> blocks_ index (blocks are never erased)
   std::vector<Block> blocks_;
   std::vector<CacheBlock> cache_;     // direct-mapped, fixed size; invalidated per cell
   std::size_t cache_fills_ = 0;
-  FlatMap<std::uint8_t> stamp_;      // de-duplicates cost_changed in one update()
-  FlatMap<std::uint8_t> processed_;  // de-duplicates changed cells in one update()
+  map_core::HashMap<std::uint8_t> stamp_;      // de-duplicates cost_changed in one update()
+  map_core::HashMap<std::uint8_t> processed_;  // de-duplicates changed cells in one update()
   std::size_t occupied_count_ = 0;
   std::size_t seen_map_size_ = 0;
   std::uint64_t builds_ = 0, version_ = 0, bound_version_ = 0;

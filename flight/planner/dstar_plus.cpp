@@ -135,7 +135,7 @@ void DStarPlus::startSearch() {
   open_.clear();
   outside_.clear();
   settled_blocks_.clear();
-  last_settled_block_ = FlatMap<std::uint8_t>::kEmpty;
+  last_settled_block_ = map_core::kNoKey;
   km_ = 0.0;
   last_ = start_;
   Node* g = nodeAt(goal_);
@@ -199,7 +199,7 @@ bool DStarPlus::computeShortestPath(double k1_limit, std::size_t min_expansions)
     const double cu = nu->cost;
     if (nu->g > nu->rhs) {  // overconsistent: settle and relax predecessors
       nu->g = nu->rhs;
-      const std::uint64_t bk = packCell({u.x >> 3, u.y >> 3, u.z >> 3});
+      const std::uint64_t bk = map_core::blockKey(u);
       if (bk != last_settled_block_) {
         settled_blocks_.insert(bk, 1);
         last_settled_block_ = bk;
@@ -364,7 +364,7 @@ void DStarPlus::costsChanged(const std::vector<CellIndex>& cells) {
     const CellIndex c = unpackCell(k);
     if (costs_->inBound(c)) {
       grown_.push_back(c);
-      v = 0;  // handled (FlatMap has no erase)
+      v = 0;  // handled (an erase would move entries under the walk)
     } else {
       ++still_outside;
     }
@@ -388,7 +388,7 @@ bool DStarPlus::nearSettled(const CellIndex& c) const {
   for (int x = x0; x <= x1; ++x)
     for (int y = y0; y <= y1; ++y)
       for (int z = z0; z <= z1; ++z)
-        if (settled_blocks_.find(packCell({x, y, z})) != nullptr) return true;
+        if (settled_blocks_.find(packCell({x, y, z})) != nullptr) return true;  // block key of (x, y, z)
   return false;
 }
 
@@ -564,7 +564,7 @@ int DStarPlus::forwardRepair(const Eigen::Vector3d& start_W, Path& out) {
   if (expanded > config_.forward_budget || best == CostMap::kInf) return 0;
   // Forward part start .. meeting vertex, then down the g values.
   std::vector<CellIndex> prefix{unpackCell(best_cell)};
-  for (std::uint64_t k = best_parent; k != FlatMap<std::uint8_t>::kEmpty; k = fwd_.find(k)->parent)
+  for (std::uint64_t k = best_parent; k != map_core::kNoKey; k = fwd_.find(k)->parent)
     prefix.push_back(unpackCell(k));
   std::reverse(prefix.begin(), prefix.end());
   if (!extractPath(start_W, out, std::move(prefix), best)) return 0;

@@ -167,23 +167,23 @@ class DStarPlus {
   Eigen::Vector3d goal_W_ = Eigen::Vector3d::Zero();
   bool goal_snapped_ = false;
   double km_ = 0.0;
-  FlatMap<Node> nodes_;
+  map_core::HashMap<Node> nodes_;
   QuadHeap<Entry, EntryLess> open_;
   std::vector<CellIndex> changed_cells_;  // scratch, kept to avoid reallocation
-  FlatMap<std::uint8_t> touched_;  // de-duplicates vertex updates within one update
+  map_core::HashMap<std::uint8_t> touched_;  // de-duplicates vertex updates within one update
   // Cells outside the layer's search bound next to a settled vertex: the
   // only cells whose edges to the search tree a bound growth can open
   // (their cost goes from inf to finite). A growth re-evaluates those now
   // inside instead of restarting the search.
-  FlatMap<std::uint8_t> outside_;
+  map_core::HashMap<std::uint8_t> outside_;
   std::vector<CellIndex> grown_;  // scratch of costsChanged()
   // 8^3-cell blocks holding a cell this search has settled (the only cells
   // whose g can be finite). A changed cell none of whose 26 neighbours lies
   // in such a block touches no finite g, so costsChanged() skips it: most
   // cells a scan changes are far from a search (in a flight step they were
   // three quarters of the cost layer's time, bench_cost_layer).
-  FlatMap<std::uint8_t> settled_blocks_;
-  std::uint64_t last_settled_block_ = FlatMap<std::uint8_t>::kEmpty;
+  map_core::HashMap<std::uint8_t> settled_blocks_;
+  std::uint64_t last_settled_block_ = map_core::kNoKey;
   bool nearSettled(const CellIndex& c) const;
   PlanStats stats_;
   // Cost of the last path returned (the near-goal rule's reference: g(start)
@@ -201,7 +201,7 @@ class DStarPlus {
   struct Fwd {
     double f = CostMap::kInf;
     double g_final = CostMap::kInf;
-    std::uint64_t parent = FlatMap<std::uint8_t>::kEmpty;
+    std::uint64_t parent = map_core::kNoKey;
     float cost = 0.0f;
     bool closed = false;
   };
@@ -215,7 +215,7 @@ class DStarPlus {
       return a.key < b.key || (a.key == b.key && a.f > b.f);
     }
   };
-  FlatMap<Fwd> fwd_;
+  map_core::HashMap<Fwd> fwd_;
   QuadHeap<FwdEntry, FwdLess> fwd_open_;
   Node* top_node_ = nullptr;    // node of the live top entry (topKey)
   std::int64_t key_delta_[26];  // packCell(c + d_i) - packCell(c)

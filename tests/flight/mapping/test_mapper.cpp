@@ -7,7 +7,7 @@
 
 #include <octomap/OcTree.h>
 
-#include "mapping/key_utils.hpp"
+#include "map_core/keys.hpp"
 #include "mapping/map_tree.hpp"
 #include "mapping/mapper.hpp"
 #include "mapping/ray_tracer.hpp"
@@ -32,7 +32,7 @@ std::set<std::uint64_t> freeCells(const ScanBricks& bricks) {
     const auto& b = bricks.brick(e.slot);
     for (unsigned bit = 0; bit < ScanBricks::kCells; ++bit)
       if ((b.free[bit >> 6] >> (bit & 63u)) & 1u)
-        out.insert(packKey(keyFromMorton((e.code << 12) | bit)));
+        out.insert(map_core::packKey(map_core::keyFromMorton((e.code << 12) | bit)));
   }
   return out;
 }
@@ -101,7 +101,7 @@ TEST(RayTracer, SameCellsAsComputeRayKeys) {
     RayTraceStats st;
     tracer.trace(o, e, 0, mine, st);
     std::set<std::uint64_t> ref;
-    for (const auto& k : ray) ref.insert(packKey(k));
+    for (const auto& k : ray) ref.insert(map_core::packKey(k));
     mine.finalize();
     const std::set<std::uint64_t> got = freeCells(mine);
     // Float (octomap) and double (ours) may break exact corner ties differently.
@@ -303,11 +303,11 @@ TEST(MapTree, BatchUpdateEqualsSequentialUpdateNode) {
       const octomap::OcTreeKey k(static_cast<octomap::key_type>(32768 + off(rng)),
                                  static_cast<octomap::key_type>(32768 + off(rng)),
                                  static_cast<octomap::key_type>(32760 + off(rng)));
-      if (!seen.insert(packKey(k)).second) continue;
+      if (!seen.insert(map_core::packKey(k)).second) continue;
       // Mostly free so that blocks saturate and prune, a few hits.
       const bool occupied = (rng() % 10) == 0;
       seq.updateNode(k, occupied, false);
-      codes.push_back(mortonCode(k) | (occupied ? kOccupiedBit : 0u));
+      codes.push_back(map_core::mortonCode(k) | (occupied ? kOccupiedBit : 0u));
     }
     batch.applySortedUpdates(codes);
     ASSERT_EQ(batch.size(), seq.size()) << "round " << round;
@@ -342,12 +342,12 @@ std::vector<std::pair<octomap::OcTreeKey, bool>> blockBatch(std::mt19937_64& rng
       }
   std::uniform_int_distribution<int> off(0, 15);
   std::set<std::uint64_t> seen;
-  for (const auto& e : u) seen.insert(packKey(e.first));
+  for (const auto& e : u) seen.insert(map_core::packKey(e.first));
   for (int i = 0; i < 500; ++i) {
     const octomap::OcTreeKey k(static_cast<octomap::key_type>(32784 + off(rng)),
                                static_cast<octomap::key_type>(32768 + off(rng)),
                                static_cast<octomap::key_type>(32768 + off(rng)));
-    if (seen.insert(packKey(k)).second) u.push_back({k, (rng() % 4) == 0});
+    if (seen.insert(map_core::packKey(k)).second) u.push_back({k, (rng() % 4) == 0});
   }
   return u;
 }
@@ -378,7 +378,7 @@ TEST(MapTree, UniformNewBlocksEqualSequentialUpdateNodeAndLogEveryCell) {
     std::vector<std::uint64_t> codes;
     for (const auto& [k, occ] : updates) {
       seq.updateNode(k, occ, false);
-      codes.push_back(mortonCode(k) | (occ ? kOccupiedBit : 0u));
+      codes.push_back(map_core::mortonCode(k) | (occ ? kOccupiedBit : 0u));
     }
     const MapTree::BatchStats st = batch.applySortedUpdates(codes);
     EXPECT_EQ(st.leaves_created, updates.size());
@@ -388,10 +388,10 @@ TEST(MapTree, UniformNewBlocksEqualSequentialUpdateNodeAndLogEveryCell) {
     std::set<std::uint64_t> logged;
     for (const ChangedCell& c : batch.changeLog()) {
       EXPECT_TRUE(c.newly_known);
-      EXPECT_TRUE(logged.insert(packKey(c.key)).second) << "listed twice";
+      EXPECT_TRUE(logged.insert(map_core::packKey(c.key)).second) << "listed twice";
     }
     EXPECT_EQ(logged.size(), updates.size());
-    for (const auto& [k, occ] : updates) EXPECT_EQ(logged.count(packKey(k)), 1u);
+    for (const auto& [k, occ] : updates) EXPECT_EQ(logged.count(map_core::packKey(k)), 1u);
     EXPECT_EQ(batch.numChangesDetected(), seq.numChangesDetected());
     // The same updates again: with the clamp reached at once, every miss of the
     // uniform free block is dropped as clamped; either way the trees stay equal.
@@ -475,11 +475,11 @@ TEST(MapTree, ClampedCellsSkippedByTheBatchStillEqualSequentialUpdateNode) {
     std::vector<std::uint64_t> codes;
     for (const auto& k : block) {
       seq.updateNode(k, hit, false);
-      codes.push_back(mortonCode(k) | (hit ? kOccupiedBit : 0u));
+      codes.push_back(map_core::mortonCode(k) | (hit ? kOccupiedBit : 0u));
     }
     for (const auto& k : ring) {
       seq.updateNode(k, false, false);
-      codes.push_back(mortonCode(k));
+      codes.push_back(map_core::mortonCode(k));
     }
     const MapTree::BatchStats st = batch.applySortedUpdates(codes);
     if (round > 10) {

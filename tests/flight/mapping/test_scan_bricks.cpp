@@ -3,7 +3,7 @@
 #include <random>
 #include <set>
 
-#include "mapping/key_utils.hpp"
+#include "map_core/keys.hpp"
 #include "mapping/scan_bricks.hpp"
 
 namespace mcq::mapping {
@@ -24,7 +24,7 @@ TEST(ScanBricks, CellBitIsTheLowMortonBitsAndBricksSortDepthFirst) {
   for (int i = 0; i < 2000; ++i) {
     const auto k = key(u(rng), u(rng), u(rng));
     s.setFree(k);
-    mortons.insert(mortonCode(k));
+    mortons.insert(map_core::mortonCode(k));
   }
   s.finalize();
   // Listing bricks in order and bits in order gives every cell in Morton order.
@@ -45,30 +45,30 @@ TEST(ScanBricks, OccupiedWinsEmptyBricksAreNotListedAndClearForgetsAll) {
   s.setFree(b);
   EXPECT_TRUE(s.setOccupied(b));
   EXPECT_FALSE(s.setOccupied(b));
-  s.freeWords(ScanBricks::brickCode(mortonCode(key(40000, 40000, 40000))));  // touched, empty
+  s.freeWords(ScanBricks::brickCode(map_core::mortonCode(key(40000, 40000, 40000))));  // touched, empty
   EXPECT_EQ(s.brickCount(), 2u);
   EXPECT_EQ(s.finalize(), 1u) << "b is occupied, not free";
   ASSERT_EQ(s.sorted().size(), 1u);
   const auto& br = s.brick(s.sorted()[0].slot);
-  EXPECT_TRUE(bitOf(br.free, ScanBricks::cellBit(mortonCode(a))));
-  EXPECT_FALSE(bitOf(br.free, ScanBricks::cellBit(mortonCode(b))));
-  EXPECT_TRUE(bitOf(br.occupied, ScanBricks::cellBit(mortonCode(b))));
+  EXPECT_TRUE(bitOf(br.free, ScanBricks::cellBit(map_core::mortonCode(a))));
+  EXPECT_FALSE(bitOf(br.free, ScanBricks::cellBit(map_core::mortonCode(b))));
+  EXPECT_TRUE(bitOf(br.occupied, ScanBricks::cellBit(map_core::mortonCode(b))));
   s.clear();
   EXPECT_EQ(s.brickCount(), 0u);
-  EXPECT_EQ(s.find(ScanBricks::brickCode(mortonCode(a))), nullptr);
+  EXPECT_EQ(s.find(ScanBricks::brickCode(map_core::mortonCode(a))), nullptr);
   s.setFree(b);  // a reused brick starts empty
   EXPECT_EQ(s.finalize(), 1u);
-  EXPECT_FALSE(bitOf(s.brick(s.sorted()[0].slot).occupied, ScanBricks::cellBit(mortonCode(b))));
+  EXPECT_FALSE(bitOf(s.brick(s.sorted()[0].slot).occupied, ScanBricks::cellBit(map_core::mortonCode(b))));
 }
 
 TEST(ScanBricks, RemoveKnownDropsOnlyMatchingUpdatesAndEmptiedBricks) {
   ScanBricks known, scan;
   const auto f1 = key(32768, 32768, 32768), f2 = key(32770, 32768, 32768);
   const auto o1 = key(32771, 32768, 32768), far = key(33000, 33000, 33000);
-  known.set(mortonCode(f1), false);
-  known.set(mortonCode(o1), true);
-  known.set(mortonCode(far), true);  // far's brick: only an occupied cell
-  known.clear(mortonCode(far), true);  // and cleared again
+  known.set(map_core::mortonCode(f1), false);
+  known.set(map_core::mortonCode(o1), true);
+  known.set(map_core::mortonCode(far), true);  // far's brick: only an occupied cell
+  known.clear(map_core::mortonCode(far), true);  // and cleared again
   scan.setFree(f1);
   scan.setFree(f2);
   scan.setFree(o1);  // free in the scan, occupied in known: kept
@@ -89,7 +89,7 @@ TEST(ScanBricks, GrowsPastItsInitialTable) {
   EXPECT_EQ(s.brickCount(), 5000u);
   EXPECT_EQ(s.finalize(), 5000u);
   for (unsigned i = 0; i < 5000; ++i)
-    ASSERT_NE(s.find(ScanBricks::brickCode(mortonCode(key(32768 + 16 * (i % 100), 32768 + 16 * (i / 100), 32768)))),
+    ASSERT_NE(s.find(ScanBricks::brickCode(map_core::mortonCode(key(32768 + 16 * (i % 100), 32768 + 16 * (i / 100), 32768)))),
               nullptr);
 }
 
