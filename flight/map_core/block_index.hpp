@@ -56,27 +56,14 @@ class BlockIndex {
   }
 
   /// The block's slot, taking one if the block is new (added tells which).
+  /// Inline only up to the cache: callers in ray and neighbour loops stay small.
   std::uint32_t insert(std::uint64_t block_key, bool& added) {
     const std::size_t c = Keys::cacheSlot(block_key);
     if (cache_keys_[c] == block_key) {
       added = false;
       return cache_slots_[c];
     }
-    auto [s, fresh] = map_.insert(block_key, 0);
-    added = fresh;
-    if (fresh) {
-      if (free_.empty()) {
-        *s = static_cast<std::uint32_t>(key_of_slot_.size());
-        key_of_slot_.push_back(block_key);
-      } else {
-        *s = free_.back();
-        free_.pop_back();
-        key_of_slot_[*s] = block_key;
-      }
-    }
-    cache_keys_[c] = block_key;
-    cache_slots_[c] = *s;
-    return *s;
+    return insertUncached(block_key, c, added);
   }
 
   /// Forgets a block; its slot is handed out again by a later insert().
@@ -112,6 +99,23 @@ class BlockIndex {
 
  private:
   static constexpr std::size_t kCacheSize = 256;
+  [[gnu::noinline]] std::uint32_t insertUncached(std::uint64_t block_key, std::size_t c, bool& added) {
+    auto [s, fresh] = map_.insert(block_key, 0);
+    added = fresh;
+    if (fresh) {
+      if (free_.empty()) {
+        *s = static_cast<std::uint32_t>(key_of_slot_.size());
+        key_of_slot_.push_back(block_key);
+      } else {
+        *s = free_.back();
+        free_.pop_back();
+        key_of_slot_[*s] = block_key;
+      }
+    }
+    cache_keys_[c] = block_key;
+    cache_slots_[c] = *s;
+    return *s;
+  }
   void clearCache() {
     for (std::uint64_t& k : cache_keys_) k = kNoKey;
   }

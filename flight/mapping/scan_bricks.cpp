@@ -26,16 +26,9 @@ void ScanBricks::clear() {
   sorted_.clear();
 }
 
-std::uint32_t ScanBricks::lookup(std::uint64_t bk) {
-  bool added = false;
-  const std::uint32_t slot = index_.insert(bk, added);
-  if (added) {
-    if (slot == bricks_.size()) bricks_.push_back(std::make_unique<Brick>());
-    std::memset(bricks_[slot].get(), 0, sizeof(Brick));
-  }
-  last_key_ = bk;
-  last_slot_ = slot;
-  return slot;
+void ScanBricks::newBrick(std::uint32_t slot) {
+  if (slot == bricks_.size()) bricks_.push_back(std::make_unique<Brick>());
+  std::memset(bricks_[slot].get(), 0, sizeof(Brick));
 }
 
 const ScanBricks::Brick* ScanBricks::find(std::uint64_t bk) const {

@@ -82,7 +82,15 @@ class ScanBricks {
   std::uint32_t slotFor(std::uint64_t brick_code) {
     return brick_code == last_key_ ? last_slot_ : lookup(brick_code);
   }
-  std::uint32_t lookup(std::uint64_t brick_code);
+  std::uint32_t lookup(std::uint64_t brick_code) {
+    bool added = false;
+    const std::uint32_t slot = index_.insert(brick_code, added);
+    if (added) newBrick(slot);
+    last_key_ = brick_code;
+    last_slot_ = slot;
+    return slot;
+  }
+  void newBrick(std::uint32_t slot);  // out of line: lookup() stays a few instructions
 
   static constexpr std::uint64_t kEmpty = map_core::kNoKey;
   std::vector<std::unique_ptr<Brick>> bricks_;  // by slot: stable addresses, reused scan after scan
