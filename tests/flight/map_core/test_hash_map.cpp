@@ -89,6 +89,12 @@ TEST(HashMap, ClearKeysAndResetEmptyTheMap) {
   EXPECT_EQ(m.find(5), nullptr);
 }
 
+TEST(HashMap, AnEmptyValueTakesNoRoom) {
+  struct NoValue {};
+  EXPECT_EQ(HashMap<NoValue>(16).memoryBytes(), 16u * sizeof(std::uint64_t));
+  EXPECT_EQ(HashMap<std::uint32_t>(16).memoryBytes(), 16u * 16u);  // key and value side by side
+}
+
 TEST(KeySet, MatchesStdSetThroughGrowthAndClearAndKeepsInsertionOrder) {
   KeySet s(16);
   std::set<std::uint64_t> ref;
