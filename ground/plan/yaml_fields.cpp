@@ -153,7 +153,7 @@ std::optional<YAML::Node> parseDocument(const std::string& text, Report& report)
     int docs = 0;
     while (docs < 2 && parser.HandleNextDocument(counter)) ++docs;
     if (docs > 1) {
-      report.add("file", "holds more than one YAML document, expected one", -1);
+      report.add("file", "holds two or more YAML documents, expected one", -1);
       return std::nullopt;
     }
     if (docs == 1) root = YAML::Load(text);
