@@ -11,6 +11,8 @@ find_package(SUNDIALS 6.4 REQUIRED COMPONENTS cvode nvecserial sunmatrixdense su
 find_package(embree 3.13 REQUIRED)
 find_package(fastcdr REQUIRED)
 find_package(fastrtps 2.9 REQUIRED)
+# DDS-Security: the key folder checks (libcrypto); keys are made with the openssl tool.
+find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 find_package(PCL 1.13 REQUIRED COMPONENTS common kdtree filters io)
 find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)

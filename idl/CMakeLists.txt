@@ -21,3 +21,14 @@ configure_file(qos/mcq_qos.xml ${PROJECT_BINARY_DIR}/share/mcq/mcq_qos.xml COPYO
 add_executable(mcq_topology_table dds/topology_table.cpp)
 target_link_libraries(mcq_topology_table PRIVATE mcq_dds)
 target_compile_options(mcq_topology_table PRIVATE ${MCQ_WARNINGS})
+
+# DDS-Security: key folder layout and checks, governance and permissions from
+# the topology, the key folder maker (openssl tool) and its command mcq_keys.
+add_library(mcq_dds_security STATIC security/security.cpp)
+target_include_directories(mcq_dds_security PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(mcq_dds_security PUBLIC mcq_msgs PRIVATE OpenSSL::Crypto)
+target_compile_options(mcq_dds_security PRIVATE ${MCQ_WARNINGS})
+target_link_libraries(mcq_dds PUBLIC mcq_dds_security)
+add_executable(mcq_keys security/mcq_keys.cpp)
+target_link_libraries(mcq_keys PRIVATE mcq_dds_security CLI11::CLI11)
+target_compile_options(mcq_keys PRIVATE ${MCQ_WARNINGS})

@@ -2,6 +2,13 @@
 # real processes over Fast DDS; bench/ holds the Google Benchmark programs
 # (each registered by the test folder of its component). Every test carries
 # one tier label (MCQ_TEST_TIERS, cmake/McqOptions.cmake).
+# Test binaries that take part in DDS link mcq_test_keys: a key folder for the
+# build tree's tests (build/test-keys), made on first use, in $MCQ_KEYS.
+add_library(mcq_test_keys OBJECT support/test_keys.cpp)
+target_link_libraries(mcq_test_keys PUBLIC mcq_dds_security GTest::gtest)
+target_compile_definitions(mcq_test_keys PRIVATE MCQ_BINARY_DIR="${PROJECT_BINARY_DIR}")
+target_compile_options(mcq_test_keys PRIVATE ${MCQ_WARNINGS})
+
 foreach(dir idl simulator/dynamics simulator/world simulator/sensors simulator/engine
             flight/mission flight/control flight/mapping flight/explorer flight/planner flight/gbplanner
             flight/autonomy flight/onboard flight/app ground/plan ground/report integration scenarios study)

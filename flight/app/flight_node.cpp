@@ -112,7 +112,7 @@ struct FlightNode::Impl final : onboard::OnboardOutputs {
        const autonomy::ExplorationPipelineConfig& pc)
       : config(c),
         clock(std::move(clk)),
-        node("mcq_flight", c.domain_id),
+        node("mcq_flight", c.domain_id, dds::topology::Process::Flight),
         clock_r(node.reader(topics::kClock)),
         state_r(node.reader(topics::kVehicleState)),
         imu_r(node.reader(topics::kImu)),

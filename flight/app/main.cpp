@@ -27,6 +27,10 @@ int main(int argc, char** argv) {
   double resolution = 0.2, max_range = 30.0, latency = 0.1, nmpc_cap_s = 0.02, snapshot_every_s = 0.0;
   app.add_option("--log-dir", log_dir, "mission log folder (flight_log.csv, events.csv, map.bt, summary.txt)");
   app.add_option("--log-file", log_file, "also write the process log to this file");
+  std::string keys_dir;
+  bool no_security = false;
+  app.add_option("--keys", keys_dir, "DDS-Security key folder (default $MCQ_KEYS; make one with ./mcq keys DIR; docs/security.md)");
+  app.add_flag("--no-security", no_security, "DDS-Security off, e.g. to measure its cost (default: on unless $MCQ_SECURITY=off)");
   app.add_option("--domain", domain, "DDS domain id (default $MCQ_DOMAIN or 0)")->check(CLI::Range(0, 232));
   std::string config_file;
   app.add_option("--config", config_file, "tuning file (YAML; every key and its default: flight/config/tuning.yaml)");
@@ -60,6 +64,7 @@ int main(int argc, char** argv) {
     logger->flush_on(spdlog::level::info);
     spdlog::set_default_logger(logger);
 
+    mcq::dds::security::setProcessSettings(mcq::dds::security::settingsFromOptions(keys_dir, no_security));
     mcq::flight::FlightNodeConfig cfg;
     cfg.domain_id = domain >= 0 ? domain : mcq::dds::domainIdFromEnv(0);
     cfg.onboard.recorder.log_dir = log_dir;

@@ -45,7 +45,7 @@ std::uint32_t nextCommandId() {
 
 GroundClient::GroundClient(const Config& config) : config_(config) {
   if (config_.issuer.empty()) config_.issuer = defaultIssuer();
-  node_ = std::make_unique<dds::Node>(config_.issuer, config_.domain_id);
+  node_ = std::make_unique<dds::Node>(config_.issuer, config_.domain_id, dds::topology::Process::Ground);
 }
 
 GroundClient::~GroundClient() = default;

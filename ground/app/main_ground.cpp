@@ -68,6 +68,10 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.fallthrough();  // --domain may also follow the subcommand
   int domain = -1;
+  std::string keys_dir;
+  bool no_security = false;
+  app.add_option("--keys", keys_dir, "DDS-Security key folder (default $MCQ_KEYS; make one with ./mcq keys DIR; docs/security.md)");
+  app.add_flag("--no-security", no_security, "DDS-Security off, e.g. to measure its cost (default: on unless $MCQ_SECURITY=off)");
   app.add_option("--domain", domain, "DDS domain id (default $MCQ_DOMAIN or 0)")->check(CLI::Range(0, 232));
   // Who the flight's acks and events name; by default "ground-<pid>", unique per
   // process. A scenario run names one ground for the whole run, so that its
@@ -156,6 +160,7 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
 
   try {
+    mcq::dds::security::setProcessSettings(mcq::dds::security::settingsFromOptions(keys_dir, no_security));
     if (validate->parsed()) {
       try {
         const auto plan = loadPlanYaml(plan_path);

@@ -47,6 +47,9 @@ int main(int argc, char** argv) {
   app.add_flag("--allow-stale-images", o.allow_stale_images,
                "with --containers: fly images even if their binaries are not this build's");
   app.add_option("--flight-image", o.flight_image, "flight-stack image for --containers");
+  app.add_option("--keys", o.keys_dir,
+                 "DDS-Security key folder for every process (default $MCQ_KEYS, else a fresh one in RUN_DIR/keys)");
+  app.add_flag("--no-security", o.no_security, "DDS-Security off (measuring its cost; default $MCQ_SECURITY)");
   int domain = -1;
   auto* domain_opt = app.add_option("--domain", domain, "DDS domain for the whole run (default: a free one of 1..232, locked for the run)")
                          ->check(CLI::Range(0, 232));

@@ -17,7 +17,7 @@ namespace mcq::ground::app {
 
 Outcome runRecorder(const RecorderConfig& config, const std::atomic<bool>& stop) {
   RecordSink sink(config.out_dir);
-  dds::Node node(defaultIssuer() + "-record", config.domain_id);
+  dds::Node node(defaultIssuer() + "-record", config.domain_id, dds::topology::Process::Ground);
   auto status = node.reader(dds::topics::kStatus);
   auto flight_events = node.reader(dds::topics::kFlightEvent);
   auto sim_events = node.reader(dds::topics::kSimEvent);

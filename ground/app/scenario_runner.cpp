@@ -17,6 +17,8 @@
 
 #include "app/container_spec.hpp"
 #include "dds/domain_lock.hpp"
+#include "dds/topology.hpp"
+#include "security/security.hpp"
 #include "plan/plan_yaml.hpp"
 #include "app/process.hpp"
 #include "report/expectations.hpp"
@@ -135,6 +137,7 @@ std::string formatSummary(const RunSummary& s) {
     << "seed: " << s.seed << "\n"
     << "mode: " << (s.lockstep ? "lockstep" : "realtime") << "\n"
     << "dds_domain: " << s.domain << "\n"
+    << "dds_security: " << (s.security.empty() ? "off" : s.security) << "\n"
     << "outcome: " << s.outcome << "\n"
     << "clean_end: " << (s.clean ? "yes" : "no") << "\n"
     << "faults: " << s.faults << "\n"
@@ -246,7 +249,29 @@ int runScenario(const ScenarioOptions& options, std::FILE* out, std::FILE* log,
   } else {
     throw ProcessError("no free DDS domain in 1..232 (every one is locked by a run or a test): pass --domain");
   }
-  const std::vector<std::pair<std::string, std::string>> env{{"MCQ_DOMAIN", std::to_string(domain)}};
+  std::vector<std::pair<std::string, std::string>> env{{"MCQ_DOMAIN", std::to_string(domain)}};
+
+  // DDS-Security on unless switched off: the user's key folder, checked for
+  // every process before anything starts, or a fresh one for this run (its
+  // CA key deleted once signed: nothing else can join the run).
+  namespace sec = dds::security;
+  const sec::Settings security = sec::settingsFromOptions(options.keys_dir, options.no_security);
+  std::string keys_dir;
+  if (security.enabled) {
+    if (security.keys_dir.empty()) {
+      keys_dir = (fs::path(L.root) / "keys").string();
+      fs::remove_all(keys_dir);
+      sec::makeKeyFolder(keys_dir, {30, false, "openssl"});
+    } else {
+      keys_dir = fs::absolute(security.keys_dir).string();
+      for (auto role : {dds::topology::Process::Sim, dds::topology::Process::Flight, dds::topology::Process::Ground})
+        sec::checkRoleFiles(keys_dir, role);
+    }
+    env.emplace_back("MCQ_SECURITY", "on");
+    env.emplace_back("MCQ_KEYS", keys_dir);
+  } else {
+    env.emplace_back("MCQ_SECURITY", "off");
+  }
 
   RunSummary sum;
   sum.scenario_name = sc.name;
@@ -256,6 +281,7 @@ int runScenario(const ScenarioOptions& options, std::FILE* out, std::FILE* log,
   sum.seed = sc.seed;
   sum.lockstep = sc.lockstep;
   sum.domain = domain;
+  sum.security = security.enabled ? "on (keys: " + keys_dir + ")" : "off";
   sum.layout = L;
 
   SpawnSpec sim{sim_exe,
@@ -360,8 +386,13 @@ int runScenario(const ScenarioOptions& options, std::FILE* out, std::FILE* log,
     const std::string world_dir = fs::path(sc.world).parent_path().string();
     const std::string tag = std::to_string(domain) + "-" + std::to_string(::getpid());
     containers = {"mcq-sim-" + tag, "mcq-flight-" + tag};
-    sim = containerized(sim, {podman, options.sim_image, containers[0], {L.root}, {world_dir}});
-    flight = containerized(flight, {podman, options.flight_image, containers[1], {L.root}, {}});
+    // The key folder, read-only, when it is not the run's own (inside L.root).
+    std::vector<std::string> ro_keys;
+    if (!keys_dir.empty() && fs::path(keys_dir).string().rfind(L.root + "/", 0) != 0) ro_keys.push_back(keys_dir);
+    std::vector<std::string> sim_ro = ro_keys;
+    sim_ro.push_back(world_dir);
+    sim = containerized(sim, {podman, options.sim_image, containers[0], {L.root}, sim_ro});
+    flight = containerized(flight, {podman, options.flight_image, containers[1], {L.root}, ro_keys});
   }
   SpawnSpec record{ground_exe, {"record", "--out", L.root, "--until-end"}, L.ground_log, env};
   // One issuer for every ground command of the run: the flight's events name it,

@@ -46,6 +46,10 @@ struct ScenarioOptions {
   double start_retry_s = 60.0;             // a rejected start is asked again for this long
   double map_timeout_s = 60.0;
   double stop_grace_s = 10.0;
+  // DDS-Security (docs/security.md): a key folder of one's own (--keys, else
+  // $MCQ_KEYS); without one, a fresh set is made in the run folder (keys/).
+  std::string keys_dir;
+  bool no_security = false;                // --no-security (or $MCQ_SECURITY=off): measuring its cost
 };
 
 // The scenario with the command-line overrides applied. Throws
@@ -67,6 +71,7 @@ struct RunSummary {
   std::uint64_t seed = 0;
   bool lockstep = true;
   int domain = 0;
+  std::string security;        // "on (keys: DIR)" or "off"
   std::string outcome;         // "landed", "aborted", "wall time limit", ...
   bool clean = false;          // exit 0
   double wall_time_s = 0.0;

@@ -26,7 +26,7 @@ int terminalWidth(std::FILE* out) {
 }  // namespace
 
 Outcome runWatch(const WatchConfig& config, const std::atomic<bool>& stop, std::FILE* out) {
-  dds::Node node(defaultIssuer() + "-watch", config.domain_id);
+  dds::Node node(defaultIssuer() + "-watch", config.domain_id, dds::topology::Process::Ground);
   auto status = node.reader(dds::topics::kStatus);
   const int width = config.width > 0 ? config.width : terminalWidth(out);
   const bool has_deadline = config.timeout_s > 0.0;

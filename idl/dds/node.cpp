@@ -49,11 +49,36 @@ int domainIdFromEnv(int fallback) {
   return static_cast<int>(v);
 }
 
-Node::Node(const std::string& name, int domain_id) : name_(name) {
+Node::Node(const std::string& name, int domain_id, topology::Process role, const security::Settings& sec)
+    : name_(name), role_(role), secure_(sec.enabled) {
   loadProfilesOnce();
   auto* factory = fdds::DomainParticipantFactory::get_instance();
-  participant_ = factory->create_participant_with_profile(domain_id, "mcq.participant");
-  if (!participant_) throw DdsError("cannot create participant '" + name + "' on domain " + std::to_string(domain_id));
+  fdds::DomainParticipantQos qos;
+  if (factory->get_participant_qos_from_profile("mcq.participant", qos) != ReturnCode_t::RETCODE_OK)
+    throw DdsError("no participant profile mcq.participant in " + qosFilePath());
+  qos.name(name);
+  if (sec.enabled) {
+    // Checked first: Fast DDS only logs why a security plugin refused.
+    security::checkRoleFiles(sec.keys_dir, role);
+    const auto f = security::roleFiles(std::filesystem::absolute(sec.keys_dir).string(), role);
+    auto& props = qos.properties().properties();
+    auto set = [&](const char* k, const std::string& v) { props.emplace_back(k, v); };
+    set("dds.sec.auth.plugin", "builtin.PKI-DH");
+    set("dds.sec.auth.builtin.PKI-DH.identity_ca", "file://" + f.ca_cert);
+    set("dds.sec.auth.builtin.PKI-DH.identity_certificate", "file://" + f.cert);
+    set("dds.sec.auth.builtin.PKI-DH.private_key", "file://" + f.key);
+    set("dds.sec.access.plugin", "builtin.Access-Permissions");
+    set("dds.sec.access.builtin.Access-Permissions.permissions_ca", "file://" + f.ca_cert);
+    set("dds.sec.access.builtin.Access-Permissions.governance", "file://" + f.governance);
+    set("dds.sec.access.builtin.Access-Permissions.permissions", "file://" + f.permissions);
+    set("dds.sec.crypto.plugin", "builtin.AES-GCM-GMAC");
+  }
+  participant_ = factory->create_participant(domain_id, qos);
+  if (!participant_)
+    throw DdsError("cannot create participant '" + name + "' on domain " + std::to_string(domain_id) +
+                   (sec.enabled ? " with DDS security (key folder " + sec.keys_dir + ", identity " +
+                                      std::string(security::roleName(role)) + ": see the Fast DDS log above)"
+                                : ""));
   publisher_ = participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
   subscriber_ = participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
   if (!publisher_ || !subscriber_) throw DdsError("cannot create publisher/subscriber for " + name);
@@ -71,6 +96,15 @@ Node::~Node() {
     participant_->delete_contained_entities();
     fdds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
   }
+}
+
+std::string Node::deniedNote(const char* topic, bool write) const {
+  if (!secure_) return "";
+  const bool allowed = write ? topology::publishes(role_, topic)
+                             : topology::subscribes(role_, topic) || topology::publishes(role_, topic);
+  if (allowed) return "";
+  return std::string(": the permissions of ") + std::string(topology::processName(role_)) + " do not allow " +
+         (write ? "writing" : "reading") + " it";
 }
 
 bool Node::wait(std::chrono::milliseconds timeout) {

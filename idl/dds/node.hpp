@@ -27,6 +27,8 @@
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
 #include "dds/topics.hpp"
+#include "dds/topology.hpp"
+#include "security/security.hpp"
 #include "mcq_commonPubSubTypes.h"
 #include "mcq_lidarPubSubTypes.h"
 #include "mcq_missionPubSubTypes.h"
@@ -154,8 +156,13 @@ class Reader {
 
 class Node {
  public:
-  // Creates the participant (profile "mcq.participant") on the domain.
-  Node(const std::string& name, int domain_id);
+  // Creates the participant (profile "mcq.participant") on the domain, as
+  // `role` of the topology: with DDS-Security on (the default) it
+  // authenticates with that role's identity of the key folder, and may write
+  // and read only what the role's permissions allow (docs/security.md). A
+  // missing or bad key folder throws security::SecurityError naming the file.
+  Node(const std::string& name, int domain_id, topology::Process role,
+       const security::Settings& security = security::processSettings());
   ~Node();
   Node(const Node&) = delete;
   Node& operator=(const Node&) = delete;
@@ -166,14 +173,16 @@ class Node {
   template <typename T>
   Writer<T> writer(const Topic<T>& topic) {
     fdds::DataWriter* w = publisher_->create_datawriter_with_profile(topicFor<T>(topic.name), topic.profile);
-    if (!w) throw DdsError(std::string("cannot create writer for ") + topic.name + " with profile " + topic.profile);
+    if (!w) throw DdsError(std::string("cannot create writer for ") + topic.name + " with profile " + topic.profile +
+                           deniedNote(topic.name, true));
     return Writer<T>(w);
   }
 
   template <typename T>
   Reader<T> reader(const Topic<T>& topic) {
     fdds::DataReader* r = subscriber_->create_datareader_with_profile(topicFor<T>(topic.name), topic.profile);
-    if (!r) throw DdsError(std::string("cannot create reader for ") + topic.name + " with profile " + topic.profile);
+    if (!r) throw DdsError(std::string("cannot create reader for ") + topic.name + " with profile " + topic.profile +
+                           deniedNote(topic.name, false));
     r->get_statuscondition().set_enabled_statuses(fdds::StatusMask::data_available());
     waitset_.attach_condition(r->get_statuscondition());
     return Reader<T>(r);
@@ -187,6 +196,8 @@ class Node {
 
   fdds::DomainParticipant* participant() const { return participant_; }
   const std::string& name() const { return name_; }
+  topology::Process role() const { return role_; }
+  bool secure() const { return secure_; }
 
  private:
   template <typename T>
@@ -208,7 +219,13 @@ class Node {
     return t;
   }
 
+  // ": the permissions of <role> do not allow it" when security is on and
+  // the topology does not give the role that direction on the topic.
+  std::string deniedNote(const char* topic, bool write) const;
+
   std::string name_;
+  topology::Process role_;
+  bool secure_ = false;
   fdds::DomainParticipant* participant_ = nullptr;
   fdds::Publisher* publisher_ = nullptr;
   fdds::Subscriber* subscriber_ = nullptr;

@@ -56,6 +56,10 @@ int main(int argc, char** argv) {
   app.add_option("--rate", rate_hz, "physics and lockstep rate, Hz")->check(CLI::Range(50.0, 2000.0));
   app.add_option("--duration", duration, "stop after this simulated time, s (0 = until stopped)")
       ->check(CLI::NonNegativeNumber);
+  std::string keys_dir;
+  bool no_security = false;
+  app.add_option("--keys", keys_dir, "DDS-Security key folder (default $MCQ_KEYS; make one with ./mcq keys DIR; docs/security.md)");
+  app.add_flag("--no-security", no_security, "DDS-Security off, e.g. to measure its cost (default: on unless $MCQ_SECURITY=off)");
   app.add_option("--domain", domain, "DDS domain id (default $MCQ_DOMAIN or 0)")->check(CLI::Range(0, 232));
   app.add_option("--record", record_dir, "folder for the ground-truth record (sim_truth.csv)");
   app.add_option("--log-file", log_file, "also log to this file");
@@ -77,6 +81,7 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
 
   try {
+    mcq::dds::security::setProcessSettings(mcq::dds::security::settingsFromOptions(keys_dir, no_security));
     auto console = spdlog::stderr_color_mt("sim");
     if (!log_file.empty()) {
       auto file = std::make_shared<spdlog::sinks::basic_file_sink_mt>(log_file, true);

@@ -47,7 +47,7 @@ struct SimNode::Impl {
   Impl(const SimNodeConfig& c, std::unique_ptr<Simulation> s)
       : config(c),
         sim(std::move(s)),
-        node("mcq_sim", c.domain_id),
+        node("mcq_sim", c.domain_id, dds::topology::Process::Sim),
         clock_w(node.writer(topics::kClock)),
         imu_w(node.writer(topics::kImu)),
         state_w(node.writer(topics::kVehicleState)),

@@ -6,18 +6,18 @@ target_compile_definitions(mcq_mission_harness PRIVATE
   MCQ_SIM_BIN="$<TARGET_FILE:mcq_sim>" MCQ_FLIGHT_BIN="$<TARGET_FILE:mcq_flight>")
 add_dependencies(mcq_mission_harness mcq_sim mcq_flight)
 
-mcq_test(test_integration_flight SOURCES test_flight_waypoints.cpp LIBS mcq_mission_harness
+mcq_test(test_integration_flight SOURCES test_flight_waypoints.cpp LIBS mcq_mission_harness mcq_test_keys
   LABELS integration TIMEOUT 900)
 
 mcq_test(test_integration_exploration SOURCES test_exploration_two_branch.cpp
-  LIBS mcq_mission_harness mcq_map_coverage LABELS integration TIMEOUT 1200)
+  LIBS mcq_mission_harness mcq_test_keys mcq_map_coverage LABELS integration TIMEOUT 1200)
 target_compile_definitions(test_integration_exploration PRIVATE MCQ_SIM_BIN="$<TARGET_FILE:mcq_sim>")
 
 # Energy-aware return in a tube too long for a small battery.
-mcq_test(test_integration_energy_return SOURCES test_energy_return.cpp LIBS mcq_mission_harness
+mcq_test(test_integration_energy_return SOURCES test_energy_return.cpp LIBS mcq_mission_harness mcq_test_keys
   LABELS integration TIMEOUT 1000)
 # Over DDS: the control manoeuvres (trajectory plan) and bad samples / scan loss.
-mcq_test(test_integration_control SOURCES test_control_manoeuvres.cpp LIBS mcq_mission_harness mcq_control
+mcq_test(test_integration_control SOURCES test_control_manoeuvres.cpp LIBS mcq_mission_harness mcq_test_keys mcq_control
   LABELS integration TIMEOUT 900)
-mcq_test(test_integration_bad_samples SOURCES test_bad_samples.cpp LIBS mcq_mission_harness
+mcq_test(test_integration_bad_samples SOURCES test_bad_samples.cpp LIBS mcq_mission_harness mcq_test_keys
   LABELS integration TIMEOUT 1200)

@@ -40,7 +40,7 @@ MissionRunResult runMission(const MissionRunOptions& o,
   // the tool removes only segments no live process uses.
   if (::access("/usr/bin/fastdds", X_OK) == 0) (void)std::system("/usr/bin/fastdds shm clean >/dev/null 2>&1");
 
-  dds::Node node("test_ground", domain);
+  dds::Node node("test_ground", domain, dds::topology::Process::Ground);
   auto plan_w = node.writer(topics::kPlan);
   auto plan_ack_r = node.reader(topics::kPlanAck);
   auto cmd_w = node.writer(topics::kCommand);

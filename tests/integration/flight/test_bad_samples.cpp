@@ -103,7 +103,7 @@ msg::SimClock clockAt(unsigned long long step, std::uint32_t scan_seq) {
 class Injector {
  public:
   explicit Injector(int domain)
-      : node_("test_injector", domain),
+      : node_("test_injector", domain, mcq::dds::topology::Process::Sim),
         clock_w_(node_.writer(topics::kClock)),
         state_w_(node_.writer(topics::kVehicleState)),
         scan_w_(node_.writer(topics::kLidarLockstep)),

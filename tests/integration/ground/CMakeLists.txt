@@ -2,7 +2,7 @@
 # inside the test process (each test case its own process and DDS domain).
 mcq_test(test_ground_cli
   SOURCES test_ground_cli.cpp test_ground_cli_trajectory.cpp fake_flight.cpp
-  LIBS mcq_ground_app_dds mcq_ground_plan mcq_ground_report mcq_mission mcq::octomap
+  LIBS mcq_ground_app_dds mcq_ground_plan mcq_ground_report mcq_mission mcq::octomap mcq_test_keys
   LABELS integration TIMEOUT 120)
 target_compile_definitions(test_ground_cli PRIVATE MCQ_GROUND_EXE="$<TARGET_FILE:mcq_ground>")
 add_dependencies(test_ground_cli mcq_ground)

@@ -15,7 +15,8 @@ using namespace mcq::dds;
 
 struct FakeFlight::Impl {
   explicit Impl(int domain)
-      : node("fake_flight", domain),
+      : node("fake_flight", domain, topology::Process::Flight),
+        sim_node("fake_flight_sim", domain, topology::Process::Sim),
         plans(node.reader(topics::kPlan)),
         commands(node.reader(topics::kCommand)),
         map_requests(node.reader(topics::kMapRequest)),
@@ -24,9 +25,12 @@ struct FakeFlight::Impl {
         chunks(node.writer(topics::kMapChunk)),
         status(node.writer(topics::kStatus)),
         flight_events(node.writer(topics::kFlightEvent)),
-        sim_events(node.writer(topics::kSimEvent)),
-        battery(node.writer(topics::kBattery)) {}
+        sim_events(sim_node.writer(topics::kSimEvent)),
+        battery(sim_node.writer(topics::kBattery)) {}
+  // The flight's topics as the flight, the simulator's as the simulator: the
+  // permissions give each identity only its own.
   Node node;
+  Node sim_node;
   Reader<msg::MissionPlan> plans;
   Reader<msg::MissionCommand> commands;
   Reader<msg::MapRequest> map_requests;

@@ -46,7 +46,7 @@ FlightRecord fly(const std::string& world, double duration, std::uint64_t seed, 
         const std::string& tag) {
   FlightRecord run;
   const std::string log = std::filesystem::temp_directory_path() / ("mcq_sim_test_" + tag + ".log");
-  dds::Node node("test_peer", domain);
+  dds::Node node("test_peer", domain, dds::topology::Process::Flight);
   auto clock_r = node.reader(topics::kClock);
   auto state_r = node.reader(topics::kVehicleState);
   auto scan_r = node.reader(topics::kLidarLockstep);
