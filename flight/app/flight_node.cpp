@@ -145,6 +145,7 @@ struct FlightNode::Impl final : onboard::OnboardOutputs {
   }
   void status(const autonomy::FlightStatus& s) override {
     fillStatus(s, ++status_seq, status_out);
+    status_out.refused_commands(static_cast<std::uint32_t>(onboard.refusedCommands()));
     status_w.write(status_out);
   }
   void event(const onboard::OnboardEvent& e) override {
@@ -182,7 +183,14 @@ struct FlightNode::Impl final : onboard::OnboardOutputs {
       ack.issuer(command_in.issuer());
       ack.kind(command_in.kind());
       if (const auto kind = toCommand(command_in.kind())) {
-        const auto d = onboard.command(*kind, command_in.issuer(), now_s());
+        mission::CommandEnvelope c;
+        c.kind = *kind;
+        c.issuer = command_in.issuer();
+        c.sequence = command_in.sequence_number();
+        c.expires_t_ns = command_in.expires_t_ns();
+        c.plan_id = command_in.plan_id();
+        c.plan_version = command_in.plan_version();
+        const auto d = onboard.command(c, now_s());
         ack.accepted(d.accepted);
         ack.reason(d.reason);
       } else {

@@ -79,6 +79,20 @@ mission::CommandDecision Onboard::command(mission::CommandKind kind, const std::
   return d;
 }
 
+mission::CommandDecision Onboard::command(const mission::CommandEnvelope& c, double now_s) {
+  now_s_ = now_s;
+  const autonomy::FlightStatus st = stack_.status();
+  const auto now_ns = static_cast<std::int64_t>(std::llround(now_s * 1e9));
+  if (auto why = gate_.admit(c, now_ns, {st.plan_id, st.plan_version})) {
+    post("command_refused",
+         std::string(mission::toString(c.kind)) + " from " + c.issuer + " refused: " + *why + " (" +
+             std::to_string(gate_.refused()) + " refused so far)",
+         true);
+    return {false, "refused: " + *why};
+  }
+  return command(c.kind, c.issuer, now_s);
+}
+
 void Onboard::onImu(const control::ImuReading& imu, double now_s) {
   now_s_ = now_s;
   estimate_.onImu(imu);
@@ -300,6 +314,8 @@ void Onboard::finish() {
         << "control_gaps_over_" << static_cast<int>(std::lround(config_.control_gap_report_s * 1000))
         << "ms: " << control_gaps_ << "\n"
         << "scans_not_mapped_dead_reckoning: " << scans_not_mapped_ << "\n"
+        << "refused_commands: " << gate_.refused() << " (replayed " << gate_.replays() << ", stale " << gate_.stale()
+        << ")\n"
         << "navigation_fixes_ignored: " << estimate_.ignoredFixes() << "\n"
         << "steps_answered_without_imu: " << estimate_.stepsWithoutImu() << "\n"
         << "steps_flown_on_predicted_attitude: " << estimate_.stepsPredicted() << "\n"

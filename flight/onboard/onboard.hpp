@@ -22,6 +22,7 @@
 #include <string>
 
 #include "autonomy/exploration_pipeline.hpp"
+#include "mission/command_gate.hpp"
 #include "autonomy/flight_stack.hpp"
 #include "onboard/estimate_source.hpp"
 #include "onboard/exploration_stage.hpp"
@@ -75,6 +76,12 @@ class Onboard {
   // ---- ground
   mission::PlanDecision offerPlan(const mission::MissionPlan& plan, double now_s);
   mission::CommandDecision command(mission::CommandKind kind, const std::string& issuer, double now_s);
+  // A command as it came from the ground: the gate first (a replayed or
+  // stale command, or a start that does not name the accepted plan, is
+  // refused, counted and reported as command_refused), then the mission.
+  mission::CommandDecision command(const mission::CommandEnvelope& c, double now_s);
+  // Commands refused by the gate so far (MissionStatus.refused_commands).
+  std::uint64_t refusedCommands() const { return gate_.refused(); }
   // The map now (after the job in flight), e.g. for the ground.
   bool writeMap(const std::string& path_bt) { return exploration_.writeMap(path_bt); }
   double mapResolution_m() const { return exploration_.resolution_m(); }
@@ -155,6 +162,7 @@ class Onboard {
   autonomy::PlannerCounters last_planner_;
   std::uint64_t stalled_goals_ = 0;
   std::map<std::string, std::uint64_t> rejected_by_kind_;
+  mission::CommandGate gate_;
 };
 
 }  // namespace mcq::onboard

@@ -2,9 +2,11 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstdio>
+#include <mutex>
 #include <optional>
 
 #include "mcq_missionPubSubTypes.h"
@@ -41,6 +43,17 @@ std::uint32_t nextCommandId() {
                       .count();
   std::uint32_t id = static_cast<std::uint32_t>(us) + counter.fetch_add(1);
   return id == 0 ? 1 : id;
+}
+
+std::uint64_t nextCommandSequence() {
+  static std::mutex m;
+  static std::uint64_t last = 0;
+  std::lock_guard<std::mutex> lock(m);
+  const auto us = static_cast<std::uint64_t>(std::chrono::duration_cast<std::chrono::microseconds>(
+                                                 std::chrono::system_clock::now().time_since_epoch())
+                                                 .count());
+  last = std::max(last + 1, us);
+  return last;
 }
 
 GroundClient::GroundClient(const Config& config) : config_(config) {
@@ -98,9 +111,12 @@ Outcome GroundClient::upload(const mission::MissionPlan& plan, double timeout_s)
   return {kExitRejected, what + " rejected: " + a.reason() + note};
 }
 
-Outcome GroundClient::command(mission::CommandKind kind, double timeout_s) {
+Outcome GroundClient::command(mission::CommandKind kind, double timeout_s, const mission::PlanRef& plan) {
+  if (kind == mission::CommandKind::Start && plan.plan_id.empty())
+    return {kExitRejected, "a start must name the plan it starts (plan id and version)"};
   auto writer = node_->writer(dds::topics::kCommand);
   auto acks = node_->reader(dds::topics::kCommandAck);
+  auto status = node_->reader(dds::topics::kStatus);
   const auto deadline = deadlineAfter(timeout_s);
   const std::string name = mission::toString(kind);
   const std::string no_ack = "command '" + name + "' not acknowledged within " +
@@ -111,11 +127,32 @@ Outcome GroundClient::command(mission::CommandKind kind, double timeout_s) {
   if (!waitUntil(*node_, deadline, [&] { return writer.matched() > 0 && acks.matched() > 0; }))
     return {kExitNoAnswer, no_ack + " (no flight stack discovered)"};
 
+  // The flight's mission time, from its newest status (transient local: a
+  // flight that publishes any has it here soon after the match).
+  std::int64_t mission_ns = 0;
+  bool have_status = false;
+  msg::MissionStatus st;
+  const auto status_deadline = std::min(deadline, Clock::now() + std::chrono::seconds(1));
+  waitUntil(*node_, status_deadline, [&] {
+    while (status.take(st)) {
+      mission_ns = std::max<std::int64_t>(mission_ns, st.stamp().t_ns());
+      have_status = true;
+    }
+    return have_status;
+  });
+  while (status.take(st)) mission_ns = std::max<std::int64_t>(mission_ns, st.stamp().t_ns());
+
   msg::MissionCommand cmd;
   cmd.stamp(stampNs(wallNs()));
   cmd.command_id(nextCommandId());
   cmd.issuer(config_.issuer);
   cmd.kind(dds::commandToMsg(kind));
+  cmd.sequence_number(nextCommandSequence());
+  cmd.expires_t_ns(mission_ns + static_cast<std::int64_t>(config_.command_valid_for_s * 1e9));
+  if (kind == mission::CommandKind::Start) {
+    cmd.plan_id(plan.plan_id);
+    cmd.plan_version(plan.version);
+  }
   if (!writer.write(cmd)) return {kExitRejected, "could not publish the command (DDS write failed)"};
 
   msg::CommandAck ack;

@@ -10,6 +10,7 @@
 
 #include "app/outcome.hpp"
 #include "mission/command.hpp"
+#include "mission/command_gate.hpp"
 #include "mission/plan.hpp"
 
 namespace mcq::dds {
@@ -21,6 +22,9 @@ namespace mcq::ground::app {
 struct ClientConfig {
   int domain_id = 0;
   std::string issuer;  // "ground-<pid>" by default (see defaultIssuer())
+  // A command expires this long (mission time) after the flight's newest
+  // reported mission time (its status stamp; 0 before any status).
+  double command_valid_for_s = 30.0;
 };
 
 // "ground-<pid>".
@@ -28,6 +32,11 @@ std::string defaultIssuer();
 // Unique within this process and, in practice, across restarts of it
 // (wall-clock microseconds plus a counter); never 0.
 std::uint32_t nextCommandId();
+// A command's sequence number: wall-clock microseconds since the epoch,
+// strictly increasing within the process, so an issuer's commands keep
+// increasing across restarts of the ground (the flight refuses any at or
+// below the issuer's last as a replay).
+std::uint64_t nextCommandSequence();
 
 struct MapResult {
   Outcome outcome;
@@ -49,8 +58,10 @@ class GroundClient {
   Outcome upload(const mission::MissionPlan& plan, double timeout_s);
 
   // Sends the command once both ends have matched, waits for the CommandAck
-  // with the same command_id and issuer.
-  Outcome command(mission::CommandKind kind, double timeout_s);
+  // with the same command_id and issuer. It carries the next sequence number
+  // and an expiry of the flight's newest reported mission time plus
+  // config.command_valid_for_s; a start names `plan` (required for a start).
+  Outcome command(mission::CommandKind kind, double timeout_s, const mission::PlanRef& plan = {});
 
   // MapRequest, then every MapChunk of that request.
   MapResult fetchMap(double timeout_s);

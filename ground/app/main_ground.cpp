@@ -96,6 +96,10 @@ int main(int argc, char** argv) {
   upload->add_option("--timeout", upload_timeout, "seconds to wait for the plan ack")->check(CLI::PositiveNumber);
 
   double cmd_timeout = 5.0;
+  double cmd_valid_for = 30.0;
+  std::string start_plan_file, start_plan_id;
+  std::uint32_t start_plan_version = 1;
+  CLI::Option* start_version_opt = nullptr;
   std::vector<std::pair<mcq::mission::CommandKind, CLI::App*>> commands;
   for (auto kind : {mcq::mission::CommandKind::Start, mcq::mission::CommandKind::Pause,
                     mcq::mission::CommandKind::Resume, mcq::mission::CommandKind::Home,
@@ -103,6 +107,16 @@ int main(int argc, char** argv) {
     const std::string name = mcq::mission::toString(kind);
     auto* sub = app.add_subcommand(name, "send the '" + name + "' command, wait for its ack");
     sub->add_option("--timeout", cmd_timeout, "seconds to wait for the ack")->check(CLI::PositiveNumber);
+    sub->add_option("--valid-for", cmd_valid_for,
+                    "mission seconds the command stays valid after the flight's last reported time (default 30)")
+        ->check(CLI::Range(0.1, 86400.0));
+    if (kind == mcq::mission::CommandKind::Start) {
+      // The start names the plan it starts: the flight refuses it for any other.
+      auto* file = sub->add_option("--plan", start_plan_file, "the plan it starts (its plan_id and version), a plan YAML")
+                       ->check(CLI::ExistingFile);
+      auto* id = sub->add_option("--plan-id", start_plan_id, "the plan it starts, by id (with --plan-version)")->excludes(file);
+      start_version_opt = sub->add_option("--plan-version", start_plan_version, "that plan's version")->needs(id);
+    }
     commands.emplace_back(kind, sub);
   }
 
@@ -262,8 +276,30 @@ int main(int argc, char** argv) {
     }
     for (const auto& [kind, sub] : commands) {
       if (!sub->parsed()) continue;
+      mcq::mission::PlanRef plan;
+      if (kind == mcq::mission::CommandKind::Start) {
+        if (!start_plan_file.empty()) {
+          try {
+            const auto p = loadPlanYaml(start_plan_file);
+            plan = {p.plan_id, p.version};
+          } catch (const PlanError& e) {
+            printIssues(e);
+            return kExitRejected;
+          }
+        } else if (!start_plan_id.empty()) {
+          if (!*start_version_opt) {
+            std::fprintf(stderr, "mcq_ground: start --plan-id needs --plan-version\n");
+            return kExitRejected;
+          }
+          plan = {start_plan_id, start_plan_version};
+        } else {
+          std::fprintf(stderr, "mcq_ground: start must name the plan it starts: --plan FILE or --plan-id ID --plan-version N\n");
+          return kExitRejected;
+        }
+      }
+      client_cfg.command_valid_for_s = cmd_valid_for;
       GroundClient client(client_cfg);
-      return finish(client.command(kind, cmd_timeout));
+      return finish(client.command(kind, cmd_timeout, plan));
     }
     if (map_get->parsed()) {
       MapResult result;

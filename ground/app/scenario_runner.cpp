@@ -402,7 +402,7 @@ int runScenario(const ScenarioOptions& options, std::FILE* out, std::FILE* log,
     return SpawnSpec{ground_exe, std::move(args), L.ground_log, env};
   };
   SpawnSpec upload = ground({"upload", sc.plan, "--timeout", fmt(options.upload_timeout_s)});
-  SpawnSpec start = ground({"start", "--timeout", fmt(options.command_timeout_s)});
+  SpawnSpec start = ground({"start", "--plan", sc.plan, "--timeout", fmt(options.command_timeout_s)});
   SpawnSpec map = ground({"map", "get", L.map_bt, "--pcd", L.map_pcd, "--xyz", L.map_xyz, "--timeout",
                           fmt(options.map_timeout_s)});
   SpawnSpec report = ground({"report", L.root});

@@ -11,6 +11,7 @@ add_library(mcq_dictionary STATIC
   mission/plan.cpp
   mission/validate.cpp
   mission/command.cpp
+  mission/command_gate.cpp
   faults/fault_schedule.cpp
   faults/fault_yaml.cpp
   dynamics/vehicle_params.cpp

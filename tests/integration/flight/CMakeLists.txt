@@ -21,3 +21,7 @@ mcq_test(test_integration_control SOURCES test_control_manoeuvres.cpp LIBS mcq_m
   LABELS integration TIMEOUT 900)
 mcq_test(test_integration_bad_samples SOURCES test_bad_samples.cpp LIBS mcq_mission_harness mcq_test_keys
   LABELS integration TIMEOUT 1200)
+# DDS-Security: participants without the mission's credentials, identities
+# writing outside their role, replayed and stale commands (docs/security.md).
+mcq_test(test_integration_security SOURCES test_security.cpp LIBS mcq_mission_harness mcq_test_keys
+  LABELS integration TIMEOUT 900)

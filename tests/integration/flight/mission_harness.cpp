@@ -85,6 +85,10 @@ MissionRunResult runMission(const MissionRunOptions& o,
       c.command_id(start_id);
       c.issuer("test");
       c.kind(msg::CMD_START);
+      c.sequence_number(1);
+      c.expires_t_ns(static_cast<std::int64_t>((res.status.back().t_s + 30.0) * 1e9));
+      c.plan_id(o.plan.plan_id);
+      c.plan_version(o.plan.version);
       cmd_w.write(c);
       sent_start = true;
     }
@@ -111,6 +115,7 @@ MissionRunResult runMission(const MissionRunOptions& o,
       s.frontiers_indirect = st.frontiers_indirect();
       s.distance_from_base_m = st.distance_from_base_m();
       s.rejected_samples = st.rejected_samples();
+      s.refused_commands = st.refused_commands();
       res.status.push_back(s);
       if (s.phase != last_phase) {
         res.phases.push_back(mission::toString(static_cast<mission::Phase>(s.phase)));

@@ -36,6 +36,7 @@ struct StatusSample {
   std::uint32_t frontiers_direct = 0, frontiers_indirect = 0;
   double distance_from_base_m = 0.0;
   std::uint32_t rejected_samples = 0;
+  std::uint32_t refused_commands = 0;
 };
 
 struct MissionRunResult {

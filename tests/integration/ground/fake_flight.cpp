@@ -99,7 +99,8 @@ void FakeFlight::loop() {
       const auto kind = *known;
       {
         std::lock_guard<std::mutex> lock(mutex_);
-        commands_.push_back({kind, cmd.command_id(), cmd.issuer()});
+        commands_.push_back({kind, cmd.command_id(), cmd.issuer(), cmd.sequence_number(), cmd.expires_t_ns(), cmd.plan_id(),
+                             cmd.plan_version()});
       }
       if (!config_.answer_commands) continue;
       msg::CommandAck ack;

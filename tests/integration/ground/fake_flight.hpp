@@ -38,6 +38,10 @@ struct ReceivedCommand {
   mission::CommandKind kind;
   std::uint32_t command_id;
   std::string issuer;
+  std::uint64_t sequence = 0;
+  std::int64_t expires_t_ns = 0;
+  std::string plan_id;
+  std::uint32_t plan_version = 0;
 };
 
 class FakeFlight {

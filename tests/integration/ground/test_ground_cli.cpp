@@ -132,7 +132,9 @@ TEST_F(GroundCli, EveryCommandIsAcknowledged) {
       {"start", CommandKind::Start}, {"pause", CommandKind::Pause}, {"resume", CommandKind::Resume},
       {"home", CommandKind::Home},   {"land", CommandKind::Land},   {"abort", CommandKind::Abort}};
   for (const auto& [name, kind] : all) {
-    const auto r = run({name, "--timeout", "15"});
+    std::vector<std::string> args{name, "--timeout", "15"};
+    if (kind == CommandKind::Start) args.insert(args.end(), {"--plan-id", "p", "--plan-version", "3"});
+    const auto r = run(args);
     EXPECT_EQ(r.code, 0) << name << ": " << r.output;
     EXPECT_NE(r.output.find("command '" + name + "' accepted"), std::string::npos) << r.output;
   }
@@ -142,9 +144,33 @@ TEST_F(GroundCli, EveryCommandIsAcknowledged) {
     EXPECT_EQ(got[i].kind, all[i].second);
     EXPECT_EQ(got[i].issuer.rfind("ground-", 0), 0u) << got[i].issuer;
     EXPECT_NE(got[i].command_id, 0u);
+    // Sequence numbers keep increasing across ground processes; the expiry
+    // is the flight's mission time (none reported: 0) plus 30 s.
+    if (i > 0) EXPECT_GT(got[i].sequence, got[i - 1].sequence);
+    EXPECT_EQ(got[i].expires_t_ns, 30000000000LL);
+    EXPECT_EQ(got[i].plan_id, i == 0 ? "p" : "");
+    EXPECT_EQ(got[i].plan_version, i == 0 ? 3u : 0u);
   }
   // Separate processes: separate issuers; ids are unique anyway.
   EXPECT_NE(got[0].issuer, got[1].issuer);
+}
+
+TEST_F(GroundCli, AStartMustNameThePlanItStarts) {
+  FakeFlight flight(testDomain(), {});
+  const auto r = run({"start", "--timeout", "5"});
+  EXPECT_EQ(r.code, 1) << r.output;
+  EXPECT_NE(r.output.find("start must name the plan it starts"), std::string::npos) << r.output;
+  const auto v = run({"start", "--plan-id", "p", "--timeout", "5"});
+  EXPECT_EQ(v.code, 1) << v.output;
+  EXPECT_NE(v.output.find("--plan-version"), std::string::npos) << v.output;
+  // From a plan file: its id and version.
+  const auto f = run({"start", "--plan", writePlan(testPlan()), "--timeout", "15", "--valid-for", "5"});
+  EXPECT_EQ(f.code, 0) << f.output;
+  const auto got = flight.commands();
+  ASSERT_EQ(got.size(), 1u);
+  EXPECT_EQ(got[0].plan_id, testPlan().plan_id);
+  EXPECT_EQ(got[0].plan_version, testPlan().version);
+  EXPECT_EQ(got[0].expires_t_ns, 5000000000LL);
 }
 
 TEST_F(GroundCli, DomainOptionBeforeOrAfterTheSubcommand) {
@@ -159,7 +185,7 @@ TEST_F(GroundCli, RejectedCommandPrintsTheReason) {
   FakeFlightConfig cfg;
   cfg.reject[CommandKind::Start] = "start rejected: no plan accepted";
   FakeFlight flight(testDomain(), cfg);
-  const auto r = run({"start", "--timeout", "15"});
+  const auto r = run({"start", "--plan-id", "p", "--plan-version", "1", "--timeout", "15"});
   EXPECT_EQ(r.code, 1) << r.output;
   EXPECT_NE(r.output.find("start rejected: no plan accepted"), std::string::npos) << r.output;
 }
@@ -170,7 +196,7 @@ TEST_F(GroundCli, CommandNotAcknowledgedExits2AndIsNeverAssumed) {
   FakeFlight flight(testDomain(), cfg);
   // 5 s: a reliable sample that races the match is repaired at the next
   // heartbeat (3 s by default), so the command does arrive within it.
-  const auto r = run({"start", "--timeout", "5"});
+  const auto r = run({"start", "--plan-id", "p", "--plan-version", "1", "--timeout", "5"});
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_NE(r.output.find("command 'start' not acknowledged within 5 s"), std::string::npos) << r.output;
   EXPECT_EQ(flight.commands().size(), 1u);  // it was sent, just not answered
