@@ -25,3 +25,6 @@ mcq_test(test_integration_bad_samples SOURCES test_bad_samples.cpp LIBS mcq_miss
 # writing outside their role, replayed and stale commands (docs/security.md).
 mcq_test(test_integration_security SOURCES test_security.cpp LIBS mcq_mission_harness mcq_test_keys
   LABELS integration TIMEOUT 900)
+target_compile_definitions(test_integration_security PRIVATE
+  MCQ_CYCLONE_INTRUDER="$<TARGET_FILE:mcq_cyclone_intruder>")
+add_dependencies(test_integration_security mcq_cyclone_intruder)

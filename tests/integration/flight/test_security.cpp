@@ -1,8 +1,10 @@
 // DDS-Security over real processes (docs/security.md). While mcq_flight flies
 // mcq_sim in lockstep with the build's key folder:
-//  - participants without the mission's credentials (no security at all, or
-//    an identity of another CA) send LAND, upload a plan and inject sensor
-//    samples: the flight never hears them, the mission flies on and completes;
+//  - participants without the mission's credentials (no security at all, an
+//    identity of another CA, or another vendor's: Cyclone DDS with types from
+//    our idl/) send LAND, upload a plan and inject sensor samples: the flight
+//    never hears them, the mission flies on and completes (and without
+//    security the same Cyclone participant is heard: the control case);
 //  - an identity of the mission cannot write what its role does not own (the
 //    ground's identity writes no sensor or actuator topic);
 //  - a replayed and a stale command from the ground are refused, counted in
@@ -17,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "../child_process.hpp"
 #include "dds/node.hpp"
 #include "mcq_missionPubSubTypes.h"
 #include "mcq_vehiclePubSubTypes.h"
@@ -134,12 +137,16 @@ TEST(Security, ParticipantsWithoutTheMissionsCredentialsCannotCommandUploadOrInj
   sec::makeKeyFolder(other_keys, {2, false, "openssl"});
 
   std::unique_ptr<Intruder> open, foreign;
+  std::unique_ptr<mcq::testing::ChildProcess> cyclone;
+  const std::string cyclone_log = o.run_dir + "/cyclone-intruder.log";
   double first_s = -1.0, last_s = -1.0;
   const auto r = mcq::testing::runMission(o, [&](int domain, const MissionRunResult& so_far) {
     if (!open) {
       if (!exploring(so_far)) return;
       open = std::make_unique<Intruder>("intruder-without-security", domain, sec::Settings{false, ""});
       foreign = std::make_unique<Intruder>("intruder-other-ca", domain, sec::Settings{true, other_keys});
+      cyclone = std::make_unique<mcq::testing::ChildProcess>(
+          std::vector<std::string>{MCQ_CYCLONE_INTRUDER, std::to_string(domain), "40", "100"}, cyclone_log);
       first_s = so_far.status.back().t_s;
     }
     if (open->rounds >= 40) return;  // about 4 s of wall time, every 100 ms
@@ -153,6 +160,9 @@ TEST(Security, ParticipantsWithoutTheMissionsCredentialsCannotCommandUploadOrInj
   // Never matched: nothing they wrote reached anyone.
   EXPECT_EQ(open->matched(), 0);
   EXPECT_EQ(foreign->matched(), 0);
+  ASSERT_TRUE(cyclone);
+  EXPECT_EQ(cyclone->wait(std::chrono::seconds(60)), 0);
+  EXPECT_NE(readText(cyclone_log).find("matched command=0 plan=0 imu=0"), std::string::npos) << readText(cyclone_log);
   // The mission flew to its end: the time budget, home, landed.
   expectCompleteMission(r);
   EXPECT_TRUE(std::any_of(r.flight_event_texts.begin(), r.flight_event_texts.end(),
@@ -170,6 +180,36 @@ TEST(Security, ParticipantsWithoutTheMissionsCredentialsCannotCommandUploadOrInj
   const std::string events = readText(o.run_dir + "/flight/events.csv");
   EXPECT_EQ(events.find("intruder"), std::string::npos) << events;
   EXPECT_EQ(events.find("land from"), std::string::npos) << events;
+}
+
+// The control case of the Cyclone participant above: without security on
+// our side it is heard (the attack the mission's security stops).
+TEST(Security, CycloneWithoutCredentialsIsHeardWhereSecurityIsOff) {
+  const int domain = mcq::testing::testDomain(0);
+  Node open("unsecured-flight", domain, Process::Flight, sec::Settings{false, ""});
+  auto cmd_r = open.reader(topics::kCommand);
+  auto plan_r = open.reader(topics::kPlan);
+  auto imu_r = open.reader(topics::kImu);
+  const std::string dir = std::string(MCQ_BINARY_DIR) + "/test-runs/security-cyclone-control";
+  std::filesystem::create_directories(dir);
+  mcq::testing::ChildProcess cyclone({MCQ_CYCLONE_INTRUDER, std::to_string(domain), "150", "100"},
+                                     dir + "/cyclone-intruder.log");
+  msg::MissionCommand c;
+  msg::MissionPlan p;
+  msg::ImuSample s;
+  bool got_cmd = false, got_plan = false, got_imu = false;
+  const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+  while (!(got_cmd && got_plan && got_imu) && std::chrono::steady_clock::now() < end) {
+    open.wait(std::chrono::milliseconds(200));
+    while (cmd_r.take(c)) got_cmd = got_cmd || (c.kind() == msg::CMD_LAND && c.issuer() == "cyclone-intruder");
+    while (plan_r.take(p)) got_plan = got_plan || p.plan_id() == "cyclone-intruder-plan";
+    while (imu_r.take(s)) got_imu = got_imu || s.w_B().x() == 40.0;
+  }
+  cyclone.terminate();
+  cyclone.wait(std::chrono::seconds(10));
+  EXPECT_TRUE(got_cmd) << "no LAND from the Cyclone participant";
+  EXPECT_TRUE(got_plan) << "no plan from the Cyclone participant";
+  EXPECT_TRUE(got_imu) << "no IMU sample from the Cyclone participant";
 }
 
 TEST(Security, AnIdentityWritesOnlyWhatItsRoleOwns) {
