@@ -19,3 +19,9 @@ set_tests_properties(compile.typed_topic_wrong_pairing PROPERTIES
   PASS_REGULAR_EXPRESSION "error: cannot convert [^\n]*Topic<mcq::msg::SimClock>[^\n]* to [^\n]*Topic<mcq::msg::ImuSample>")
 
 add_subdirectory(dictionary)
+
+# The lockstep handshake's round trip between two processes, with and without
+# DDS-Security (docs/performance.md); a plain program, not a benchmark of ./mcq bench.
+add_executable(mcq_lockstep_rtt ../bench/lockstep_rtt.cpp)
+target_link_libraries(mcq_lockstep_rtt PRIVATE mcq_dds CLI11::CLI11)
+target_compile_options(mcq_lockstep_rtt PRIVATE ${MCQ_WARNINGS})
