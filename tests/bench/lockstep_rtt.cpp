@@ -8,6 +8,7 @@
 // and mean round trip and the round trips per second (docs/performance.md).
 //
 //   mcq_lockstep_rtt [--no-security] [--keys DIR] [--rounds N] [--domain D]
+#include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -35,6 +36,7 @@ namespace sec = mcq::dds::security;
 using mcq::dds::Node;
 using mcq::dds::topology::Process;
 using Clock = std::chrono::steady_clock;
+pid_t g_child = 0;  // the answering process, stopped if the measurement fails
 
 int answer(int domain) {
   Node node("rtt-flight", domain, Process::Flight);
@@ -42,8 +44,10 @@ int answer(int domain) {
   auto cmd_w = node.writer(topics::kActuators);
   mcq::msg::SimClock tick;
   mcq::msg::ActuatorCommand cmd;
+  const pid_t parent = ::getppid();
   for (;;) {
     node.wait(std::chrono::milliseconds(1000));
+    if (::getppid() != parent) return 1;  // the measuring side is gone
     while (clock_r.take(tick)) {
       if (!tick.running()) {
         cmd_w.waitForAcknowledgments(std::chrono::milliseconds(1000));
@@ -94,6 +98,7 @@ int main(int argc, char** argv) {
     pid_t pid = 0;
     if (posix_spawn(&pid, "/proc/self/exe", nullptr, nullptr, argv_c.data(), environ) != 0)
       throw std::runtime_error("cannot start the answering process");
+    g_child = pid;
 
     const auto match_deadline = Clock::now() + std::chrono::seconds(60);
     while ((clock_w.matched() == 0 || cmd_r.matched() == 0) && Clock::now() < match_deadline)
@@ -105,6 +110,18 @@ int main(int argc, char** argv) {
     tick.lockstep(true);
     tick.running(true);
     mcq::msg::ActuatorCommand cmd;
+    // Discovery is not symmetric: our writer may match before the other
+    // side's reader has matched it, and a volatile sample written then is
+    // lost. Step 0 is offered again until it is answered.
+    bool answered = false;
+    while (!answered && Clock::now() < match_deadline) {
+      tick.step(0);
+      tick.stamp().t_ns(0);
+      clock_w.write(tick);
+      node.wait(std::chrono::milliseconds(100));
+      while (cmd_r.take(cmd)) answered = answered || cmd.step() == 0;
+    }
+    if (!answered) throw std::runtime_error("the answering process never answered step 0");
     std::vector<double> rtt_us;
     rtt_us.reserve(static_cast<std::size_t>(rounds));
     const int warmup = 1000;
@@ -143,6 +160,10 @@ int main(int argc, char** argv) {
     return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "mcq_lockstep_rtt: error: %s\n", e.what());
+    if (g_child > 0) {
+      ::kill(g_child, SIGTERM);
+      ::waitpid(g_child, nullptr, 0);
+    }
     return 1;
   }
 }
