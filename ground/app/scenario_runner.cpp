@@ -184,6 +184,16 @@ SpawnSpec loggedTo(SpawnSpec spec, const std::string& log_path) {
   return spec;
 }
 
+// True if the last line of the log that names a command's outcome says the
+// command was never sent (mcq_ground found no flight to send it to).
+bool neverSent(const std::string& log_path) {
+  std::ifstream in(log_path);
+  std::string line, last;
+  while (std::getline(in, line))
+    if (line.rfind("command '", 0) == 0) last = line;
+  return last.find("(no flight stack discovered)") != std::string::npos;
+}
+
 std::string fmt(double v) {
   char b[32];
   std::snprintf(b, sizeof b, "%g", v);
@@ -437,11 +447,15 @@ int runScenario(const ScenarioOptions& options, std::FILE* out, std::FILE* log,
   } else {
     // The flight may still be coming up (e.g. no vehicle state yet while the
     // simulator loads a large world) and say so by rejecting the start: ask
-    // again for a while. Only on a rejection (exit 1): after an unanswered
-    // start (exit 2) it may have been executed, so it is never repeated.
+    // again for a while. Only on a rejection (exit 1), or when the start was
+    // never sent (no flight discovered by that ground process: on a loaded
+    // machine the secure handshake of a new participant has taken longer than
+    // the timeout): after an unanswered start it may have been executed, so it
+    // is never repeated.
     const auto start_t0 = std::chrono::steady_clock::now();
     int st_rc = runToEnd(start, options.command_timeout_s + 10.0);
-    while (st_rc == 1 && secondsSince(start_t0) < options.start_retry_s && !stop.load()) {
+    while ((st_rc == 1 || (st_rc == 2 && neverSent(L.ground_log))) && secondsSince(start_t0) < options.start_retry_s &&
+           !stop.load()) {
       std::this_thread::sleep_for(std::chrono::seconds(2));
       st_rc = runToEnd(start, options.command_timeout_s + 10.0);
     }

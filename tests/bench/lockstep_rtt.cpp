@@ -100,7 +100,8 @@ int main(int argc, char** argv) {
       throw std::runtime_error("cannot start the answering process");
     g_child = pid;
 
-    const auto match_deadline = Clock::now() + std::chrono::seconds(60);
+    const auto spawned = Clock::now();
+    const auto match_deadline = spawned + std::chrono::seconds(60);
     while ((clock_w.matched() == 0 || cmd_r.matched() == 0) && Clock::now() < match_deadline)
       node.wait(std::chrono::milliseconds(50));
     if (clock_w.matched() == 0 || cmd_r.matched() == 0) throw std::runtime_error("the answering process never matched");
@@ -122,6 +123,7 @@ int main(int argc, char** argv) {
       while (cmd_r.take(cmd)) answered = answered || cmd.step() == 0;
     }
     if (!answered) throw std::runtime_error("the answering process never answered step 0");
+    const double first_answer_ms = std::chrono::duration<double, std::milli>(Clock::now() - spawned).count();
     std::vector<double> rtt_us;
     rtt_us.reserve(static_cast<std::size_t>(rounds));
     const int warmup = 1000;
@@ -154,9 +156,10 @@ int main(int argc, char** argv) {
     double mean = 0.0;
     for (double v : rtt_us) mean += v;
     mean /= static_cast<double>(rtt_us.size());
-    std::printf("security %s: %d round trips, median %.1f us, p95 %.1f us, mean %.1f us, %.0f round trips/s\n",
-                s.enabled ? "on" : "off", rounds, sorted[sorted.size() / 2], sorted[sorted.size() * 95 / 100], mean,
-                static_cast<double>(rounds) / total_s);
+    std::printf("security %s: first answer %.0f ms after the start of the other process; %d round trips, median %.1f us, "
+                "p95 %.1f us, mean %.1f us, %.0f round trips/s\n",
+                s.enabled ? "on" : "off", first_answer_ms, rounds, sorted[sorted.size() / 2],
+                sorted[sorted.size() * 95 / 100], mean, static_cast<double>(rounds) / total_s);
     return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "mcq_lockstep_rtt: error: %s\n", e.what());
