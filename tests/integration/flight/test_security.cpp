@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -278,14 +279,25 @@ TEST(Security, AKeyFolderThatCannotServeIsNamedBeforeAnythingStarts) {
                              std::filesystem::copy_options::overwrite_existing);
   EXPECT_NE(message(dir, Process::Ground).find("ground_cert.pem is not signed by the CA"), std::string::npos)
       << message(dir, Process::Ground);
-  // A missing private key, and a participant asked to use the folder.
-  std::filesystem::remove(dir + "/flight_key.pem");
-  EXPECT_NE(message(dir, Process::Flight).find("private key " + dir + "/flight_key.pem is missing"), std::string::npos);
+  // An expired identity: the flight's key certified again by the folder's CA,
+  // valid until yesterday.
+  const std::string sh = "cd '" + dir + "' && openssl req -new -key flight_key.pem -subj /O=MCQ/CN=mcq_flight -out x.csr" +
+                         " >/dev/null 2>&1 && openssl x509 -req -in x.csr -CA ca_cert.pem -CAkey ca_key.pem -set_serial 99" +
+                         " -days -1 -out flight_cert.pem >/dev/null 2>&1";
+  ASSERT_EQ(std::system(sh.c_str()), 0) << sh;
+  EXPECT_NE(message(dir, Process::Flight).find("identity certificate " + dir + "/flight_cert.pem expired on"),
+            std::string::npos)
+      << message(dir, Process::Flight);
+  // A missing private key (checked before the permissions), and a
+  // participant asked to use the folder.
+  std::filesystem::remove(dir + "/sim_key.pem");
+  EXPECT_NE(message(dir, Process::Sim).find("private key " + dir + "/sim_key.pem is missing"), std::string::npos)
+      << message(dir, Process::Sim);
   try {
-    Node n("bad-keys", mcq::testing::testDomain(0), Process::Flight, sec::Settings{true, dir});
+    Node n("bad-keys", mcq::testing::testDomain(0), Process::Sim, sec::Settings{true, dir});
     ADD_FAILURE() << "a participant was made without its private key";
   } catch (const sec::SecurityError& e) {
-    EXPECT_NE(std::string(e.what()).find("flight_key.pem is missing"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("sim_key.pem is missing"), std::string::npos) << e.what();
   }
 }
 
