@@ -36,7 +36,7 @@ namespace {
 std::mutex g_mutex;
 std::optional<Settings> g_process_settings;
 
-// ---- small OpenSSL helpers ---------------------------------------------------
+// ---- small OpenSSL wrappers ---------------------------------------------------
 struct BioFree {
   void operator()(BIO* b) const { BIO_free(b); }
 };
