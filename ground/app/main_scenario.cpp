@@ -55,6 +55,9 @@ int main(int argc, char** argv) {
                "simulated minute with the scans)");
   app.add_option("--progress-every", o.progress_every_s, "wall s between progress updates (default 0.5 on a terminal, 10 otherwise)")
       ->check(CLI::PositiveNumber);
+  app.add_option("--keys", o.keys_dir,
+                 "DDS-Security key folder for every process (default $MCQ_KEYS, else a fresh one in RUN_DIR/keys)");
+  app.add_flag("--no-security", o.no_security, "DDS-Security off (measuring its cost; default $MCQ_SECURITY)");
   int domain = -1;
   auto* domain_opt = app.add_option("--domain", domain, "DDS domain for the whole run (default: a free one of 1..232, locked for the run)")
                          ->check(CLI::Range(0, 232));

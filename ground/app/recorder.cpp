@@ -58,7 +58,7 @@ Outcome runRecorder(const RecorderConfig& config, const std::atomic<bool>& stop)
     if (!log) return;
     if (auto e = log->takeNewError()) sink.note("error", "mcap_failed", "mission log stopped: " + *e);
   };
-  dds::Node node(defaultIssuer() + "-record", config.domain_id);
+  dds::Node node(defaultIssuer() + "-record", config.domain_id, dds::topology::Process::Ground);
   auto status = node.reader(dds::topics::kStatus);
   auto flight_events = node.reader(dds::topics::kFlightEvent);
   auto sim_events = node.reader(dds::topics::kSimEvent);

@@ -17,6 +17,8 @@
 
 #include "app/container_spec.hpp"
 #include "dds/domain_lock.hpp"
+#include "dds/topology.hpp"
+#include "security/security.hpp"
 #include "plan/plan_yaml.hpp"
 #include "app/process.hpp"
 #include "app/run_progress.hpp"
@@ -154,6 +156,7 @@ std::string formatSummary(const RunSummary& s) {
     << "flight_config: " << (s.flight_config.empty() ? "(defaults)" : s.flight_config) << "\n"
     << "seed: " << s.seed << "\n"
     << "mode: " << (s.lockstep ? "lockstep" : "realtime") << "\n"
+    << "dds_security: " << (s.security.empty() ? "off" : s.security) << "\n"
     << "outcome: " << s.outcome << "\n"
     << "clean_end: " << (s.clean ? "yes" : "no") << "\n"
     << "faults: " << s.faults << "\n"
@@ -214,6 +217,16 @@ void copyInput(const std::string& from, const std::string& dir, const char* role
 SpawnSpec loggedTo(SpawnSpec spec, const std::string& log_path) {
   spec.log_path = log_path;
   return spec;
+}
+
+// True if the last line of the log that names a command's outcome says the
+// command was never sent (mcq_ground found no flight to send it to).
+bool neverSent(const std::string& log_path) {
+  std::ifstream in(log_path);
+  std::string line, last;
+  while (std::getline(in, line))
+    if (line.rfind("command '", 0) == 0) last = line;
+  return last.find("(no flight stack discovered)") != std::string::npos;
 }
 
 std::string fmt(double v) {
@@ -284,7 +297,29 @@ int runScenario(const ScenarioOptions& options, std::FILE* out, std::FILE* log,
   } else {
     throw ProcessError("no free DDS domain in 1..232 (every one is locked by a run or a test): pass --domain");
   }
-  const std::vector<std::pair<std::string, std::string>> env{{"MCQ_DOMAIN", std::to_string(domain)}};
+  std::vector<std::pair<std::string, std::string>> env{{"MCQ_DOMAIN", std::to_string(domain)}};
+
+  // DDS-Security on unless switched off: the user's key folder, checked for
+  // every process before anything starts, or a fresh one for this run (its
+  // CA key deleted once signed: nothing else can join the run).
+  namespace sec = dds::security;
+  const sec::Settings security = sec::settingsFromOptions(options.keys_dir, options.no_security);
+  std::string keys_dir;
+  if (security.enabled) {
+    if (security.keys_dir.empty()) {
+      keys_dir = (fs::path(L.root) / "keys").string();
+      fs::remove_all(keys_dir);
+      sec::makeKeyFolder(keys_dir, {30, false, "openssl"});
+    } else {
+      keys_dir = fs::absolute(security.keys_dir).string();
+      for (auto role : {dds::topology::Process::Sim, dds::topology::Process::Flight, dds::topology::Process::Ground})
+        sec::checkRoleFiles(keys_dir, role);
+    }
+    env.emplace_back("MCQ_SECURITY", "on");
+    env.emplace_back("MCQ_KEYS", keys_dir);
+  } else {
+    env.emplace_back("MCQ_SECURITY", "off");
+  }
 
   RunSummary sum;
   sum.scenario_name = sc.name;
@@ -295,6 +330,7 @@ int runScenario(const ScenarioOptions& options, std::FILE* out, std::FILE* log,
   sum.seed = sc.seed;
   sum.lockstep = sc.lockstep;
   sum.domain = domain;
+  sum.security = security.enabled ? "on (keys: " + keys_dir + ")" : "off";
   sum.layout = L;
 
   SpawnSpec sim{sim_exe,
@@ -399,8 +435,13 @@ int runScenario(const ScenarioOptions& options, std::FILE* out, std::FILE* log,
     const std::string world_dir = fs::path(sc.world).parent_path().string();
     const std::string tag = std::to_string(domain) + "-" + std::to_string(::getpid());
     containers = {"mcq-sim-" + tag, "mcq-flight-" + tag};
-    sim = containerized(sim, {podman, options.sim_image, containers[0], {L.root}, {world_dir}});
-    flight = containerized(flight, {podman, options.flight_image, containers[1], {L.root}, {}});
+    // The key folder, read-only, when it is not the run's own (inside L.root).
+    std::vector<std::string> ro_keys;
+    if (!keys_dir.empty() && fs::path(keys_dir).string().rfind(L.root + "/", 0) != 0) ro_keys.push_back(keys_dir);
+    std::vector<std::string> sim_ro = ro_keys;
+    sim_ro.push_back(world_dir);
+    sim = containerized(sim, {podman, options.sim_image, containers[0], {L.root}, sim_ro});
+    flight = containerized(flight, {podman, options.flight_image, containers[1], {L.root}, ro_keys});
   }
   SpawnSpec record{ground_exe, {"record", "--out", L.root, "--until-end"}, L.ground_log, env};
   if (!sc.lockstep) record.args.push_back("--realtime");  // best-effort scans, as the simulator writes them
@@ -412,7 +453,7 @@ int runScenario(const ScenarioOptions& options, std::FILE* out, std::FILE* log,
     return SpawnSpec{ground_exe, std::move(args), L.ground_log, env};
   };
   SpawnSpec upload = ground({"upload", sc.plan, "--timeout", fmt(options.upload_timeout_s)});
-  SpawnSpec start = ground({"start", "--timeout", fmt(options.command_timeout_s)});
+  SpawnSpec start = ground({"start", "--plan", sc.plan, "--timeout", fmt(options.command_timeout_s)});
   SpawnSpec map = ground({"map", "get", L.map_bt, "--pcd", L.map_pcd, "--xyz", L.map_xyz, "--timeout",
                           fmt(options.map_timeout_s)});
   SpawnSpec report = ground({"report", L.root});
@@ -449,11 +490,15 @@ int runScenario(const ScenarioOptions& options, std::FILE* out, std::FILE* log,
   } else {
     // The flight may still be coming up (e.g. no vehicle state yet while the
     // simulator loads a large world) and say so by rejecting the start: ask
-    // again for a while. Only on a rejection (exit 1): after an unanswered
-    // start (exit 3) it may have been executed, so it is never repeated.
+    // again for a while. Only on a rejection (exit 1), or when the start was
+    // never sent (no flight discovered by that ground process: on a loaded
+    // machine the secure handshake of a new participant has taken longer than
+    // the timeout): after an unanswered start it may have been executed, so it
+    // is never repeated.
     const auto start_t0 = std::chrono::steady_clock::now();
     int st_rc = runToEnd(start, options.command_timeout_s + 10.0);
-    while (st_rc == tool::kExitCheckFailed && secondsSince(start_t0) < options.start_retry_s && !stop.load()) {
+    while ((st_rc == tool::kExitCheckFailed || (st_rc == tool::kExitRuntimeFailure && neverSent(L.ground_log))) && secondsSince(start_t0) < options.start_retry_s &&
+           !stop.load()) {
       std::this_thread::sleep_for(std::chrono::seconds(2));
       st_rc = runToEnd(start, options.command_timeout_s + 10.0);
     }

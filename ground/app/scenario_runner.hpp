@@ -50,6 +50,10 @@ struct ScenarioOptions {
   bool quiet = false;                      // --quiet: no progress line
   double progress_every_s = 0.0;           // wall s between progress updates (0: 0.5 on a terminal, 10 otherwise)
   bool mcap = false;                       // --mcap: the recorder also writes mission.mcap (docs/mcap.md)
+  // DDS-Security (docs/security.md): a key folder of one's own (--keys, else
+  // $MCQ_KEYS); without one, a fresh set is made in the run folder (keys/).
+  std::string keys_dir;
+  bool no_security = false;                // --no-security (or $MCQ_SECURITY=off): measuring its cost
 };
 
 // The scenario with the command-line overrides applied. Throws
@@ -72,6 +76,7 @@ struct RunSummary {
   std::uint64_t seed = 0;
   bool lockstep = true;
   int domain = 0;
+  std::string security;        // "on (keys: DIR)" or "off"
   std::string outcome;         // "landed", "aborted", "wall time limit", ...
   bool clean = false;          // exit 0
   double wall_time_s = 0.0;

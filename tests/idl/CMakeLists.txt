@@ -20,5 +20,8 @@ set_tests_properties(compile.typed_topic_wrong_pairing PROPERTIES
 
 add_subdirectory(dictionary)
 
-# The lockstep handshake alone, two processes (docs/performance.md).
-mcq_bench(bench_lockstep SOURCES ../bench/bench_lockstep.cpp LIBS mcq_dds)
+# The lockstep handshake's round trip between two processes, with and without
+# DDS-Security (docs/performance.md); a plain program, not a benchmark of ./mcq bench.
+add_executable(mcq_lockstep_rtt ../bench/lockstep_rtt.cpp)
+target_link_libraries(mcq_lockstep_rtt PRIVATE mcq_dds CLI11::CLI11)
+target_compile_options(mcq_lockstep_rtt PRIVATE ${MCQ_WARNINGS})

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Every file of a lockstep run is the same for a seed, except what is of the
 # machine: machine.txt (the run's, the flight's, the simulator's: wall and CPU times, DDS
-# domain, host), the process logs (logs/) and mission.mcap if asked for (its log
+# domain, host), the process logs (logs/), the run's fresh key folder (keys/) and mission.mcap if asked for (its log
 # times are the recorder's wall-clock receive times). The scenario is flown twice
 # into the same folder (the first run moved aside), and every other file is
 # compared byte for byte.
@@ -18,7 +18,7 @@ fly; mv "$tmp/run" "$tmp/first"
 fly
 fail=0; compared=0
 while IFS= read -r f; do
-  case "$f" in */machine.txt|./logs/*|./mission.mcap) continue ;; esac
+  case "$f" in */machine.txt|./logs/*|./mission.mcap|./keys/*) continue ;; esac
   compared=$((compared + 1))
   if [ ! -f "$tmp/run/$f" ]; then echo "FAIL: $f only in the first run"; fail=1; continue; fi
   if ! cmp -s "$tmp/first/$f" "$tmp/run/$f"; then

@@ -15,7 +15,8 @@ using namespace mcq::dds;
 
 struct FakeFlight::Impl {
   explicit Impl(int domain)
-      : node("fake_flight", domain),
+      : node("fake_flight", domain, topology::Process::Flight),
+        sim_node("fake_flight_sim", domain, topology::Process::Sim),
         plans(node.reader(topics::kPlan)),
         commands(node.reader(topics::kCommand)),
         map_requests(node.reader(topics::kMapRequest)),
@@ -24,9 +25,12 @@ struct FakeFlight::Impl {
         chunks(node.writer(topics::kMapChunk)),
         status(node.writer(topics::kStatus)),
         flight_events(node.writer(topics::kFlightEvent)),
-        sim_events(node.writer(topics::kSimEvent)),
-        battery(node.writer(topics::kBattery)) {}
+        sim_events(sim_node.writer(topics::kSimEvent)),
+        battery(sim_node.writer(topics::kBattery)) {}
+  // The flight's topics as the flight, the simulator's as the simulator: the
+  // permissions give each identity only its own.
   Node node;
+  Node sim_node;
   Reader<msg::MissionPlan> plans;
   Reader<msg::MissionCommand> commands;
   Reader<msg::MapRequest> map_requests;
@@ -95,7 +99,8 @@ void FakeFlight::loop() {
       const auto kind = *known;
       {
         std::lock_guard<std::mutex> lock(mutex_);
-        commands_.push_back({kind, cmd.command_id(), cmd.issuer()});
+        commands_.push_back({kind, cmd.command_id(), cmd.issuer(), cmd.sequence_number(), cmd.expires_t_ns(), cmd.plan_id(),
+                             cmd.plan_version()});
       }
       if (!config_.answer_commands) continue;
       msg::CommandAck ack;
