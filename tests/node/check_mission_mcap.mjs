@@ -30,7 +30,11 @@ const file = path.join(runDir, "mission.mcap");
 // Topic -> type; traffic: must carry messages in a whole mission run (the
 // map is fetched after the recorder has ended, a nominal run may have no
 // simulator events, and a command is volatile: one written by a short-lived
-// `mcq_ground start` before it matched the recorder is not seen by it).
+// `mcq_ground start` before it matched the recorder is not seen by it; the
+// plan is kept for late readers only while `mcq_ground upload` lives, which
+// ends at the flight's ack, so a recorder whose secure handshake with it
+// finished later has none; the flight's plan ack, kept by the flight, is
+// always there).
 const TOPICS = {
   "mcq/sim/clock": ["SimClock", true],
   "mcq/vehicle/state": ["VehicleState", true],
@@ -39,7 +43,7 @@ const TOPICS = {
   "mcq/vehicle/battery": ["BatteryState", true],
   "mcq/sim/event": ["Event", false],
   "mcq/actuators/command": ["ActuatorCommand", true],
-  "mcq/mission/plan": ["MissionPlan", true],
+  "mcq/mission/plan": ["MissionPlan", false],
   "mcq/mission/plan_ack": ["PlanAck", true],
   "mcq/mission/command": ["MissionCommand", false],
   "mcq/mission/command_ack": ["CommandAck", true],
