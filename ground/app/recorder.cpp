@@ -135,6 +135,13 @@ Outcome runRecorder(const RecorderConfig& config, const std::atomic<bool>& stop)
   auto last_status = Clock::now();
   bool any_status = false;
   bool link_lost = false;
+  // The link watch runs on the wall clock. In lockstep a silence is the
+  // machine being slow, not the link: it goes to the log (logs/ground.log),
+  // not into events.csv, which stays the same for a seed.
+  auto noteLink = [&](const char* severity, const char* code, const std::string& text) {
+    if (config.realtime) sink.note(severity, code, text);
+    else std::fprintf(stderr, "record: %s: %s (lockstep: the machine, not the link)\n", code, text.c_str());
+  };
 
   msg::MissionStatus st;
   msg::Event ev;
@@ -146,7 +153,7 @@ Outcome runRecorder(const RecorderConfig& config, const std::atomic<bool>& stop)
       sink.onStatus(fromMsg(st));
       logWrite(ch_status, st);
       last_status = Clock::now();
-      if (link_lost) sink.note("info", "link_restored", "mission status received again");
+      if (link_lost) noteLink("info", "link_restored", "mission status received again");
       link_lost = false;
       any_status = true;
     }
@@ -176,8 +183,8 @@ Outcome runRecorder(const RecorderConfig& config, const std::atomic<bool>& stop)
     const double silent_s = std::chrono::duration<double>(now - last_status).count();
     if (any_status && !link_lost && silent_s > config.link_lost_after_s) {
       link_lost = true;
-      sink.note("warning", "link_lost", "no mission status for more than " +
-                                            std::to_string(static_cast<int>(config.link_lost_after_s)) + " s");
+      noteLink("warning", "link_lost", "no mission status for more than " +
+                                           std::to_string(static_cast<int>(config.link_lost_after_s)) + " s");
     }
     if (now >= deadline) {
       const std::string counts = std::to_string(sink.statusRows()) + " status rows, " +
