@@ -33,6 +33,16 @@ void RecordSink::onStatus(const StatusSample& s) {
     return;
   }
   if (last_status_ && sameReading(*last_status_, s)) return;
+  // Before the start the vehicle idles at its held first step and re-announces
+  // itself; what those announcements carry depends on when the plan arrived,
+  // so they are not the mission's record: telemetry starts with the first
+  // status that is not idle.
+  if (!left_idle_ && s.phase == mission::Phase::Idle) {
+    last_t_s_ = s.t_s;
+    end_.update(s.phase);
+    return;
+  }
+  left_idle_ = true;
   last_status_ = s;
   last_t_s_ = s.t_s;
   last_phase_ = s.phase;

@@ -50,6 +50,7 @@ class RecordSink {
   std::size_t invalid_ = 0;
   double last_t_s_ = 0.0;  // stamp of the last valid sample, for ground notes
   std::optional<mission::Phase> last_phase_;
+  bool left_idle_ = false;  // a status other than idle has been recorded
   std::optional<StatusSample> last_status_;
   std::optional<BatterySample> last_battery_;
 };

@@ -201,7 +201,10 @@ TEST_F(RecordSinkTest, ARepublishedSampleIsNotANewRow) {
   s.t_s = 1.0;
   s.p_W.z() = 0.2;
   sink.onStatus(s);
-  EXPECT_EQ(sink.statusRows(), 4u);
+  // The idle announcements before the start are not rows (what they carry
+  // depends on when the plan arrived); take-off at the same stamp is the
+  // first row, then two more.
+  EXPECT_EQ(sink.statusRows(), 3u);
   BatterySample b{0.0, 1.0, 0.0, 216000.0, 10.0};
   for (int i = 0; i < 4; ++i) sink.onBattery(b);  // the first step re-offered
   b.t_s = 0.1;
@@ -209,7 +212,9 @@ TEST_F(RecordSinkTest, ARepublishedSampleIsNotANewRow) {
   b.power_W = 11.0;  // same stamp, another value: kept
   sink.onBattery(b);
   EXPECT_EQ(sink.batteryRows(), 3u);
-  EXPECT_EQ(testing::readCsv((dir_ / "telemetry.csv").string()).size(), 5u);
+  const auto rows = testing::readCsv((dir_ / "telemetry.csv").string());
+  ASSERT_EQ(rows.size(), 4u);  // the header and three rows
+  EXPECT_EQ(rows[1][1], "takeoff");
 }
 
 using ProcessTest = TempDir;
