@@ -19,7 +19,9 @@
 # ("start from ground-12345"; mcq_scenario's issuer is plain "ground") is
 # masked as ground-PID, and the
 # held first step, which the simulator records once per wall-clock poll
-# until the start comes, is counted once (uniq). Left out, because they carry wall
+# until the start comes, is counted once (uniq); the ground's telemetry.csv
+# is taken from the first status that is not idle (the recorder writes no
+# idle row before the start any more; older runs have one). Left out, because they carry wall
 # time, pids or the arrival order of samples: battery.csv, both summary.txt,
 # the map the ground fetches after the end (map.bt, .pcd, .xyz at the top),
 # logs/, inputs/ and the report. tests/tools/digests/ holds the digests
@@ -36,6 +38,7 @@ normalised() {
   case "$2" in
     *events.csv) untilEnd "$1" | sed -E 's/ground-[0-9]+/ground-PID/g' ;;
     sim/sim_truth.csv) untilEnd "$1" | uniq ;;
+    telemetry.csv) awk -F, 'NR == 1 || started || $2 != "idle" { started = NR > 1; print }' "$1" ;;
     *) cat "$1" ;;
   esac
 }
