@@ -12,7 +12,7 @@ target_compile_options(mcq_flight_tuning PRIVATE ${MCQ_WARNINGS})
 
 add_library(mcq_flight_node STATIC flight_node.cpp)
 target_include_directories(mcq_flight_node PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(mcq_flight_node PUBLIC mcq_flight_clock mcq_onboard mcq_dds spdlog::spdlog Threads::Threads)
+target_link_libraries(mcq_flight_node PUBLIC mcq_flight_clock mcq_onboard mcq_dds mcq_tool spdlog::spdlog Threads::Threads)
 target_compile_options(mcq_flight_node PRIVATE ${MCQ_WARNINGS})
 
 add_executable(mcq_flight main.cpp)

@@ -1,6 +1,5 @@
 #include "app/flight_node.hpp"
 
-#include <sys/resource.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -15,6 +14,7 @@
 #include "app/convert.hpp"
 #include "app/exploration_worker.hpp"
 #include "dds/node.hpp"
+#include "tool/process_cpu.hpp"
 #include "mcq_commonPubSubTypes.h"
 #include "mcq_lidarPubSubTypes.h"
 #include "mcq_missionPubSubTypes.h"
@@ -437,10 +437,7 @@ struct FlightNode::Impl final : onboard::OnboardOutputs {
   void writeLoopTimes(double wall_s) const {
     const std::string& dir = config.onboard.recorder.log_dir;
     if (dir.empty()) return;
-    rusage ru{};
-    ::getrusage(RUSAGE_SELF, &ru);
-    const double cpu_s = static_cast<double>(ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) +
-                         1e-6 * static_cast<double>(ru.ru_utime.tv_usec + ru.ru_stime.tv_usec);
+    const double cpu_s = tool::processCpu_s();
     const LoopTimes& t = loop_times;
     std::ofstream(dir + "/machine.txt", std::ios::app)
         << "# the flight process's loop, s\n"

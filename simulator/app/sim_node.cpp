@@ -1,6 +1,5 @@
 #include "app/sim_node.hpp"
 
-#include <sys/resource.h>
 
 #include <chrono>
 #include <cmath>
@@ -12,6 +11,7 @@
 
 #include "app/convert.hpp"
 #include "dds/node.hpp"
+#include "tool/process_cpu.hpp"
 #include "mcq_commonPubSubTypes.h"
 #include "mcq_lidarPubSubTypes.h"
 #include "mcq_simPubSubTypes.h"
@@ -212,10 +212,7 @@ struct SimNode::Impl {
     if (config.record_dir.empty()) return;
     std::ofstream out(config.record_dir + "/machine.txt");
     const auto& t = sim->stageTimes();
-    rusage ru{};
-    ::getrusage(RUSAGE_SELF, &ru);
-    const double cpu_s = static_cast<double>(ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) +
-                         1e-6 * static_cast<double>(ru.ru_utime.tv_usec + ru.ru_stime.tv_usec);
+    const double cpu_s = tool::processCpu_s();
     const double staged = t.dynamics_s + t.contact_s + t.outputs_s + t.lidar_s + publish_wall_s + wait_wall_s +
                           start_wait_wall_s + hold_wall_s;
     out << "# of the machine, not of the mission: the simulator's wall time by stage, s\n"
