@@ -15,8 +15,10 @@ mcq_library(mcq_ground_app_core
     container_spec.cpp
     scenario_runner.cpp
     campaign_runner.cpp
+    slurm_submit.cpp
     run_progress.cpp
-  PUBLIC_LIBS mcq_ground_report mcq_dictionary mcq_tool mcq_dds_security Eigen3::Eigen)
+  PUBLIC_LIBS mcq_ground_report mcq_dictionary mcq_tool mcq_dds_security Eigen3::Eigen
+  PRIVATE_LIBS nlohmann_json::nlohmann_json)
 # dds/domain_lock.hpp (header-only, no Fast DDS): the runner reserves its domain.
 target_include_directories(mcq_ground_app_core PUBLIC ${PROJECT_SOURCE_DIR}/idl)
 

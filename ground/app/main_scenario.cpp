@@ -1,5 +1,5 @@
 // mcq_scenario: the mission runner.
-//   mcq_scenario SCENARIO.yaml [--world FILE] [--flight-config FILE] [--seed N] [--strategy NAME] [--out DIR] [--wall-limit S] [--containers]
+//   mcq_scenario SCENARIO.yaml [--world FILE] [--flight-config FILE] [--seed N] [--strategy NAME] [--time-budget S] [--out DIR] [--wall-limit S] [--containers]
 // Starts mcq_sim, mcq_flight and `mcq_ground record` on a fresh DDS domain,
 // uploads the plan, starts the mission, waits for its end, fetches the map,
 // stops everything and builds the report; the last line printed is the
@@ -35,6 +35,9 @@ int main(int argc, char** argv) {
   auto* seed_opt = app.add_option("--seed", seed, "seed instead of the scenario's");
   app.add_option("--strategy", o.strategy,
                  "exploration.strategy instead of the plan's: incremental_frontier, nearest_frontier, graph_based");
+  double budget = 0.0;
+  auto* budget_opt = app.add_option("--time-budget", budget, "the plan's time_budget_s instead, s")
+                         ->check(CLI::PositiveNumber);
   app.add_option("--out", o.out_dir, "run directory (default runs/<name>-<UTC time>)");
   auto* wall_opt = app.add_option("--wall-limit", wall, "wall-time limit, s")->check(CLI::PositiveNumber);
   app.add_option("--bin-dir", o.bin_dir, "folder of mcq_sim, mcq_flight, mcq_ground (default: this one's)");
@@ -67,6 +70,7 @@ int main(int argc, char** argv) {
   if (*domain_opt) o.domain = domain;
   if (*seed_opt) o.seed = seed;
   if (*wall_opt) o.wall_limit_s = wall;
+  if (*budget_opt) o.time_budget_s = budget;
 
   // Ctrl-C / SIGTERM end the wait; the runner still stops its children,
   // fetches what it can and writes the summary.

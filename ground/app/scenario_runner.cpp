@@ -4,6 +4,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
@@ -19,6 +20,7 @@
 #include "dds/domain_lock.hpp"
 #include "dds/topology.hpp"
 #include "security/security.hpp"
+#include "mission/validate.hpp"
 #include "plan/plan_yaml.hpp"
 #include "app/process.hpp"
 #include "app/run_progress.hpp"
@@ -83,6 +85,10 @@ Scenario applyOverrides(Scenario s, const ScenarioOptions& o) {
   if (!o.strategy.empty() && !mission::knownStrategy(o.strategy))
     throw tool::BadInputError(std::string("--strategy: must be ") + mission::kStrategyIncremental + ", " +
                              mission::kStrategyNearest + " or " + mission::kStrategyGraph + ", got '" + o.strategy + "'");
+  if (o.time_budget_s && !(std::isfinite(*o.time_budget_s) && *o.time_budget_s > 0.0 &&
+                           *o.time_budget_s <= mission::kMaxTimeBudget_s))
+    throw tool::BadInputError("--time-budget must be in (0, " + std::to_string(static_cast<int>(mission::kMaxTimeBudget_s)) +
+                              "] s");
   if (o.wall_limit_s) {
     if (!std::isfinite(*o.wall_limit_s) || *o.wall_limit_s <= 0.0)
       throw tool::BadInputError("--wall-limit must be a positive number of seconds");
@@ -184,6 +190,15 @@ std::string formatSummary(const RunSummary& s) {
   return o.str();
 }
 
+namespace {
+// What the processes' participants use (idl/dds/node.hpp hostOnlyFromEnv;
+// the runner itself has no participant, so it reads the variable as they do).
+bool hostOnlyTransports() {
+  const char* env = std::getenv("MCQ_DDS_HOST_ONLY");
+  return env && std::string(env) == "1";
+}
+}  // namespace
+
 std::string formatMachine(const RunSummary& s) {
   std::ostringstream o;
   char wall[32];
@@ -193,6 +208,8 @@ std::string formatMachine(const RunSummary& s) {
   o << "# of the machine, not of the mission (summary.txt is the same for a seed)\n"
     << "host: " << host << "\n"
     << "dds_domain: " << s.domain << "\n"
+    << "dds_transports: " << (hostOnlyTransports() ? "shared memory (MCQ_DDS_HOST_ONLY=1)" : "shared memory, UDPv4")
+    << "\n"
     << "wall_time_s: " << wall << "\n";
   for (const auto& step : s.steps) o << "command_" << step.name << ": " << step.command << "\n";
   return o.str();
@@ -255,13 +272,29 @@ int runScenario(const ScenarioOptions& options, std::FILE* out, std::FILE* log,
   copyInput(options.scenario_path, L.inputs_dir, "scenario", log);
   copyInput(sc.plan, L.inputs_dir, "plan", log);
   copyInput(sc.world, L.inputs_dir, "world", log);
-  if (!options.strategy.empty()) {
-    // --strategy: the plan flown is the scenario's with exploration.strategy
-    // replaced, written beside the inputs and uploaded instead.
+  if (!options.strategy.empty() || options.time_budget_s) {
+    // --strategy / --time-budget: the plan flown is the scenario's with
+    // exploration.strategy or time_budget_s replaced, written beside the
+    // inputs and uploaded instead.
     mission::MissionPlan p = loadPlanYaml(sc.plan);
-    p.exploration.strategy = options.strategy;
-    const std::string path = (fs::path(L.inputs_dir) / ("plan-" + options.strategy + ".yaml")).string();
-    std::ofstream(path) << "# " << sc.plan << " with --strategy " << options.strategy << "\n" << planToYaml(p);
+    std::string what, name = "plan";
+    if (!options.strategy.empty()) {
+      p.exploration.strategy = options.strategy;
+      what += " --strategy " + options.strategy;
+      name += "-" + options.strategy;
+    }
+    if (options.time_budget_s) {
+      // The scenario's allowance after the budget (return and landing) is kept.
+      if (sc.sim_time_limit_s > 0)
+        sc.sim_time_limit_s = std::max(sc.sim_time_limit_s, sc.sim_time_limit_s + *options.time_budget_s - p.time_budget_s);
+      p.time_budget_s = *options.time_budget_s;
+      char b[32];
+      std::snprintf(b, sizeof b, "%g", *options.time_budget_s);
+      what += std::string(" --time-budget ") + b;
+      name += std::string("-") + b + "s";
+    }
+    const std::string path = (fs::path(L.inputs_dir) / (name + ".yaml")).string();
+    std::ofstream(path) << "# " << sc.plan << " with" << what << "\n" << planToYaml(p);
     sc.plan = path;
   }
   // The plan as flown, self-contained: a trajectory's CSV pieces are files

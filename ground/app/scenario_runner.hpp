@@ -33,6 +33,7 @@ struct ScenarioOptions {
   std::string flight_config_override;      // --flight-config (tuning file instead of the scenario's)
   std::optional<std::uint64_t> seed;       // --seed
   std::string strategy;                    // --strategy: the plan's exploration.strategy instead (docs/baselines.md)
+  std::optional<double> time_budget_s;     // --time-budget: the plan's time_budget_s instead
   std::string out_dir;                     // --out (empty: runs/<name>-<UTC time>)
   std::optional<double> wall_limit_s;      // --wall-limit
   std::string bin_dir;                     // folder of mcq_sim, mcq_flight, mcq_ground (empty: ours)

@@ -11,6 +11,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "report/configuration_stats.hpp"
+#include "report/csv_reader.hpp"
 #include "report/script_runner.hpp"
 
 #ifndef MCQ_COMPARISON_SCRIPT_DEFAULT
@@ -159,10 +161,24 @@ ComparisonResult buildComparison(const std::vector<RunSpec>& runs, const std::st
     f << metricsCsv(res.metrics);
     if (!f) throw std::runtime_error("cannot write " + res.csv_path);
   }
+  std::vector<std::string> configuration_of_run;
+  for (std::size_t i = 0; i < runs.size(); ++i)
+    configuration_of_run.push_back(runs[i].configuration.empty() ? series[i].label : runs[i].configuration);
+  const auto stats = configurationStats(readCsvFile(res.csv_path), configuration_of_run);
+  const bool grouped = groupsRuns(stats);
   {
     std::ofstream f(res.markdown_path);
     f << metricsMarkdown(res.metrics, series);
+    if (grouped)
+      f << "\n## Per configuration (mean ± sample standard deviation over its runs)\n\n"
+        << configurationsMarkdown(stats);
     if (!f) throw std::runtime_error("cannot write " + res.markdown_path);
+  }
+  if (grouped) {
+    res.configurations_csv_path = (dir / "configurations.csv").string();
+    std::ofstream f(res.configurations_csv_path);
+    f << configurationsCsv(stats);
+    if (!f) throw std::runtime_error("cannot write " + res.configurations_csv_path);
   }
 
   const std::string script = comparisonScriptPath();
@@ -177,6 +193,10 @@ ComparisonResult buildComparison(const std::vector<RunSpec>& runs, const std::st
   const std::string html = (dir / "comparison.html").string();
   const std::string log = (dir / "comparison.log").string();
   std::vector<std::string> args{config.python, script, "--out", html, "--metrics", res.csv_path};
+  if (grouped) {
+    args.push_back("--configurations");
+    args.push_back(res.configurations_csv_path);
+  }
   if (!config.title.empty()) {
     args.push_back("--title");
     args.push_back(config.title);

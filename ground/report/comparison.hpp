@@ -14,6 +14,10 @@ namespace mcq::ground {
 struct RunSpec {
   std::string path;   // run directory or CSV file
   std::string label;  // empty: the directory or file name
+  // Runs of one configuration differ only in their seed (empty: the label);
+  // when a configuration has several runs, the comparison adds their mean and
+  // spread (configurations.csv, report/configuration_stats.hpp).
+  std::string configuration;
 };
 
 // "PATH" or "LABEL=PATH" (the command line's form). A label may not be empty
@@ -31,6 +35,7 @@ std::string seriesCsv(const RunSeries& run);
 struct ComparisonResult {
   std::vector<RunMetrics> metrics;
   std::string csv_path, markdown_path, html_path;  // html_path empty if the figures failed
+  std::string configurations_csv_path;            // empty when no configuration has several runs
   std::string figures_error;                       // why there are no figures ("" if there are)
 };
 

@@ -122,7 +122,34 @@ def make_figures(plt, runs, out_dir):
     return figs
 
 
-def write_html(path, title, metric_cols, metric_rows, figs):
+# The headline figures of the per-configuration table (configurations.csv has every one).
+CONFIG_SHOWN = ["explored_final_m3", "explored_at_600s_m3", "explored_at_900s_m3", "forward_mean_m_s",
+                "near_hover_frac", "max_distance_from_base_m", "energy_per_m3_J", "yaw_energy_frac", "repositions"]
+
+
+def config_table(conf_rows):
+    """HTML of mean +- sample standard deviation over each configuration's runs."""
+    e = html.escape
+    parts = ["<h2>Per configuration</h2><p>Mean &plusmn; sample standard deviation over the runs of each "
+             "configuration (runs that differ only in their seed); configurations.csv has every figure "
+             "with n, min and max.</p><table id='configurations'><tr><th>configuration</th><th>runs</th>"]
+    parts += [f"<th>{e(c)}</th>" for c in CONFIG_SHOWN]
+    parts.append("</tr>")
+    for row in conf_rows:
+        cells = [f"<td>{e(row.get('configuration', ''))}</td>", f"<td>{e(row.get('runs', ''))}</td>"]
+        for c in CONFIG_SHOWN:
+            m, sd = row.get(c + "_mean", "nan"), row.get(c + "_std", "nan")
+            try:
+                text = "n/a" if m in ("", "nan") else f"{float(m):.4g} &plusmn; {float(sd):.3g}"
+            except ValueError:
+                text = "n/a"
+            cells.append(f"<td>{text}</td>")
+        parts.append("<tr>" + "".join(cells) + "</tr>")
+    parts.append("</table>")
+    return parts
+
+
+def write_html(path, title, metric_cols, metric_rows, figs, conf_rows=None):
     e = html.escape
     parts = ["<!DOCTYPE html>",
              f"<html><head><meta charset='utf-8'><title>{e(title)}</title>",
@@ -138,6 +165,8 @@ def write_html(path, title, metric_cols, metric_rows, figs):
     parts.append("</table><p>Forward-velocity and acceleration statistics are over the samples "
                  "taken while exploring; near_hover_frac is the share with |v_fwd| &lt; 0.1 m/s. "
                  "Dotted lines mark 10 and 15 minutes.</p>")
+    if conf_rows:
+        parts += config_table(conf_rows)
     for ftitle, fname, note in figs:
         parts.append(f"<h2>{e(ftitle)}</h2>")
         if fname:
@@ -154,6 +183,7 @@ def main():
     ap.add_argument("--out", required=True, help="HTML path")
     ap.add_argument("--metrics", required=True, help="comparison.csv")
     ap.add_argument("--title", default="MCQ run comparison")
+    ap.add_argument("--configurations", help="configurations.csv: mean and spread per configuration")
     ap.add_argument("--run", nargs=2, action="append", metavar=("LABEL", "SERIES_CSV"), required=True)
     a = ap.parse_args()
     metric_cols, metric_rows = read_csv(a.metrics, ["label"])
@@ -161,7 +191,8 @@ def main():
     plt = import_pyplot("make_comparison")
     out_dir = os.path.dirname(os.path.abspath(a.out))
     figs = make_figures(plt, runs, out_dir)
-    write_html(a.out, a.title, metric_cols, metric_rows, figs)
+    conf_rows = read_csv(a.configurations, ["configuration"])[1] if a.configurations else None
+    write_html(a.out, a.title, metric_cols, metric_rows, figs, conf_rows)
     print(a.out)
 
 

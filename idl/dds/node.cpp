@@ -49,13 +49,21 @@ int domainIdFromEnv(int fallback) {
   return static_cast<int>(v);
 }
 
+bool hostOnlyFromEnv() {
+  const char* env = std::getenv("MCQ_DDS_HOST_ONLY");
+  if (!env || !*env || std::string(env) == "0") return false;
+  if (std::string(env) == "1") return true;
+  throw DdsError(std::string("MCQ_DDS_HOST_ONLY must be 0 or 1, got '") + env + "'");
+}
+
 Node::Node(const std::string& name, int domain_id, topology::Process role, const security::Settings& sec)
     : name_(name), role_(role), secure_(sec.enabled) {
   loadProfilesOnce();
   auto* factory = fdds::DomainParticipantFactory::get_instance();
   fdds::DomainParticipantQos qos;
-  if (factory->get_participant_qos_from_profile("mcq.participant", qos) != ReturnCode_t::RETCODE_OK)
-    throw DdsError("no participant profile mcq.participant in " + qosFilePath());
+  const char* profile = hostOnlyFromEnv() ? "mcq.participant.host_only" : "mcq.participant";
+  if (factory->get_participant_qos_from_profile(profile, qos) != ReturnCode_t::RETCODE_OK)
+    throw DdsError(std::string("no participant profile ") + profile + " in " + qosFilePath());
   qos.name(name);
   if (sec.enabled) {
     // Checked first: Fast DDS only logs why a security plugin refused.

@@ -52,6 +52,12 @@ std::string qosFilePath();
 // Domain id: $MCQ_DOMAIN (0..232) or the given default.
 int domainIdFromEnv(int fallback = 0);
 
+// $MCQ_DDS_HOST_ONLY=1: participants use the profile mcq.participant.host_only
+// (shared memory only, nothing leaves the host), as a campaign's Slurm tasks
+// do (docs/campaigns.md). Unset or 0: shared memory and UDP. Throws DdsError
+// on another value.
+bool hostOnlyFromEnv();
+
 // The fastddsgen-generated TopicDataType of each message type of the manifest.
 template <typename T>
 struct TypeSupportOf;

@@ -34,6 +34,18 @@
       </rtps>
     </participant>
 
+    <!-- MCQ_DDS_HOST_ONLY=1 (a campaign's Slurm tasks): shared memory only, so
+         discovery and data never leave the host and runs on other hosts that
+         picked the same domain id are never heard. -->
+    <participant profile_name="mcq.participant.host_only">
+      <rtps>
+        <userTransports>
+          <transport_id>mcq_shm</transport_id>
+        </userTransports>
+        <useBuiltinTransports>false</useBuiltinTransports>
+      </rtps>
+    </participant>
+
     <!-- Lockstep handshake and control streams: nothing may be lost, the
          simulator waits for each command. Deadline: a stalled peer is noticed. -->
     <data_writer profile_name="mcq.control">

@@ -74,7 +74,8 @@ TEST_F(CampaignTest, TheShippedCampaignsLoad) {
 }
 
 TEST_F(CampaignTest, ErrorsNameFieldAndLine) {
-  EXPECT_NE(refusal("campaign: x\n").find("runs: is required"), std::string::npos) << refusal("campaign: x\n");
+  EXPECT_NE(refusal("campaign: x\n").find("at least one run (runs: or matrix:)"), std::string::npos)
+      << refusal("campaign: x\n");
   const std::string dup = refusal(
       "campaign: x\n"
       "runs:\n"
@@ -97,6 +98,83 @@ TEST_F(CampaignTest, ErrorsNameFieldAndLine) {
                     "baselines:\n  - label: b\n    run: nothing.csv\n")
                 .find("baselines[0].run"),
             std::string::npos);
+}
+
+TEST_F(CampaignTest, AMatrixIsEveryCombinationWithItsConfiguration) {
+  std::ofstream(dir / "w1.yaml") << "x\n";
+  const auto c = parse(
+      "campaign: study\n"
+      "runs:\n"
+      "  - label: by-hand\n"
+      "    scenario: scn/a.yaml\n"
+      "    time_budget_s: 300\n"
+      "matrix:\n"
+      "  scenario: scn/a.yaml\n"
+      "  strategies: [incremental_frontier, graph_based]\n"
+      "  worlds:\n"
+      "    - {label: tube, world: w1.yaml}\n"
+      "  seeds: [1, 2, 3]\n"
+      "  budgets_s: [600, 900]\n");
+  ASSERT_EQ(c.runs.size(), 1u + 2u * 1u * 3u * 2u);
+  EXPECT_EQ(c.runs[0].label, "by-hand");
+  EXPECT_EQ(c.runs[0].configuration, "by-hand") << "a listed run is its own configuration";
+  EXPECT_DOUBLE_EQ(*c.runs[0].time_budget_s, 300.0);
+  // Strategy, world, budget, then seed: a configuration's seeds side by side.
+  EXPECT_EQ(c.runs[1].label, "incremental_frontier__tube__s1__600s");
+  EXPECT_EQ(c.runs[2].label, "incremental_frontier__tube__s2__600s");
+  EXPECT_EQ(c.runs[4].label, "incremental_frontier__tube__s1__900s");
+  EXPECT_EQ(c.runs[12].label, "graph_based__tube__s3__900s");
+  for (int i : {1, 2, 3}) EXPECT_EQ(c.runs[i].configuration, "incremental_frontier__tube__600s");
+  EXPECT_EQ(*c.runs[3].seed, 3u);
+  EXPECT_DOUBLE_EQ(*c.runs[4].time_budget_s, 900.0);
+  EXPECT_EQ(c.runs[12].strategy, "graph_based");
+  EXPECT_EQ(fs::path(c.runs[12].world), (dir / "w1.yaml").lexically_normal());
+  EXPECT_EQ(fs::path(c.runs[12].scenario), (dir / "scn" / "a.yaml").lexically_normal());
+  // Only the axes given: seeds alone.
+  const auto s = parse("campaign: s\nmatrix:\n  scenario: scn/a.yaml\n  seeds: [7, 8]\n");
+  ASSERT_EQ(s.runs.size(), 2u);
+  EXPECT_EQ(s.runs[0].label, "s7");
+  EXPECT_EQ(s.runs[1].configuration, "run");
+  EXPECT_FALSE(s.runs[1].time_budget_s);
+  EXPECT_TRUE(s.runs[1].strategy.empty());
+}
+
+TEST_F(CampaignTest, MatrixErrorsNameTheField) {
+  const std::string bad = refusal(
+      "campaign: x\n"
+      "matrix:\n"
+      "  scenario: scn/a.yaml\n"
+      "  strategies: [incremental_frontier, greedy]\n"
+      "  seeds: [1, two, 2.5]\n"
+      "  budgets_s: [0, 4000, 600]\n"
+      "  worlds:\n"
+      "    - {label: a__b, world: nothing.yaml}\n");
+  for (const char* want : {"matrix.strategies[1]", "'greedy'", "matrix.seeds[1]", "expected an integer, got 'two'",
+                           "matrix.seeds[2]", "matrix.budgets_s[0]", "matrix.budgets_s[1]", "matrix.worlds[0].label",
+                           "matrix.worlds[0].world"})
+    EXPECT_NE(bad.find(want), std::string::npos) << want << "\n" << bad;
+  EXPECT_EQ(bad.find("matrix.budgets_s[2]"), std::string::npos) << bad;
+  EXPECT_NE(refusal("campaign: x\nmatrix:\n  scenario: scn/a.yaml\n  seeds: [1, 1]\n").find("duplicate run label 's1'"),
+            std::string::npos);
+  EXPECT_NE(refusal("campaign: x\nmatrix:\n  seeds: [1]\n").find("matrix.scenario"), std::string::npos);
+  EXPECT_NE(refusal("campaign: x\nruns:\n  - label: a\n    scenario: scn/a.yaml\n    time_budget_s: -5\n")
+                .find("runs[0].time_budget_s"),
+            std::string::npos);
+  // 11 x 100 seeds: over the bound, refused before any run is made.
+  std::string seeds;
+  for (int i = 0; i < 100; ++i) seeds += (i ? ", " : "") + std::to_string(i);
+  std::string budgets;
+  for (int i = 1; i <= 11; ++i) budgets += (i > 1 ? ", " : "") + std::to_string(60 * i);
+  EXPECT_NE(refusal("campaign: x\nmatrix:\n  scenario: scn/a.yaml\n  seeds: [" + seeds + "]\n  budgets_s: [" + budgets +
+                    "]\n")
+                .find("at most 1000 runs"),
+            std::string::npos);
+}
+
+TEST(RunLabel, MatrixLabels) {
+  EXPECT_EQ(matrixRunLabel("graph_based", "loop", 4, 900.0), "graph_based__loop__s4__900s");
+  EXPECT_EQ(matrixRunLabel("", "loop", std::nullopt, 62.5), "loop__62.5s");
+  EXPECT_EQ(matrixRunLabel("", "", std::nullopt, std::nullopt), "run");
 }
 
 TEST(RunLabel, FolderSafe) {
