@@ -20,6 +20,7 @@ import sys
 from report_common import (ReportError, column, finite_pairs, import_pyplot, read_csv,
                            rolling_mean, to_float)
 from report_common import fail as _fail
+from view3d import html_section
 
 
 def fail(msg, code):
@@ -248,7 +249,7 @@ def make_figures(plt, cols, rows, map_xy, out_dir):
     return figs
 
 
-def write_html(path, title, summ, figs, events):
+def write_html(path, title, summ, figs, events, view3d=None, view3d_note=None):
     e = html.escape
     parts = [
         "<!DOCTYPE html>",
@@ -261,6 +262,10 @@ def write_html(path, title, summ, figs, events):
     ]
     parts += [f"<tr><th>{e(k)}</th><td>{e(v)}</td></tr>" for k, v in summ]
     parts.append("</table>")
+    if view3d:
+        parts.append(view3d)
+    elif view3d_note:
+        parts.append(f"<h2>3-D view</h2><p><em>Not drawn: {e(view3d_note)}</em></p>")
     for ftitle, fname, note in figs:
         parts.append(f"<h2>{e(ftitle)}</h2>")
         if fname:
@@ -288,6 +293,8 @@ def main():
     ap.add_argument("run_dir")
     ap.add_argument("--out", default=None, help="HTML path (default RUN_DIR/report.html)")
     ap.add_argument("--title", default=None)
+    ap.add_argument("--web-dir", default=os.environ.get("MCQ_WEB_DIR", ""),
+                    help="node_modules holding three.js for the 3-D view (ground/report/web)")
     a = ap.parse_args()
 
     run_dir = a.run_dir
@@ -311,7 +318,10 @@ def main():
     out_dir = os.path.dirname(os.path.abspath(out))
     figs = make_figures(plt, cols, rows, map_xy, out_dir)
     title = a.title or f"MCQ mission report: {os.path.basename(os.path.abspath(run_dir))}"
-    write_html(out, title, summary(cols, rows, events), figs, events)
+    view3d, view3d_note = html_section(a.web_dir, cols, rows, events, run_dir)
+    if view3d_note:
+        print(f"make_report: no 3-D view: {view3d_note}", file=sys.stderr)
+    write_html(out, title, summary(cols, rows, events), figs, events, view3d, view3d_note)
     print(out)
 
 

@@ -14,6 +14,9 @@
 #ifndef MCQ_REPORT_SCRIPT_DEFAULT
 #define MCQ_REPORT_SCRIPT_DEFAULT "make_report.py"
 #endif
+#ifndef MCQ_WEB_DIR_DEFAULT
+#define MCQ_WEB_DIR_DEFAULT ""
+#endif
 
 namespace mcq::ground {
 
@@ -51,6 +54,12 @@ std::string reportScriptPath(const ReportConfig& c) {
   if (const char* env = std::getenv("MCQ_REPORT_SCRIPT"); env != nullptr && *env != '\0')
     return env;
   return MCQ_REPORT_SCRIPT_DEFAULT;
+}
+
+std::string reportWebDir(const ReportConfig& c) {
+  if (!c.web_dir.empty()) return c.web_dir;
+  if (const char* env = std::getenv("MCQ_WEB_DIR"); env != nullptr && *env != '\0') return env;
+  return MCQ_WEB_DIR_DEFAULT;
 }
 
 bool reportToolsAvailable(const ReportConfig& c, std::string& why) {
@@ -97,7 +106,7 @@ int buildReport(const std::string& run_dir, const ReportConfig& c, std::string& 
   }
   const std::string out = (dir / kReportHtml).string();
   const std::string log = (dir / "report.log").string();
-  std::vector<std::string> args{c.python, script, run_dir, "--out", out};
+  std::vector<std::string> args{c.python, script, run_dir, "--out", out, "--web-dir", reportWebDir(c)};
   if (!c.title.empty()) {
     args.push_back("--title");
     args.push_back(c.title);

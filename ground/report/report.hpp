@@ -13,7 +13,14 @@ struct ReportConfig {
   // Empty: $MCQ_REPORT_SCRIPT if set, else make_report.py of the source tree.
   std::string script;
   std::string title;  // empty: "MCQ mission report: <run dir name>"
+  // Where three.js is (node_modules of ground/report/web, installed by the
+  // build). Empty: $MCQ_WEB_DIR if set, else the build tree's. A folder
+  // without it gives a report without the 3-D view, saying so.
+  std::string web_dir;
 };
+
+// The folder of three.js the report inlines (ReportConfig::web_dir's rule).
+std::string reportWebDir(const ReportConfig& c);
 
 enum ReportStatus : int {
   kReportOk = 0,

@@ -1,8 +1,12 @@
-# cmake -DSRC=tests/node -DDIR=build/node -DNPM=npm -P npm_ci.cmake
-# Installs the pinned npm packages of the MCAP check (package-lock.json) into
-# DIR with `npm ci`. Offline-safe: nothing is fetched when DIR already holds
+# cmake -DSRC=tests/node -DDIR=build/node -DNPM=npm [-DUSER="what goes without"] -P npm_ci.cmake
+# Installs the pinned npm packages of SRC/package-lock.json into DIR with
+# `npm ci` (the Node checks of tests/node, the report's three.js of
+# ground/report/web). Offline-safe: nothing is fetched when DIR already holds
 # this lock file's packages. A failed install (no registry, no npm) does not
-# fail the build: DIR/install.stamp says why and the test skips, naming it.
+# fail the build: DIR/install.stamp says why, and its users skip, naming it.
+if(NOT USER)
+  set(USER "the mission.mcap reader test will be skipped")
+endif()
 file(MAKE_DIRECTORY ${DIR})
 file(READ ${SRC}/package-lock.json lock)
 set(installed "")
@@ -15,7 +19,7 @@ if(installed STREQUAL lock)
 endif()
 if(NOT NPM)
   file(WRITE ${DIR}/install.stamp "failed: npm not found (apt-get install npm)\n")
-  message(WARNING "npm not found: the mission.mcap reader test will be skipped")
+  message(WARNING "npm not found: ${USER}")
   return()
 endif()
 configure_file(${SRC}/package.json ${DIR}/package.json COPYONLY)
@@ -28,5 +32,5 @@ if(rc EQUAL 0)
 else()
   file(REMOVE ${DIR}/package-lock.json)  # tried again at the next build
   file(WRITE ${DIR}/install.stamp "failed: npm ci exited ${rc}: ${err}\n")
-  message(WARNING "npm ci failed in ${DIR} (${rc}): the mission.mcap reader test will be skipped")
+  message(WARNING "npm ci failed in ${DIR} (${rc}): ${USER}")
 endif()

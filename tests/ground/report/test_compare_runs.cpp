@@ -56,7 +56,7 @@ TEST_F(CompareRuns, WritesTablesAndFiguresForEveryRun) {
   writeRun(dir / "fast", 1.5);
   writeRun(dir / "slow", 0.8);
   const auto out = dir / "cmp";
-  const auto res = buildComparison({{(dir / "fast").string(), ""}, {(dir / "slow").string(), "baseline"}},
+  const auto res = buildComparison({{(dir / "fast").string(), "", ""}, {(dir / "slow").string(), "baseline", ""}},
                                    out.string());
   ASSERT_EQ(res.metrics.size(), 2u);
   EXPECT_EQ(res.metrics[0].label, "fast") << "default label: the directory name";
@@ -83,13 +83,13 @@ TEST_F(CompareRuns, BadRunIsNamedAndNothingIsWritten) {
   writeRun(dir / "fast", 1.5);
   const auto out = dir / "cmp";
   try {
-    buildComparison({{(dir / "fast").string(), ""}, {(dir / "slow").string(), ""}}, out.string());
+    buildComparison({{(dir / "fast").string(), "", ""}, {(dir / "slow").string(), "", ""}}, out.string());
     FAIL() << "a run directory without records must be refused";
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("slow"), std::string::npos) << e.what();
   }
   EXPECT_FALSE(fs::exists(out / "comparison.csv"));
-  EXPECT_THROW(buildComparison({{(dir / "fast").string(), "a"}, {(dir / "fast").string(), "a"}}, out.string()),
+  EXPECT_THROW(buildComparison({{(dir / "fast").string(), "a", ""}, {(dir / "fast").string(), "a", ""}}, out.string()),
                std::runtime_error);
 }
 
