@@ -27,6 +27,7 @@ mcq_library(mcq_ground_app_dds
   SOURCES
     ground_client.cpp
     recorder.cpp
+    replayer.cpp
     watcher.cpp
   PUBLIC_LIBS mcq_ground_app_core mcq_dds mcq_mcap_writer mcq_idl_schemas)
 

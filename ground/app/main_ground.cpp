@@ -29,6 +29,7 @@
 #include "app/ground_client.hpp"
 #include "app/map_export.hpp"
 #include "app/recorder.hpp"
+#include "app/replayer.hpp"
 #include "app/watcher.hpp"
 #include "dds/node.hpp"
 #include "plan/plan_yaml.hpp"
@@ -143,6 +144,17 @@ int main(int argc, char** argv) {
   record->add_flag("--no-mcap", no_mcap, "do not write DIR/mission.mcap (every topic's samples, docs/mcap.md)");
   record->add_flag("--realtime", rec_cfg.realtime,
                    "the simulator runs in real time: read scans best effort (default: lockstep, reliable)");
+
+  ReplayConfig replay_cfg;
+  auto* replay = app.add_subcommand("replay", "publish a recorded mission.mcap again over DDS, paced by its mission clock "
+                                              "(use a domain of its own; docs/mcap.md)");
+  replay->add_option("mcap", replay_cfg.mcap_path, "RUN/mission.mcap")->required()->check(CLI::ExistingFile);
+  replay->add_option("--rate", replay_cfg.rate, "mission seconds per wall second (default 1)")
+      ->check(CLI::Range(1e-3, 1e6));
+  replay->add_option("--wait-for", replay_cfg.wait_for,
+                     "a topic whose writer waits for a reader before the first sample (repeatable), e.g. mcq/mission/status");
+  replay->add_option("--match-timeout", replay_cfg.match_timeout_s, "s --wait-for waits (default 30)")
+      ->check(CLI::PositiveNumber);
 
   std::string bt_out, pcd_out, xyz_out;
   double map_timeout = 30.0;
@@ -263,6 +275,10 @@ int main(int argc, char** argv) {
       watch_cfg.domain_id = domain_id;
       watch_cfg.in_place = !watch_lines && ::isatty(::fileno(stdout));
       return finish(runWatch(watch_cfg, g_stop, stdout));
+    }
+    if (replay->parsed()) {
+      replay_cfg.domain_id = domain_id;
+      return finish(runReplay(replay_cfg, g_stop));
     }
     if (record->parsed()) {
       rec_cfg.domain_id = domain_id;

@@ -42,3 +42,14 @@ mcq_test(test_integration_campaign
   LABELS integration TIMEOUT 900)
 target_compile_definitions(test_integration_campaign PRIVATE MCQ_CAMPAIGN_EXE="$<TARGET_FILE:mcq_campaign>")
 add_dependencies(test_integration_campaign mcq_campaign mcq_scenario mcq_ground mcq_sim mcq_flight)
+
+# mcq_ground replay: a recorded short mission published again and recorded a
+# second time, byte for byte (docs/mcap.md).
+mcq_test(test_replay_topics SOURCES test_replay_topics.cpp LIBS mcq_ground_app_dds LABELS unit TIMEOUT 60)
+mcq_test(test_integration_replay
+  SOURCES test_replay.cpp
+  LIBS mcq_ground_app_core
+  LABELS integration TIMEOUT 900)
+target_compile_definitions(test_integration_replay PRIVATE
+  MCQ_GROUND_EXE="$<TARGET_FILE:mcq_ground>" MCQ_SCENARIO_EXE="$<TARGET_FILE:mcq_scenario>")
+add_dependencies(test_integration_replay mcq_ground mcq_scenario mcq_sim mcq_flight)
