@@ -67,6 +67,14 @@ McapReader::McapReader(const std::string& path) : path_(path) {
     throw McapError(path + " is not an MCAP file (no magic at its start)");
   }
   offset_ = 8;
+  // The file's size bounds every record length before anything is allocated.
+  const long end = std::fseek(file_, 0, SEEK_END) == 0 ? std::ftell(file_) : -1L;
+  size_ = end < 0 ? 0 : static_cast<std::uint64_t>(end);
+  if (end < 8 || std::fseek(file_, 8, SEEK_SET) != 0) {
+    std::fclose(file_);
+    file_ = nullptr;
+    throw McapError("cannot seek in " + path);
+  }
 }
 
 McapReader::~McapReader() {
@@ -87,6 +95,10 @@ bool McapReader::readRecord(std::uint8_t& op) {
   std::uint64_t len = 0;
   for (int k = 0; k < 8; ++k) len |= static_cast<std::uint64_t>(head[1 + k]) << (8 * k);
   if (len > kMaxRecord) fail("record length " + std::to_string(len) + " is not plausible", offset_);
+  if (len > size_ - offset_ - 9)
+    fail("truncated record (" + std::to_string(len) + " bytes expected, " + std::to_string(size_ - offset_ - 9) +
+             " left in the file)",
+         offset_);
   body_.resize(static_cast<std::size_t>(len));
   if (len > 0 && std::fread(body_.data(), 1, body_.size(), file_) != body_.size())
     fail("truncated record (" + std::to_string(len) + " bytes expected)", offset_);

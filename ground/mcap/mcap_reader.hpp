@@ -60,6 +60,7 @@ class McapReader {
 
   std::string path_;
   std::FILE* file_ = nullptr;
+  std::uint64_t size_ = 0;          // of the file
   std::uint64_t offset_ = 0;        // of the next top-level record
   std::uint64_t record_offset_ = 0; // of the record in body_
   std::vector<std::uint8_t> body_;

@@ -28,6 +28,7 @@ mcq_fuzz_target(scenario_yaml SOURCES fuzz_scenario_yaml.cpp LIBS mcq_ground_pla
 mcq_fuzz_target(campaign_yaml SOURCES fuzz_campaign_yaml.cpp LIBS mcq_ground_plan)
 mcq_fuzz_target(faults_yaml SOURCES fuzz_faults_yaml.cpp LIBS mcq_dictionary)
 mcq_fuzz_target(vehicle_yaml SOURCES fuzz_vehicle_yaml.cpp LIBS mcq_dictionary)
+mcq_fuzz_target(mcap_reader SOURCES fuzz_mcap_reader.cpp LIBS mcq_mcap_writer)
 mcq_fuzz_target(plan_cdr SOURCES fuzz_plan_cdr.cpp LIBS mcq_msgs mcq_dictionary)
 target_include_directories(fuzz_plan_cdr PRIVATE ${PROJECT_SOURCE_DIR}/idl)
 
