@@ -39,6 +39,11 @@ autonomy::ExplorationPipelineConfig timed(autonomy::ExplorationPipelineConfig pc
   return pc;
 }
 constexpr long long kNever = std::numeric_limits<long long>::min();
+onboard::DownlinkStoreConfig storeConfig(const FlightNodeConfig& c) {
+  onboard::DownlinkStoreConfig s;
+  s.log_dir = c.onboard.recorder.log_dir;
+  return s;
+}
 }  // namespace
 
 struct FlightNode::Impl final : onboard::OnboardOutputs {
@@ -55,12 +60,15 @@ struct FlightNode::Impl final : onboard::OnboardOutputs {
   dds::Reader<msg::MissionPlan> plan_r;
   dds::Reader<msg::MissionCommand> command_r;
   dds::Reader<msg::MapRequest> map_req_r;
+  dds::Reader<msg::GroundHeartbeat> heartbeat_r;
+  dds::Reader<msg::DownlinkRequest> downlink_req_r;
   dds::Writer<msg::ActuatorCommand> actuators_w;
   dds::Writer<msg::MissionStatus> status_w;
   dds::Writer<msg::Event> event_w;
   dds::Writer<msg::PlanAck> plan_ack_w;
   dds::Writer<msg::CommandAck> command_ack_w;
   dds::Writer<msg::MapChunk> map_chunk_w;
+  dds::Writer<msg::DownlinkReply> downlink_w;
 
   // Scans are reliable in lockstep (the clock announces them and we wait for
   // them), best effort when paced; the reader follows the clock's mode.
@@ -71,6 +79,10 @@ struct FlightNode::Impl final : onboard::OnboardOutputs {
   // -------------------------------------------------------------------------
 
   ThreadJobRunner runner;  // the exploration job's thread
+  // Every status and event sent, with its seq, for the ground to ask again
+  // (store and forward). Before the onboard object: it stores what its
+  // constructor may already report.
+  onboard::DownlinkStore store;
   onboard::Onboard onboard;
 
   // Lockstep handshake: the newest accepted tick (step, announced scan and
@@ -94,7 +106,7 @@ struct FlightNode::Impl final : onboard::OnboardOutputs {
   long long last_battery_ns = -1;
   std::uint64_t held_step = std::numeric_limits<std::uint64_t>::max();
   double last_held_status_wall_s = 0.0;
-  std::uint32_t status_seq = 0, event_seq = 0;
+  bool holding = false;  // inside the lockstep hold's announcement: seq 0, not stored
 
   // Scratch samples.
   msg::SimClock clock_in;
@@ -105,6 +117,8 @@ struct FlightNode::Impl final : onboard::OnboardOutputs {
   msg::MissionPlan plan_in;
   msg::MissionCommand command_in;
   msg::MapRequest map_req_in;
+  msg::GroundHeartbeat heartbeat_in;
+  msg::DownlinkRequest downlink_req_in;
   msg::ActuatorCommand command_out;
   msg::MissionStatus status_out;
   onboard::LidarScanSample scan_sample;
@@ -121,12 +135,16 @@ struct FlightNode::Impl final : onboard::OnboardOutputs {
         plan_r(node.reader(topics::kPlan)),
         command_r(node.reader(topics::kCommand)),
         map_req_r(node.reader(topics::kMapRequest)),
+        heartbeat_r(node.reader(topics::kGroundHeartbeat)),
+        downlink_req_r(node.reader(topics::kDownlinkRequest)),
         actuators_w(node.writer(topics::kActuators)),
         status_w(node.writer(topics::kStatus)),
         event_w(node.writer(topics::kFlightEvent)),
         plan_ack_w(node.writer(topics::kPlanAck)),
         command_ack_w(node.writer(topics::kCommandAck)),
         map_chunk_w(node.writer(topics::kMapChunk)),
+        downlink_w(node.writer(topics::kDownlinkReply)),
+        store(storeConfig(c)),
         onboard(withStopwatches(c.onboard), sc, timed(pc), runner, *this) {
     if (clock->known()) makeScanReader();
   }
@@ -149,18 +167,33 @@ struct FlightNode::Impl final : onboard::OnboardOutputs {
     actuators_w.write(command_out);
   }
   void status(const autonomy::FlightStatus& s) override {
-    fillStatus(s, ++status_seq, status_out);
-    status_out.refused_commands(static_cast<std::uint32_t>(onboard.refusedCommands()));
+    const std::uint64_t refused = onboard.refusedCommands();
+    // The hold's announcements re-publish the held state while the operator
+    // gets ready: how many there are depends on wall time, so they are not
+    // numbered (seq 0) and not stored; the mission's statuses are 1, 2, ...
+    const std::uint32_t seq = holding ? 0 : store.addStatus(s, refused);
+    toStatusMsg(s, seq, refused, status_out);
     status_w.write(status_out);
   }
-  void event(const onboard::OnboardEvent& e) override {
+  static void toStatusMsg(const autonomy::FlightStatus& s, std::uint32_t seq, std::uint64_t refused,
+                          msg::MissionStatus& m) {
+    fillStatus(s, seq, m);
+    m.refused_commands(static_cast<std::uint32_t>(refused));
+  }
+  static msg::Event toEventMsg(std::uint32_t seq, double t_s, const std::string& code, const std::string& text,
+                               bool warning) {
     msg::Event m;
-    m.stamp(stampOf(e.t_s));
-    m.seq(++event_seq);
+    m.stamp(stampOf(t_s));
+    m.seq(seq);
     m.source("flight");
-    m.severity(e.warning ? msg::SEVERITY_WARNING : msg::SEVERITY_INFO);
-    m.code(e.code);
-    m.text(e.text);
+    m.severity(warning ? msg::SEVERITY_WARNING : msg::SEVERITY_INFO);
+    m.code(code);
+    m.text(text);
+    return m;
+  }
+  void event(const onboard::OnboardEvent& e) override {
+    const std::uint32_t seq = store.addEvent(e.t_s, e.code, e.text, e.warning);
+    msg::Event m = toEventMsg(seq, e.t_s, e.code, e.text, e.warning);
     event_w.write(m);
     if (e.warning) spdlog::warn("{}: {}", e.code, e.text);
     else spdlog::info("{}: {}", e.code, e.text);
@@ -205,6 +238,89 @@ struct FlightNode::Impl final : onboard::OnboardOutputs {
       command_ack_w.write(ack);
     }
     while (map_req_r.take(map_req_in)) serveMap(map_req_in);
+    takeHeartbeats();
+    while (downlink_req_r.take(downlink_req_in)) serveDownlink(downlink_req_in);
+  }
+
+  // The ground's heartbeats: the link watch's proof is the flight status
+  // stamp they echo (mission time), never their arrival time.
+  void takeHeartbeats() {
+    while (heartbeat_r.take(heartbeat_in)) {
+      const long long echo = heartbeat_in.echo_t_ns();
+      const auto now = clock->now_s();
+      if (echo < 0) {
+        reject("ground heartbeat", "negative echoed stamp");
+        continue;
+      }
+      if (now && static_cast<double>(echo) * 1e-9 > *now + 1.0) {
+        reject("ground heartbeat", "echoed stamp ahead of the mission clock");
+        continue;
+      }
+      if (echo > 0) onboard.onGroundHeartbeat(static_cast<double>(echo) * 1e-9);
+    }
+  }
+
+  // Store and forward: the stored statuses or events of the asked range, in
+  // replies of at most 100 samples (at least one reply, which says what is
+  // stored when nothing of the range is).
+  void serveDownlink(const msg::DownlinkRequest& req) {
+    const bool status_stream = req.stream() == msg::DOWNLINK_STATUS;
+    if ((!status_stream && req.stream() != msg::DOWNLINK_EVENTS) || req.first_seq() < 1 ||
+        req.last_seq() < req.first_seq()) {
+      reject("downlink request", "bad stream or range");
+      return;
+    }
+    constexpr std::size_t kPerReply = 100;
+    msg::DownlinkReply r;
+    r.request_id(req.request_id());
+    r.issuer(req.issuer());
+    r.stream(req.stream());
+    if (status_stream) {
+      const auto items = store.statuses(req.first_seq(), req.last_seq(), std::numeric_limits<std::size_t>::max());
+      const auto count = static_cast<std::uint32_t>(std::max<std::size_t>(1, (items.size() + kPerReply - 1) / kPerReply));
+      r.first_stored_seq(store.firstStatusSeq());
+      r.last_stored_seq(store.lastStatusSeq());
+      r.count(count);
+      for (std::uint32_t i = 0; i < count; ++i) {
+        r.index(i);
+        r.statuses().clear();
+        for (std::size_t k = i * kPerReply; k < std::min(items.size(), (i + 1) * kPerReply); ++k) {
+          msg::MissionStatus m;
+          toStatusMsg(items[k]->status, items[k]->seq, items[k]->refused_commands, m);
+          r.statuses().push_back(std::move(m));
+        }
+        downlink_w.write(r);
+      }
+    } else {
+      const auto items = store.events(req.first_seq(), req.last_seq(), std::numeric_limits<std::size_t>::max());
+      const auto count = static_cast<std::uint32_t>(std::max<std::size_t>(1, (items.size() + kPerReply - 1) / kPerReply));
+      r.first_stored_seq(store.firstEventSeq());
+      r.last_stored_seq(store.lastEventSeq());
+      r.count(count);
+      for (std::uint32_t i = 0; i < count; ++i) {
+        r.index(i);
+        r.events().clear();
+        for (std::size_t k = i * kPerReply; k < std::min(items.size(), (i + 1) * kPerReply); ++k) {
+          const auto& e = *items[k];
+          r.events().push_back(toEventMsg(e.seq, e.t_s, e.code, e.text, e.warning));
+        }
+        downlink_w.write(r);
+      }
+    }
+  }
+
+  // Lockstep: at the step where the link watch would declare the link lost,
+  // the heartbeat that may prove it is given up to link_wait_wall_s of wall
+  // time to arrive, so a live but busy ground never makes a loss (and a
+  // lockstep run stays the same for a seed); a silent ground is declared
+  // lost at that same step, only later in wall time.
+  void awaitGroundLink(double t_s, const std::atomic<bool>& stop) {
+    if (!lockstep() || !onboard.groundLinkLossDue(t_s)) return;
+    const double w0 = Clock::wall_s();
+    while (onboard.groundLinkLossDue(t_s) && !stop.load() && Clock::wall_s() - w0 < config.link_wait_wall_s) {
+      node.wait(std::chrono::milliseconds(20));
+      takeHeartbeats();
+    }
   }
 
   void serveMap(const msg::MapRequest& req) {
@@ -406,7 +522,9 @@ struct FlightNode::Impl final : onboard::OnboardOutputs {
       // sees a live vehicle while the simulation waits.
       const double wall = Clock::wall_s();
       const bool announce = held_step != imu_step || wall - last_held_status_wall_s > 0.5;
+      holding = true;
       onboard.holdStep(announce, now_s());
+      holding = false;
       if (announce) {
         held_step = imu_step;
         last_held_status_wall_s = wall;
@@ -467,11 +585,13 @@ struct FlightNode::Impl final : onboard::OnboardOutputs {
       timeInto(lt.take_wall_s, lt.take_cpu_s, take);
       for (;;) {
         if (readyToAnswer()) {
+          if (!holdsForStart()) awaitGroundLink(static_cast<double>(last_imu_ns) * 1e-9, stop);
           bool answered = false;
           timeInto(lt.step_wall_s, lt.step_cpu_s, [&] { answered = answerImuStep(); });
           if (!answered) break;
           ++lt.steps;
         } else if (imuFailedStepDue()) {
+          awaitGroundLink(static_cast<double>(failed_imu_ns) * 1e-9, stop);
           timeInto(lt.step_wall_s, lt.step_cpu_s, [&] {
             onboard.stepWithoutImu(static_cast<double>(failed_imu_ns) * 1e-9,
                                    request(failed_imu_step, failed_imu_ns));

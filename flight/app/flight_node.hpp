@@ -12,6 +12,7 @@
 #include "app/clock.hpp"
 #include "autonomy/exploration_pipeline.hpp"
 #include "autonomy/flight_stack.hpp"
+#include "onboard/downlink_store.hpp"
 #include "onboard/onboard.hpp"
 
 namespace mcq::flight {
@@ -21,6 +22,9 @@ struct FlightNodeConfig {
   // Lockstep: do not answer the first step until the mission is started, so
   // the mission begins at simulated t = 0 in every run (determinism).
   bool hold_until_start = true;
+  // Lockstep: how long (wall time) the step where the ground link would be
+  // declared lost waits for a late heartbeat first (docs/ground-link.md).
+  double link_wait_wall_s = 2.0;
   // Estimate source, exploration latency, status rate, recorder (log dir,
   // map.bt, map snapshots): onboard/onboard.hpp.
   onboard::OnboardConfig onboard;

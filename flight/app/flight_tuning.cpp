@@ -160,6 +160,13 @@ std::vector<Field> fields(FlightTuning& t) {
       num("nmpc", "dpitch_max_rad", b.dpitch_max_rad, 0.001, 1.2, ""),
 
       num("safety", "scan_timeout_s", t.stack.scan_timeout_s, 0.05, 10.0, "no scan this long: scans lost (hold, then land)"),
+
+      num("ground_link", "lost_after_s", t.ground_link.lost_after_s, 0.5, 3600.0,
+          "no heartbeat echoing a status this recent, s of mission time: ground_link_lost"),
+      flag("ground_link", "home_on_loss", t.ground_link.home_on_loss,
+           "false: keep exploring when the link is lost; true: turn home home_after_s after the loss"),
+      num("ground_link", "home_after_s", t.ground_link.home_after_s, 0.0, 36000.0,
+          "... this long after the loss, s of mission time (unless the link returns first)"),
   };
 }
 
@@ -234,6 +241,7 @@ void validateCombination(const FlightTuning& t, const std::string& src, const st
   check("explorer", [&] { t.pipeline.explorer.validate(); });
   check("planner", [&] { t.pipeline.planner.cost.validate(); });
   check("nmpc", [&] { control::validate(t.stack.controller.nmpc); });
+  check("ground_link", [&] { t.ground_link.validate(); });
   // The cost layer reads the map at a coarser depth of the same octree.
   const double ratio = t.pipeline.planner.cost.resolution_m / t.pipeline.mapper.resolution_m;
   const double k = std::round(std::log2(ratio));

@@ -12,12 +12,14 @@
 
 #include "autonomy/exploration_pipeline.hpp"
 #include "autonomy/flight_stack.hpp"
+#include "mission/ground_link.hpp"
 
 namespace mcq::flight {
 
 struct FlightTuning {
   autonomy::FlightStackConfig stack;
   autonomy::ExplorationPipelineConfig pipeline;
+  mission::GroundLinkConfig ground_link;  // the link watch (docs/ground-link.md)
 };
 
 // A bad tuning file; what() is "FILE:LINE: FIELD: problem".

@@ -90,6 +90,7 @@ int main(int argc, char** argv) {
       std::fputs(mcq::flight::flightTuningYaml(tuning).c_str(), stdout);
       return 0;
     }
+    cfg.onboard.ground_link = tuning.ground_link;
     mcq::autonomy::FlightStackConfig& stack = tuning.stack;
     mcq::autonomy::ExplorationPipelineConfig& pipeline = tuning.pipeline;
     std::shared_ptr<mcq::flight::Clock> clock = mcq::flight::makeClock(*mcq::flight::clockSourceFromName(clock_name));

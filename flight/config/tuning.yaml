@@ -56,3 +56,7 @@ nmpc:
   dpitch_max_rad: 0.05
 safety:
   scan_timeout_s: 0.6  # no scan this long: scans lost (hold, then land)
+ground_link:
+  lost_after_s: 5  # no heartbeat echoing a status this recent, s of mission time: ground_link_lost
+  home_on_loss: false  # false: keep exploring when the link is lost; true: turn home home_after_s after the loss
+  home_after_s: 30  # ... this long after the loss, s of mission time (unless the link returns first)

@@ -5,4 +5,5 @@ mcq_library(mcq_mission
   SOURCES
     energy.cpp
     supervisor.cpp
+    ground_link.cpp
   PUBLIC_LIBS mcq_dictionary Eigen3::Eigen)

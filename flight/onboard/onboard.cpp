@@ -33,7 +33,8 @@ Onboard::Onboard(const OnboardConfig& config, const autonomy::FlightStackConfig&
                 [this](const std::string& code, const std::string& text, bool warning) { post(code, text, warning); }),
       exploration_(pipeline, config.exploration, runner),
       recorder_(config.recorder),
-      goal_stall_s_(pipeline.goal_progress.stall_s) {}
+      goal_stall_s_(pipeline.goal_progress.stall_s),
+      link_(config.ground_link) {}
 
 void Onboard::post(const std::string& code, const std::string& text, bool warning) {
   OnboardEvent e{now_s_, code, text, warning};
@@ -73,7 +74,10 @@ mission::PlanDecision Onboard::offerPlan(const mission::MissionPlan& plan, doubl
 mission::CommandDecision Onboard::command(mission::CommandKind kind, const std::string& issuer, double now_s) {
   now_s_ = now_s;
   const auto d = stack_.command(kind, now_s);
-  if (d.accepted && kind == mission::CommandKind::Start) recorder_.missionStarted(now_s);
+  if (d.accepted && kind == mission::CommandKind::Start) {
+    recorder_.missionStarted(now_s);
+    link_.missionStarted(now_s);
+  }
   post(d.accepted ? "command_accepted" : "command_rejected",
        std::string(mission::toString(kind)) + " from " + issuer + ": " + d.reason, !d.accepted);
   return d;
@@ -205,6 +209,7 @@ Rotors Onboard::fly(const StepRequest& request) {
   const autonomy::VehicleEstimate& est = estimate_.estimate();
   const double t = est.t_s;
   if (auto result = exploration_.due(t, request.lockstep)) applyResult(*result);
+  watchGroundLink(t);
   if (scan_pending_ && !exploration_.busy()) {
     startExploration(est);
     scan_pending_ = false;
@@ -246,6 +251,7 @@ Rotors Onboard::fly(const StepRequest& request) {
   if (recorder_.mapDue(t, stack_.phase())) saveMap();
   if (!end_reported_ && stack_.missionEnded()) {
     end_reported_ = true;
+    link_.missionEnded();
     const auto s = stack_.status();
     post("mission_end", std::string("mission over: ") + mission::toString(s.phase) + ", explored " +
                             std::to_string(static_cast<int>(s.explored_volume_m3)) + " m^3, " +
@@ -256,6 +262,30 @@ Rotors Onboard::fly(const StepRequest& request) {
     out_.status(stack_.status());
   }
   return omega;
+}
+
+// The ground link, judged on the step's mission time: loss and reconnection
+// are events; with home_on_loss the vehicle is sent home home_after_s after
+// the loss (the supervisor decides, as for the ground's home command).
+void Onboard::watchGroundLink(double t_s) {
+  const auto u = link_.update(t_s);
+  const auto& c = link_.config();
+  if (u.change == mission::GroundLinkWatch::Change::Lost)
+    post("ground_link_lost",
+         "no heartbeat from the ground for " + fmt2(u.silent_s) + " s of mission time (limit " + fmt2(c.lost_after_s) +
+             " s; " + (c.home_on_loss ? "home in " + fmt2(c.home_after_s) + " s unless it returns" : "exploring on") +
+             ")",
+         true);
+  else if (u.change == mission::GroundLinkWatch::Change::Restored)
+    post("ground_link_restored",
+         "heartbeat from the ground again, " + fmt2(t_s - link_.lostAt_s()) + " s after the loss", false);
+  if (u.turn_home) {
+    const auto d = stack_.command(mission::CommandKind::Home, t_s);
+    post("ground_link_home",
+         "ground link lost for " + fmt2(t_s - link_.lostAt_s()) + " s: home " +
+             (d.accepted ? "commanded: " : "refused: ") + d.reason,
+         !d.accepted);
+  }
 }
 
 void Onboard::saveMap() {

@@ -23,6 +23,7 @@
 
 #include "autonomy/exploration_pipeline.hpp"
 #include "mission/command_gate.hpp"
+#include "mission/ground_link.hpp"
 #include "autonomy/flight_stack.hpp"
 #include "onboard/estimate_source.hpp"
 #include "onboard/exploration_stage.hpp"
@@ -40,6 +41,8 @@ struct OnboardConfig {
   // Paced: a control step later than this after the previous one is
   // reported (event control_late, summary.txt): the machine did not keep up.
   double control_gap_report_s = 0.05;
+  // The ground-link watch (tuning file, section ground_link; docs/ground-link.md).
+  mission::GroundLinkConfig ground_link;
 };
 
 struct OnboardEvent {
@@ -87,6 +90,14 @@ class Onboard {
   double mapResolution_m() const { return exploration_.resolution_m(); }
   // An event of the process layer, recorded and published like the others.
   void report(const std::string& code, const std::string& text, bool warning, double now_s);
+
+  // ---- the ground link (mission/ground_link.hpp)
+  // A ground heartbeat echoing the flight status stamped echo_t_s.
+  void onGroundHeartbeat(double echo_t_s) { link_.onHeartbeat(echo_t_s); }
+  // Whether the step at t_s would declare the link lost (lockstep: the
+  // process waits, bounded, for a late heartbeat before it steps).
+  bool groundLinkLossDue(double t_s) const { return link_.lossDue(t_s); }
+  const mission::GroundLinkWatch& groundLink() const { return link_; }
 
   // ---- samples (finite and in time: the process layer checked them)
   void onImu(const control::ImuReading& imu, double now_s);
@@ -136,6 +147,7 @@ class Onboard {
   void post(const std::string& code, const std::string& text, bool warning);
   void saveMap();
   void finish();
+  void watchGroundLink(double t_s);
 
   OnboardConfig config_;
   OnboardOutputs& out_;
@@ -163,6 +175,7 @@ class Onboard {
   std::uint64_t stalled_goals_ = 0;
   std::map<std::string, std::uint64_t> rejected_by_kind_;
   mission::CommandGate gate_;
+  mission::GroundLinkWatch link_;
 };
 
 }  // namespace mcq::onboard

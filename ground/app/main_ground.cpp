@@ -3,7 +3,7 @@
 //   mcq_ground upload PLAN.yaml [--timeout S]
 //   mcq_ground start|pause|resume|home|land|abort [--timeout S]
 //   mcq_ground watch [--once] [--timeout S]
-//   mcq_ground record --out DIR [--until-end] [--timeout S] [--no-mcap] [--realtime]
+//   mcq_ground record --out DIR [--until-end] [--timeout S] [--no-mcap] [--realtime] [--append]
 //   mcq_ground map get OUT.bt [--pcd OUT.pcd] [--xyz OUT.xyz] [--timeout S]
 //   mcq_ground report RUN_DIR
 //   mcq_ground compare [LABEL=]RUN... --out DIR [--title T]
@@ -140,6 +140,9 @@ int main(int argc, char** argv) {
   record->add_option("--timeout", rec_cfg.timeout_s, "stop after S s (with --until-end: exit 3)")
       ->check(CLI::NonNegativeNumber);
   bool no_mcap = false;
+  record->add_flag("--append", rec_cfg.append,
+                   "a restarted recorder: append to DIR's files (never truncate) and fill what it missed from the "
+                   "flight's store (docs/ground-link.md)");
   record->add_flag("--no-mcap", no_mcap, "do not write DIR/mission.mcap (every topic's samples, docs/mcap.md)");
   record->add_flag("--realtime", rec_cfg.realtime,
                    "the simulator runs in real time: read scans best effort (default: lockstep, reliable)");

@@ -3,21 +3,55 @@
 #include <cmath>
 #include <filesystem>
 
+#include "report/csv_reader.hpp"
 #include "report/run_files.hpp"
 
 namespace mcq::ground::app {
 
 namespace {
-CsvRecorder openBattery(const std::string& run_dir) {
-  return CsvRecorder((std::filesystem::path(run_dir) / kBatteryCsv).string(),
-                     {"t_s", "soc", "energy_used_J", "capacity_J", "power_W"});
+const std::vector<std::string> kBatteryColumns{"t_s", "soc", "energy_used_J", "capacity_J", "power_W"};
+std::string inRun(const std::string& run_dir, const char* name) {
+  return (std::filesystem::path(run_dir) / name).string();
 }
+CsvRecorder openBattery(const std::string& run_dir) { return CsvRecorder(inRun(run_dir, kBatteryCsv), kBatteryColumns); }
 }  // namespace
 
 RecordSink::RecordSink(const std::string& run_dir)
     : telemetry_(openTelemetryCsv(run_dir)),
       events_(openEventsCsv(run_dir)),
       battery_(openBattery(run_dir)) {}
+
+RecordSink::RecordSink(const std::string& run_dir, bool append)
+    : telemetry_(append ? CsvRecorder::appendTo(inRun(run_dir, kTelemetryCsv), telemetryColumns())
+                        : openTelemetryCsv(run_dir)),
+      events_(append ? CsvRecorder::appendTo(inRun(run_dir, kEventsCsv), eventColumns()) : openEventsCsv(run_dir)),
+      battery_(append ? CsvRecorder::appendTo(inRun(run_dir, kBatteryCsv), kBatteryColumns)
+                      : openBattery(run_dir)) {
+  if (!append) return;
+  skip_telemetry_ = telemetry_.rows();
+  const CsvTable ev = readCsvFile(events_.path());
+  const auto source = ev.column("source");
+  for (const auto& row : ev.rows) {
+    if (!source || *source >= row.size()) continue;
+    if (row[*source] == "flight") ++skip_flight_events_;
+    else if (row[*source] == "sim") ++recorded_sim_events_;
+  }
+  const CsvTable bat = readCsvFile(battery_.path());
+  if (!bat.rows.empty() && !bat.rows.back().empty()) {
+    try {
+      recorded_battery_t_s_ = std::stod(bat.rows.back()[0]);
+    } catch (const std::exception&) {
+      // a cut row: every battery sample is taken
+    }
+  }
+  const CsvTable tel = readCsvFile(telemetry_.path());
+  if (!tel.rows.empty() && !tel.rows.back().empty()) {
+    try {
+      last_t_s_ = std::stod(tel.rows.back()[0]);
+    } catch (const std::exception&) {
+    }
+  }
+}
 
 void RecordSink::invalid(const char* type, std::uint32_t seq, const std::string& field, double t_s) {
   ++invalid_;
@@ -46,7 +80,9 @@ void RecordSink::onStatus(const StatusSample& s) {
   last_status_ = s;
   last_t_s_ = s.t_s;
   last_phase_ = s.phase;
-  telemetry_.append(toCsvFields(toTelemetry(s, derivatives_.update(s))));
+  const auto d = derivatives_.update(s);
+  if (skip_telemetry_ > 0) --skip_telemetry_;  // already in the file
+  else telemetry_.append(toCsvFields(toTelemetry(s, d)));
   end_.update(s.phase);
 }
 
@@ -55,6 +91,11 @@ void RecordSink::onEvent(const EventSample& e) {
     invalid("Event", e.seq, "stamp", e.t_s);
     return;
   }
+  if (e.source == "flight" && skip_flight_events_ > 0) {
+    --skip_flight_events_;  // already in the file
+    return;
+  }
+  if (e.source == "sim" && e.seq <= recorded_sim_events_) return;
   events_.append(toCsvFields(toRecord(e)));
 }
 
@@ -64,6 +105,7 @@ void RecordSink::onBattery(const BatterySample& b) {
     return;
   }
   if (last_battery_ && sameReading(*last_battery_, b)) return;
+  if (b.t_s <= recorded_battery_t_s_) return;  // append: already in the file
   last_battery_ = b;
   battery_.append(std::vector<double>{b.t_s, b.soc, b.energy_used_J, b.capacity_J, b.power_W});
 }

@@ -24,6 +24,15 @@ class RecordSink {
   // Creates run_dir and truncates telemetry.csv, events.csv and battery.csv.
   // Throws CsvError naming the file if one cannot be created.
   explicit RecordSink(const std::string& run_dir);
+  // append: a recorder restarted on the same run directory. The files are
+  // appended to, never truncated, and what they already hold is not written
+  // again: the first telemetry rows and flight events the sink would write,
+  // as many as the files hold (the statuses and flight events come again
+  // from seq 1, asked from the flight's store, so the derived columns and
+  // every rule see the same sequence as an unbroken recorder), the sim
+  // events up to the number recorded, the battery samples up to the last
+  // stamp recorded.
+  RecordSink(const std::string& run_dir, bool append);
 
   void onStatus(const StatusSample& s);
   void onEvent(const EventSample& e);
@@ -53,6 +62,11 @@ class RecordSink {
   bool left_idle_ = false;  // a status other than idle has been recorded
   std::optional<StatusSample> last_status_;
   std::optional<BatterySample> last_battery_;
+  // append: what the files already hold.
+  std::size_t skip_telemetry_ = 0;
+  std::size_t skip_flight_events_ = 0;
+  std::uint32_t recorded_sim_events_ = 0;
+  double recorded_battery_t_s_ = -1e300;
 };
 
 // Equal in every field but the sequence number (a re-publication).

@@ -43,11 +43,26 @@ Logged<T> logged(dds::Node& node, std::optional<MissionLog>& log, const dds::Top
 
 }  // namespace
 
+// The mission log's path: mission.mcap, or for a restarted recorder whose
+// run already has one, mission-2.mcap, mission-3.mcap, ... (never overwritten).
+std::string mcapPath(const RecorderConfig& config) {
+  const std::filesystem::path dir(config.out_dir);
+  std::filesystem::path p = dir / kMissionMcap;
+  if (!config.append) return p.string();
+  const std::string stem = p.stem().string(), ext = p.extension().string();
+  for (int n = 2; std::filesystem::exists(p); ++n) p = dir / (stem + "-" + std::to_string(n) + ext);
+  return p.string();
+}
+
+std::string gapText(const SeqGap& g) {
+  return g.first == g.last ? std::to_string(g.first) : std::to_string(g.first) + "-" + std::to_string(g.last);
+}
+
 Outcome runRecorder(const RecorderConfig& config, const std::atomic<bool>& stop) {
-  RecordSink sink(config.out_dir);
+  RecordSink sink(config.out_dir, config.append);
   std::optional<MissionLog> log;
   if (config.mcap) {
-    const std::string path = (std::filesystem::path(config.out_dir) / kMissionMcap).string();
+    const std::string path = mcapPath(config);
     try {
       log.emplace(path);
     } catch (const mcap::McapError& e) {
@@ -63,6 +78,11 @@ Outcome runRecorder(const RecorderConfig& config, const std::atomic<bool>& stop)
   auto flight_events = node.reader(dds::topics::kFlightEvent);
   auto sim_events = node.reader(dds::topics::kSimEvent);
   auto battery = node.reader(dds::topics::kBattery);
+  // The ground link: heartbeats to the flight, store and forward from it.
+  auto heartbeat_w = node.writer(dds::topics::kGroundHeartbeat);
+  auto downlink_req_w = node.writer(dds::topics::kDownlinkRequest);
+  auto downlink_r = node.reader(dds::topics::kDownlinkReply);
+  const std::string issuer = defaultIssuer() + "-record";
   std::uint16_t ch_status = 0, ch_flight_events = 0, ch_sim_events = 0, ch_battery = 0;
   if (log) {
     ch_status = log->channel(dds::topics::kStatus);
@@ -146,20 +166,98 @@ Outcome runRecorder(const RecorderConfig& config, const std::atomic<bool>& stop)
   msg::MissionStatus st;
   msg::Event ev;
   msg::BatteryState bat;
+  msg::DownlinkReply reply;
+  // Store and forward: the flight's statuses and events by seq (seq 0: the
+  // lockstep hold's announcements before the start, not numbered, taken as
+  // they come).
+  Resequencer<StatusSample> status_seq(config.downlink);
+  Resequencer<EventSample> event_seq(config.downlink);
+  std::uint32_t request_id = 0;
+  auto wallNow = [] { return std::chrono::duration<double>(Clock::now().time_since_epoch()).count(); };
+  // In lockstep a filled gap is the machine's (a recorder that fell behind, a
+  // restart): logged, not recorded; a gap given up is a loss of the record.
+  auto logDownlink = [&](const std::string& text) { std::fprintf(stderr, "record: %s\n", text.c_str()); };
+  auto ask = [&](msg::DownlinkStream stream, const SeqGap& g) {
+    msg::DownlinkRequest r;
+    r.stamp(dds::stampNs(0));
+    r.request_id(++request_id);
+    r.issuer(issuer);
+    r.stream(stream);
+    r.first_seq(g.first);
+    r.last_seq(g.last);
+    downlink_req_w.write(r);
+    logDownlink(std::string("asking the flight's store for ") +
+                (stream == msg::DOWNLINK_STATUS ? "status" : "event") + " seq " + gapText(g));
+  };
+  auto lost = [&](const char* code, const char* what, const SeqGap& g, const char* why) {
+    sink.note("warning", code, std::string("flight ") + what + " seq " + gapText(g) + " not recorded: " + why);
+  };
+  auto drainSeq = [&] {
+    status_seq.drain([&](const StatusSample& s) { sink.onStatus(s); });
+    event_seq.drain([&](const EventSample& e) { sink.onEvent(e); });
+  };
+  // Heartbeats: on every new status, and at least every heartbeat_period_s.
+  long long echo_t_ns = 0;
+  std::uint32_t echo_seq = 0, heartbeat_seq = 0;
+  double last_heartbeat_s = -1e300;
+  auto heartbeat = [&](bool news) {
+    const double now = wallNow();
+    if (!news && now - last_heartbeat_s < config.heartbeat_period_s) return;
+    msg::GroundHeartbeat h;
+    h.seq(++heartbeat_seq);
+    h.issuer(issuer);
+    h.echo_t_ns(echo_t_ns);
+    h.echo_status_seq(echo_seq);
+    heartbeat_w.write(h);
+    last_heartbeat_s = now;
+  };
   // Samples are reused: no allocation per sample once the strings have grown.
   while (!stop.load()) {
     drainLogged();
+    bool news = false;
     while (status.take(st)) {
-      sink.onStatus(fromMsg(st));
+      if (st.stamp().t_ns() > echo_t_ns) {
+        echo_t_ns = st.stamp().t_ns();
+        echo_seq = st.seq();
+        news = true;
+      }
+      if (st.seq() == 0) sink.onStatus(fromMsg(st));
+      else status_seq.add(st.seq(), fromMsg(st));
       logWrite(ch_status, st);
       last_status = Clock::now();
       if (link_lost) noteLink("info", "link_restored", "mission status received again");
       link_lost = false;
       any_status = true;
     }
+    heartbeat(news);
     while (flight_events.take(ev)) {
-      sink.onEvent(fromMsg(ev));
+      if (ev.seq() == 0) sink.onEvent(fromMsg(ev));
+      else event_seq.add(ev.seq(), fromMsg(ev));
       logWrite(ch_flight_events, ev);
+    }
+    while (downlink_r.take(reply)) {
+      if (reply.issuer() != issuer) continue;  // another recorder's answer
+      const bool is_status = reply.stream() == msg::DOWNLINK_STATUS;
+      std::size_t fresh = 0;
+      if (is_status)
+        for (const auto& m : reply.statuses()) fresh += status_seq.add(m.seq(), fromMsg(m)) ? 1 : 0;
+      else
+        for (const auto& m : reply.events()) fresh += event_seq.add(m.seq(), fromMsg(m)) ? 1 : 0;
+      if (fresh > 0) logDownlink("the flight's store sent " + std::to_string(fresh) + (is_status ? " statuses" : " events"));
+      // What the flight no longer holds (0: it holds nothing).
+      const std::uint32_t first_stored = reply.first_stored_seq() == 0 ? UINT32_MAX : reply.first_stored_seq();
+      if (auto g = is_status ? status_seq.storedFrom(first_stored) : event_seq.storedFrom(first_stored))
+        lost(is_status ? "telemetry_gap" : "event_gap", is_status ? "status" : "event", *g,
+             "no longer in the flight's store");
+    }
+    drainSeq();
+    {
+      const double now = wallNow();
+      if (auto g = status_seq.toRequest(now)) ask(msg::DOWNLINK_STATUS, *g);
+      if (auto g = event_seq.toRequest(now)) ask(msg::DOWNLINK_EVENTS, *g);
+      if (auto g = status_seq.giveUp(now)) lost("telemetry_gap", "status", *g, "the flight's store did not answer");
+      if (auto g = event_seq.giveUp(now)) lost("event_gap", "event", *g, "the flight's store did not answer");
+      drainSeq();
     }
     while (sim_events.take(ev)) {
       sink.onEvent(fromMsg(ev));
@@ -171,7 +269,7 @@ Outcome runRecorder(const RecorderConfig& config, const std::atomic<bool>& stop)
     }
     noteLogError();
 
-    if (config.until_end && sink.missionEnded()) {
+    if (config.until_end && sink.missionEnded() && !event_seq.waiting()) {
       const char* how = sink.endPhase() == mission::Phase::Aborted ? "aborted" : "landed";
       sink.note("info", "record_end", std::string("mission ended: ") + how);
       return finishLog({kExitOk, std::string("mission ended (") + how + "): " +

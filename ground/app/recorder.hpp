@@ -1,6 +1,9 @@
 #pragma once
 // `mcq_ground record`: subscribes MissionStatus, both Event topics and
-// BatteryState and hands every sample to a RecordSink as it arrives; with
+// BatteryState and hands every sample to a RecordSink as it arrives; the
+// flight's statuses and events in seq order, the ones it missed asked again
+// from the flight's store (docs/ground-link.md), while a GroundHeartbeat
+// tells the flight that the ground hears it; with
 // the mission log on (the default) it also subscribes every other topic of
 // the mission and writes every sample of all of them to RUN/mission.mcap
 // (app/mission_log.hpp, docs/mcap.md).
@@ -8,6 +11,7 @@
 #include <string>
 
 #include "app/outcome.hpp"
+#include "app/resequencer.hpp"
 
 namespace mcq::ground::app {
 
@@ -19,6 +23,11 @@ struct RecorderConfig {
   double link_lost_after_s = 3.0;  // no status this long -> a "link_lost" event row
   bool mcap = true;           // write mission.mcap (--no-mcap: off)
   bool realtime = false;      // the simulator paces to the wall clock: best-effort scan reader
+  // A restarted recorder: append to the run directory's files, never
+  // truncate, and write only what they do not hold yet (RecordSink).
+  bool append = false;
+  double heartbeat_period_s = 1.0;  // a GroundHeartbeat at least this often (and on every new status)
+  ResequencerConfig downlink;       // store and forward: ask again, give up
 };
 
 // Runs until `stop` is set (exit 0), the mission ends (until_end, exit 0) or

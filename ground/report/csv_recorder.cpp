@@ -21,6 +21,39 @@ CsvRecorder::CsvRecorder(const std::string& path, std::vector<std::string> colum
   writeLine();
 }
 
+CsvRecorder CsvRecorder::appendTo(const std::string& path, std::vector<std::string> columns) {
+  if (columns.empty()) throw CsvError("CSV '" + path + "': no columns given");
+  std::string text;
+  if (std::FILE* in = std::fopen(path.c_str(), "rb")) {
+    char buf[65536];
+    std::size_t n;
+    while ((n = std::fread(buf, 1, sizeof buf, in)) > 0) text.append(buf, n);
+    std::fclose(in);
+  }
+  if (text.empty()) return CsvRecorder(path, std::move(columns));
+  CsvRecorder r;
+  r.path_ = path;
+  r.columns_ = std::move(columns);
+  std::string header;
+  for (std::size_t i = 0; i < r.columns_.size(); ++i) header += (i ? "," : "") + quote(r.columns_[i]);
+  if (text.compare(0, header.size() + 1, header + "\n") != 0)
+    throw CsvError("CSV '" + path + "': cannot append: its header is not " + header);
+  // Rows: line breaks outside quotes after the header.
+  bool quoted = false;
+  for (std::size_t i = header.size() + 1; i < text.size(); ++i) {
+    if (text[i] == '"') quoted = !quoted;
+    else if (text[i] == '\n' && !quoted) ++r.rows_;
+  }
+  r.file_ = std::fopen(path.c_str(), "ab");
+  if (r.file_ == nullptr) throw CsvError("CSV '" + path + "': cannot append: " + std::strerror(errno));
+  if (text.back() != '\n') {
+    ++r.rows_;
+    std::fputc('\n', r.file_);
+    std::fflush(r.file_);
+  }
+  return r;
+}
+
 CsvRecorder::~CsvRecorder() { close(); }
 
 CsvRecorder::CsvRecorder(CsvRecorder&& o) noexcept

@@ -19,6 +19,11 @@ class CsvRecorder {
   // Creates (truncates) path and writes the header. Throws CsvError naming
   // the path if it cannot be opened, or if columns is empty.
   CsvRecorder(const std::string& path, std::vector<std::string> columns);
+  // Opens path to append, never truncating: a file that exists must start
+  // with this header (else CsvError naming it); rows() counts its rows. A
+  // missing or empty file is created with the header. A last row cut short
+  // (the writer was killed in it) is ended with a line break.
+  static CsvRecorder appendTo(const std::string& path, std::vector<std::string> columns);
   ~CsvRecorder();
   CsvRecorder(const CsvRecorder&) = delete;
   CsvRecorder& operator=(const CsvRecorder&) = delete;
@@ -39,6 +44,7 @@ class CsvRecorder {
   static std::string formatNumber(double v);
 
  private:
+  CsvRecorder() = default;
   void writeLine();  // line_ -> file, flush
   void close();
 

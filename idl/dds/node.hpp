@@ -75,6 +75,9 @@ MCQ_DDS_TYPE_SUPPORT(CommandAck);
 MCQ_DDS_TYPE_SUPPORT(MissionStatus);
 MCQ_DDS_TYPE_SUPPORT(MapRequest);
 MCQ_DDS_TYPE_SUPPORT(MapChunk);
+MCQ_DDS_TYPE_SUPPORT(GroundHeartbeat);
+MCQ_DDS_TYPE_SUPPORT(DownlinkRequest);
+MCQ_DDS_TYPE_SUPPORT(DownlinkReply);
 #undef MCQ_DDS_TYPE_SUPPORT
 
 template <typename T>

@@ -51,6 +51,9 @@ MCQ_DDS_MESSAGE(mcq_mission, CommandAck);
 MCQ_DDS_MESSAGE(mcq_mission, MissionStatus);
 MCQ_DDS_MESSAGE(mcq_mission, MapRequest);
 MCQ_DDS_MESSAGE(mcq_mission, MapChunk);
+MCQ_DDS_MESSAGE(mcq_mission, GroundHeartbeat);
+MCQ_DDS_MESSAGE(mcq_mission, DownlinkRequest);
+MCQ_DDS_MESSAGE(mcq_mission, DownlinkReply);
 #undef MCQ_DDS_MESSAGE
 
 namespace topics {
@@ -75,6 +78,12 @@ inline constexpr Topic<msg::MissionStatus> kStatus{"mcq/mission/status", "mcq.st
 inline constexpr Topic<msg::Event> kFlightEvent{"mcq/flight/event", "mcq.event"};
 inline constexpr Topic<msg::MapRequest> kMapRequest{"mcq/map/request", "mcq.command"};
 inline constexpr Topic<msg::MapChunk> kMapChunk{"mcq/map/chunk", "mcq.reply"};
+// The ground link: the ground's heartbeat (the flight's link watch) and store
+// and forward (the recorder asks for what it missed, the flight answers from
+// its on-board store).
+inline constexpr Topic<msg::GroundHeartbeat> kGroundHeartbeat{"mcq/ground/heartbeat", "mcq.command"};
+inline constexpr Topic<msg::DownlinkRequest> kDownlinkRequest{"mcq/downlink/request", "mcq.command"};
+inline constexpr Topic<msg::DownlinkReply> kDownlinkReply{"mcq/downlink/reply", "mcq.reply"};
 }  // namespace topics
 
 }  // namespace mcq::dds

@@ -75,6 +75,9 @@ inline constexpr std::array kRoutes{
   route(topics::kFlightEvent,   "",          {kFlight, ""},                 {kGround, "record"}),
   route(topics::kMapRequest,    "",          {kGround, "map get"},          {kFlight, ""}, {kGround, "record"}),
   route(topics::kMapChunk,      "",          {kFlight, ""},                 {kGround, "map get / record"}),
+  route(topics::kGroundHeartbeat, "",        {kGround, "record"},           {kFlight, ""}),
+  route(topics::kDownlinkRequest, "",        {kGround, "record"},           {kFlight, ""}),
+  route(topics::kDownlinkReply,   "",        {kFlight, ""},                 {kGround, "record"}),
 };
 // clang-format on
 

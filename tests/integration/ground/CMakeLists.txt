@@ -13,6 +13,23 @@ mcq_test(test_ground_cli_units
   LIBS mcq_ground_app_core mcq_ground_plan
   LABELS unit TIMEOUT 60)
 
+# Store and forward without DDS: resequencer, CSV append, a restarted sink.
+mcq_test(test_store_and_forward_units
+  SOURCES test_store_and_forward_units.cpp
+  LIBS mcq_ground_app_core mcq_ground_report
+  LABELS unit TIMEOUT 60)
+
+# Store and forward end to end: a recorder killed mid-mission and restarted
+# finds every status and flight event exactly once and in order.
+mcq_test(test_integration_recorder_restart
+  SOURCES test_recorder_restart.cpp
+  LIBS mcq_ground_app_core mcq_ground_report
+  LABELS integration TIMEOUT 600)
+target_compile_definitions(test_integration_recorder_restart PRIVATE
+  MCQ_GROUND_EXE="$<TARGET_FILE:mcq_ground>" MCQ_SIM_EXE="$<TARGET_FILE:mcq_sim>"
+  MCQ_FLIGHT_EXE="$<TARGET_FILE:mcq_flight>" MCQ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(test_integration_recorder_restart mcq_ground mcq_sim mcq_flight)
+
 # mcq_scenario's orchestration with stand-in sim/flight scripts (not a mission).
 mcq_test(test_ground_cli_scenario
   SOURCES test_scenario_runner.cpp
