@@ -125,4 +125,52 @@ TEST(Onboard, TheWorkerThreadFliesExactlyWhatTheInlineRunnerFlies) {
   EXPECT_EQ(a.onboard().status().explored_volume_m3, b.onboard().status().explored_volume_m3);
 }
 
+// The ground link: heartbeats echo the statuses; when they stop the loss is
+// an event lost_after_s later, with home_on_loss the vehicle turns home
+// home_after_s after it; heartbeats back are the reconnection event.
+TEST(Onboard, AGroundLinkLossIsAnEventAndTurnsTheVehicleHomeWhenSoTuned) {
+  InlineJobRunner runner;
+  mcq::onboard::OnboardConfig c;
+  c.ground_link.lost_after_s = 1.0;
+  c.ground_link.home_on_loss = true;
+  c.ground_link.home_after_s = 0.5;
+  OnboardBench bench(runner, c);
+  bench.onboard().onGroundHeartbeat(0.05);  // heard before the start
+  bench.takeOff();                          // started at 0.1 s: armed
+  ASSERT_TRUE(bench.onboard().groundLink().armed());
+  for (double t = 1.0; t < 2.0; t += 0.1) {
+    bench.onboard().onGroundHeartbeat(bench.out.statuses.back().t_s);
+    bench.fly(t, t + 0.1);
+  }
+  EXPECT_EQ(bench.out.count("ground_link_lost"), 0u) << "echoed: not lost";
+  const double last_echo = bench.out.statuses.back().t_s;
+  bench.onboard().onGroundHeartbeat(last_echo);  // the last one: the ground goes silent
+  EXPECT_FALSE(bench.onboard().groundLinkLossDue(last_echo + 1.0));
+  EXPECT_TRUE(bench.onboard().groundLinkLossDue(last_echo + 1.01));
+  bench.fly(2.0, last_echo + 1.2);
+  ASSERT_EQ(bench.out.count("ground_link_lost"), 1u);
+  EXPECT_TRUE(bench.out.find("ground_link_lost")->warning);
+  EXPECT_NEAR(bench.out.find("ground_link_lost")->t_s, last_echo + 1.005, 1e-9);
+  EXPECT_EQ(bench.onboard().phase(), Phase::Explore) << "home only after home_after_s";
+  bench.fly(last_echo + 1.2, last_echo + 1.6);
+  ASSERT_EQ(bench.out.count("ground_link_home"), 1u);
+  EXPECT_NE(bench.out.find("ground_link_home")->text.find("home accepted"), std::string::npos);
+  // The bench's vehicle never left home: homing ends in the landing at once.
+  const auto homeward = [&] { return bench.onboard().phase() == Phase::Homing || bench.onboard().phase() == Phase::Landing; };
+  EXPECT_TRUE(homeward()) << bench.out.find("ground_link_home")->text;
+  bench.onboard().onGroundHeartbeat(bench.out.statuses.back().t_s);
+  bench.fly(last_echo + 1.6, last_echo + 1.7);
+  EXPECT_EQ(bench.out.count("ground_link_restored"), 1u);
+  EXPECT_TRUE(homeward()) << "a link back does not undo the turn home";
+}
+
+TEST(Onboard, AFlightThatNeverHeardTheGroundIsNotWatched) {
+  InlineJobRunner runner;
+  OnboardBench bench(runner);
+  bench.takeOff();
+  bench.fly(1.0, 8.0);
+  EXPECT_FALSE(bench.onboard().groundLink().armed());
+  EXPECT_EQ(bench.out.count("ground_link_lost"), 0u);
+}
+
 }  // namespace
