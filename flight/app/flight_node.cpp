@@ -107,6 +107,11 @@ struct FlightNode::Impl final : onboard::OnboardOutputs {
   std::uint64_t held_step = std::numeric_limits<std::uint64_t>::max();
   double last_held_status_wall_s = 0.0;
   bool holding = false;  // inside the lockstep hold's announcement: seq 0, not stored
+  // Test-bench outages: whether the last status fell in one, and the stamp
+  // of the first status sent after one whose echo a lockstep run waits for.
+  bool last_status_cut = false;
+  long long restore_echo_ns = -1;
+  long long max_echo_ns = 0;
 
   // Scratch samples.
   msg::SimClock clock_in;
@@ -172,8 +177,17 @@ struct FlightNode::Impl final : onboard::OnboardOutputs {
     // gets ready: how many there are depends on wall time, so they are not
     // numbered (seq 0) and not stored; the mission's statuses are 1, 2, ...
     const std::uint32_t seq = holding ? 0 : store.addStatus(s, refused);
+    const bool cut = cutAt(s.t_s);
+    if (!cut && last_status_cut && onboard.groundLink().lost()) restore_echo_ns = stampOf(s.t_s).t_ns();
+    last_status_cut = cut;
+    if (cut) return;  // the link is cut: kept on board, asked for later
     toStatusMsg(s, seq, refused, status_out);
     status_w.write(status_out);
+  }
+  bool cutAt(double t_s) const {
+    for (const auto& o : config.link_outages)
+      if (t_s >= o.at_s && t_s < o.at_s + o.for_s) return true;
+    return false;
   }
   static void toStatusMsg(const autonomy::FlightStatus& s, std::uint32_t seq, std::uint64_t refused,
                           msg::MissionStatus& m) {
@@ -193,6 +207,10 @@ struct FlightNode::Impl final : onboard::OnboardOutputs {
   }
   void event(const onboard::OnboardEvent& e) override {
     const std::uint32_t seq = store.addEvent(e.t_s, e.code, e.text, e.warning);
+    if (cutAt(e.t_s)) {
+      spdlog::info("{} (not sent: ground link cut): {}", e.code, e.text);
+      return;
+    }
     msg::Event m = toEventMsg(seq, e.t_s, e.code, e.text, e.warning);
     event_w.write(m);
     if (e.warning) spdlog::warn("{}: {}", e.code, e.text);
@@ -257,6 +275,7 @@ struct FlightNode::Impl final : onboard::OnboardOutputs {
         continue;
       }
       if (echo > 0) onboard.onGroundHeartbeat(static_cast<double>(echo) * 1e-9);
+      max_echo_ns = std::max(max_echo_ns, echo);
     }
   }
 
@@ -264,6 +283,7 @@ struct FlightNode::Impl final : onboard::OnboardOutputs {
   // replies of at most 100 samples (at least one reply, which says what is
   // stored when nothing of the range is).
   void serveDownlink(const msg::DownlinkRequest& req) {
+    if (cutAt(now_s())) return;  // not heard: the ground asks again
     const bool status_stream = req.stream() == msg::DOWNLINK_STATUS;
     if ((!status_stream && req.stream() != msg::DOWNLINK_EVENTS) || req.first_seq() < 1 ||
         req.last_seq() < req.first_seq()) {
@@ -314,6 +334,19 @@ struct FlightNode::Impl final : onboard::OnboardOutputs {
   // time to arrive, so a live but busy ground never makes a loss (and a
   // lockstep run stays the same for a seed); a silent ground is declared
   // lost at that same step, only later in wall time.
+  // Lockstep, after a test-bench outage: the first status sent after it is
+  // echoed before the next step, so the link's return is judged at that
+  // step in every run.
+  void awaitRestoreEcho(const std::atomic<bool>& stop) {
+    if (!lockstep() || restore_echo_ns < 0) return;
+    const double w0 = Clock::wall_s();
+    while (max_echo_ns < restore_echo_ns && !stop.load() && Clock::wall_s() - w0 < config.link_wait_wall_s) {
+      node.wait(std::chrono::milliseconds(20));
+      takeHeartbeats();
+    }
+    restore_echo_ns = -1;
+  }
+
   void awaitGroundLink(double t_s, const std::atomic<bool>& stop) {
     if (!lockstep() || !onboard.groundLinkLossDue(t_s)) return;
     const double w0 = Clock::wall_s();
@@ -590,6 +623,7 @@ struct FlightNode::Impl final : onboard::OnboardOutputs {
           timeInto(lt.step_wall_s, lt.step_cpu_s, [&] { answered = answerImuStep(); });
           if (!answered) break;
           ++lt.steps;
+          awaitRestoreEcho(stop);
         } else if (imuFailedStepDue()) {
           awaitGroundLink(static_cast<double>(failed_imu_ns) * 1e-9, stop);
           timeInto(lt.step_wall_s, lt.step_cpu_s, [&] {

@@ -8,6 +8,7 @@
 
 #include <atomic>
 #include <memory>
+#include <vector>
 
 #include "app/clock.hpp"
 #include "autonomy/exploration_pipeline.hpp"
@@ -25,6 +26,13 @@ struct FlightNodeConfig {
   // Lockstep: how long (wall time) the step where the ground link would be
   // declared lost waits for a late heartbeat first (docs/ground-link.md).
   double link_wait_wall_s = 2.0;
+  // Test bench: cuts of the ground link on simulated time, [at_s, at_s + for_s):
+  // statuses and events stamped inside are stored, not sent; the ground's
+  // store requests are not answered (docs/ground-link.md).
+  struct Outage {
+    double at_s = 0.0, for_s = 0.0;
+  };
+  std::vector<Outage> link_outages;
   // Estimate source, exploration latency, status rate, recorder (log dir,
   // map.bt, map snapshots): onboard/onboard.hpp.
   onboard::OnboardConfig onboard;

@@ -1,6 +1,7 @@
 // mcq_flight: the onboard flight stack process.
 //   mcq_flight [--config TUNING.yaml] [--log-dir DIR] [--domain N] [--clock sim|system]
 //              [--map-resolution M] [--max-range M] [--map-snapshot-every-s S]
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
@@ -53,6 +54,10 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"sim", "system"}));
   app.add_option("--nmpc-time-cap", nmpc_cap_s, "real time: cap on one NMPC solve, s (0 = none)")
       ->check(CLI::Range(0.0, 0.05));
+  std::vector<std::string> outages;
+  app.add_option("--ground-link-outage", outages,
+                 "test bench: cut the ground link for FOR s of simulated time from AT s (AT:FOR; repeatable; "
+                 "docs/ground-link.md)");
   bool print_tuning = false;
   app.add_flag("--print-tuning", print_tuning,
                "print the effective tuning (defaults, --config, map options) as YAML and exit");
@@ -91,6 +96,22 @@ int main(int argc, char** argv) {
       return 0;
     }
     cfg.onboard.ground_link = tuning.ground_link;
+    for (const auto& o : outages) {
+      const auto colon = o.find(':');
+      double at = -1.0, len = -1.0;
+      try {
+        if (colon == std::string::npos) throw std::invalid_argument("no colon");
+        std::size_t n1 = 0, n2 = 0;
+        at = std::stod(o.substr(0, colon), &n1);
+        len = std::stod(o.substr(colon + 1), &n2);
+        if (n1 != colon || n2 != o.size() - colon - 1) throw std::invalid_argument("trailing text");
+      } catch (const std::exception&) {
+        throw std::invalid_argument("--ground-link-outage: expected AT:FOR in seconds, got '" + o + "'");
+      }
+      if (!std::isfinite(at) || at < 0.0 || !std::isfinite(len) || len <= 0.0)
+        throw std::invalid_argument("--ground-link-outage " + o + ": AT must be >= 0 and FOR > 0 s");
+      cfg.link_outages.push_back({at, len});
+    }
     mcq::autonomy::FlightStackConfig& stack = tuning.stack;
     mcq::autonomy::ExplorationPipelineConfig& pipeline = tuning.pipeline;
     std::shared_ptr<mcq::flight::Clock> clock = mcq::flight::makeClock(*mcq::flight::clockSourceFromName(clock_name));

@@ -391,6 +391,11 @@ int runScenario(const ScenarioOptions& options, std::FILE* out, std::FILE* log,
     flight.args.push_back(copy);
     sum.flight_config = copy;
   }
+  // Test bench: cuts of the ground link, made by the flight on simulated time.
+  for (const auto& o : sc.ground_link_outages) {
+    flight.args.push_back("--ground-link-outage");
+    flight.args.push_back(fmt(o.at_s) + ":" + fmt(o.for_s));
+  }
   if (sc.map_snapshot_every_s > 0.0) {
     // Map snapshots for coverage over time, if this flight build has them;
     // without, the run goes on with the final map only (and says so).

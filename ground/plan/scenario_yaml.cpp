@@ -49,6 +49,20 @@ Scenario parseScenarioYaml(const std::string& text, const std::string& scenario_
           report.add("faults", e.what(), line("faults"));
         }
       }
+      if (auto gl = top.child("ground_link")) {
+        for (auto& o : gl->children("outages", true)) {
+          LinkOutage c;
+          o.number("at_s", c.at_s, true);
+          o.number("for_s", c.for_s, true);
+          if (!std::isfinite(c.at_s) || c.at_s < 0.0)
+            report.add("ground_link.outages.at_s", "must be a finite number >= 0 s", o.line());
+          if (!std::isfinite(c.for_s) || c.for_s <= 0.0)
+            report.add("ground_link.outages.for_s", "must be a finite number > 0 s", o.line());
+          o.finish();
+          s.ground_link_outages.push_back(c);
+        }
+        gl->finish();
+      }
       if (auto ex = top.child("expect")) {
         auto& x = s.expect;
         auto opt_number = [&](const char* k, std::optional<double>& out) {

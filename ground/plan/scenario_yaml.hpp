@@ -34,6 +34,13 @@ struct ScenarioExpectations {
   }
 };
 
+// A cut of the ground<->flight link, on the mission's simulated time
+// (`ground_link: {outages: [{at_s, for_s}]}`; mcq_flight --ground-link-outage).
+struct LinkOutage {
+  double at_s = 0.0;   // start, s of simulated time
+  double for_s = 0.0;  // length, s
+};
+
 struct Scenario {
   std::string name;
   std::string world;               // resolved path of the world file
@@ -58,6 +65,7 @@ struct Scenario {
   // validated here, applied by mcq_sim, which reads them from the scenario file.
   std::size_t fault_count = 0;
   std::string faults_file;            // the scenario file itself when it has faults
+  std::vector<LinkOutage> ground_link_outages;  // docs/ground-link.md
   ScenarioExpectations expect;
 };
 

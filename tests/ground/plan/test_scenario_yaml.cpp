@@ -159,8 +159,26 @@ INSTANTIATE_TEST_SUITE_P(
                       Bad{"limit_zero", "name: n\nworld: w\nplan: p\nsim_time_limit_s: 0\n",
                           "sim_time_limit_s"},
                       Bad{"unknown", "name: n\nworld: w\nplan: p\nspeed: 3\n", "speed"},
+                      Bad{"outage_negative", "name: n\nworld: w\nplan: p\nground_link:\n  outages:\n    - {at_s: -1, for_s: 5}\n",
+                          "ground_link.outages.at_s"},
+                      Bad{"outage_zero", "name: n\nworld: w\nplan: p\nground_link:\n  outages:\n    - {at_s: 1, for_s: 0}\n",
+                          "ground_link.outages.for_s"},
+                      Bad{"outage_unknown", "name: n\nworld: w\nplan: p\nground_link:\n  outages:\n    - {at_s: 1, for_s: 2, x: 3}\n",
+                          "ground_link.outages[0].x"},
                       Bad{"empty", "", "file"}),
     [](const ::testing::TestParamInfo<Bad>& i) { return std::string(i.param.name); });
+
+TEST(ScenarioGroundLink, OutagesAreRead) {
+  ScenarioLoadOptions o;
+  o.require_files = false;
+  const Scenario s = parseScenarioYaml(
+      "name: n\nworld: w\nplan: p\nground_link:\n  outages:\n    - {at_s: 12, for_s: 12}\n    - {at_s: 40.5, for_s: 3}\n",
+      "/tmp", o);
+  ASSERT_EQ(s.ground_link_outages.size(), 2u);
+  EXPECT_DOUBLE_EQ(s.ground_link_outages[1].at_s, 40.5);
+  EXPECT_DOUBLE_EQ(s.ground_link_outages[1].for_s, 3.0);
+  EXPECT_TRUE(parseScenarioYaml("name: n\nworld: w\nplan: p\n", "/tmp", o).ground_link_outages.empty());
+}
 
 TEST(ExampleScenarios, PointAtTheRepoFiles) {
   ScenarioLoadOptions o;
