@@ -79,7 +79,8 @@ const std::vector<Entry>& entries() {
       entry(topics::kSimEvent),    entry(topics::kActuators),    entry(topics::kPlan),
       entry(topics::kPlanAck),     entry(topics::kCommand),      entry(topics::kCommandAck),
       entry(topics::kStatus),      entry(topics::kFlightEvent),  entry(topics::kMapRequest),
-      entry(topics::kMapChunk),
+      entry(topics::kMapChunk),    entry(topics::kGroundHeartbeat), entry(topics::kDownlinkRequest),
+      entry(topics::kDownlinkReply),
   };
   return all;
 }
