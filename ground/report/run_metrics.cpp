@@ -171,7 +171,7 @@ std::string runRecordFile(const std::string& run_dir) {
   // The onboard record (10 Hz, written as it flies) is the finer one; the
   // ground's telemetry (what the link delivered) is the fallback.
   std::error_code ec;
-  for (const fs::path f : {fs::path(run_dir) / "flight" / "flight_log.csv", fs::path(run_dir) / kTelemetryCsv})
+  for (const fs::path& f : {fs::path(run_dir) / "flight" / "flight_log.csv", fs::path(run_dir) / kTelemetryCsv})
     if (fs::is_regular_file(f, ec)) return f.string();
   return "";
 }

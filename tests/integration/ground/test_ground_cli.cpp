@@ -146,7 +146,9 @@ TEST_F(GroundCli, EveryCommandIsAcknowledged) {
     EXPECT_NE(got[i].command_id, 0u);
     // Sequence numbers keep increasing across ground processes; the expiry
     // is the flight's mission time (none reported: 0) plus 30 s.
-    if (i > 0) EXPECT_GT(got[i].sequence, got[i - 1].sequence);
+    if (i > 0) {
+      EXPECT_GT(got[i].sequence, got[i - 1].sequence);
+    }
     EXPECT_EQ(got[i].expires_t_ns, 30000000000LL);
     EXPECT_EQ(got[i].plan_id, i == 0 ? "p" : "");
     EXPECT_EQ(got[i].plan_version, i == 0 ? 3u : 0u);

@@ -139,9 +139,9 @@ TEST_F(RecorderRestart, KilledRecorderRestartedFindsEveryStatusAndEventOnceAndIn
   ASSERT_GE(recorded.size(), end_index);
   ASSERT_LE(recorded.size(), logged.size());
   for (std::size_t i = 0; i < recorded.size(); ++i) ASSERT_EQ(recorded[i], logged[i]) << "flight event " << i + 1;
-  const auto has = [&](const std::string& code) {
+  const auto has = [&](const std::string& prefix) {
     for (const auto& e : recorded)
-      if (e.rfind(code + ":", 0) == 0) return true;
+      if (e.rfind(prefix + ":", 0) == 0) return true;
     return false;
   };
   EXPECT_TRUE(has("ground_link_lost"));
