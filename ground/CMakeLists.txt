@@ -1,1 +1,1 @@
-mcq_components(plan report mcap app)
+mcq_components(plan report mcap foxglove app)

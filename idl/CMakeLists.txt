@@ -21,11 +21,11 @@ target_link_libraries(mcq_tool PUBLIC CLI11::CLI11)
 target_compile_options(mcq_tool PRIVATE ${MCQ_WARNINGS})
 
 mcq_idl_library(mcq_msgs IDLS
-  mcq_common.idl mcq_sim.idl mcq_vehicle.idl mcq_lidar.idl mcq_mission.idl)
+  mcq_common.idl mcq_sim.idl mcq_vehicle.idl mcq_lidar.idl mcq_mission.idl mcq_view.idl)
 
 # The IDL text of every message file, includes inlined (the MCAP schemas of
 # the mission log, docs/mcap.md), written at build time from the .idl files.
-set(MCQ_IDL_FILES mcq_common.idl mcq_sim.idl mcq_vehicle.idl mcq_lidar.idl mcq_mission.idl)
+set(MCQ_IDL_FILES mcq_common.idl mcq_sim.idl mcq_vehicle.idl mcq_lidar.idl mcq_mission.idl mcq_view.idl)
 set(MCQ_IDL_SCHEMAS ${PROJECT_BINARY_DIR}/generated/idl_schemas.cpp)
 set(idl_inputs)
 foreach(idl ${MCQ_IDL_FILES})

@@ -20,6 +20,7 @@
 #include "mcq_missionPubSubTypes.h"
 #include "mcq_simPubSubTypes.h"
 #include "mcq_vehiclePubSubTypes.h"
+#include "mcq_viewPubSubTypes.h"
 
 namespace mcq::flight {
 
@@ -61,6 +62,9 @@ struct FlightNode::Impl final : onboard::OnboardOutputs {
   dds::Writer<msg::PlanAck> plan_ack_w;
   dds::Writer<msg::CommandAck> command_ack_w;
   dds::Writer<msg::MapChunk> map_chunk_w;
+  dds::Writer<msg::FrontierSets> view_frontiers_w;
+  dds::Writer<msg::PlannedPath> view_path_w;
+  dds::Writer<msg::MapCells> view_map_w;
 
   // Scans are reliable in lockstep (the clock announces them and we wait for
   // them), best effort when paced; the reader follows the clock's mode.
@@ -94,7 +98,7 @@ struct FlightNode::Impl final : onboard::OnboardOutputs {
   long long last_battery_ns = -1;
   std::uint64_t held_step = std::numeric_limits<std::uint64_t>::max();
   double last_held_status_wall_s = 0.0;
-  std::uint32_t status_seq = 0, event_seq = 0;
+  std::uint32_t status_seq = 0, event_seq = 0, view_seq = 0;
 
   // Scratch samples.
   msg::SimClock clock_in;
@@ -127,6 +131,9 @@ struct FlightNode::Impl final : onboard::OnboardOutputs {
         plan_ack_w(node.writer(topics::kPlanAck)),
         command_ack_w(node.writer(topics::kCommandAck)),
         map_chunk_w(node.writer(topics::kMapChunk)),
+        view_frontiers_w(node.writer(topics::kViewFrontiers)),
+        view_path_w(node.writer(topics::kViewPath)),
+        view_map_w(node.writer(topics::kViewMap)),
         onboard(withStopwatches(c.onboard), sc, timed(pc), runner, *this) {
     if (clock->known()) makeScanReader();
   }
@@ -164,6 +171,47 @@ struct FlightNode::Impl final : onboard::OnboardOutputs {
     event_w.write(m);
     if (e.warning) spdlog::warn("{}: {}", e.code, e.text);
     else spdlog::info("{}: {}", e.code, e.text);
+  }
+
+  // The live view's copies of the exploration step (docs/foxglove.md).
+  static msg::Point3f point3f(const Eigen::Vector3f& p) {
+    msg::Point3f q;
+    q.x(p.x());
+    q.y(p.y());
+    q.z(p.z());
+    return q;
+  }
+  void view(const autonomy::ExplorationOutput& step) override {
+    const auto& v = *step.view;
+    const auto stamp = stampOf(step.t_s);
+    ++view_seq;
+    msg::FrontierSets f;
+    f.stamp(stamp);
+    f.seq(view_seq);
+    f.direct_count(static_cast<std::uint32_t>(v.direct_count));
+    f.indirect_count(static_cast<std::uint32_t>(v.indirect_count));
+    for (const auto& p : v.direct_W) f.direct_W().push_back(point3f(p));
+    for (const auto& p : v.indirect_W) f.indirect_W().push_back(point3f(p));
+    view_frontiers_w.write(f);
+
+    msg::PlannedPath path;
+    path.stamp(stamp);
+    path.seq(view_seq);
+    path.goal_valid(step.kind != autonomy::GoalKind::None);
+    path.goal_W(dds::vec3ToMsg(step.goal_W));
+    path.goal_kind(step.kind == autonomy::GoalKind::None ? "" : autonomy::toString(step.kind));
+    const std::size_t n = std::min<std::size_t>(step.path_W.size(), autonomy::ExplorationView::kMaxPoints);
+    for (std::size_t i = 0; i < n; ++i) path.path_W().push_back(point3f(step.path_W[i].cast<float>()));
+    view_path_w.write(path);
+
+    msg::MapCells map;
+    map.stamp(stamp);
+    map.seq(view_seq);
+    map.cell_size_m(v.cube_m);
+    map.total(static_cast<std::uint32_t>(v.occupied_count));
+    map.centres_W().reserve(v.occupied_W.size());
+    for (const auto& p : v.occupied_W) map.centres_W().push_back(point3f(p));
+    view_map_w.write(map);
   }
 
   // ---- ground side ---------------------------------------------------------

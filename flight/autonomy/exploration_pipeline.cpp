@@ -77,6 +77,8 @@ void ExplorationPipeline::applyParams(const mission::ExplorationParams& p) {
   // afresh too, so every cell goes through Algorithm 1 (before take-off this
   // loses a few scans of the pad).
   mapper_ = std::make_unique<mapping::Mapper>(config_.mapper);
+  view_cubes_.clear();
+  view_centres_.clear();
   makePlanners();  // the layer referred to the old map
   // A fresh strategy too (the graph-based one keeps graphs of the old map).
   std::unique_ptr<GoalStrategy> strategy = makeGoalStrategy(p.strategy, config_);
@@ -163,6 +165,43 @@ planner::CostMap& ExplorationPipeline::sharedCostLayer() {
   return *cost_layer_;
 }
 
+void ExplorationPipeline::trackViewCubes() {
+  const int n = config_.view_cube_cells;
+  if (n <= 0) return;
+  const auto& tree = mapper_->tree();
+  const double res = tree.getResolution();
+  for (const auto& c : mapper_->changedCells()) {
+    if (!c.occupied) continue;
+    const std::uint64_t cx = c.key[0] / static_cast<unsigned>(n), cy = c.key[1] / static_cast<unsigned>(n),
+                        cz = c.key[2] / static_cast<unsigned>(n);
+    if (!view_cubes_.insert((cx << 32) | (cy << 16) | cz).second) continue;
+    // The cube's first cell's centre, moved to the cube's centre.
+    const octomap::OcTreeKey first(static_cast<octomap::key_type>(cx * static_cast<unsigned>(n)),
+                                   static_cast<octomap::key_type>(cy * static_cast<unsigned>(n)),
+                                   static_cast<octomap::key_type>(cz * static_cast<unsigned>(n)));
+    const octomap::point3d p = tree.keyToCoord(first);
+    const double shift = 0.5 * res * (n - 1);
+    view_centres_.emplace_back(static_cast<float>(p.x() + shift), static_cast<float>(p.y() + shift),
+                               static_cast<float>(p.z() + shift));
+  }
+}
+
+ExplorationView ExplorationPipeline::makeView(const explorer::ExplorationResult& r) const {
+  ExplorationView v;
+  v.direct_count = r.num_direct;
+  v.indirect_count = r.num_indirect;
+  for (const auto& cc : explorer_ptr_->classified()) {
+    auto& list = cc.direct ? v.direct_W : v.indirect_W;
+    if (list.size() < ExplorationView::kMaxPoints) list.push_back(cc.cluster.view_point_W.cast<float>());
+  }
+  v.occupied_count = view_centres_.size();
+  v.occupied_W.assign(view_centres_.begin(),
+                      view_centres_.begin() + static_cast<long>(std::min(view_centres_.size(), ExplorationView::kMaxCubes)));
+  if (config_.view_cube_cells > 0)
+    v.cube_m = static_cast<float>(config_.view_cube_cells * mapper_->tree().getResolution());
+  return v;
+}
+
 ExplorationOutput ExplorationPipeline::run(const ExplorationInput& in) {
   if (in.params && (!params_ || !(in.params->n_neighbours == params_->n_neighbours &&
                                   in.params->known_radius_m == params_->known_radius_m &&
@@ -190,6 +229,7 @@ ExplorationOutput ExplorationPipeline::run(const ExplorationInput& in) {
   };
   mapper_->insertScan(in.points_W, in.origin_W);
   lap_ms(out.timing.map_ms);
+  trackViewCubes();
   // Algorithm 1 runs on the changed cells only; the planners repair the same cells.
   changed_.clear();
   for (const auto& c : mapper_->changedCells()) changed_.push_back(c.key);
@@ -211,6 +251,7 @@ ExplorationOutput ExplorationPipeline::run(const ExplorationInput& in) {
   explorer_ptr_->classifyAndSelect(*mapper_, in.p_W, in.v_fwd_W, r);
   lap_ms(out.timing.classify_ms);
   mapper_->resetChangeDetection();
+  if (in.view) out.view = makeView(r);
 
   out.frontiers_direct = r.num_direct;
   out.frontiers_indirect = r.num_indirect;

@@ -18,6 +18,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <unordered_set>
 #include <vector>
 
 #include <Eigen/Core>
@@ -50,6 +51,10 @@ struct ExplorationPipelineConfig {
   GoalProgressConfig goal_progress;   // a goal not come closer to is given up (goal_progress.hpp)
   NearestFrontierConfig nearest;      // strategy nearest_frontier (docs/baselines.md)
   GraphBasedConfig graph;             // strategy graph_based (docs/baselines.md)
+  // The live view's coarse map (ExplorationView::occupied_W): cubes of this
+  // many map cells a side, kept from every scan's changed cells; 0: none kept.
+  // A copy for the ground only: nothing the step decides reads it.
+  int view_cube_cells = 4;
   // Optional: the process layer supplies a clock (s; wall or thread CPU) to time the
   // step's parts for the performance record (ExplorationOutput::timing);
   // never a decision. The library reads no clock itself.
@@ -82,6 +87,26 @@ struct ExplorationInput {
   std::optional<mission::ExplorationParams> params;
   // The plan's geofence: frontiers outside it (shrunk by a margin) are not goals.
   std::optional<mission::Geofence> geofence;
+  // Fill ExplorationOutput::view: a copy of the frontier sets and the coarse
+  // map for the live view (docs/foxglove.md). Changes nothing the step decides.
+  bool view = false;
+};
+
+// A read-only copy of what one step holds, for the ground's live view
+// (mcq_ground view, docs/foxglove.md). Lists are capped at kMaxPoints
+// (frontiers) and kMaxCubes (map); the counts say how many there were.
+struct ExplorationView {
+  static constexpr std::size_t kMaxPoints = 4096;
+  static constexpr std::size_t kMaxCubes = 262144;
+  std::vector<Eigen::Vector3f> direct_W;    // view points of the clusters in D, m
+  std::vector<Eigen::Vector3f> indirect_W;  // view points of the clusters in I, m
+  std::size_t direct_count = 0;             // |D|
+  std::size_t indirect_count = 0;           // |I|
+  // Centres of the cubes of view_cube_cells map cells a side that have held an
+  // occupied map cell so far, in the order they were first seen, m.
+  std::vector<Eigen::Vector3f> occupied_W;
+  std::size_t occupied_count = 0;
+  float cube_m = 0.0f;                      // edge of a cube, m (0: no coarse map kept)
 };
 
 // Planner work and memory over the mission (cumulative since construction).
@@ -119,6 +144,8 @@ struct ExplorationOutput {
   // else of this output is valid and the flight treats it as "no reachable
   // frontier" (home), never as a crash.
   std::string error;
+  // With ExplorationInput::view: the copy for the live view.
+  std::optional<ExplorationView> view;
 };
 
 class ExplorationPipeline : private GoalServices {
@@ -148,6 +175,8 @@ class ExplorationPipeline : private GoalServices {
   bool goalPlan(const Eigen::Vector3d& p_W, const Eigen::Vector3d& goal_W, planner::Path& path);
   void countCap(const planner::DStarPlus& p, bool goal);
   void updateHomePath(const ExplorationInput& in, bool force);
+  void trackViewCubes();
+  ExplorationView makeView(const explorer::ExplorationResult& r) const;
 
   ExplorationPipelineConfig config_;
   std::unique_ptr<mapping::Mapper> mapper_;
@@ -166,6 +195,9 @@ class ExplorationPipeline : private GoalServices {
   std::vector<Eigen::Vector3d> home_path_W_;
   std::optional<mission::ExplorationParams> params_;
   std::unique_ptr<explorer::Explorer> explorer_ptr_;
+  // The live view's coarse map: packed cube keys seen, their centres in order.
+  std::unordered_set<std::uint64_t> view_cubes_;
+  std::vector<Eigen::Vector3f> view_centres_;
 };
 
 // Length of a polyline, m.

@@ -178,6 +178,7 @@ void Onboard::applyResult(const autonomy::ExplorationOutput& out) {
                              fmt2(goal_stall_s_) + " s",
          false);
   if (!out.note.empty() && out.kind == autonomy::GoalKind::None && before.goal_valid) post("no_goal", out.note, false);
+  if (out.view) out_.view(out);
 }
 
 void Onboard::startExploration(const autonomy::VehicleEstimate& est) {
@@ -195,6 +196,10 @@ void Onboard::startExploration(const autonomy::VehicleEstimate& est) {
     return;
   }
   stack_.fillExplorationRequest(scan_in_);
+  if (config_.view_period_s > 0.0 && scan_in_.t_s >= next_view_t_s_) {
+    scan_in_.view = true;
+    next_view_t_s_ = scan_in_.t_s + config_.view_period_s;
+  }
   auto snapshots = end_reported_ ? std::vector<std::string>{} : recorder_.snapshotsBefore(scan_in_.t_s);
   exploration_.submit(std::move(scan_in_), std::move(snapshots));
   scan_in_ = autonomy::ExplorationInput{};

@@ -40,6 +40,10 @@ struct OnboardConfig {
   // Paced: a control step later than this after the previous one is
   // reported (event control_late, summary.txt): the machine did not keep up.
   double control_gap_report_s = 0.05;
+  // A copy of the exploration step for the live view (frontier sets, D*+
+  // path, coarse map; OnboardOutputs::view) every this much simulated time;
+  // 0: none. It changes nothing the flight computes.
+  double view_period_s = 1.0;
 };
 
 struct OnboardEvent {
@@ -58,6 +62,9 @@ class OnboardOutputs {
   virtual void rotors(std::uint64_t step, double t_s, const Rotors& omega_rad_s) = 0;
   virtual void status(const autonomy::FlightStatus& status) = 0;
   virtual void event(const OnboardEvent& event) = 0;
+  // An exploration step's result carrying a view copy (step.view is set),
+  // when it takes effect (docs/foxglove.md). By default dropped.
+  virtual void view(const autonomy::ExplorationOutput& step) { (void)step; }
 };
 
 // How a step is asked for.
@@ -155,6 +162,7 @@ class Onboard {
   bool stepped_ = false;
   bool end_reported_ = false;
   double next_status_t_s_ = 0.0;
+  double next_view_t_s_ = 0.0;
   bool have_answered_ = false;
   long long answered_ns_ = 0;
   double control_gap_max_s_ = 0.0;

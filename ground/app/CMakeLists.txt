@@ -20,13 +20,24 @@ mcq_library(mcq_ground_app_core
 # dds/domain_lock.hpp (header-only, no Fast DDS): the runner reserves its domain.
 target_include_directories(mcq_ground_app_core PUBLIC ${PROJECT_SOURCE_DIR}/idl)
 
+# The Foxglove WebSocket server (websocketpp on standalone asio, no DDS): the
+# transport of `mcq_ground view` (docs/foxglove.md).
+find_path(MCQ_WEBSOCKETPP_INCLUDE websocketpp/server.hpp REQUIRED)
+find_path(MCQ_ASIO_INCLUDE asio.hpp REQUIRED)
+mcq_library(mcq_ground_foxglove_server
+  SOURCES foxglove_server.cpp
+  PUBLIC_LIBS mcq_foxglove
+  PRIVATE_LIBS Threads::Threads)
+target_include_directories(mcq_ground_foxglove_server SYSTEM PRIVATE ${MCQ_WEBSOCKETPP_INCLUDE} ${MCQ_ASIO_INCLUDE})
+
 # The DDS operations of the ground station.
 mcq_library(mcq_ground_app_dds
   SOURCES
     ground_client.cpp
     recorder.cpp
     watcher.cpp
-  PUBLIC_LIBS mcq_ground_app_core mcq_dds mcq_mcap_writer mcq_idl_schemas)
+    viewer.cpp
+  PUBLIC_LIBS mcq_ground_app_core mcq_dds mcq_mcap_writer mcq_idl_schemas mcq_ground_foxglove_server)
 
 # OctoMap + PCL in one translation unit (see McqDependencies for pcl_io).
 mcq_library(mcq_ground_map_export

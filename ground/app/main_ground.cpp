@@ -4,6 +4,7 @@
 //   mcq_ground start|pause|resume|home|land|abort [--timeout S]
 //   mcq_ground watch [--once] [--timeout S]
 //   mcq_ground record --out DIR [--until-end] [--timeout S] [--no-mcap] [--realtime]
+//   mcq_ground view [--port P] [--host H] [--timeout S] [--until-end]
 //   mcq_ground map get OUT.bt [--pcd OUT.pcd] [--xyz OUT.xyz] [--timeout S]
 //   mcq_ground report RUN_DIR
 //   mcq_ground compare [LABEL=]RUN... --out DIR [--title T]
@@ -29,6 +30,7 @@
 #include "app/ground_client.hpp"
 #include "app/map_export.hpp"
 #include "app/recorder.hpp"
+#include "app/viewer.hpp"
 #include "app/watcher.hpp"
 #include "dds/node.hpp"
 #include "plan/plan_yaml.hpp"
@@ -143,6 +145,16 @@ int main(int argc, char** argv) {
   record->add_flag("--no-mcap", no_mcap, "do not write DIR/mission.mcap (every topic's samples, docs/mcap.md)");
   record->add_flag("--realtime", rec_cfg.realtime,
                    "the simulator runs in real time: read scans best effort (default: lockstep, reliable)");
+
+  ViewConfig view_cfg;
+  auto* view = app.add_subcommand("view", "live view for Foxglove: a Foxglove WebSocket server of the mission (docs/foxglove.md)");
+  view->add_option("--port", view_cfg.port, "TCP port (default 8765; 0: any free one, printed)")->check(CLI::Range(0, 65535));
+  view->add_option("--host", view_cfg.host, "address to listen on (default 127.0.0.1: this machine only)");
+  view->add_option("--timeout", view_cfg.timeout_s, "stop after S s (default: until interrupted)")
+      ->check(CLI::NonNegativeNumber);
+  view->add_flag("--until-end", view_cfg.until_end, "stop a few seconds after the mission has landed or aborted");
+  view->add_option("--scan-rate", view_cfg.scan_hz, "at most this many scans a wall second to Foxglove (default 5)")
+      ->check(CLI::Range(0.1, 100.0));
 
   std::string bt_out, pcd_out, xyz_out;
   double map_timeout = 30.0;
@@ -263,6 +275,10 @@ int main(int argc, char** argv) {
       watch_cfg.domain_id = domain_id;
       watch_cfg.in_place = !watch_lines && ::isatty(::fileno(stdout));
       return finish(runWatch(watch_cfg, g_stop, stdout));
+    }
+    if (view->parsed()) {
+      view_cfg.domain_id = domain_id;
+      return finish(runView(view_cfg, g_stop, stdout));
     }
     if (record->parsed()) {
       rec_cfg.domain_id = domain_id;

@@ -49,6 +49,9 @@ int main(int argc, char** argv) {
   app.add_flag("--allow-stale-images", o.allow_stale_images,
                "with --containers: fly images even if their binaries are not this build's");
   app.add_option("--flight-image", o.flight_image, "flight-stack image for --containers");
+  app.add_option("--view", o.view_port,
+                 "also serve a live view for Foxglove on ws://127.0.0.1:PORT (mcq_ground view, docs/foxglove.md)")
+      ->check(CLI::Range(0, 65535));
   app.add_flag("--quiet", o.quiet, "no progress line (mission time, phase, volume, battery, speed-up)");
   app.add_flag("--mcap", o.mcap,
                "the recorder also writes mission.mcap, every topic's samples (docs/mcap.md; about 270 MB a "

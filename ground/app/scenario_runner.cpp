@@ -10,6 +10,7 @@
 #include <ctime>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <iterator>
 #include <sstream>
 #include <stdexcept>
@@ -475,6 +476,17 @@ int runScenario(const ScenarioOptions& options, std::FILE* out, std::FILE* log,
   // removes only those, so runs going on beside this one are not touched.
   if (::access(kFastddsTool, X_OK) == 0)
     runToEnd(SpawnSpec{kFastddsTool, {"shm", "clean"}, L.ground_log, {}}, 30.0);
+  // The live view (mcq_ground view) for Foxglove, when asked for: a reader of
+  // the mission like the recorder, which changes nothing the mission computes.
+  std::optional<Child> viewer;
+  if (options.view_port >= 0) {
+    SpawnSpec view{ground_exe, {"view", "--port", std::to_string(options.view_port)},
+                   (fs::path(L.logs_dir) / "view.log").string(), env};
+    viewer.emplace(Child::spawn(view));
+    std::fprintf(log, "[scenario] live view for Foxglove: ws://127.0.0.1:%d (Open connection -> Foxglove WebSocket; "
+                      "layout docs/foxglove-layout.json; log %s)\n",
+                 options.view_port, view.log_path.c_str());
+  }
   // The recorder first, so it sees every event from the start.
   Child rec = Child::spawn(record);
   Child simc = Child::spawn(sim);
@@ -550,6 +562,7 @@ int runScenario(const ScenarioOptions& options, std::FILE* out, std::FILE* log,
   sum.steps[kFlight].exit_code = flc.stop(options.stop_grace_s);
   sum.steps[kSim].exit_code = simc.stop(options.stop_grace_s);
   sum.steps[kRecord].exit_code = rec.stop(5.0);
+  if (viewer) viewer->stop(5.0);
   // A podman run killed after its grace period leaves its container behind.
   for (const auto& name : containers) runToEnd(loggedTo(containerRemoval(podman, name), L.ground_log), 60.0);
 

@@ -50,6 +50,7 @@ struct ScenarioOptions {
   bool quiet = false;                      // --quiet: no progress line
   double progress_every_s = 0.0;           // wall s between progress updates (0: 0.5 on a terminal, 10 otherwise)
   bool mcap = false;                       // --mcap: the recorder also writes mission.mcap (docs/mcap.md)
+  int view_port = -1;                      // --view PORT: also a live Foxglove view on 127.0.0.1:PORT (docs/foxglove.md); < 0: none
   // DDS-Security (docs/security.md): a key folder of one's own (--keys, else
   // $MCQ_KEYS); without one, a fresh set is made in the run folder (keys/).
   std::string keys_dir;

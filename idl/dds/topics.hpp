@@ -14,6 +14,7 @@
 #include "mcq_mission.h"
 #include "mcq_sim.h"
 #include "mcq_vehicle.h"
+#include "mcq_view.h"
 
 namespace mcq::dds {
 
@@ -51,6 +52,9 @@ MCQ_DDS_MESSAGE(mcq_mission, CommandAck);
 MCQ_DDS_MESSAGE(mcq_mission, MissionStatus);
 MCQ_DDS_MESSAGE(mcq_mission, MapRequest);
 MCQ_DDS_MESSAGE(mcq_mission, MapChunk);
+MCQ_DDS_MESSAGE(mcq_view, FrontierSets);
+MCQ_DDS_MESSAGE(mcq_view, PlannedPath);
+MCQ_DDS_MESSAGE(mcq_view, MapCells);
 #undef MCQ_DDS_MESSAGE
 
 namespace topics {
@@ -75,6 +79,15 @@ inline constexpr Topic<msg::MissionStatus> kStatus{"mcq/mission/status", "mcq.st
 inline constexpr Topic<msg::Event> kFlightEvent{"mcq/flight/event", "mcq.event"};
 inline constexpr Topic<msg::MapRequest> kMapRequest{"mcq/map/request", "mcq.command"};
 inline constexpr Topic<msg::MapChunk> kMapChunk{"mcq/map/chunk", "mcq.reply"};
+// flight -> ground, for the live view (mcq_ground view, docs/foxglove.md):
+// copies of what the exploration step holds, 1 Hz of mission time, newest only.
+inline constexpr Topic<msg::FrontierSets> kViewFrontiers{"mcq/view/frontiers", "mcq.view"};
+inline constexpr Topic<msg::PlannedPath> kViewPath{"mcq/view/path", "mcq.view"};
+inline constexpr Topic<msg::MapCells> kViewMap{"mcq/view/map", "mcq.view"};
+// The live view's readers of the simulator's state and scans: best effort,
+// newest only, so a view that falls behind never holds a lockstep run up.
+inline constexpr Topic<msg::VehicleState> kVehicleStateView{"mcq/vehicle/state", "mcq.view.sample"};
+inline constexpr Topic<msg::LidarScan> kLidarView{"mcq/sensors/lidar", "mcq.view.sample"};
 }  // namespace topics
 
 }  // namespace mcq::dds

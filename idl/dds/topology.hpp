@@ -71,10 +71,15 @@ inline constexpr std::array kRoutes{
   route(topics::kPlanAck,       "",          {kFlight, ""},                 {kGround, "upload / record"}),
   route(topics::kCommand,       "",          {kGround, "(start, pause, ...)"}, {kFlight, ""}, {kGround, "record"}),
   route(topics::kCommandAck,    "",          {kFlight, ""},                 {kGround, "(start, pause, ...) / record"}),
-  route(topics::kStatus,        "",          {kFlight, "(2 Hz)"},           {kGround, "watch / record"}),
+  route(topics::kStatus,        "",          {kFlight, "(2 Hz)"},           {kGround, "watch / record / view"}),
   route(topics::kFlightEvent,   "",          {kFlight, ""},                 {kGround, "record"}),
   route(topics::kMapRequest,    "",          {kGround, "map get"},          {kFlight, ""}, {kGround, "record"}),
   route(topics::kMapChunk,      "",          {kFlight, ""},                 {kGround, "map get / record"}),
+  route(topics::kViewFrontiers, "",          {kFlight, "(1 Hz)"},           {kGround, "view"}),
+  route(topics::kViewPath,      "",          {kFlight, "(1 Hz)"},           {kGround, "view"}),
+  route(topics::kViewMap,       "",          {kFlight, "(1 Hz)"},           {kGround, "view"}),
+  route(topics::kVehicleStateView, "view",   {kSim, "(estimator)"},         {kGround, "view"}),
+  route(topics::kLidarView,     "view",      {kSim, ""},                    {kGround, "view"}),
 };
 // clang-format on
 

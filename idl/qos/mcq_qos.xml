@@ -220,5 +220,46 @@
       </qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>256</depth></historyQos></topic>
     </data_reader>
+    <!-- The live view's copies of the exploration step (frontiers, path,
+         coarse map; 1 Hz of mission time): the newest only, latched so a view
+         that starts late draws at once, reliable so the large map message is
+         not lost to one dropped fragment; a slow view never holds the flight
+         up (keep last 1). Samples up to 3 MB: memory grows as needed. -->
+    <data_writer profile_name="mcq.view">
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
+      </qos>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
+    </data_writer>
+    <data_reader profile_name="mcq.view">
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
+      </qos>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
+    </data_reader>
+    <!-- The live view's readers of the 200 Hz state and the scans: best
+         effort and newest only, so a view that is slow (or a browser on the
+         far end of it) never makes a writer wait or repair. Reader only:
+         the writers keep their own profiles. -->
+    <data_writer profile_name="mcq.view.sample">
+      <qos>
+        <reliability><kind>BEST_EFFORT</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+      </qos>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
+    </data_writer>
+    <data_reader profile_name="mcq.view.sample">
+      <qos>
+        <reliability><kind>BEST_EFFORT</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+      </qos>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
+    </data_reader>
   </profiles>
 </dds>

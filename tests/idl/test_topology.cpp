@@ -51,7 +51,7 @@ TEST(Topology, HasOneRouteForEachTopicConstantOfTheManifest) {
   for (const auto& r : topology::kRoutes)
     EXPECT_TRUE(routed.insert({std::string(r.type), std::string(r.topic), std::string(r.profile)}).second)
         << r.topic << " " << r.profile << " routed twice";
-  EXPECT_EQ(declared.size(), 16u);
+  EXPECT_EQ(declared.size(), 21u);
   EXPECT_EQ(declared, routed);
 }
 
