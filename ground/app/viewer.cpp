@@ -207,9 +207,9 @@ Outcome runView(const ViewConfig& config, const std::atomic<bool>& stop, std::FI
     while (frontiers_r.take(frontiers)) {
       const auto t = frontiers.stamp().t_ns();
       server->publish(kFrontiersDirect, static_cast<std::uint64_t>(t),
-                      frontierScene(t, "direct", {frontiers.direct_W().begin(), frontiers.direct_W().end()}, green));
+                      frontierScene(t, "direct", frontiers.direct_W(), green));
       server->publish(kFrontiersIndirect, static_cast<std::uint64_t>(t),
-                      frontierScene(t, "indirect", {frontiers.indirect_W().begin(), frontiers.indirect_W().end()}, orange));
+                      frontierScene(t, "indirect", frontiers.indirect_W(), orange));
     }
     while (path_r.take(path)) {
       const auto t = path.stamp().t_ns();

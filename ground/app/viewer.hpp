@@ -21,7 +21,7 @@ struct ViewConfig {
   double pose_hz = 30.0;        // at most this many poses and transforms a wall second
   double scan_hz = 5.0;         // at most this many scans a wall second (each ~350 KB of JSON)
   double trajectory_hz = 2.0;   // trajectory messages a wall second
-  double trajectory_step_m = 0.2;  // a trajectory pose every this far flown
+  double trajectory_step_m = 0.5;  // a trajectory pose every this far flown
 };
 
 // The channels: ground/foxglove/view_channels.hpp.

@@ -34,6 +34,7 @@
 #include "mcq_missionPubSubTypes.h"
 #include "mcq_simPubSubTypes.h"
 #include "mcq_vehiclePubSubTypes.h"
+#include "mcq_viewPubSubTypes.h"
 
 namespace mcq::dds {
 
@@ -75,6 +76,9 @@ MCQ_DDS_TYPE_SUPPORT(CommandAck);
 MCQ_DDS_TYPE_SUPPORT(MissionStatus);
 MCQ_DDS_TYPE_SUPPORT(MapRequest);
 MCQ_DDS_TYPE_SUPPORT(MapChunk);
+MCQ_DDS_TYPE_SUPPORT(FrontierSets);
+MCQ_DDS_TYPE_SUPPORT(PlannedPath);
+MCQ_DDS_TYPE_SUPPORT(MapCells);
 #undef MCQ_DDS_TYPE_SUPPORT
 
 template <typename T>

@@ -86,6 +86,11 @@ TEST(TypedTopics, TheTypeSupportOfEachTopicIsItsIdlType) {
   EXPECT_EQ(registeredName(dds::topics::kSimEvent), "mcq::msg::Event");
   EXPECT_EQ(registeredName(dds::topics::kMapRequest), "mcq::msg::MapRequest");
   EXPECT_EQ(registeredName(dds::topics::kMapChunk), "mcq::msg::MapChunk");
+  EXPECT_EQ(registeredName(dds::topics::kViewFrontiers), "mcq::msg::FrontierSets");
+  EXPECT_EQ(registeredName(dds::topics::kViewPath), "mcq::msg::PlannedPath");
+  EXPECT_EQ(registeredName(dds::topics::kViewMap), "mcq::msg::MapCells");
+  EXPECT_EQ(registeredName(dds::topics::kVehicleStateView), "mcq::msg::VehicleState");
+  EXPECT_EQ(registeredName(dds::topics::kLidarView), "mcq::msg::LidarScan");
 }
 
 TEST(TypedTopics, MessageInfoNamesTheTypeAndItsIdlFile) {
@@ -94,6 +99,7 @@ TEST(TypedTopics, MessageInfoNamesTheTypeAndItsIdlFile) {
   EXPECT_EQ(dds::MessageInfo<msg::LidarScan>::idl, "mcq_lidar");
   EXPECT_EQ(dds::MessageInfo<msg::MissionStatus>::idl, "mcq_mission");
   EXPECT_EQ(dds::MessageInfo<msg::Event>::idl, "mcq_common");
+  EXPECT_EQ(dds::MessageInfo<msg::MapCells>::idl, "mcq_view");
 }
 
 }  // namespace

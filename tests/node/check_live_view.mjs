@@ -13,7 +13,8 @@
 //     points, and a mission status with a known phase, battery in 0..1 and
 //     explored volume > 0.
 // usage: node check_live_view.mjs ws://127.0.0.1:PORT TIMEOUT_S   exit 0 ok, 1 a check failed
-import { FoxgloveClient } from "@foxglove/ws-protocol";
+import wsProtocol from "@foxglove/ws-protocol"; // CommonJS: its named exports come through the default one
+const { FoxgloveClient } = wsProtocol;
 import WebSocket from "ws";
 
 const url = process.argv[2];

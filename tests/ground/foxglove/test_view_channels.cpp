@@ -54,8 +54,10 @@ TEST(FoxgloveViewChannels, TheLayoutDrawsTheViewsTopicsInItsThreeDPanel) {
     drawn.insert(it.key());
   }
   // Everything but the transform (the panel's frames) and the status (its own panels) is drawn.
-  for (const auto& t : view_topics)
-    if (t != "/mcq/tf" && t != "/mcq/status") EXPECT_TRUE(drawn.count(t)) << t << " not in the 3D panel";
+  for (const auto& t : view_topics) {
+    if (t == "/mcq/tf" || t == "/mcq/status") continue;
+    EXPECT_TRUE(drawn.count(t)) << t << " not in the 3D panel";
+  }
   EXPECT_EQ(panel.at("followTf"), "body");
   EXPECT_EQ(layout.at("configById").at("RawMessages!status").at("topicPath"), "/mcq/status");
 }

@@ -223,7 +223,9 @@ TEST(Security, AnIdentityWritesOnlyWhatItsRoleOwns) {
   for (auto attempt : {+[](Node& n) { n.writer(topics::kImu); }, +[](Node& n) { n.writer(topics::kVehicleState); },
                        +[](Node& n) { n.writer(topics::kClock); }, +[](Node& n) { n.writer(topics::kLidarLockstep); },
                        +[](Node& n) { n.writer(topics::kBattery); }, +[](Node& n) { n.writer(topics::kActuators); },
-                       +[](Node& n) { n.writer(topics::kStatus); }, +[](Node& n) { n.writer(topics::kCommandAck); }}) {
+                       +[](Node& n) { n.writer(topics::kStatus); }, +[](Node& n) { n.writer(topics::kCommandAck); },
+                       // The live view's topics are the flight's (docs/foxglove.md).
+                       +[](Node& n) { n.writer(topics::kViewFrontiers); }, +[](Node& n) { n.writer(topics::kViewMap); }}) {
     try {
       attempt(ground);
       ADD_FAILURE() << "the ground's identity made a writer its permissions do not allow";
@@ -244,6 +246,12 @@ TEST(Security, AnIdentityWritesOnlyWhatItsRoleOwns) {
   EXPECT_THROW(flight.writer(topics::kPlan), mcq::dds::DdsError);
   EXPECT_THROW(flight.writer(topics::kImu), mcq::dds::DdsError);
   EXPECT_NO_THROW(flight.writer(topics::kActuators));
+  EXPECT_NO_THROW(flight.writer(topics::kViewFrontiers));
+  EXPECT_NO_THROW(flight.writer(topics::kViewPath));
+  EXPECT_NO_THROW(flight.writer(topics::kViewMap));
+  EXPECT_THROW(sim.writer(topics::kViewMap), mcq::dds::DdsError);
+  // The ground reads them.
+  EXPECT_NO_THROW(ground.reader(topics::kViewMap));
 }
 
 TEST(Security, AKeyFolderThatCannotServeIsNamedBeforeAnythingStarts) {
