@@ -483,9 +483,11 @@ int runScenario(const ScenarioOptions& options, std::FILE* out, std::FILE* log,
     SpawnSpec view{ground_exe, {"view", "--port", std::to_string(options.view_port)},
                    (fs::path(L.logs_dir) / "view.log").string(), env};
     viewer.emplace(Child::spawn(view));
-    std::fprintf(log, "[scenario] live view for Foxglove: ws://127.0.0.1:%d (Open connection -> Foxglove WebSocket; "
+    const std::string url = options.view_port > 0 ? "ws://127.0.0.1:" + std::to_string(options.view_port)
+                                                  : "ws://127.0.0.1 (a free port: its log names it)";
+    std::fprintf(log, "[scenario] live view for Foxglove: %s (Open connection -> Foxglove WebSocket; "
                       "layout docs/foxglove-layout.json; log %s)\n",
-                 options.view_port, view.log_path.c_str());
+                 url.c_str(), view.log_path.c_str());
   }
   // The recorder first, so it sees every event from the start.
   Child rec = Child::spawn(record);

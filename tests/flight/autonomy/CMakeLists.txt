@@ -13,3 +13,5 @@ endif()
 # Goal strategies (docs/baselines.md) on hand-built maps.
 mcq_test(test_autonomy_strategies SOURCES test_nearest_frontier.cpp test_graph_based_strategy.cpp LIBS mcq_autonomy LABELS unit)
 target_include_directories(test_autonomy_strategies PRIVATE ${PROJECT_SOURCE_DIR}/tests/flight/explorer)
+# The exploration step's copy for the live view (docs/foxglove.md).
+mcq_test(test_autonomy_exploration_view SOURCES test_exploration_view.cpp LIBS mcq_autonomy LABELS unit)
