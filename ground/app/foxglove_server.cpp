@@ -159,9 +159,9 @@ FoxgloveServer::FoxgloveServer(const FoxgloveServerConfig& config, std::vector<f
   const std::string where = config.host + ":" + std::to_string(config.port);
   asio::error_code ec;
   const auto address = asio::ip::make_address(config.host, ec);
-  if (ec) throw std::runtime_error("view: " + config.host + " is not an IP address: " + ec.message());
+  if (ec) throw BadAddress("view: --host " + config.host + " is not an IP address (" + ec.message() + ")");
   if (config.port < 0 || config.port > 65535)
-    throw std::runtime_error("view: port " + std::to_string(config.port) + " is not in 0..65535");
+    throw BadAddress("view: --port " + std::to_string(config.port) + " is not in 0..65535");
   s.ws.listen(asio::ip::tcp::endpoint(address, static_cast<unsigned short>(config.port)), ec);
   if (ec) throw std::runtime_error("view: cannot listen on " + where + ": " + ec.message());
   s.ws.start_accept(ec);

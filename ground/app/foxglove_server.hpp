@@ -12,6 +12,7 @@
 // up beyond max_buffered_bytes misses messages rather than growing memory.
 #include <cstdint>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -26,9 +27,17 @@ struct FoxgloveServerConfig {
   std::size_t max_buffered_bytes = std::size_t{32} << 20;
 };
 
+// The address given is not one (a host that is not an IP address, a port
+// out of range): bad input, not a runtime failure.
+class BadAddress : public std::invalid_argument {
+ public:
+  using std::invalid_argument::invalid_argument;
+};
+
 class FoxgloveServer {
  public:
-  // Listens at once; throws std::runtime_error naming the address when it cannot.
+  // Listens at once; throws BadAddress for an address that is not one, and
+  // std::runtime_error naming the address when it cannot listen on it.
   FoxgloveServer(const FoxgloveServerConfig& config, std::vector<ground::foxglove::Channel> channels);
   // Closes every connection and stops.
   ~FoxgloveServer();

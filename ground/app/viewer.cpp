@@ -82,6 +82,8 @@ Outcome runView(const ViewConfig& config, const std::atomic<bool>& stop, std::FI
     sc.host = config.host;
     sc.port = config.port;
     server.emplace(sc, fg::viewChannels());
+  } catch (const BadAddress& e) {
+    return {kExitBadInput, e.what()};
   } catch (const std::exception& e) {
     return {kExitFailed, e.what()};
   }

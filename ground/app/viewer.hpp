@@ -27,7 +27,8 @@ struct ViewConfig {
 // The channels: ground/foxglove/view_channels.hpp.
 
 // Runs until `stop` (or the timeout / the mission's end). Prints the URL
-// to `out` once listening. Exit codes: 0; 3 when it cannot listen.
+// to `out` once listening. Exit codes: 0; 2 for a host that is not an IP
+// address; 3 when it cannot listen.
 Outcome runView(const ViewConfig& config, const std::atomic<bool>& stop, std::FILE* out);
 
 }  // namespace mcq::ground::app
