@@ -476,19 +476,7 @@ int runScenario(const ScenarioOptions& options, std::FILE* out, std::FILE* log,
   // removes only those, so runs going on beside this one are not touched.
   if (::access(kFastddsTool, X_OK) == 0)
     runToEnd(SpawnSpec{kFastddsTool, {"shm", "clean"}, L.ground_log, {}}, 30.0);
-  // The live view (mcq_ground view) for Foxglove, when asked for: a reader of
-  // the mission like the recorder, which changes nothing the mission computes.
   std::optional<Child> viewer;
-  if (options.view_port >= 0) {
-    SpawnSpec view{ground_exe, {"view", "--port", std::to_string(options.view_port)},
-                   (fs::path(L.logs_dir) / "view.log").string(), env};
-    viewer.emplace(Child::spawn(view));
-    const std::string url = options.view_port > 0 ? "ws://127.0.0.1:" + std::to_string(options.view_port)
-                                                  : "ws://127.0.0.1 (a free port: its log names it)";
-    std::fprintf(log, "[scenario] live view for Foxglove: %s (Open connection -> Foxglove WebSocket; "
-                      "layout docs/foxglove-layout.json; log %s)\n",
-                 url.c_str(), view.log_path.c_str());
-  }
   // The recorder first, so it sees every event from the start.
   Child rec = Child::spawn(record);
   Child simc = Child::spawn(sim);
@@ -520,6 +508,24 @@ int runScenario(const ScenarioOptions& options, std::FILE* out, std::FILE* log,
     if (st_rc != 0) outcome = st_rc == tool::kExitCheckFailed ? "start rejected" : "start unanswered";
   }
   std::fprintf(log, "[scenario] upload exit %d%s\n", up_rc, outcome.empty() ? ", mission started" : "");
+  if (outcome.empty()) {
+    // The live view (mcq_ground view) for Foxglove, when asked for: a reader of
+    // the mission like the recorder, which changes nothing the mission computes.
+    // Started once the mission has started, so that its participant's secure
+    // handshakes do not compete with the mission's own on a busy machine (the
+    // flight's view topics and the status are latched; the trajectory begins
+    // a moment into the take-off).
+    if (options.view_port >= 0) {
+      SpawnSpec view{ground_exe, {"view", "--port", std::to_string(options.view_port)},
+                     (fs::path(L.logs_dir) / "view.log").string(), env};
+      viewer.emplace(Child::spawn(view));
+      const std::string url = options.view_port > 0 ? "ws://127.0.0.1:" + std::to_string(options.view_port)
+                                                    : "ws://127.0.0.1 (a free port: its log names it)";
+      std::fprintf(log, "[scenario] live view for Foxglove: %s (Open connection -> Foxglove WebSocket; "
+                        "layout docs/foxglove-layout.json; log %s)\n",
+                   url.c_str(), view.log_path.c_str());
+    }
+  }
 
   if (outcome.empty()) {
     const ProgressMode mode = progressModeFor(log, options.quiet);

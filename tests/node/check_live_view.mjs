@@ -12,13 +12,17 @@
 //     sets as spheres (at least one set non-empty), a D*+ path of two or more
 //     points, and a mission status with a known phase, battery in 0..1 and
 //     explored volume > 0.
-// usage: node check_live_view.mjs ws://127.0.0.1:PORT TIMEOUT_S   exit 0 ok, 1 a check failed
+// usage: node check_live_view.mjs ws://127.0.0.1:PORT [TIMEOUT_S [WATCH_S]]   exit 0 ok, 1 a check failed
+// With WATCH_S it stays subscribed that long after connecting (not stopping
+// once every channel has shown something) and reports each channel's
+// messages a wall second and their mean size (docs/foxglove.md's figures).
 import wsProtocol from "@foxglove/ws-protocol"; // CommonJS: its named exports come through the default one
 const { FoxgloveClient } = wsProtocol;
 import WebSocket from "ws";
 
 const url = process.argv[2];
 const timeoutS = Number(process.argv[3] ?? 300);
+const watchS = process.argv[4] === undefined ? 0 : Number(process.argv[4]);
 if (!url) {
   console.error("usage: node check_live_view.mjs ws://HOST:PORT [TIMEOUT_S]");
   process.exit(2);
@@ -134,10 +138,13 @@ const deadline = Date.now() + timeoutS * 1000;
 let serverInfo;
 let advertised = false;
 
+let connectedAt;
 function summary() {
+  const wall = connectedAt ? (Date.now() - connectedAt) / 1000 : 0;
   for (const topic of Object.keys(expected)) {
     const s = seen[topic];
-    console.log(`${topic}: ${s ? s.messages : 0} messages${s?.shown ? `, ${s.detail}` : ", none showing anything"}`);
+    const rate = s ? `, ${(s.messages / wall).toFixed(1)}/s, mean ${(s.bytes / s.messages / 1024).toFixed(1)} KiB` : "";
+    console.log(`${topic}: ${s ? s.messages : 0} messages in ${wall.toFixed(1)} s${rate}${s?.shown ? `, ${s.detail}` : ", none showing anything"}`);
   }
   console.log(`frontier spheres seen at most: direct ${frontierCounts.direct}, indirect ${frontierCounts.indirect}`);
 }
@@ -166,6 +173,8 @@ function connect() {
     let opened = false;
     client.on("open", () => {
       opened = true;
+      connectedAt = Date.now();
+      if (watchS > 0) setTimeout(() => client.close(), watchS * 1000);
       if (ws.protocol !== "foxglove.websocket.v1") fail(`subprotocol "${ws.protocol}" selected`);
     });
     client.on("error", () => {});
@@ -197,8 +206,9 @@ function connect() {
       const c = channels.get(subscriptionId);
       if (!c) return fail(`a message for subscription ${subscriptionId}, which was not made`);
       if (typeof timestamp !== "bigint" || timestamp < 0n) fail(`${c.topic}: receive timestamp ${timestamp}`);
-      const s = (seen[c.topic] ??= { messages: 0, shown: false, detail: "" });
+      const s = (seen[c.topic] ??= { messages: 0, bytes: 0, shown: false, detail: "" });
       s.messages++;
+      s.bytes += data.byteLength;
       let m;
       try {
         m = JSON.parse(new TextDecoder().decode(data));
@@ -211,7 +221,7 @@ function connect() {
         s.shown = true;
         s.detail = describe(c.topic, m);
       }
-      if (done() || failures.length > 0) client.close();
+      if ((done() && watchS === 0) || failures.length > 0) client.close();
     });
     setTimeout(() => client.close(), Math.max(0, deadline - Date.now()));
   });
