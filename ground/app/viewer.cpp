@@ -109,6 +109,7 @@ Outcome runView(const ViewConfig& config, const std::atomic<bool>& stop, std::FI
   std::vector<fg::Pose> trajectory;
   bool trajectory_changed = false;
   std::int64_t last_state_ns = 0;
+  fg::Pose last_pose;
   std::uint64_t rejected = 0;
   constexpr std::size_t kMaxTrajectory = 20000;  // then every second pose is dropped
   const auto deadline = config.timeout_s > 0.0 ? deadlineAfter(config.timeout_s) : Clock::time_point::max();
@@ -123,13 +124,16 @@ Outcome runView(const ViewConfig& config, const std::atomic<bool>& stop, std::FI
     // Vehicle state: pose, the world -> body transform, the trajectory flown.
     bool fresh_state = false;
     while (state_r.take(state)) {
-      if (!state.valid() || !finite(state.p_W()) || !finite(state.q_WB())) {
+      const auto& q = state.q_WB();
+      if (!state.valid() || !finite(state.p_W()) || !finite(q) ||
+          std::abs(std::sqrt(q.w() * q.w() + q.x() * q.x() + q.y() * q.y() + q.z() * q.z()) - 1.0) > 1e-3) {
         ++rejected;
         continue;
       }
       fresh_state = true;
       last_state_ns = state.stamp().t_ns();
       const fg::Vec3 p = vec(state.p_W());
+      last_pose = {p, {state.q_WB().w(), state.q_WB().x(), state.q_WB().y(), state.q_WB().z()}};
       if (trajectory.empty() ||
           std::hypot(p.x - trajectory.back().position.x, p.y - trajectory.back().position.y,
                      p.z - trajectory.back().position.z) >= config.trajectory_step_m) {
@@ -143,10 +147,11 @@ Outcome runView(const ViewConfig& config, const std::atomic<bool>& stop, std::FI
       }
     }
     if (fresh_state && pose_every.due(now)) {
-      const auto t = state.stamp().t_ns();
-      const fg::Quat q{state.q_WB().w(), state.q_WB().x(), state.q_WB().y(), state.q_WB().z()};
-      server->publish(kTf, static_cast<std::uint64_t>(t), fg::frameTransform(t, kWorld, kBody, vec(state.p_W()), q));
-      server->publish(kPose, static_cast<std::uint64_t>(t), fg::poseInFrame(t, kWorld, {vec(state.p_W()), q}));
+      // The newest valid sample (an invalid one after it was skipped).
+      const auto t = last_state_ns;
+      server->publish(kTf, static_cast<std::uint64_t>(t),
+                      fg::frameTransform(t, kWorld, kBody, last_pose.position, last_pose.orientation));
+      server->publish(kPose, static_cast<std::uint64_t>(t), fg::poseInFrame(t, kWorld, last_pose));
     }
     if (trajectory_changed && trajectory_every.due(now)) {
       server->publish(kTrajectory, static_cast<std::uint64_t>(last_state_ns),
@@ -236,7 +241,7 @@ Outcome runView(const ViewConfig& config, const std::atomic<bool>& stop, std::FI
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
   char buf[160];
-  std::snprintf(buf, sizeof buf, "view: stopped (%llu samples refused as not finite, %llu messages not sent to a backed-up client)",
+  std::snprintf(buf, sizeof buf, "view: stopped (%llu samples refused as invalid or not finite, %llu messages not sent to a backed-up client)",
                 static_cast<unsigned long long>(rejected), static_cast<unsigned long long>(server->dropped()));
   return {kExitOk, buf};
 }
