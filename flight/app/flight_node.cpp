@@ -20,6 +20,7 @@
 #include "mcq_missionPubSubTypes.h"
 #include "mcq_simPubSubTypes.h"
 #include "mcq_vehiclePubSubTypes.h"
+#include "mcq_viewPubSubTypes.h"
 
 namespace mcq::flight {
 
@@ -69,6 +70,9 @@ struct FlightNode::Impl final : onboard::OnboardOutputs {
   dds::Writer<msg::CommandAck> command_ack_w;
   dds::Writer<msg::MapChunk> map_chunk_w;
   dds::Writer<msg::DownlinkReply> downlink_w;
+  dds::Writer<msg::FrontierSets> view_frontiers_w;
+  dds::Writer<msg::PlannedPath> view_path_w;
+  dds::Writer<msg::MapCells> view_map_w;
 
   // Scans are reliable in lockstep (the clock announces them and we wait for
   // them), best effort when paced; the reader follows the clock's mode.
@@ -112,6 +116,7 @@ struct FlightNode::Impl final : onboard::OnboardOutputs {
   bool last_status_cut = false;
   long long restore_echo_ns = -1;
   long long max_echo_ns = 0;
+  std::uint32_t view_seq = 0;  // of the live view's copies
 
   // Scratch samples.
   msg::SimClock clock_in;
@@ -150,6 +155,9 @@ struct FlightNode::Impl final : onboard::OnboardOutputs {
         map_chunk_w(node.writer(topics::kMapChunk)),
         downlink_w(node.writer(topics::kDownlinkReply)),
         store(storeConfig(c)),
+        view_frontiers_w(node.writer(topics::kViewFrontiers)),
+        view_path_w(node.writer(topics::kViewPath)),
+        view_map_w(node.writer(topics::kViewMap)),
         onboard(withStopwatches(c.onboard), sc, timed(pc), runner, *this) {
     if (clock->known()) makeScanReader();
   }
@@ -215,6 +223,47 @@ struct FlightNode::Impl final : onboard::OnboardOutputs {
     event_w.write(m);
     if (e.warning) spdlog::warn("{}: {}", e.code, e.text);
     else spdlog::info("{}: {}", e.code, e.text);
+  }
+
+  // The live view's copies of the exploration step (docs/foxglove.md).
+  static msg::Point3f point3f(const Eigen::Vector3f& p) {
+    msg::Point3f q;
+    q.x(p.x());
+    q.y(p.y());
+    q.z(p.z());
+    return q;
+  }
+  void view(const autonomy::ExplorationOutput& step) override {
+    const auto& v = *step.view;
+    const auto stamp = stampOf(step.t_s);
+    ++view_seq;
+    msg::FrontierSets f;
+    f.stamp(stamp);
+    f.seq(view_seq);
+    f.direct_count(static_cast<std::uint32_t>(v.direct_count));
+    f.indirect_count(static_cast<std::uint32_t>(v.indirect_count));
+    for (const auto& p : v.direct_W) f.direct_W().push_back(point3f(p));
+    for (const auto& p : v.indirect_W) f.indirect_W().push_back(point3f(p));
+    view_frontiers_w.write(f);
+
+    msg::PlannedPath path;
+    path.stamp(stamp);
+    path.seq(view_seq);
+    path.goal_valid(step.kind != autonomy::GoalKind::None);
+    path.goal_W(dds::vec3ToMsg(step.goal_W));
+    path.goal_kind(step.kind == autonomy::GoalKind::None ? "" : autonomy::toString(step.kind));
+    const std::size_t n = std::min<std::size_t>(step.path_W.size(), autonomy::ExplorationView::kMaxPoints);
+    for (std::size_t i = 0; i < n; ++i) path.path_W().push_back(point3f(step.path_W[i].cast<float>()));
+    view_path_w.write(path);
+
+    msg::MapCells map;
+    map.stamp(stamp);
+    map.seq(view_seq);
+    map.cell_size_m(v.cube_m);
+    map.total(static_cast<std::uint32_t>(v.occupied_count));
+    map.centres_W().reserve(v.occupied_W.size());
+    for (const auto& p : v.occupied_W) map.centres_W().push_back(point3f(p));
+    view_map_w.write(map);
   }
 
   // ---- ground side ---------------------------------------------------------

@@ -43,6 +43,10 @@ struct OnboardConfig {
   double control_gap_report_s = 0.05;
   // The ground-link watch (tuning file, section ground_link; docs/ground-link.md).
   mission::GroundLinkConfig ground_link;
+  // A copy of the exploration step for the live view (frontier sets, D*+
+  // path, coarse map; OnboardOutputs::view) every this much simulated time;
+  // 0: none. It changes nothing the flight computes.
+  double view_period_s = 1.0;
 };
 
 struct OnboardEvent {
@@ -61,6 +65,9 @@ class OnboardOutputs {
   virtual void rotors(std::uint64_t step, double t_s, const Rotors& omega_rad_s) = 0;
   virtual void status(const autonomy::FlightStatus& status) = 0;
   virtual void event(const OnboardEvent& event) = 0;
+  // An exploration step's result carrying a view copy (step.view is set),
+  // when it takes effect (docs/foxglove.md). By default dropped.
+  virtual void view(const autonomy::ExplorationOutput& step) { (void)step; }
 };
 
 // How a step is asked for.
@@ -167,6 +174,7 @@ class Onboard {
   bool stepped_ = false;
   bool end_reported_ = false;
   double next_status_t_s_ = 0.0;
+  double next_view_t_s_ = 0.0;
   bool have_answered_ = false;
   long long answered_ns_ = 0;
   double control_gap_max_s_ = 0.0;

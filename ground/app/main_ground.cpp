@@ -4,6 +4,7 @@
 //   mcq_ground start|pause|resume|home|land|abort [--timeout S]
 //   mcq_ground watch [--once] [--timeout S]
 //   mcq_ground record --out DIR [--until-end] [--timeout S] [--no-mcap] [--realtime] [--append]
+//   mcq_ground view [--port P] [--host H] [--timeout S] [--until-end]
 //   mcq_ground map get OUT.bt [--pcd OUT.pcd] [--xyz OUT.xyz] [--timeout S]
 //   mcq_ground report RUN_DIR
 //   mcq_ground compare [LABEL=]RUN... --out DIR [--title T]
@@ -30,6 +31,7 @@
 #include "app/map_export.hpp"
 #include "app/recorder.hpp"
 #include "app/replayer.hpp"
+#include "app/viewer.hpp"
 #include "app/watcher.hpp"
 #include "dds/node.hpp"
 #include "plan/plan_yaml.hpp"
@@ -158,6 +160,15 @@ int main(int argc, char** argv) {
                      "a topic whose writer waits for a reader before the first sample (repeatable), e.g. mcq/mission/status");
   replay->add_option("--match-timeout", replay_cfg.match_timeout_s, "s --wait-for waits (default 30)")
       ->check(CLI::PositiveNumber);
+  ViewConfig view_cfg;
+  auto* view = app.add_subcommand("view", "live view for Foxglove: a Foxglove WebSocket server of the mission (docs/foxglove.md)");
+  view->add_option("--port", view_cfg.port, "TCP port (default 8765; 0: any free one, printed)")->check(CLI::Range(0, 65535));
+  view->add_option("--host", view_cfg.host, "address to listen on (default 127.0.0.1: this machine only)");
+  view->add_option("--timeout", view_cfg.timeout_s, "stop after S s (default: until interrupted)")
+      ->check(CLI::NonNegativeNumber);
+  view->add_flag("--until-end", view_cfg.until_end, "stop a few seconds after the mission has landed or aborted");
+  view->add_option("--scan-rate", view_cfg.scan_hz, "at most this many scans a wall second to Foxglove (default 5)")
+      ->check(CLI::Range(0.1, 100.0));
 
   std::string bt_out, pcd_out, xyz_out;
   double map_timeout = 30.0;
@@ -282,6 +293,10 @@ int main(int argc, char** argv) {
     if (replay->parsed()) {
       replay_cfg.domain_id = domain_id;
       return finish(runReplay(replay_cfg, g_stop));
+    }
+    if (view->parsed()) {
+      view_cfg.domain_id = domain_id;
+      return finish(runView(view_cfg, g_stop, stdout));
     }
     if (record->parsed()) {
       rec_cfg.domain_id = domain_id;

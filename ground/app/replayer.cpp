@@ -15,6 +15,7 @@
 #include "mcq_missionPubSubTypes.h"
 #include "mcq_simPubSubTypes.h"
 #include "mcq_vehiclePubSubTypes.h"
+#include "mcq_viewPubSubTypes.h"
 
 #include "app/ground_client.hpp"
 #include "dds/node.hpp"
@@ -80,7 +81,8 @@ const std::vector<Entry>& entries() {
       entry(topics::kPlanAck),     entry(topics::kCommand),      entry(topics::kCommandAck),
       entry(topics::kStatus),      entry(topics::kFlightEvent),  entry(topics::kMapRequest),
       entry(topics::kMapChunk),    entry(topics::kGroundHeartbeat), entry(topics::kDownlinkRequest),
-      entry(topics::kDownlinkReply),
+      entry(topics::kDownlinkReply), entry(topics::kViewFrontiers), entry(topics::kViewPath),
+      entry(topics::kViewMap),
   };
   return all;
 }

@@ -34,6 +34,7 @@
 #include "mcq_missionPubSubTypes.h"
 #include "mcq_simPubSubTypes.h"
 #include "mcq_vehiclePubSubTypes.h"
+#include "mcq_viewPubSubTypes.h"
 
 namespace mcq::dds {
 
@@ -84,6 +85,9 @@ MCQ_DDS_TYPE_SUPPORT(MapChunk);
 MCQ_DDS_TYPE_SUPPORT(GroundHeartbeat);
 MCQ_DDS_TYPE_SUPPORT(DownlinkRequest);
 MCQ_DDS_TYPE_SUPPORT(DownlinkReply);
+MCQ_DDS_TYPE_SUPPORT(FrontierSets);
+MCQ_DDS_TYPE_SUPPORT(PlannedPath);
+MCQ_DDS_TYPE_SUPPORT(MapCells);
 #undef MCQ_DDS_TYPE_SUPPORT
 
 template <typename T>

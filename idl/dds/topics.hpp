@@ -14,6 +14,7 @@
 #include "mcq_mission.h"
 #include "mcq_sim.h"
 #include "mcq_vehicle.h"
+#include "mcq_view.h"
 
 namespace mcq::dds {
 
@@ -54,6 +55,9 @@ MCQ_DDS_MESSAGE(mcq_mission, MapChunk);
 MCQ_DDS_MESSAGE(mcq_mission, GroundHeartbeat);
 MCQ_DDS_MESSAGE(mcq_mission, DownlinkRequest);
 MCQ_DDS_MESSAGE(mcq_mission, DownlinkReply);
+MCQ_DDS_MESSAGE(mcq_view, FrontierSets);
+MCQ_DDS_MESSAGE(mcq_view, PlannedPath);
+MCQ_DDS_MESSAGE(mcq_view, MapCells);
 #undef MCQ_DDS_MESSAGE
 
 namespace topics {
@@ -84,6 +88,15 @@ inline constexpr Topic<msg::MapChunk> kMapChunk{"mcq/map/chunk", "mcq.reply"};
 inline constexpr Topic<msg::GroundHeartbeat> kGroundHeartbeat{"mcq/ground/heartbeat", "mcq.command"};
 inline constexpr Topic<msg::DownlinkRequest> kDownlinkRequest{"mcq/downlink/request", "mcq.command"};
 inline constexpr Topic<msg::DownlinkReply> kDownlinkReply{"mcq/downlink/reply", "mcq.reply"};
+// flight -> ground, for the live view (mcq_ground view, docs/foxglove.md):
+// copies of what the exploration step holds, 1 Hz of mission time, newest only.
+inline constexpr Topic<msg::FrontierSets> kViewFrontiers{"mcq/view/frontiers", "mcq.view"};
+inline constexpr Topic<msg::PlannedPath> kViewPath{"mcq/view/path", "mcq.view"};
+inline constexpr Topic<msg::MapCells> kViewMap{"mcq/view/map", "mcq.view"};
+// The live view's readers of the simulator's state and scans: best effort,
+// newest only, so a view that falls behind never holds a lockstep run up.
+inline constexpr Topic<msg::VehicleState> kVehicleStateView{"mcq/vehicle/state", "mcq.view.sample"};
+inline constexpr Topic<msg::LidarScan> kLidarView{"mcq/sensors/lidar", "mcq.view.sample"};
 }  // namespace topics
 
 }  // namespace mcq::dds
