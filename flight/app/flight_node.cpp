@@ -154,10 +154,10 @@ struct FlightNode::Impl final : onboard::OnboardOutputs {
         command_ack_w(node.writer(topics::kCommandAck)),
         map_chunk_w(node.writer(topics::kMapChunk)),
         downlink_w(node.writer(topics::kDownlinkReply)),
-        store(storeConfig(c)),
         view_frontiers_w(node.writer(topics::kViewFrontiers)),
         view_path_w(node.writer(topics::kViewPath)),
         view_map_w(node.writer(topics::kViewMap)),
+        store(storeConfig(c)),
         onboard(withStopwatches(c.onboard), sc, timed(pc), runner, *this) {
     if (clock->known()) makeScanReader();
   }
