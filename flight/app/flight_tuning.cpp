@@ -118,7 +118,7 @@ std::vector<Field> fields(FlightTuning& t) {
 
       num("explorer", "cluster_size_m", e.cluster_size_m, 0.2, 20.0, "edge of the frontier clustering cube, m"),
       whole("explorer", "min_cluster_cells", e.min_cluster_cells, 1, 1e6, "smaller frontier clusters are not goals"),
-      num("explorer", "max_direct_distance_m", e.max_direct_distance_m, 0.0, 1000.0, "D only within this range, m (0: no limit)"),
+      num("explorer", "max_direct_distance_m", e.max_direct_distance_m, 0.0, 1000.0, "D only within this range, m (0: the sensor range R, mapping.max_range_m)"),
       num("explorer", "view_point_max_shift_m", e.view_point_max_shift_m, 0.0, 5.0, "how far a view point may move off the walls, m"),
       whole("explorer", "unmark_after_changes", e.unmark_after_changes, 1, 1e6, "changed cells that make an inaccessible cluster eligible again"),
       num("explorer", "dead_end_confirm_s", pi.dead_end_confirm_s, 0.0, 60.0, "D empty this long before a re-position, s"),

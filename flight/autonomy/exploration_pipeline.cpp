@@ -27,6 +27,12 @@ namespace {
 // layer asks of a traversable cell (explorer/view_point.hpp says why).
 ExplorationPipelineConfig withViewPointClearance(ExplorationPipelineConfig c) {
   c.explorer.view_point_clearance_m = c.planner.cost.vehicle_radius_m;
+  // D holds the frontiers in the field of view in the direction of travel
+  // (Sec. 6): theta across, h_r up and down, and the sensor range R (Alg. 1's
+  // R, the map's max range) out; unless the tuning sets a reach of its own.
+  // Without it a leftover 90 m back down a tube already flown was "direct"
+  // (docs/explorer.md, section 8).
+  if (c.explorer.max_direct_distance_m <= 0.0) c.explorer.max_direct_distance_m = c.mapper.max_range_m;
   return c;
 }
 }  // namespace
@@ -77,6 +83,7 @@ void ExplorationPipeline::applyParams(const mission::ExplorationParams& p) {
   // afresh too, so every cell goes through Algorithm 1 (before take-off this
   // loses a few scans of the pad).
   mapper_ = std::make_unique<mapping::Mapper>(config_.mapper);
+  known_top_m_ = -std::numeric_limits<double>::infinity();
   makePlanners();  // the layer referred to the old map
   // A fresh strategy too (the graph-based one keeps graphs of the old map).
   std::unique_ptr<GoalStrategy> strategy = makeGoalStrategy(p.strategy, config_);
@@ -192,7 +199,11 @@ ExplorationOutput ExplorationPipeline::run(const ExplorationInput& in) {
   lap_ms(out.timing.map_ms);
   // Algorithm 1 runs on the changed cells only; the planners repair the same cells.
   changed_.clear();
-  for (const auto& c : mapper_->changedCells()) changed_.push_back(c.key);
+  const auto& tree = mapper_->tree();
+  for (const auto& c : mapper_->changedCells()) {
+    changed_.push_back(c.key);
+    known_top_m_ = std::max(known_top_m_, tree.keyToCoord(c.key[2]) + 0.5 * tree.getResolution());
+  }
   // The shared cost layer is updated once; each planner repairs its search
   // on the changed cells (cheap without a search). Before the first plan the
   // layer is not built: the first plan() builds it from the whole map.

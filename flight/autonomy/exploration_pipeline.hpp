@@ -15,6 +15,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -142,6 +143,7 @@ class ExplorationPipeline : private GoalServices {
                 planner::Path& path) override;
   std::string plannerReason() const override;
   planner::CostMap& sharedCostLayer() override;
+  double knownTop_m() const override { return known_top_m_; }
 
   void applyParams(const mission::ExplorationParams& params);
   void makePlanners();
@@ -162,6 +164,9 @@ class ExplorationPipeline : private GoalServices {
   Eigen::Vector3d home_W_ = Eigen::Vector3d::Zero();
   double home_path_length_m_ = -1.0;
   std::uint64_t scans_ = 0;
+  // Highest edge of a known cell: cells never become unknown again, so the
+  // maximum over every scan's changed cells (-inf before the first).
+  double known_top_m_ = -std::numeric_limits<double>::infinity();
   std::vector<octomap::OcTreeKey> changed_;
   std::vector<Eigen::Vector3d> home_path_W_;
   std::optional<mission::ExplorationParams> params_;

@@ -1,5 +1,7 @@
 #include "autonomy/goal_strategy.hpp"
 
+#include <limits>
+
 #include "autonomy/exploration_pipeline.hpp"
 #include "autonomy/graph_based_strategy.hpp"
 #include "autonomy/incremental_frontier_strategy.hpp"
@@ -16,6 +18,13 @@ std::unique_ptr<GoalStrategy> makeGoalStrategy(const std::string& name, const Ex
     return std::make_unique<GraphBasedStrategy>(g);
   }
   return nullptr;
+}
+
+double GoalServices::knownTop_m() const {
+  if (mapper().tree().size() == 0) return -std::numeric_limits<double>::infinity();
+  double x = 0.0, y = 0.0, z = 0.0;
+  mapper().tree().getMetricMax(x, y, z);
+  return z;
 }
 
 bool setAsideIfStalled(GoalState& g, explorer::Explorer& ex, const ExplorationInput& in, ExplorationOutput& out) {

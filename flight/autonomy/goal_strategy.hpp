@@ -61,6 +61,10 @@ class GoalServices {
   // The shared cost layer, built from the map if it is not yet (its clearance
   // test is the one D*+ plans with).
   virtual planner::CostMap& sharedCostLayer() = 0;
+  // The top of the known map (the highest edge of a known cell), m; -inf for
+  // an empty map. By default from the tree's bounds (a walk over its leaves);
+  // the pipeline keeps it from each scan's changed cells instead.
+  virtual double knownTop_m() const;
 };
 
 class GoalStrategy {

@@ -34,6 +34,22 @@ void IncrementalFrontierStrategy::explore(GoalServices& s, const ExplorationInpu
   // So a dead end is confirmed only when D stays empty for
   // dead_end_confirm_s; until then the vehicle keeps its direct goal while
   // that goal is still a frontier and not reached.
+  // The sky is not the cave: a skylight shaft's open top returns no lidar hit,
+  // so the cells above it stay unknown and its frontiers never close, and
+  // nothing of the map can ever be known above the shaft's rim. So no goal
+  // above the top of the known map less the planner's clearance (the
+  // baselines' ceiling, goalCeiling_m): in a tube a view point keeps that
+  // clearance from the rock above it anyway, so the rule binds only where
+  // the map has no top, at the rim, in every world, without a fence. The
+  // top only rises: the explorer classifies with the last scan's ceiling
+  // and again only if its choice is above this one.
+  const double ceiling_m = s.knownTop_m() - config.planner.cost.vehicle_radius_m;
+  ex.setGoalCeiling(ceiling_m);
+  if (r.kind != explorer::GoalKind::None && r.goal_W.z() > ceiling_m) {
+    ex.classifyAndSelect(mapper, in.p_W, in.v_fwd_W, r);
+    out.frontiers_direct = r.num_direct;
+    out.frontiers_indirect = r.num_indirect;
+  }
   if (r.kind == explorer::GoalKind::Direct) g.last_direct_t_s = in.t_s;
   // The goal flown has not come closer for a while (goal_progress.hpp): set
   // its frontier aside and choose again, as for a goal the planner refuses.
@@ -53,13 +69,22 @@ void IncrementalFrontierStrategy::explore(GoalServices& s, const ExplorationInpu
     r.goal_W = g.goal_W;
     kept_direct = true;
   }
-  // A global re-position is a commitment: keep flying to its frontier while
-  // it is still a frontier and no directly accessible one has appeared, or
-  // the choice by Eq. 3 flips between clusters as the vehicle moves and it
-  // goes nowhere.
-  if (r.kind == explorer::GoalKind::Reposition && g.kind == GoalKind::Reposition && g.has_goal &&
+  // A global re-position relocates the vehicle to a previously partially
+  // seen part of the tube (Sec. 6): it is a commitment, flown while its
+  // frontier is still one and not reached, even when a directly accessible
+  // frontier appears on the way. Otherwise the choice by Eq. 3 flips between
+  // clusters as the vehicle moves, and a frontier of D on the way back
+  // (leftovers of the lidar's blind zone along a tube already flown) ends the
+  // re-position: measured in the demo, the re-position from the east dead
+  // end to the unexplored north-east branch was given up after 12 s for
+  // leftovers 30-90 m back down the main tube, followed for 230 s past three
+  // unexplored branches (docs/explorer.md, section 8).
+  bool kept_reposition = false;
+  if (r.kind != explorer::GoalKind::None && g.kind == GoalKind::Reposition && g.has_goal &&
       (in.p_W - g.goal_W).norm() > config.reposition_reached_m &&
       clusterNear(ex, g.goal_W, config.explorer.cluster_size_m)) {
+    kept_reposition = r.kind != explorer::GoalKind::Reposition || (r.goal_W - g.goal_W).norm() > 0.0;
+    r.kind = explorer::GoalKind::Reposition;
     r.goal_W = g.goal_W;
   }
   // A goal the planner cannot reach, or outside the plan's geofence, is
@@ -94,11 +119,11 @@ void IncrementalFrontierStrategy::explore(GoalServices& s, const ExplorationInpu
       g.has_goal = true;
       return;
     }
-    if (kept_direct) {
+    if (kept_direct || kept_reposition) {
       // The kept goal is no longer reachable: take Alg. 2's choice after all
       // (the kept goal's cluster is not the one r names, so nothing is marked).
       r = selected;
-      kept_direct = false;
+      kept_direct = kept_reposition = false;
       g.has_goal = false;
       continue;
     }

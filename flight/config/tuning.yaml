@@ -15,7 +15,7 @@ mapping:
 explorer:
   cluster_size_m: 2  # edge of the frontier clustering cube, m
   min_cluster_cells: 1  # smaller frontier clusters are not goals
-  max_direct_distance_m: 0  # D only within this range, m (0: no limit)
+  max_direct_distance_m: 0  # D only within this range, m (0: the sensor range R, mapping.max_range_m)
   view_point_max_shift_m: 1  # how far a view point may move off the walls, m
   unmark_after_changes: 10  # changed cells that make an inaccessible cluster eligible again
   dead_end_confirm_s: 1  # D empty this long before a re-position, s

@@ -190,6 +190,10 @@ void Explorer::classifyAndSelect(const mapping::Mapper& mapper, const Eigen::Vec
       continue;
     }
     if (c.num_cells < config_.min_cluster_cells) continue;
+    if (c.view_point_W.z() > goal_ceiling_m_) {
+      ++r.num_above_ceiling;
+      continue;
+    }
     ClassifiedCluster cc;
     cc.cluster = c;
     const Eigen::Vector3d f = c.view_point_W - p_W;  // frontier vector

@@ -6,6 +6,7 @@
 // in I: a global re-position). Pure: time is an argument, no clock is read.
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -64,6 +65,7 @@ struct ExplorationResult {
   std::size_t num_indirect = 0;    ///< |I|
   std::size_t num_clusters = 0;    ///< all stored clusters
   std::size_t num_inaccessible = 0;
+  std::size_t num_above_ceiling = 0;  ///< clusters not goals: view point above the goal ceiling
   std::size_t num_frontier_cells = 0;
   std::size_t changed_cells = 0;     ///< changed map cells processed this update
   std::size_t cells_examined = 0;    ///< Alg. 1 tests run (changed cells + neighbours)
@@ -102,6 +104,13 @@ class Explorer {
   /// Same for the cluster whose view point is nearest p_W (within cluster_size_m).
   bool markInaccessible(const Eigen::Vector3d& p_W);
 
+  /// Clusters whose view point is above z_m are neither in D nor in I from the
+  /// next classification on (+inf, the default: no ceiling). The flight's
+  /// strategy sets it from the top of the known map (the open sky above a
+  /// skylight shaft; incremental_frontier_strategy.hpp).
+  void setGoalCeiling(double z_m) { goal_ceiling_m_ = z_m; }
+  double goalCeiling() const { return goal_ceiling_m_; }
+
   /// D and I of the last update, in cluster-id order.
   const std::vector<ClassifiedCluster>& classified() const { return classified_; }
   const FrontierStore& store() const { return store_; }
@@ -128,6 +137,7 @@ class Explorer {
   };
   std::vector<Deferred> deferred_;
   std::vector<ClassifiedCluster> classified_;
+  double goal_ceiling_m_ = std::numeric_limits<double>::infinity();
 };
 
 }  // namespace mcq::explorer

@@ -168,7 +168,7 @@ int main(int argc, char** argv) {
   compare->add_option("--out", compare_out, "output directory (comparison.csv, .md, .html)")->required();
   compare->add_option("--title", compare_title, "title of comparison.html");
 
-  std::string cov_run, cov_truth, cov_out;
+  std::string cov_run, cov_truth, cov_out, cov_unknown_csv;
   bool cov_free_only = false;
   double cov_z_max = std::numeric_limits<double>::infinity();
   auto* coverage = app.add_subcommand(
@@ -178,6 +178,9 @@ int main(int argc, char** argv) {
   coverage->add_option("--out", cov_out, "output folder for coverage.csv and coverage_summary.txt (default: RUN_DIR)");
   coverage->add_flag("--free-only", cov_free_only, "count the truth's free cells only (default: free and occupied)");
   coverage->add_option("--z-max", cov_z_max, "leave out truth cells above this height, m");
+  coverage->add_option("--unknown-csv", cov_unknown_csv,
+                       "also write the truth cells the final map does not know (x, y, z, class, the column's lowest "
+                       "and highest truth cell) to this CSV");
 
   mcq::tool::addVersionFlag(app, "mcq_ground");
   if (const auto rc = mcq::tool::parseCommandLine(app, argc, argv)) return *rc;
@@ -217,6 +220,14 @@ int main(int argc, char** argv) {
         const auto truth = TruthCells::load(cov_truth, o);
         const auto c = computeRunCoverage(cov_run, truth);
         writeRunCoverage(c, cov_out.empty() ? cov_run : cov_out);
+        if (!cov_unknown_csv.empty()) {
+          const std::string map = c.final_map.empty() ? listMapSnapshots(cov_run + "/flight/map_snapshots").back().path
+                                                      : c.final_map;
+          const auto unknown = truth.unknownIn(map);
+          writeUnknownCells(unknown, cov_unknown_csv);
+          std::printf("%zu unknown truth cells of %s written to %s\n", unknown.size(), map.c_str(),
+                      cov_unknown_csv.c_str());
+        }
         auto pct = [&c](const std::optional<double>& t) {
           if (!c.from_snapshots) return std::string("n/a (no snapshots)");
           return t ? std::to_string(static_cast<long long>(std::lround(*t))) + " s" : std::string("not reached");

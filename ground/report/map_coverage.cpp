@@ -64,7 +64,7 @@ TruthCells TruthCells::load(const std::string& truth_bt, const CoverageOptions& 
                                        static_cast<octomap::key_type>(base[1] + j),
                                        static_cast<octomap::key_type>(base[2] + k));
           if (std::isfinite(o.z_max_m) && truth->keyToCoord(key[2]) > o.z_max_m) continue;
-          t.keys_.push_back(pack(key));
+          t.keys_.push_back(pack(key) << 1 | (occ ? 1u : 0u));
           ++(occ ? t.occupied_ : t.free_);
         }
   }
@@ -75,16 +75,54 @@ TruthCells TruthCells::load(const std::string& truth_bt, const CoverageOptions& 
   return t;
 }
 
-std::size_t TruthCells::knownIn(const std::string& map_bt) const {
-  const auto map = readTree(map_bt, "map");
-  if (std::abs(map->getResolution() - resolution_m_) > 1e-9)
-    throw std::runtime_error("map " + map_bt + " has resolution " + fmt(map->getResolution()) + " m, truth " + path_ +
-                             " has " + fmt(resolution_m_) + " m: export the truth at the map's resolution "
+namespace {
+std::unique_ptr<octomap::OcTree> readMapAt(const std::string& map_bt, double resolution_m, const std::string& truth) {
+  auto map = readTree(map_bt, "map");
+  if (std::abs(map->getResolution() - resolution_m) > 1e-9)
+    throw std::runtime_error("map " + map_bt + " has resolution " + fmt(map->getResolution()) + " m, truth " + truth +
+                             " has " + fmt(resolution_m) + " m: export the truth at the map's resolution "
                              "(mcq_sim --export-truth FILE --resolution R)");
+  return map;
+}
+}  // namespace
+
+std::size_t TruthCells::knownIn(const std::string& map_bt) const {
+  const auto map = readMapAt(map_bt, resolution_m_, path_);
   std::size_t known = 0;
   for (const auto v : keys_)
-    if (map->search(unpack(v)) != nullptr) ++known;
+    if (map->search(unpack(v >> 1)) != nullptr) ++known;
   return known;
+}
+
+std::vector<TruthCells::Unknown> TruthCells::unknownIn(const std::string& map_bt) const {
+  const auto map = readMapAt(map_bt, resolution_m_, path_);
+  std::vector<Unknown> out;
+  const auto column = [](std::uint64_t v) { return v >> 17; };  // x, y of a packed key
+  for (std::size_t b = 0; b < keys_.size();) {
+    std::size_t e = b + 1;
+    while (e < keys_.size() && column(keys_[e]) == column(keys_[b])) ++e;
+    // Sorted: the column's first and last entries are its lowest and highest cells.
+    const double z_lo = map->keyToCoord(unpack(keys_[b] >> 1)[2]);
+    const double z_hi = map->keyToCoord(unpack(keys_[e - 1] >> 1)[2]);
+    for (std::size_t i = b; i < e; ++i) {
+      const octomap::OcTreeKey k = unpack(keys_[i] >> 1);
+      if (map->search(k) != nullptr) continue;
+      const octomap::point3d c = map->keyToCoord(k);
+      out.push_back({c.x(), c.y(), c.z(), (keys_[i] & 1u) != 0, z_lo, z_hi});
+    }
+    b = e;
+  }
+  return out;
+}
+
+void writeUnknownCells(const std::vector<TruthCells::Unknown>& cells, const std::string& csv_path) {
+  std::ofstream f(csv_path);
+  if (!f) throw std::runtime_error("cannot write " + csv_path);
+  f << "x_m,y_m,z_m,occupied,column_min_z_m,column_max_z_m\n";
+  for (const auto& c : cells)
+    f << fmt(c.x_m) << ',' << fmt(c.y_m) << ',' << fmt(c.z_m) << ',' << (c.occupied ? 1 : 0) << ','
+      << fmt(c.column_min_z_m) << ',' << fmt(c.column_max_z_m) << '\n';
+  if (!f) throw std::runtime_error("cannot write " + csv_path);
 }
 
 std::vector<MapSnapshot> listMapSnapshots(const std::string& dir) {

@@ -41,10 +41,23 @@ class TruthCells {
   // resolution is not the truth's.
   std::size_t knownIn(const std::string& map_bt) const;
 
+  // Where the coverage is missing: every truth cell the map does not know,
+  // with its column's extent (the lowest and highest truth cell of the same
+  // x, y), so that a gap can be told floor from ceiling from mid-air. In key
+  // order. Same errors as knownIn.
+  struct Unknown {
+    double x_m = 0.0, y_m = 0.0, z_m = 0.0;  // cell centre
+    bool occupied = false;                   // the truth's class
+    double column_min_z_m = 0.0, column_max_z_m = 0.0;
+  };
+  std::vector<Unknown> unknownIn(const std::string& map_bt) const;
+
  private:
   std::string path_;
   double resolution_m_ = 0.0;
-  std::vector<std::uint64_t> keys_;  // OcTreeKey packed as 3 x 16 bits
+  // OcTreeKey packed as 3 x 16 bits (x major), shifted left by one, the
+  // lowest bit the truth's class (1 occupied): sorted, a column is one run.
+  std::vector<std::uint64_t> keys_;
   std::size_t free_ = 0, occupied_ = 0;
 };
 
@@ -88,5 +101,9 @@ RunCoverage computeRunCoverage(const std::string& run_dir, const TruthCells& tru
 // coverage_summary.txt ("key: value": truth cells, final fraction, time to
 // 90/95/99 %) into out_dir (created). Throws std::runtime_error on a write error.
 void writeRunCoverage(const RunCoverage& c, const std::string& out_dir);
+
+// TruthCells::unknownIn's cells as CSV (x_m,y_m,z_m,occupied,column_min_z_m,
+// column_max_z_m); throws std::runtime_error on a write error.
+void writeUnknownCells(const std::vector<TruthCells::Unknown>& cells, const std::string& csv_path);
 
 }  // namespace mcq::ground

@@ -123,6 +123,36 @@ TEST_F(MapCoverage, WithoutSnapshotsTheFinalMapAloneAndSaysSo) {
   EXPECT_FALSE(c.timeTo(0.5)) << "the final map alone does not say when 50 % was reached";
 }
 
+TEST_F(MapCoverage, UnknownCellsAreTheOnesTheMapLacksWithTheirColumnsExtent) {
+  // The map knows layers k = 0..5 of the cube and not the wall row: unknown
+  // are the 2 x 64 free cells of k = 6, 7 and the 8 occupied cells at k = 8.
+  writeMap(dir / "map.bt", 6, false);
+  const auto truth = TruthCells::load(truth_bt);
+  const auto unknown = truth.unknownIn((dir / "map.bt").string());
+  ASSERT_EQ(unknown.size(), truth.size() - truth.knownIn((dir / "map.bt").string()));
+  ASSERT_EQ(unknown.size(), 2u * 64u + 8u);
+  std::size_t occupied = 0;
+  for (const auto& c : unknown) {
+    EXPECT_GT(c.z_m, 1.2) << "a known layer reported unknown";
+    EXPECT_NEAR(c.column_min_z_m, 0.1, 1e-6);
+    // The column under the wall row (j = 0) reaches k = 8, the others k = 7.
+    EXPECT_NEAR(c.column_max_z_m, c.y_m < 0.2 ? 1.7 : 1.5, 1e-6) << c.x_m << " " << c.y_m;
+    if (c.occupied) {
+      ++occupied;
+      EXPECT_NEAR(c.z_m, 1.7, 1e-6);
+    }
+  }
+  EXPECT_EQ(occupied, 8u);
+  writeUnknownCells(unknown, (dir / "unknown.csv").string());
+  std::ifstream csv(dir / "unknown.csv");
+  std::string line;
+  std::getline(csv, line);
+  EXPECT_EQ(line, "x_m,y_m,z_m,occupied,column_min_z_m,column_max_z_m");
+  std::size_t rows = 0;
+  while (std::getline(csv, line)) ++rows;
+  EXPECT_EQ(rows, unknown.size());
+}
+
 TEST_F(MapCoverage, BadInputsAreNamed) {
   const auto truth = TruthCells::load(truth_bt);
   try {
