@@ -180,6 +180,9 @@ void Explorer::classifyAndSelect(const mapping::Mapper& mapper, const Eigen::Vec
   // The straight-segment test is the text's "directly accessible" (Sec. 6, beside
   // Alg. 2), not a line of Alg. 2.
   classified_.clear();
+  // A classification again after a mark (or a new ceiling) that leaves no
+  // cluster chooses none, not the one chosen before.
+  r.kind = GoalKind::None;
   const double v_norm = v_fwd_W.norm();
   const double half_fov = 0.5 * config_.fov_theta_rad;
   const ClassifiedCluster* best_d = nullptr;

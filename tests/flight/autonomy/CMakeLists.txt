@@ -11,5 +11,5 @@ if(TARGET mcq_sim_engine)
   mcq_test(test_autonomy_apf_hold SOURCES test_apf_hold.cpp LIBS mcq_autonomy mcq_sim_engine LABELS closed-loop)
 endif()
 # Goal strategies (docs/baselines.md) on hand-built maps.
-mcq_test(test_autonomy_strategies SOURCES test_nearest_frontier.cpp test_graph_based_strategy.cpp LIBS mcq_autonomy LABELS unit)
+mcq_test(test_autonomy_strategies SOURCES test_nearest_frontier.cpp test_graph_based_strategy.cpp test_incremental_frontier.cpp LIBS mcq_autonomy LABELS unit)
 target_include_directories(test_autonomy_strategies PRIVATE ${PROJECT_SOURCE_DIR}/tests/flight/explorer)

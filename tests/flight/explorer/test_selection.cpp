@@ -193,6 +193,38 @@ TEST(Selection, HeightBoundAndZeroVelocity) {
   EXPECT_DOUBLE_EQ((r.goal_W - kVehicle).norm(), nearest);
 }
 
+TEST(Selection, DReachesOnlyToTheConfiguredRange) {
+  // The +x end's clusters are 9.8 m ahead: in D with no reach or a 12 m one,
+  // in I (and the choice a re-position) with a 5 m one.
+  for (const double reach : {0.0, 12.0, 5.0}) {
+    mapping::Mapper m;
+    mapOf(m);
+    Explorer::Config cfg = baseConfig();
+    cfg.max_direct_distance_m = reach;
+    Explorer e(cfg);
+    const auto r = e.update(m, kVehicle, Eigen::Vector3d::UnitX(), 0.0);
+    EXPECT_EQ(r.num_direct, reach == 5.0 ? 0u : 3u) << reach;
+    EXPECT_EQ(r.kind, reach == 5.0 ? GoalKind::Reposition : GoalKind::Direct) << reach;
+    for (const auto& c : e.classified())
+      if (c.direct) EXPECT_TRUE(reach <= 0.0 || c.distance_m <= reach);
+  }
+}
+
+TEST(Selection, ClustersAboveTheGoalCeilingAreNeitherDNorI) {
+  mapping::Mapper m;
+  mapOf(m);
+  Explorer e(baseConfig());
+  auto r = e.update(m, kVehicle, -Eigen::Vector3d::UnitY(), 0.0);  // nothing ahead: Eq. 3 over all
+  EXPECT_EQ(r.num_direct + r.num_indirect, 7u);
+  e.setGoalCeiling(3.0);  // under the shaft's top (z = 6.2 m), over the corridor (2 m)
+  r = e.update(m, kVehicle, -Eigen::Vector3d::UnitY(), 0.1);
+  EXPECT_EQ(r.num_above_ceiling, 1u);
+  EXPECT_EQ(r.num_direct + r.num_indirect, 6u);
+  for (const auto& c : e.classified()) EXPECT_LE(c.cluster.view_point_W.z(), 3.0);
+  EXPECT_LE(r.goal_W.z(), 3.0);
+  EXPECT_EQ(e.store().numClusters(), 7u) << "the shaft's frontier stays stored, only not a goal";
+}
+
 TEST(Selection, NoFrontiersNoGoal) {
   mapping::Mapper m;
   Explorer e;
