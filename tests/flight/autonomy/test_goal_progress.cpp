@@ -92,14 +92,18 @@ TEST(GoalProgress, PipelineSetsAsideAGoalTheVehicleDoesNotGetCloserTo) {
   EXPECT_NEAR(stalled_at, 8.0, 0.05);
   EXPECT_EQ(out.stalled_goals, 1u);
   EXPECT_LT((stalled_goal - first.goal_W).norm(), c.goal_change_m);
-  // What it flies to now is not the goal it gave up.
+  // What it flies to now is not the goal it gave up: another cluster's view
+  // point (those of neighbouring 2 m cubes can be 1.0 m apart; with the goal
+  // ceiling, view points within the clearance of the corridor's rock ceiling
+  // are not goals, and the next choice is the neighbouring cube's).
+  const double other_m = 1.0 - 1e-6;
   if (out.kind != GoalKind::None) {
-    EXPECT_GT((out.goal_W - stalled_goal).norm(), 1.0) << out.goal_W.transpose();
+    EXPECT_GT((out.goal_W - stalled_goal).norm(), other_m) << out.goal_W.transpose();
   }
   for (int i = 1; i <= 20; ++i) {
     const ExplorationOutput o = pipe.run(inputAt(stalled_at + 0.1 * i, p, scan));
     if (o.kind != GoalKind::None) {
-      EXPECT_GT((o.goal_W - stalled_goal).norm(), 1.0) << "t = " << o.t_s << ": " << o.goal_W.transpose();
+      EXPECT_GT((o.goal_W - stalled_goal).norm(), other_m) << "t = " << o.t_s << ": " << o.goal_W.transpose();
     }
   }
 }
