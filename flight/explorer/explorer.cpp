@@ -180,6 +180,9 @@ void Explorer::classifyAndSelect(const mapping::Mapper& mapper, const Eigen::Vec
   // The straight-segment test is the text's "directly accessible" (Sec. 6, beside
   // Alg. 2), not a line of Alg. 2.
   classified_.clear();
+  // A classification again after a mark (or a new ceiling) that leaves no
+  // cluster chooses none, not the one chosen before.
+  r.kind = GoalKind::None;
   const double v_norm = v_fwd_W.norm();
   const double half_fov = 0.5 * config_.fov_theta_rad;
   const ClassifiedCluster* best_d = nullptr;
@@ -190,6 +193,10 @@ void Explorer::classifyAndSelect(const mapping::Mapper& mapper, const Eigen::Vec
       continue;
     }
     if (c.num_cells < config_.min_cluster_cells) continue;
+    if (c.view_point_W.z() > goal_ceiling_m_) {
+      ++r.num_above_ceiling;
+      continue;
+    }
     ClassifiedCluster cc;
     cc.cluster = c;
     const Eigen::Vector3d f = c.view_point_W - p_W;  // frontier vector
