@@ -247,11 +247,15 @@ int main(int argc, char** argv) {
         const auto c = computeRunCoverage(cov_run, truth);
         writeRunCoverage(c, cov_out.empty() ? cov_run : cov_out);
         if (!cov_unknown_csv.empty()) {
-          const std::string map = c.final_map.empty() ? listMapSnapshots(cov_run + "/flight/map_snapshots").back().path
-                                                      : c.final_map;
-          const auto unknown = truth.unknownIn(map);
+          std::string last_map = c.final_map;
+          if (last_map.empty()) {
+            const auto snaps = listMapSnapshots(cov_run + "/flight/map_snapshots");
+            if (snaps.empty()) throw std::runtime_error("--unknown-csv: " + cov_run + " has no map.bt and no map snapshot");
+            last_map = snaps.back().path;
+          }
+          const auto unknown = truth.unknownIn(last_map);
           writeUnknownCells(unknown, cov_unknown_csv);
-          std::printf("%zu unknown truth cells of %s written to %s\n", unknown.size(), map.c_str(),
+          std::printf("%zu unknown truth cells of %s written to %s\n", unknown.size(), last_map.c_str(),
                       cov_unknown_csv.c_str());
         }
         auto pct = [&c](const std::optional<double>& t) {

@@ -205,8 +205,11 @@ TEST(Selection, DReachesOnlyToTheConfiguredRange) {
     const auto r = e.update(m, kVehicle, Eigen::Vector3d::UnitX(), 0.0);
     EXPECT_EQ(r.num_direct, reach == 5.0 ? 0u : 3u) << reach;
     EXPECT_EQ(r.kind, reach == 5.0 ? GoalKind::Reposition : GoalKind::Direct) << reach;
-    for (const auto& c : e.classified())
-      if (c.direct) EXPECT_TRUE(reach <= 0.0 || c.distance_m <= reach);
+    for (const auto& c : e.classified()) {
+      if (c.direct) {
+        EXPECT_TRUE(reach <= 0.0 || c.distance_m <= reach);
+      }
+    }
   }
 }
 
