@@ -62,7 +62,7 @@ function(mcq_test name)
     message(FATAL_ERROR "mcq_test(${name}): LABELS must hold exactly one tier of ${MCQ_TEST_TIERS} (has: ${A_LABELS})")
   endif()
   add_executable(${name} ${A_SOURCES})
-  target_link_libraries(${name} PRIVATE ${A_LIBS} GTest::gtest_main GTest::gmock)
+  target_link_libraries(${name} PRIVATE ${A_LIBS} GTest::gtest_main)
   target_compile_options(${name} PRIVATE ${MCQ_WARNINGS})
   target_compile_definitions(${name} PRIVATE MCQ_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                              MCQ_BINARY_DIR="${PROJECT_BINARY_DIR}")
