@@ -9,6 +9,7 @@
 #include "mcq_missionPubSubTypes.h"
 #include "mcq_simPubSubTypes.h"
 #include "mcq_vehiclePubSubTypes.h"
+#include "mcq_viewPubSubTypes.h"
 
 #include "app/convert.hpp"
 #include "app/dds_wait.hpp"
@@ -84,7 +85,12 @@ Outcome runRecorder(const RecorderConfig& config, const std::atomic<bool>& stop)
   auto downlink_r = node.reader(dds::topics::kDownlinkReply);
   const std::string issuer = defaultIssuer() + "-record";
   std::uint16_t ch_status = 0, ch_flight_events = 0, ch_sim_events = 0, ch_battery = 0;
+  std::uint16_t ch_heartbeat = 0, ch_downlink_req = 0, ch_downlink_reply = 0;
   if (log) {
+    // The ground link's own traffic too: what it sent and what came back.
+    ch_heartbeat = log->channel(dds::topics::kGroundHeartbeat);
+    ch_downlink_req = log->channel(dds::topics::kDownlinkRequest);
+    ch_downlink_reply = log->channel(dds::topics::kDownlinkReply);
     ch_status = log->channel(dds::topics::kStatus);
     ch_flight_events = log->channel(dds::topics::kFlightEvent);
     ch_sim_events = log->channel(dds::topics::kSimEvent);
@@ -106,6 +112,9 @@ Outcome runRecorder(const RecorderConfig& config, const std::atomic<bool>& stop)
   std::optional<Logged<msg::CommandAck>> command_ack;
   std::optional<Logged<msg::MapRequest>> map_request;
   std::optional<Logged<msg::MapChunk>> map_chunk;
+  std::optional<Logged<msg::FrontierSets>> view_frontiers;
+  std::optional<Logged<msg::PlannedPath>> view_path;
+  std::optional<Logged<msg::MapCells>> view_map;
   if (log) {
     clock.emplace(logged(node, log, dds::topics::kClock));
     state.emplace(logged(node, log, dds::topics::kVehicleState));
@@ -119,6 +128,10 @@ Outcome runRecorder(const RecorderConfig& config, const std::atomic<bool>& stop)
     command_ack.emplace(logged(node, log, dds::topics::kCommandAck));
     map_request.emplace(logged(node, log, dds::topics::kMapRequest));
     map_chunk.emplace(logged(node, log, dds::topics::kMapChunk));
+    // The flight's copies for the live view (frontier sets, D*+ path, coarse map).
+    view_frontiers.emplace(logged(node, log, dds::topics::kViewFrontiers));
+    view_path.emplace(logged(node, log, dds::topics::kViewPath));
+    view_map.emplace(logged(node, log, dds::topics::kViewMap));
     noteLogError();
   }
   auto drainLogged = [&] {
@@ -134,6 +147,9 @@ Outcome runRecorder(const RecorderConfig& config, const std::atomic<bool>& stop)
     command_ack->drain(log);
     map_request->drain(log);
     map_chunk->drain(log);
+    view_frontiers->drain(log);
+    view_path->drain(log);
+    view_map->drain(log);
   };
   // The summary of the log is written on every way out (a signal too).
   auto finishLog = [&](Outcome out) {
@@ -186,6 +202,7 @@ Outcome runRecorder(const RecorderConfig& config, const std::atomic<bool>& stop)
     r.first_seq(g.first);
     r.last_seq(g.last);
     downlink_req_w.write(r);
+    logWrite(ch_downlink_req, r);
     logDownlink(std::string("asking the flight's store for ") +
                 (stream == msg::DOWNLINK_STATUS ? "status" : "event") + " seq " + gapText(g));
   };
@@ -209,6 +226,7 @@ Outcome runRecorder(const RecorderConfig& config, const std::atomic<bool>& stop)
     h.echo_t_ns(echo_t_ns);
     h.echo_status_seq(echo_seq);
     heartbeat_w.write(h);
+    logWrite(ch_heartbeat, h);
     last_heartbeat_s = now;
   };
   // Samples are reused: no allocation per sample once the strings have grown.
@@ -236,6 +254,7 @@ Outcome runRecorder(const RecorderConfig& config, const std::atomic<bool>& stop)
       logWrite(ch_flight_events, ev);
     }
     while (downlink_r.take(reply)) {
+      logWrite(ch_downlink_reply, reply);
       if (reply.issuer() != issuer) continue;  // another recorder's answer
       const bool is_status = reply.stream() == msg::DOWNLINK_STATUS;
       std::size_t fresh = 0;

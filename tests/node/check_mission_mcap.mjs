@@ -51,6 +51,14 @@ const TOPICS = {
   "mcq/flight/event": ["Event", true],
   "mcq/map/request": ["MapRequest", false],
   "mcq/map/chunk": ["MapChunk", false],
+  // The ground link (the recorder's own heartbeats; requests and replies only after a gap).
+  "mcq/ground/heartbeat": ["GroundHeartbeat", true],
+  "mcq/downlink/request": ["DownlinkRequest", false],
+  "mcq/downlink/reply": ["DownlinkReply", false],
+  // The flight's copies for the live view, 1 Hz of mission time.
+  "mcq/view/frontiers": ["FrontierSets", true],
+  "mcq/view/path": ["PlannedPath", false],
+  "mcq/view/map": ["MapCells", true],
 };
 
 let failures = 0;
