@@ -12,9 +12,9 @@
 #include <fstream>
 #include <sstream>
 
-#include "plan/campaign_yaml.hpp"
 #include <nlohmann/json.hpp>
 
+#include "plan/campaign_yaml.hpp"
 #include "report/comparison.hpp"
 #include "report/configuration_stats.hpp"
 #include "report/csv_reader.hpp"
@@ -37,6 +37,11 @@ std::string summaryValue(const std::string& path, const std::string& key) {
 namespace {
 
 bool hasRecord(const fs::path& run_dir) { return !runRecordFile(run_dir.string()).empty(); }
+
+// A run that ended cleanly or passed its checks (its summary.txt says so).
+bool runPassed(const std::string& summary_txt) {
+  return summaryValue(summary_txt, "clean_end") == "yes" || summaryValue(summary_txt, "verdict").rfind("PASS", 0) == 0;
+}
 
 nlohmann::json numberOrNull(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
 
@@ -148,9 +153,7 @@ int runCampaign(const CampaignOptions& o, std::FILE* out, std::FILE* log, const 
     const std::string earlier = (fs::path(res.run_dir) / "summary.txt").string();
     if (selected && o.resume && !summaryValue(earlier, "outcome").empty()) {
       res.kept = true;
-      const bool passed = summaryValue(earlier, "clean_end") == "yes" ||
-                          summaryValue(earlier, "verdict").rfind("PASS", 0) == 0;
-      res.exit_code = passed ? tool::kExitOk : tool::kExitCheckFailed;
+      res.exit_code = runPassed(earlier) ? tool::kExitOk : tool::kExitCheckFailed;
       std::lock_guard<std::mutex> lock(log_mutex);
       std::fprintf(log, "mcq_campaign: run '%s' kept (--resume): %s\n", run.label.c_str(), earlier.c_str());
       std::fflush(log);
@@ -218,7 +221,7 @@ int runCampaign(const CampaignOptions& o, std::FILE* out, std::FILE* log, const 
         continue;
       }
       r.kept = true;
-      const bool passed = summaryValue(summary, "clean_end") == "yes" || r.verdict.rfind("PASS", 0) == 0;
+      const bool passed = runPassed(summary);
       r.exit_code = passed ? tool::kExitOk : tool::kExitCheckFailed;
       if (!passed && first_failure == 0) first_failure = tool::kExitCheckFailed;
     }

@@ -86,13 +86,7 @@ std::string staleImageReason(const std::string& image, const std::string& image_
 }
 
 std::string findPodman(const std::string& path_env) {
-  std::stringstream dirs(path_env);
-  std::string dir;
-  while (std::getline(dirs, dir, ':')) {
-    if (dir.empty()) continue;
-    const std::string exe = dir + "/podman";
-    if (::access(exe.c_str(), X_OK) == 0) return exe;
-  }
+  if (std::string exe = findOnPath("podman", path_env); !exe.empty()) return exe;
   throw ProcessError(
       "--containers: podman not found in PATH; install podman and runc (cmake/debian-packages.txt: ./mcq setup), "
       "then build the images: ./mcq container build");

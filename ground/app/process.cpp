@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cstring>
 #include <map>
+#include <sstream>
 #include <thread>
 
 extern char** environ;
@@ -139,6 +140,16 @@ int runToEnd(const SpawnSpec& spec, double timeout_s) {
   Child c = Child::spawn(spec);
   if (auto code = c.waitFor(timeout_s)) return *code;
   return c.stop(2.0);
+}
+
+std::string findOnPath(const std::string& name, const std::string& path_env) {
+  std::stringstream dirs(path_env);
+  for (std::string dir; std::getline(dirs, dir, ':');) {
+    if (dir.empty()) continue;
+    const std::string exe = dir + "/" + name;
+    if (::access(exe.c_str(), X_OK) == 0) return exe;
+  }
+  return "";
 }
 
 }  // namespace mcq::ground::app

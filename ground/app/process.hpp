@@ -61,4 +61,8 @@ class Child {
 // Spawns, waits up to timeout_s (then stops it) and returns the exit code.
 int runToEnd(const SpawnSpec& spec, double timeout_s);
 
+// The first executable `name` in the folders of path_env (a $PATH value),
+// "" if none.
+std::string findOnPath(const std::string& name, const std::string& path_env);
+
 }  // namespace mcq::ground::app

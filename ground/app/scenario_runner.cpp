@@ -20,6 +20,7 @@
 #include "app/container_spec.hpp"
 #include "dds/domain_lock.hpp"
 #include "dds/topology.hpp"
+#include "dds/transport_env.hpp"
 #include "security/security.hpp"
 #include "mission/validate.hpp"
 #include "plan/plan_yaml.hpp"
@@ -191,15 +192,6 @@ std::string formatSummary(const RunSummary& s) {
   return o.str();
 }
 
-namespace {
-// What the processes' participants use (idl/dds/node.hpp hostOnlyFromEnv;
-// the runner itself has no participant, so it reads the variable as they do).
-bool hostOnlyTransports() {
-  const char* env = std::getenv("MCQ_DDS_HOST_ONLY");
-  return env && std::string(env) == "1";
-}
-}  // namespace
-
 std::string formatMachine(const RunSummary& s) {
   std::ostringstream o;
   char wall[32];
@@ -209,7 +201,8 @@ std::string formatMachine(const RunSummary& s) {
   o << "# of the machine, not of the mission (summary.txt is the same for a seed)\n"
     << "host: " << host << "\n"
     << "dds_domain: " << s.domain << "\n"
-    << "dds_transports: " << (hostOnlyTransports() ? "shared memory (MCQ_DDS_HOST_ONLY=1)" : "shared memory, UDPv4")
+    << "dds_transports: "
+    << (dds::hostOnlyTransportsFromEnv().value_or(false) ? "shared memory (MCQ_DDS_HOST_ONLY=1)" : "shared memory, UDPv4")
     << "\n"
     << "wall_time_s: " << wall << "\n";
   for (const auto& step : s.steps) o << "command_" << step.name << ": " << step.command << "\n";

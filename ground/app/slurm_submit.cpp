@@ -23,16 +23,6 @@ std::string quoted(const std::string& s) {
   return q + "'";
 }
 
-std::string findInPath(const std::string& name) {
-  const char* path = std::getenv("PATH");
-  std::stringstream dirs(path ? path : "/usr/bin:/bin");
-  for (std::string d; std::getline(dirs, d, ':');) {
-    const fs::path p = fs::path(d.empty() ? "." : d) / name;
-    if (::access(p.c_str(), X_OK) == 0) return fs::absolute(p).string();
-  }
-  return "";
-}
-
 std::string readAll(const std::string& path) {
   std::ifstream f(path);
   return {std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>()};
@@ -106,7 +96,8 @@ SlurmJobs submitToSlurm(const SlurmCampaign& c, const SlurmOptions& o, std::FILE
   std::fprintf(log, "mcq_campaign: Slurm job scripts %s and %s\n", jobs.run_script.c_str(), jobs.compare_script.c_str());
   if (o.dry_run) return jobs;
 
-  const std::string sbatch = findInPath("sbatch");
+  const char* path = std::getenv("PATH");
+  const std::string sbatch = findOnPath("sbatch", path ? path : "/usr/bin:/bin");
   if (sbatch.empty())
     throw std::runtime_error("sbatch not found on PATH: install Slurm's client (Debian: slurm-client) or leave --slurm out");
   auto submit = [&](std::vector<std::string> args, const std::string& what, bool wait_for_end) {

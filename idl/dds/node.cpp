@@ -1,4 +1,5 @@
 #include "dds/node.hpp"
+#include "dds/transport_env.hpp"
 
 #include <unistd.h>
 
@@ -50,10 +51,8 @@ int domainIdFromEnv(int fallback) {
 }
 
 bool hostOnlyFromEnv() {
-  const char* env = std::getenv("MCQ_DDS_HOST_ONLY");
-  if (!env || !*env || std::string(env) == "0") return false;
-  if (std::string(env) == "1") return true;
-  throw DdsError(std::string("MCQ_DDS_HOST_ONLY must be 0 or 1, got '") + env + "'");
+  if (const auto host_only = hostOnlyTransportsFromEnv()) return *host_only;
+  throw DdsError(std::string("MCQ_DDS_HOST_ONLY must be 0 or 1, got '") + std::getenv("MCQ_DDS_HOST_ONLY") + "'");
 }
 
 Node::Node(const std::string& name, int domain_id, topology::Process role, const security::Settings& sec)
