@@ -36,7 +36,6 @@ namespace fs = std::filesystem;
 namespace mcq::ground::app {
 
 namespace {
-constexpr const char* kFastddsTool = "/usr/bin/fastdds";  // Debian fastdds-tools
 }  // namespace
 
 RunLayout RunLayout::at(const std::string& root) {
@@ -502,11 +501,6 @@ int runScenario(const ScenarioOptions& options, std::FILE* out, std::FILE* log,
   if (options.containers)
     std::fprintf(log, "[scenario] sim and flight in containers %s, %s (podman, host network and IPC)\n",
                  options.sim_image.c_str(), options.flight_image.c_str());
-  // Shared-memory files of killed DDS processes ("zombies": their locks are
-  // free) can leave a new participant deaf to its peers; Fast DDS's own tool
-  // removes only those, so runs going on beside this one are not touched.
-  if (::access(kFastddsTool, X_OK) == 0)
-    runToEnd(SpawnSpec{kFastddsTool, {"shm", "clean"}, L.ground_log, {}}, 30.0);
   std::optional<Child> viewer;
   // The recorder first, so it sees every event from the start.
   Child rec = Child::spawn(record);

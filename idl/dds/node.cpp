@@ -5,8 +5,10 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <regex>
 
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/log/Log.hpp>
 
 namespace mcq::dds {
 
@@ -17,6 +19,18 @@ bool g_profiles_loaded = false;
 void loadProfilesOnce() {
   std::lock_guard<std::mutex> lock(g_profiles_mutex);
   if (g_profiles_loaded) return;
+  {
+    using fdds::Log;
+    const char* env = std::getenv("MCQ_DDS_LOG");
+    const std::string level = env && *env ? env : "warning";
+    if (level == "error") Log::SetVerbosity(Log::Error);
+    else if (level == "warning") Log::SetVerbosity(Log::Warning);
+    else if (level == "info") Log::SetVerbosity(Log::Info);
+    else throw DdsError("MCQ_DDS_LOG must be error, warning or info, got '" + level + "'");
+    // A secure match logs "No key material yet" hundreds of times while the
+    // crypto tokens are on their way: normal, and it would bury the rest.
+    Log::SetErrorStringFilter(std::regex("^(?!No key material yet)"));
+  }
   const std::string path = qosFilePath();
   if (!std::filesystem::exists(path)) throw DdsError("QoS profile file not found: " + path);
   // Fast DDS 2.9 does not read our file unless told; load it before any

@@ -7,40 +7,45 @@
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <profiles>
     <transport_descriptors>
-      <!-- Shared memory between processes on one host: a 460 KB scan needs a
-           segment well above the default 512 KB. -->
-      <transport_descriptor>
-        <transport_id>mcq_shm</transport_id>
-        <type>SHM</type>
-        <segment_size>16777216</segment_size>
-      </transport_descriptor>
-      <!-- UDP for processes in other network namespaces or hosts (containers):
-           default 212 KB socket buffers drop most best-effort scans. -->
+      <!-- UDPv4 between every pair of processes, on one host or several. No
+           shared memory, neither as a transport nor as data sharing (OFF in
+           every endpoint profile below): Fast DDS 2.9's shared-memory listener
+           retries forever a message whose sender's segment is already gone
+           ("Error receiving data: No such file or directory"), and that
+           participant stays deaf to discovery from then on. Default 212 KB socket buffers drop most
+           best-effort scans: 4 MiB (capped by net.core.rmem_max/wmem_max). -->
       <transport_descriptor>
         <transport_id>mcq_udp</transport_id>
         <type>UDPv4</type>
         <sendBufferSize>4194304</sendBufferSize>
         <receiveBufferSize>4194304</receiveBufferSize>
       </transport_descriptor>
+      <!-- The same, bound to the loopback interface only (MCQ_DDS_HOST_ONLY=1). -->
+      <transport_descriptor>
+        <transport_id>mcq_udp_lo</transport_id>
+        <type>UDPv4</type>
+        <sendBufferSize>4194304</sendBufferSize>
+        <receiveBufferSize>4194304</receiveBufferSize>
+        <interfaceWhiteList><address>127.0.0.1</address></interfaceWhiteList>
+      </transport_descriptor>
     </transport_descriptors>
 
     <participant profile_name="mcq.participant" is_default_profile="true">
       <rtps>
         <userTransports>
-          <transport_id>mcq_shm</transport_id>
           <transport_id>mcq_udp</transport_id>
         </userTransports>
         <useBuiltinTransports>false</useBuiltinTransports>
       </rtps>
     </participant>
 
-    <!-- MCQ_DDS_HOST_ONLY=1 (a campaign's Slurm tasks): shared memory only, so
+    <!-- MCQ_DDS_HOST_ONLY=1 (a campaign's Slurm tasks): loopback only, so
          discovery and data never leave the host and runs on other hosts that
          picked the same domain id are never heard. -->
     <participant profile_name="mcq.participant.host_only">
       <rtps>
         <userTransports>
-          <transport_id>mcq_shm</transport_id>
+          <transport_id>mcq_udp_lo</transport_id>
         </userTransports>
         <useBuiltinTransports>false</useBuiltinTransports>
       </rtps>
@@ -50,6 +55,7 @@
          simulator waits for each command. Deadline: a stalled peer is noticed. -->
     <data_writer profile_name="mcq.control">
       <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
         <deadline><period><sec>1</sec></period></deadline>
@@ -58,6 +64,7 @@
     </data_writer>
     <data_reader profile_name="mcq.control">
       <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
         <deadline><period><sec>1</sec></period></deadline>
@@ -71,6 +78,7 @@
          (160 ms at 200 Hz) cover a paced flight loop's longest wait. -->
     <data_writer profile_name="mcq.imu">
       <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
         <deadline><period><sec>1</sec></period></deadline>
@@ -79,6 +87,7 @@
     </data_writer>
     <data_reader profile_name="mcq.imu">
       <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
         <deadline><period><sec>1</sec></period></deadline>
@@ -89,6 +98,7 @@
     <!-- Lidar scans in real time: best effort, newest wins. -->
     <data_writer profile_name="mcq.scan">
       <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>BEST_EFFORT</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
       </qos>
@@ -97,6 +107,7 @@
     </data_writer>
     <data_reader profile_name="mcq.scan">
       <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>BEST_EFFORT</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
       </qos>
@@ -108,6 +119,7 @@
          announces, so a lost scan would stall the run; reliable instead. -->
     <data_writer profile_name="mcq.scan.lockstep">
       <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
       </qos>
@@ -116,6 +128,7 @@
     </data_writer>
     <data_reader profile_name="mcq.scan.lockstep">
       <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
       </qos>
@@ -126,6 +139,7 @@
     <!-- Plans and their acks: a late joiner gets the last one. -->
     <data_writer profile_name="mcq.latched">
       <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>
@@ -133,6 +147,7 @@
     </data_writer>
     <data_reader profile_name="mcq.latched">
       <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>
@@ -146,6 +161,7 @@
          repairs and for a reader that joins late. -->
     <data_writer profile_name="mcq.status">
       <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
         <deadline><period><sec>2</sec></period></deadline>
@@ -154,6 +170,7 @@
     </data_writer>
     <data_reader profile_name="mcq.status">
       <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
         <deadline><period><sec>2</sec></period></deadline>
@@ -165,6 +182,7 @@
          volatile: a flight stack that restarts must not replay old commands. -->
     <data_writer profile_name="mcq.command">
       <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
       </qos>
@@ -172,6 +190,7 @@
     </data_writer>
     <data_reader profile_name="mcq.command">
       <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
       </qos>
@@ -183,6 +202,7 @@
          asker's reader is still delivered (askers filter by id and issuer). -->
     <data_writer profile_name="mcq.reply">
       <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>
@@ -190,6 +210,7 @@
     </data_writer>
     <data_reader profile_name="mcq.reply">
       <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>
@@ -200,6 +221,7 @@
          that joins late still gets the recent ones. -->
     <data_writer profile_name="mcq.event">
       <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>
@@ -207,6 +229,7 @@
     </data_writer>
     <data_reader profile_name="mcq.event">
       <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>
@@ -220,6 +243,7 @@
          recorded however discovery went. -->
     <data_writer profile_name="mcq.telemetry">
       <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>
@@ -227,6 +251,7 @@
     </data_writer>
     <data_reader profile_name="mcq.telemetry">
       <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>
@@ -239,6 +264,7 @@
          up (keep last 1). Samples up to 3 MB: memory grows as needed. -->
     <data_writer profile_name="mcq.view">
       <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>
@@ -247,6 +273,7 @@
     </data_writer>
     <data_reader profile_name="mcq.view">
       <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>
@@ -259,6 +286,7 @@
          the writers keep their own profiles. -->
     <data_writer profile_name="mcq.view.sample">
       <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>BEST_EFFORT</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
       </qos>
@@ -267,6 +295,7 @@
     </data_writer>
     <data_reader profile_name="mcq.view.sample">
       <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
         <reliability><kind>BEST_EFFORT</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
       </qos>

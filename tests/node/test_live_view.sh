@@ -23,7 +23,14 @@ node "$NODE_DIR/check_live_view.mjs" "ws://127.0.0.1:$port" 300
 check=$?
 wait "$pid"; rc=$?; pid=""
 echo "--- view log:"; cat "$tmp/run/logs/view.log" 2>/dev/null | tail -5
-if [ "$check" -ne 0 ]; then echo "FAIL: the live view's check failed"; tail -20 "$tmp/out.txt"; exit 1; fi
+if [ "$check" -ne 0 ]; then
+  echo "FAIL: the live view's check failed"; tail -20 "$tmp/out.txt"
+  echo "--- Fast DDS warnings and errors of the run's processes:"
+  for f in "$tmp"/run/logs/*.log; do
+    sed 's/\x1b\[[0-9;]*m//g' "$f" | grep -E "(Warning|Error)\]" | sed "s|^|$(basename "$f"): |" | tail -15
+  done
+  exit 1
+fi
 if [ "$rc" -ne 0 ]; then echo "FAIL: mcq_scenario $SCENARIO with the view exited $rc:"; tail -20 "$tmp/out.txt"; exit 1; fi
 grep -q "view: Foxglove WebSocket on ws://127.0.0.1:$port" "$tmp/run/logs/view.log" || { echo "FAIL: view.log does not name its URL"; exit 1; }
 echo "ok: the live view serves every channel to Foxglove's client"

@@ -33,12 +33,6 @@ MissionRunResult runMission(const MissionRunOptions& o,
   std::filesystem::create_directories(o.run_dir);
   const int domain = testDomain(0);
   ::setenv("MCQ_DOMAIN", std::to_string(domain).c_str(), 1);
-  // As the scenario runner does: shared-memory files of killed DDS processes
-  // ("zombies") removed before the run. A port whose mutex a killed process
-  // still held made both of a later run's processes on that domain abort
-  // ("Interprocess mutex timeout when locking", seen once on this machine);
-  // the tool removes only segments no live process uses.
-  if (::access("/usr/bin/fastdds", X_OK) == 0) (void)std::system("/usr/bin/fastdds shm clean >/dev/null 2>&1");
 
   dds::Node node("test_ground", domain, dds::topology::Process::Ground);
   auto plan_w = node.writer(topics::kPlan);
