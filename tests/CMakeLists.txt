@@ -11,7 +11,7 @@ target_compile_options(mcq_test_keys PRIVATE ${MCQ_WARNINGS})
 
 foreach(dir idl simulator/dynamics simulator/world simulator/sensors simulator/engine
             flight/map_core flight/mission flight/control flight/mapping flight/explorer flight/planner flight/gbplanner
-            flight/autonomy flight/onboard flight/app ground/plan ground/report ground/mcap ground/foxglove node integration scenarios study fuzz)
+            flight/autonomy flight/onboard flight/app ground/plan ground/report ground/mcap ground/foxglove node integration scenarios campaigns study fuzz)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt
      AND (MCQ_ONLY STREQUAL "" OR "${dir}" IN_LIST MCQ_ONLY))
     add_subdirectory(${dir})

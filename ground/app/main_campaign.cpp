@@ -2,14 +2,17 @@
 //   mcq_campaign CAMPAIGN.yaml [--out DIR] [--only LABEL]... [--jobs N] [--resume] [--containers] [--wall-limit S]
 //   mcq_campaign CAMPAIGN.yaml --slurm [--slurm-option OPT]... [--slurm-wait] [--slurm-dry-run]
 //   mcq_campaign CAMPAIGN.yaml --out DIR --task I | --compare-only   (what the Slurm jobs run)
+//   mcq_campaign CAMPAIGN.yaml --out DIR --soak   (then every run checked: docs/campaigns.md "Soak")
 // Every run goes into DIR/<label>/ (a full mcq_scenario run directory); the
 // comparison of all runs and baselines into DIR/comparison/; a summary into
 // DIR/campaign.txt. See docs/comparison.md.
+#include <algorithm>
 #include <atomic>
 #include <csignal>
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -18,12 +21,37 @@
 #include "app/slurm_submit.hpp"
 #include "plan/campaign_yaml.hpp"
 #include "plan/plan_error.hpp"
+#include "report/soak_check.hpp"
 #include "tool/cli.hpp"
 #include "tool/exit_codes.hpp"
 
 namespace {
 std::atomic<bool> g_stop{false};
 void onSignal(int) { g_stop.store(true); }
+
+// --soak: every run folder of the campaign checked (report/soak_check.hpp),
+// a line each on `out` and in <dir>/soak.txt. 0 when every run is clean.
+int soakCheck(const std::string& dir, std::FILE* out) {
+  namespace fs = std::filesystem;
+  std::vector<fs::path> runs;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(dir, ec))
+    if (e.is_directory() && fs::exists(e.path() / "inputs")) runs.push_back(e.path());
+  std::sort(runs.begin(), runs.end());
+  std::string text;
+  std::size_t bad = 0;
+  for (const auto& r : runs) {
+    const auto problems = mcq::ground::soakProblems(r.string());
+    if (!problems.empty()) ++bad;
+    text += "soak: " + r.filename().string() + ": " + (problems.empty() ? "clean" : std::to_string(problems.size()) + " problem(s)") + "\n";
+    for (const auto& p : problems) text += "  " + p + "\n";
+  }
+  text += "soak: " + std::to_string(runs.size() - bad) + " of " + std::to_string(runs.size()) + " runs clean\n";
+  if (runs.empty()) text += "soak: no run folder in " + dir + "\n";
+  std::fputs(text.c_str(), out);
+  std::ofstream(fs::path(dir) / "soak.txt") << text;
+  return bad == 0 && !runs.empty() ? mcq::tool::kExitOk : mcq::tool::kExitCheckFailed;
+}
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -54,6 +82,10 @@ int main(int argc, char** argv) {
   app.add_option("--slurm-cpus", slurm.cpus_per_task, "CPUs of each run's task (default 2)")->check(CLI::Range(1, 256));
   app.add_flag("--slurm-wait", slurm.wait, "with --slurm: return when the compare job ended, with its exit code");
   app.add_flag("--slurm-dry-run", slurm.dry_run, "with --slurm: write the job scripts into --out/slurm, submit nothing");
+  bool soak = false;
+  app.add_flag("--soak", soak,
+               "after the runs, check each one: it passed, no process failed or crashed, no telemetry row was lost "
+               "(<out>/soak.txt; needs --out)");
   int domain = -1;
   auto* domain_opt = app.add_option("--domain", domain, "DDS domain of every run (default: a free one of 1..232, locked for the run)")
                          ->check(CLI::Range(0, 232));
@@ -70,6 +102,11 @@ int main(int argc, char** argv) {
   if (use_slurm && (o.task || o.compare_only || o.jobs > 1 || *domain_opt || o.resume || !o.only.empty())) {
     std::fprintf(stderr, "mcq_campaign: --slurm submits every run as its own task: leave out --task, --compare-only, "
                          "--jobs, --domain, --resume and --only\n");
+    return mcq::tool::kExitBadInput;
+  }
+
+  if (soak && (o.out_dir.empty() || use_slurm || o.task)) {
+    std::fprintf(stderr, "mcq_campaign: --soak needs --out DIR and goes without --slurm and --task\n");
     return mcq::tool::kExitBadInput;
   }
 
@@ -98,7 +135,10 @@ int main(int argc, char** argv) {
       if (slurm.wait) return jobs.compare_exit;
       return mcq::tool::kExitOk;
     }
-    return app::runCampaign(o, stdout, stderr, g_stop);
+    const int rc = app::runCampaign(o, stdout, stderr, g_stop);
+    if (!soak) return rc;
+    const int soak_rc = soakCheck(o.out_dir, stdout);
+    return rc != 0 ? rc : soak_rc;
   } catch (const PlanError& e) {
     std::fprintf(stderr, "mcq_campaign: %s is invalid:\n%s", e.source().c_str(), issueLines(e).c_str());
     return mcq::tool::kExitBadInput;

@@ -12,6 +12,7 @@ mcq_library(mcq_ground_report
     run_metrics.cpp
     comparison.cpp
     configuration_stats.cpp
+    soak_check.cpp
   PUBLIC_LIBS mcq_ground_plan)
 # Default location of the drawing script: next to this file in the source tree,
 # and a copy in the build tree's share/mcq for installed-style runs.

@@ -1,5 +1,5 @@
 mcq_test(test_ground_report SOURCES test_csv_recorder.cpp test_status_line.cpp test_expectations.cpp test_run_metrics.cpp
-  test_configuration_stats.cpp
+  test_configuration_stats.cpp test_soak_check.cpp
   LIBS mcq_ground_report LABELS unit)
 # Runs python3 + matplotlib: a few seconds.
 mcq_test(test_ground_report_html SOURCES test_build_report.cpp test_compare_runs.cpp
