@@ -147,6 +147,9 @@ int main(int argc, char** argv) {
                    "a restarted recorder: append to DIR's files (never truncate) and fill what it missed from the "
                    "flight's store (docs/ground-link.md)");
   record->add_flag("--no-mcap", no_mcap, "do not write DIR/mission.mcap (every topic's samples, docs/mcap.md)");
+  record->add_option("--rejoin-after", rec_cfg.rejoin_after_s,
+                     "no flight stack matched for S s: join the DDS domain again (default 20; 0: never)")
+      ->check(CLI::NonNegativeNumber);
   record->add_flag("--realtime", rec_cfg.realtime,
                    "the simulator runs in real time: read scans best effort (default: lockstep, reliable)");
 

@@ -229,8 +229,17 @@ Outcome runRecorder(const RecorderConfig& config, const std::atomic<bool>& stop)
     logWrite(ch_heartbeat, h);
     last_heartbeat_s = now;
   };
+  // A flight stack that is there but never matches (dds/node.hpp, rejoin):
+  // a new participant of ours matches it afresh.
+  dds::RejoinWatch rejoin_watch(std::chrono::milliseconds(static_cast<long long>(config.rejoin_after_s * 1000.0)));
   // Samples are reused: no allocation per sample once the strings have grown.
   while (!stop.load()) {
+    if (config.rejoin_after_s > 0.0 && rejoin_watch.due(status.matched() > 0)) {
+      node.rejoin();
+      sink.note("warning", "dds_rejoin",
+                "no flight stack's status writer matched for " + std::to_string(static_cast<int>(config.rejoin_after_s)) +
+                    " s: the recorder joined the DDS domain again (" + std::to_string(node.rejoins()) + " so far)");
+    }
     drainLogged();
     bool news = false;
     while (status.take(st)) {

@@ -28,6 +28,10 @@ struct RecorderConfig {
   bool append = false;
   double heartbeat_period_s = 1.0;  // a GroundHeartbeat at least this often (and on every new status)
   ResequencerConfig downlink;       // store and forward: ask again, give up
+  // No flight stack's status writer matched this long (wall time): the
+  // recorder joins the domain again (dds::Node::rejoin), then fills what it
+  // missed from the flight's store. 0: never.
+  double rejoin_after_s = 20.0;
 };
 
 // Runs until `stop` is set (exit 0), the mission ends (until_end, exit 0) or

@@ -70,19 +70,18 @@ bool hostOnlyFromEnv() {
 }
 
 Node::Node(const std::string& name, int domain_id, topology::Process role, const security::Settings& sec)
-    : name_(name), role_(role), secure_(sec.enabled) {
+    : name_(name), role_(role), secure_(sec.enabled), domain_id_(domain_id) {
   loadProfilesOnce();
   auto* factory = fdds::DomainParticipantFactory::get_instance();
-  fdds::DomainParticipantQos qos;
   const char* profile = hostOnlyFromEnv() ? "mcq.participant.host_only" : "mcq.participant";
-  if (factory->get_participant_qos_from_profile(profile, qos) != ReturnCode_t::RETCODE_OK)
+  if (factory->get_participant_qos_from_profile(profile, qos_) != ReturnCode_t::RETCODE_OK)
     throw DdsError(std::string("no participant profile ") + profile + " in " + qosFilePath());
-  qos.name(name);
+  qos_.name(name);
   if (sec.enabled) {
     // Checked first: Fast DDS only logs why a security plugin refused.
     security::checkRoleFiles(sec.keys_dir, role);
     const auto f = security::roleFiles(std::filesystem::absolute(sec.keys_dir).string(), role);
-    auto& props = qos.properties().properties();
+    auto& props = qos_.properties().properties();
     auto set = [&](const char* k, const std::string& v) { props.emplace_back(k, v); };
     set("dds.sec.auth.plugin", "builtin.PKI-DH");
     set("dds.sec.auth.builtin.PKI-DH.identity_ca", "file://" + f.ca_cert);
@@ -93,21 +92,23 @@ Node::Node(const std::string& name, int domain_id, topology::Process role, const
     set("dds.sec.access.builtin.Access-Permissions.governance", "file://" + f.governance);
     set("dds.sec.access.builtin.Access-Permissions.permissions", "file://" + f.permissions);
     set("dds.sec.crypto.plugin", "builtin.AES-GCM-GMAC");
+    keys_note_ = " with DDS security (key folder " + sec.keys_dir + ", identity " +
+                 std::string(security::roleName(role)) + ": see the Fast DDS log above)";
   }
-  participant_ = factory->create_participant(domain_id, qos);
-  if (!participant_)
-    throw DdsError("cannot create participant '" + name + "' on domain " + std::to_string(domain_id) +
-                   (sec.enabled ? " with DDS security (key folder " + sec.keys_dir + ", identity " +
-                                      std::string(security::roleName(role)) + ": see the Fast DDS log above)"
-                                : ""));
-  publisher_ = participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
-  subscriber_ = participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
-  if (!publisher_ || !subscriber_) throw DdsError("cannot create publisher/subscriber for " + name);
   waitset_.attach_condition(guard_);
+  join();
 }
 
-Node::~Node() {
-  waitset_.detach_condition(guard_);
+void Node::join() {
+  participant_ = fdds::DomainParticipantFactory::get_instance()->create_participant(domain_id_, qos_);
+  if (!participant_)
+    throw DdsError("cannot create participant '" + name_ + "' on domain " + std::to_string(domain_id_) + keys_note_);
+  publisher_ = participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
+  subscriber_ = participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
+  if (!publisher_ || !subscriber_) throw DdsError("cannot create publisher/subscriber for " + name_);
+}
+
+void Node::leave() {
   if (subscriber_) {
     std::vector<fdds::DataReader*> readers;
     subscriber_->get_datareaders(readers);
@@ -117,6 +118,22 @@ Node::~Node() {
     participant_->delete_contained_entities();
     fdds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
   }
+  participant_ = nullptr;
+  publisher_ = nullptr;
+  subscriber_ = nullptr;
+  topics_.clear();
+}
+
+void Node::rejoin() {
+  leave();
+  join();
+  for (auto& make : remake_) make();
+  ++rejoins_;
+}
+
+Node::~Node() {
+  leave();
+  waitset_.detach_condition(guard_);
 }
 
 std::string Node::deniedNote(const char* topic, bool write) const {

@@ -90,11 +90,23 @@ MCQ_DDS_TYPE_SUPPORT(PlannedPath);
 MCQ_DDS_TYPE_SUPPORT(MapCells);
 #undef MCQ_DDS_TYPE_SUPPORT
 
+// Where a Writer or Reader finds its DDS entity: the node puts a new one
+// there when it joins the domain again (Node::rejoin), so the application's
+// Writer and Reader objects stay valid.
+namespace detail {
+struct WriterSlot {
+  fdds::DataWriter* entity = nullptr;
+};
+struct ReaderSlot {
+  fdds::DataReader* entity = nullptr;
+};
+}  // namespace detail
+
 template <typename T>
 class Writer {
  public:
-  explicit Writer(fdds::DataWriter* w) : writer_(w) {}
-  bool write(T& sample) { return writer_->write(&sample); }
+  explicit Writer(std::shared_ptr<detail::WriterSlot> slot) : slot_(std::move(slot)) {}
+  bool write(T& sample) { return writer()->write(&sample); }
   // Blocks until every matched reliable reader has acknowledged every sample
   // written, or the timeout passes (false). A process about to exit calls it
   // so that its last word (e.g. "the clock stopped") is not lost with it.
@@ -102,11 +114,11 @@ class Writer {
     const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(timeout).count();
     eprosima::fastrtps::Duration_t d(static_cast<std::int32_t>(ns / 1000000000),
                                      static_cast<std::uint32_t>(ns % 1000000000));
-    return writer_->wait_for_acknowledgments(d) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK;
+    return writer()->wait_for_acknowledgments(d) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK;
   }
   int matched() const {
     fdds::PublicationMatchedStatus s;
-    writer_->get_publication_matched_status(s);
+    writer()->get_publication_matched_status(s);
     return s.current_count;
   }
   // True if the reader this writer matched most recently belongs to the
@@ -118,26 +130,27 @@ class Writer {
   // false negatives if another reader matched since (callers bound the wait).
   bool lastMatchIsSenderOf(const fdds::SampleInfo& info) const {
     fdds::PublicationMatchedStatus s;
-    writer_->get_publication_matched_status(s);
+    writer()->get_publication_matched_status(s);
     if (s.current_count <= 0) return false;
     namespace rtps = eprosima::fastrtps::rtps;
     return rtps::iHandle2GUID(s.last_subscription_handle).guidPrefix ==
            rtps::iHandle2GUID(info.publication_handle).guidPrefix;
   }
-  fdds::DataWriter* raw() const { return writer_; }
+  fdds::DataWriter* raw() const { return writer(); }
 
  private:
-  fdds::DataWriter* writer_;
+  fdds::DataWriter* writer() const { return slot_->entity; }
+  std::shared_ptr<detail::WriterSlot> slot_;
 };
 
 template <typename T>
 class Reader {
  public:
-  explicit Reader(fdds::DataReader* r) : reader_(r) {}
+  explicit Reader(std::shared_ptr<detail::ReaderSlot> slot) : slot_(std::move(slot)) {}
   // Takes the next valid sample; false when none is waiting.
   bool take(T& out) {
     fdds::SampleInfo info;
-    while (reader_->take_next_sample(&out, &info) == ReturnCode_t::RETCODE_OK) {
+    while (reader()->take_next_sample(&out, &info) == ReturnCode_t::RETCODE_OK) {
       if (info.valid_data) return true;
     }
     return false;
@@ -145,26 +158,27 @@ class Reader {
   // Same, with the sample's info (e.g. source_timestamp: when the peer wrote
   // it, to tell a latched old answer from a fresh one).
   bool take(T& out, fdds::SampleInfo& info) {
-    while (reader_->take_next_sample(&out, &info) == ReturnCode_t::RETCODE_OK) {
+    while (reader()->take_next_sample(&out, &info) == ReturnCode_t::RETCODE_OK) {
       if (info.valid_data) return true;
     }
     return false;
   }
   int matched() const {
     fdds::SubscriptionMatchedStatus s;
-    reader_->get_subscription_matched_status(s);
+    reader()->get_subscription_matched_status(s);
     return s.current_count;
   }
   // Deadline misses so far (the QoS deadline of the profile).
   int deadlineMisses() const {
     fdds::RequestedDeadlineMissedStatus s;
-    reader_->get_requested_deadline_missed_status(s);
+    reader()->get_requested_deadline_missed_status(s);
     return s.total_count;
   }
-  fdds::DataReader* raw() const { return reader_; }
+  fdds::DataReader* raw() const { return reader(); }
 
  private:
-  fdds::DataReader* reader_;
+  fdds::DataReader* reader() const { return slot_->entity; }
+  std::shared_ptr<detail::ReaderSlot> slot_;
 };
 
 class Node {
@@ -185,21 +199,45 @@ class Node {
   // type can be asked of that topic.
   template <typename T>
   Writer<T> writer(const Topic<T>& topic) {
-    fdds::DataWriter* w = publisher_->create_datawriter_with_profile(topicFor<T>(topic.name), topic.profile);
-    if (!w) throw DdsError(std::string("cannot create writer for ") + topic.name + " with profile " + topic.profile +
-                           deniedNote(topic.name, true));
-    return Writer<T>(w);
+    auto slot = std::make_shared<detail::WriterSlot>();
+    std::function<void()> make = [this, slot, name = std::string(topic.name), profile = std::string(topic.profile)] {
+      slot->entity = publisher_->create_datawriter_with_profile(topicFor<T>(name), profile);
+      if (!slot->entity)
+        throw DdsError("cannot create writer for " + name + " with profile " + profile + deniedNote(name.c_str(), true));
+    };
+    make();
+    remake_.push_back(std::move(make));
+    return Writer<T>(slot);
   }
 
   template <typename T>
   Reader<T> reader(const Topic<T>& topic) {
-    fdds::DataReader* r = subscriber_->create_datareader_with_profile(topicFor<T>(topic.name), topic.profile);
-    if (!r) throw DdsError(std::string("cannot create reader for ") + topic.name + " with profile " + topic.profile +
-                           deniedNote(topic.name, false));
-    r->get_statuscondition().set_enabled_statuses(fdds::StatusMask::data_available());
-    waitset_.attach_condition(r->get_statuscondition());
-    return Reader<T>(r);
+    auto slot = std::make_shared<detail::ReaderSlot>();
+    std::function<void()> make = [this, slot, name = std::string(topic.name), profile = std::string(topic.profile)] {
+      slot->entity = subscriber_->create_datareader_with_profile(topicFor<T>(name), profile);
+      if (!slot->entity)
+        throw DdsError("cannot create reader for " + name + " with profile " + profile + deniedNote(name.c_str(), false));
+      slot->entity->get_statuscondition().set_enabled_statuses(fdds::StatusMask::data_available());
+      waitset_.attach_condition(slot->entity->get_statuscondition());
+    };
+    make();
+    remake_.push_back(std::move(make));
+    return Reader<T>(slot);
   }
+
+  // Leaves the domain and joins it again: a new participant (a new GUID, so
+  // new discovery and new secure handshakes with every peer), and every
+  // writer and reader made so far made again in place, so the Writer and
+  // Reader objects the application holds stay valid; what they held is gone.
+  // The cure for a peer that never matches although it is there: Fast DDS
+  // 2.9 has left a pair of participants unmatched for good when both came up
+  // at once on a loaded machine (a recorder that heard the simulator and
+  // never the flight stack; a newcomer matched that flight stack at once).
+  // Call it from the thread that uses this node's writers and readers.
+  // Throws DdsError as the constructor does.
+  void rejoin();
+  // How many times rejoin() was called.
+  int rejoins() const { return rejoins_; }
 
   // Blocks until a reader has data, wake() is called, or the timeout passes.
   // Returns false on timeout.
@@ -235,16 +273,47 @@ class Node {
   // ": the permissions of <role> do not allow it" when security is on and
   // the topology does not give the role that direction on the topic.
   std::string deniedNote(const char* topic, bool write) const;
+  void join();   // participant, publisher, subscriber (qos_, domain_id_)
+  void leave();  // every entity, then the participant
 
   std::string name_;
   topology::Process role_;
   bool secure_ = false;
+  int domain_id_ = 0;
+  fdds::DomainParticipantQos qos_;
+  std::string keys_note_;  // for a participant that cannot be made: the key folder and identity
   fdds::DomainParticipant* participant_ = nullptr;
   fdds::Publisher* publisher_ = nullptr;
   fdds::Subscriber* subscriber_ = nullptr;
   std::map<std::string, fdds::Topic*> topics_;
   fdds::WaitSet waitset_;
   fdds::GuardCondition guard_;
+  std::vector<std::function<void()>> remake_;  // every writer and reader, in the order made
+  int rejoins_ = 0;
+};
+
+// When a node should join the domain again: the peer it needs (a reader's or
+// writer's match) has not been matched for `after` of wall time. Checked as
+// often as the caller likes; due() is true at most once per `after`.
+class RejoinWatch {
+ public:
+  using Clock = std::chrono::steady_clock;
+  explicit RejoinWatch(std::chrono::milliseconds after, Clock::time_point now = Clock::now())
+      : after_(after), since_(now) {}
+  // `matched`: the peer is matched now. True when it has not been for `after`.
+  bool due(bool matched, Clock::time_point now = Clock::now()) {
+    if (matched) {
+      since_ = now;
+      return false;
+    }
+    if (now - since_ < after_) return false;
+    since_ = now;
+    return true;
+  }
+
+ private:
+  std::chrono::milliseconds after_;
+  Clock::time_point since_;
 };
 
 }  // namespace mcq::dds

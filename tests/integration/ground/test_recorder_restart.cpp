@@ -9,6 +9,7 @@
 // among them, and the files were appended to, never truncated.
 #include <signal.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -147,6 +148,61 @@ TEST_F(RecorderRestart, KilledRecorderRestartedFindsEveryStatusAndEventOnceAndIn
   EXPECT_TRUE(has("ground_link_lost"));
   EXPECT_TRUE(has("ground_link_restored"));
   EXPECT_NE(readAll(run_ + "/logs/record2.log").find("asking the flight's store"), std::string::npos);
+}
+
+// A recorder that finds no flight stack for a while joins the DDS domain
+// again (dds::Node::rejoin, --rejoin-after) as often as it takes, and a
+// flight stack that comes up after it is recorded whole: every status the
+// flight kept on board up to the mission's end is in telemetry.csv.
+TEST_F(RecorderRestart, ARecorderAloneRejoinsTheDomainAndThenRecordsEveryStatus) {
+  const std::string src = MCQ_SOURCE_DIR;
+  const std::string plan = src + "/tests/scenarios/plans/short-straight.yaml";
+  const std::string tel = run_ + "/telemetry.csv", ev = run_ + "/events.csv";
+  Child rec = Child::spawn(spec(MCQ_GROUND_EXE,
+                                {"record", "--out", run_, "--until-end", "--timeout", "400", "--no-mcap",
+                                 "--rejoin-after", "2"},
+                                "record.log"));
+  const auto rejoins = [&] {
+    const std::string e = readAll(ev);
+    std::size_t n = 0;
+    for (auto p = e.find("dds_rejoin"); p != std::string::npos; p = e.find("dds_rejoin", p + 1)) ++n;
+    return n;
+  };
+  ASSERT_TRUE(eventually([&] { return rejoins() >= 2; }, 60.0)) << readAll(run_ + "/logs/record.log");
+
+  Child sim = Child::spawn(spec(MCQ_SIM_EXE,
+                                {"--world", src + "/simulator/worlds/straight.yaml", "--seed", "3", "--duration",
+                                 "120", "--record", run_ + "/sim", "--peer-timeout", "120"},
+                                "sim.log"));
+  Child flight = Child::spawn(spec(MCQ_FLIGHT_EXE, {"--log-dir", run_ + "/flight"}, "flight.log"));
+  ASSERT_EQ(ground({"upload", plan, "--timeout", "60"}, 90.0), 0) << readAll(run_ + "/logs/ground.log");
+  int start = -1;
+  ASSERT_TRUE(eventually(
+      [&] {
+        start = ground({"start", "--plan", plan, "--timeout", "15"}, 30.0);
+        return start != 1;
+      },
+      90.0));
+  ASSERT_EQ(start, 0) << readAll(run_ + "/logs/ground.log");
+  ASSERT_EQ(rec.waitFor(400.0), std::optional<int>(0)) << readAll(run_ + "/logs/record.log");
+  flight.stop(10.0);
+  sim.stop(10.0);
+
+  const CsvTable sent = readCsvFile(run_ + "/flight/status_log.csv"), got = readCsvFile(tel);
+  ASSERT_FALSE(got.rows.empty());
+  std::vector<std::string> recorded;
+  for (const auto& r : got.rows) recorded.push_back(r[*got.column("t_s")]);
+  const std::string last = recorded.back();
+  std::size_t expected = 0;
+  for (const auto& r : sent.rows) {
+    const std::string t = r[*sent.column("t_s")];
+    if (r[*sent.column("phase")] == "idle") continue;
+    ++expected;
+    EXPECT_NE(std::find(recorded.begin(), recorded.end(), t), recorded.end()) << "status at t_s " << t << " not recorded";
+    if (t == last) break;
+  }
+  EXPECT_GT(expected, 10u);
+  EXPECT_EQ(got.rows.back()[*got.column("phase")], "landed");
 }
 
 }  // namespace
