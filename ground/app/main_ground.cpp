@@ -170,6 +170,9 @@ int main(int argc, char** argv) {
   view->add_option("--timeout", view_cfg.timeout_s, "stop after S s (default: until interrupted)")
       ->check(CLI::NonNegativeNumber);
   view->add_flag("--until-end", view_cfg.until_end, "stop a few seconds after the mission has landed or aborted");
+  view->add_option("--rejoin-after", view_cfg.rejoin_after_s,
+                   "the simulator or the flight stack not matched for S s: join the DDS domain again (default 20; 0: never)")
+      ->check(CLI::NonNegativeNumber);
   view->add_option("--scan-rate", view_cfg.scan_hz, "at most this many scans a wall second to Foxglove (default 5)")
       ->check(CLI::Range(0.1, 100.0));
 

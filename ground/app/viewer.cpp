@@ -116,7 +116,17 @@ Outcome runView(const ViewConfig& config, const std::atomic<bool>& stop, std::FI
   std::optional<Clock::time_point> ended_at;
   const fg::Color green{0.1, 0.85, 0.2, 0.9}, orange{1.0, 0.55, 0.0, 0.9};
 
+  // A peer that is there but never matches (dds/node.hpp, rejoin): a new
+  // participant of ours matches it afresh.
+  dds::RejoinWatch rejoin_watch(std::chrono::milliseconds(static_cast<long long>(config.rejoin_after_s * 1000.0)));
   while (!stop.load()) {
+    if (config.rejoin_after_s > 0.0 && rejoin_watch.due(state_r.matched() > 0 && status_r.matched() > 0)) {
+      node.rejoin();
+      std::fprintf(out, "view: the simulator's state or the flight's status not matched for %.0f s: joined the DDS "
+                        "domain again (%d so far)\n",
+                   config.rejoin_after_s, node.rejoins());
+      std::fflush(out);
+    }
     const auto now = Clock::now();
     if (now >= deadline) break;
     if (ended_at && std::chrono::duration<double>(now - *ended_at).count() > 3.0) break;

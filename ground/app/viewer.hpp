@@ -22,6 +22,10 @@ struct ViewConfig {
   double scan_hz = 5.0;         // at most this many scans a wall second (each ~350 KB of JSON)
   double trajectory_hz = 2.0;   // trajectory messages a wall second
   double trajectory_step_m = 0.5;  // a trajectory pose every this far flown
+  // The simulator's state writer or the flight's status writer not matched
+  // this long (wall time): the view joins the domain again
+  // (dds::Node::rejoin). 0: never.
+  double rejoin_after_s = 20.0;
 };
 
 // The channels: ground/foxglove/view_channels.hpp.
