@@ -73,6 +73,11 @@ Outcome GroundClient::upload(const mission::MissionPlan& plan, double timeout_s)
   const std::int64_t written_ns = wallNs();
   msg::MissionPlan m = dds::planToMsg(plan, written_ns);
   if (!writer.write(m)) return {kExitFailed, "could not publish the plan (DDS write failed)"};
+  // No flight stack matched by half the timeout: join the domain again once
+  // (dds::Node::rejoin: a pair Fast DDS left unmatched), and write the plan
+  // again from the new writer.
+  const auto rejoin_at = deadlineAfter(timeout_s / 2.0);
+  bool rejoined = false;
 
   // The ack topic is latched too: an ack of an earlier upload of the same
   // (plan_id, version) may arrive first, and may not fit this upload (same
@@ -83,6 +88,11 @@ Outcome GroundClient::upload(const mission::MissionPlan& plan, double timeout_s)
   eprosima::fastdds::dds::SampleInfo info;
   std::optional<msg::PlanAck> fresh, stale;
   waitUntil(*node_, deadline, [&] {
+    if (!rejoined && writer.matched() == 0 && Clock::now() >= rejoin_at) {
+      rejoined = true;
+      node_->rejoin();
+      writer.write(m);
+    }
     while (acks.take(ack, info)) {
       if (ack.plan_id() != plan.plan_id || ack.version() != plan.version) continue;
       const auto& ts = info.source_timestamp;
@@ -124,7 +134,16 @@ Outcome GroundClient::command(mission::CommandKind kind, double timeout_s, const
 
   // Commands are volatile (a restarted flight must not replay them): send
   // only once the flight's command reader and its ack writer are matched.
-  if (!waitUntil(*node_, deadline, [&] { return writer.matched() > 0 && acks.matched() > 0; }))
+  const auto rejoin_at = deadlineAfter(timeout_s / 2.0);
+  bool rejoined = false;
+  if (!waitUntil(*node_, deadline, [&] {
+        if (writer.matched() > 0 && acks.matched() > 0) return true;
+        if (!rejoined && Clock::now() >= rejoin_at) {  // as in upload(): join the domain again once
+          rejoined = true;
+          node_->rejoin();
+        }
+        return false;
+      }))
     return {kExitNoAnswer, no_ack + " (no flight stack discovered)"};
 
   // The flight's mission time, from its newest status (transient local: a
