@@ -202,8 +202,7 @@ std::string formatMachine(const RunSummary& s) {
     << "host: " << host << "\n"
     << "dds_domain: " << s.domain << "\n"
     << "dds_transports: "
-    << (dds::hostOnlyTransportsFromEnv().value_or(false) ? "shared memory (MCQ_DDS_HOST_ONLY=1)" : "shared memory, UDPv4")
-    << "\n"
+    << dds::transportsText(dds::transportsFromEnv().profile) << "\n"
     << "wall_time_s: " << wall << "\n";
   for (const auto& step : s.steps) o << "command_" << step.name << ": " << step.command << "\n";
   return o.str();

@@ -50,7 +50,20 @@ Scenario parseScenarioYaml(const std::string& text, const std::string& scenario_
         }
       }
       if (auto gl = top.child("ground_link")) {
-        for (auto& o : gl->children("outages", true)) {
+        auto& cond = s.ground_link;
+        gl->number("delay_s", cond.delay_s);
+        gl->number("loss", cond.loss);
+        if (!std::isfinite(cond.delay_s) || cond.delay_s < 0.0 || cond.delay_s > LinkConditions::kMaxDelay_s)
+          report.add("ground_link.delay_s",
+                     "must be a number of seconds from 0 to 30 (one way, wall time), got " + std::to_string(cond.delay_s),
+                     line("ground_link.delay_s"));
+        if (!std::isfinite(cond.loss) || cond.loss < 0.0 || cond.loss > LinkConditions::kMaxLoss)
+          report.add("ground_link.loss",
+                     "must be a fraction from 0 to 0.5 of the packets (0.05 is 5 %), got " + std::to_string(cond.loss),
+                     line("ground_link.loss"));
+        if (!gl->has("delay_s") && !gl->has("loss") && !gl->has("outages"))
+          report.add("ground_link", "names nothing (delay_s, loss, outages)", gl->line());
+        for (auto& o : gl->children("outages")) {
           LinkOutage c;
           o.number("at_s", c.at_s, true);
           o.number("for_s", c.for_s, true);

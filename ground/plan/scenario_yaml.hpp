@@ -41,6 +41,18 @@ struct LinkOutage {
   double for_s = 0.0;  // length, s
 };
 
+// Conditions of the ground<->vehicle link in wall-clock time
+// (`ground_link: {delay_s, loss}`): mcq_scenario puts the ground processes
+// into a network namespace of their own, behind a veth pair that delays and
+// drops (docs/ground-link.md). Both 0: no namespace, the link of a plain run.
+struct LinkConditions {
+  double delay_s = 0.0;  // one way, each direction, s of wall time (0 .. kMaxDelay_s)
+  double loss = 0.0;     // fraction of the packets dropped, each direction (0 .. kMaxLoss)
+  static constexpr double kMaxDelay_s = 30.0;
+  static constexpr double kMaxLoss = 0.5;
+  bool any() const { return delay_s > 0.0 || loss > 0.0; }
+};
+
 struct Scenario {
   std::string name;
   std::string world;               // resolved path of the world file
@@ -66,6 +78,7 @@ struct Scenario {
   std::size_t fault_count = 0;
   std::string faults_file;            // the scenario file itself when it has faults
   std::vector<LinkOutage> ground_link_outages;  // docs/ground-link.md
+  LinkConditions ground_link;                   // delay and loss (docs/ground-link.md)
   ScenarioExpectations expect;
 };
 

@@ -50,9 +50,10 @@ int domainIdFromEnv(int fallback) {
   return static_cast<int>(v);
 }
 
-bool hostOnlyFromEnv() {
-  if (const auto host_only = hostOnlyTransportsFromEnv()) return *host_only;
-  throw DdsError(std::string("MCQ_DDS_HOST_ONLY must be 0 or 1, got '") + std::getenv("MCQ_DDS_HOST_ONLY") + "'");
+std::string participantProfileFromEnv() {
+  const auto choice = transportsFromEnv();
+  if (choice.profile.empty()) throw DdsError(choice.error);
+  return choice.profile;
 }
 
 Node::Node(const std::string& name, int domain_id, topology::Process role, const security::Settings& sec)
@@ -60,9 +61,9 @@ Node::Node(const std::string& name, int domain_id, topology::Process role, const
   loadProfilesOnce();
   auto* factory = fdds::DomainParticipantFactory::get_instance();
   fdds::DomainParticipantQos qos;
-  const char* profile = hostOnlyFromEnv() ? "mcq.participant.host_only" : "mcq.participant";
+  const std::string profile = participantProfileFromEnv();
   if (factory->get_participant_qos_from_profile(profile, qos) != ReturnCode_t::RETCODE_OK)
-    throw DdsError(std::string("no participant profile ") + profile + " in " + qosFilePath());
+    throw DdsError("no participant profile " + profile + " in " + qosFilePath());
   qos.name(name);
   if (sec.enabled) {
     // Checked first: Fast DDS only logs why a security plugin refused.

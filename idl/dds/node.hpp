@@ -53,11 +53,13 @@ std::string qosFilePath();
 // Domain id: $MCQ_DOMAIN (0..232) or the given default.
 int domainIdFromEnv(int fallback = 0);
 
-// $MCQ_DDS_HOST_ONLY=1: participants use the profile mcq.participant.host_only
-// (shared memory only, nothing leaves the host), as a campaign's Slurm tasks
-// do (docs/campaigns.md). Unset or 0: shared memory and UDP. Throws DdsError
-// on another value.
-bool hostOnlyFromEnv();
+// The participant profile (dds/transport_env.hpp): $MCQ_DDS_HOST_ONLY=1,
+// mcq.participant.host_only (shared memory only, nothing leaves the host), as
+// a campaign's Slurm tasks do (docs/campaigns.md); $MCQ_DDS_UDP_ONLY=1,
+// mcq.participant.udp_only (UDPv4 only: the ground processes of a run with
+// link conditions, docs/ground-link.md); neither: mcq.participant, shared
+// memory and UDP. Throws DdsError on another value or on both.
+std::string participantProfileFromEnv();
 
 // The fastddsgen-generated TopicDataType of each message type of the manifest.
 template <typename T>

@@ -46,6 +46,19 @@
       </rtps>
     </participant>
 
+    <!-- MCQ_DDS_UDP_ONLY=1 (the ground processes of a run with link
+         conditions, in their own network namespace): UDPv4 only. Shared
+         memory would not cross the namespace, and where it did it would
+         bypass the emulated link (docs/ground-link.md). -->
+    <participant profile_name="mcq.participant.udp_only">
+      <rtps>
+        <userTransports>
+          <transport_id>mcq_udp</transport_id>
+        </userTransports>
+        <useBuiltinTransports>false</useBuiltinTransports>
+      </rtps>
+    </participant>
+
     <!-- Lockstep handshake and control streams: nothing may be lost, the
          simulator waits for each command. Deadline: a stalled peer is noticed. -->
     <data_writer profile_name="mcq.control">

@@ -165,6 +165,21 @@ INSTANTIATE_TEST_SUITE_P(
                           "ground_link.outages.for_s"},
                       Bad{"outage_unknown", "name: n\nworld: w\nplan: p\nground_link:\n  outages:\n    - {at_s: 1, for_s: 2, x: 3}\n",
                           "ground_link.outages[0].x"},
+                      Bad{"delay_negative", "name: n\nworld: w\nplan: p\nground_link: {delay_s: -1}\n",
+                          "ground_link.delay_s"},
+                      Bad{"delay_too_long", "name: n\nworld: w\nplan: p\nground_link: {delay_s: 30.5}\n",
+                          "ground_link.delay_s"},
+                      Bad{"delay_text", "name: n\nworld: w\nplan: p\nground_link: {delay_s: slow}\n",
+                          "ground_link.delay_s"},
+                      Bad{"delay_nan", "name: n\nworld: w\nplan: p\nground_link: {delay_s: .nan}\n",
+                          "ground_link.delay_s"},
+                      Bad{"loss_percent", "name: n\nworld: w\nplan: p\nground_link: {loss: 5}\n",
+                          "ground_link.loss"},
+                      Bad{"loss_negative", "name: n\nworld: w\nplan: p\nground_link: {loss: -0.1}\n",
+                          "ground_link.loss"},
+                      Bad{"ground_link_unknown", "name: n\nworld: w\nplan: p\nground_link: {jitter_s: 1}\n",
+                          "ground_link.jitter_s"},
+                      Bad{"ground_link_empty", "name: n\nworld: w\nplan: p\nground_link: {}\n", "ground_link"},
                       Bad{"empty", "", "file"}),
     [](const ::testing::TestParamInfo<Bad>& i) { return std::string(i.param.name); });
 
@@ -178,6 +193,39 @@ TEST(ScenarioGroundLink, OutagesAreRead) {
   EXPECT_DOUBLE_EQ(s.ground_link_outages[1].at_s, 40.5);
   EXPECT_DOUBLE_EQ(s.ground_link_outages[1].for_s, 3.0);
   EXPECT_TRUE(parseScenarioYaml("name: n\nworld: w\nplan: p\n", "/tmp", o).ground_link_outages.empty());
+}
+
+TEST(ScenarioGroundLink, DelayAndLossAreReadAndDefaultToNone) {
+  ScenarioLoadOptions o;
+  o.require_files = false;
+  const Scenario s = parseScenarioYaml("name: n\nworld: w\nplan: p\nground_link: {delay_s: 5, loss: 0.05}\n", "/tmp", o);
+  EXPECT_DOUBLE_EQ(s.ground_link.delay_s, 5.0);
+  EXPECT_DOUBLE_EQ(s.ground_link.loss, 0.05);
+  EXPECT_TRUE(s.ground_link.any());
+  EXPECT_TRUE(s.ground_link_outages.empty());
+  // The limits themselves are accepted; loss alone is a condition too.
+  const Scenario edge = parseScenarioYaml("name: n\nworld: w\nplan: p\nground_link: {delay_s: 30, loss: 0.5}\n", "/tmp", o);
+  EXPECT_DOUBLE_EQ(edge.ground_link.delay_s, 30.0);
+  EXPECT_TRUE(parseScenarioYaml("name: n\nworld: w\nplan: p\nground_link: {loss: 0.01}\n", "/tmp", o).ground_link.any());
+  // Outages alone, or nothing: no conditions (no namespace).
+  EXPECT_FALSE(parseScenarioYaml("name: n\nworld: w\nplan: p\nground_link:\n  outages:\n    - {at_s: 1, for_s: 2}\n",
+                                 "/tmp", o)
+                   .ground_link.any());
+  EXPECT_FALSE(parseScenarioYaml("name: n\nworld: w\nplan: p\n", "/tmp", o).ground_link.any());
+}
+
+TEST(ScenarioGroundLink, ABadDelayIsReportedWithItsLine) {
+  ScenarioLoadOptions o;
+  o.require_files = false;
+  try {
+    parseScenarioYaml("name: n\nworld: w\nplan: p\nground_link:\n  loss: 0.05\n  delay_s: 99\n", "/tmp", o, "s.yaml");
+    FAIL() << "accepted";
+  } catch (const ScenarioError& e) {
+    ASSERT_EQ(e.issues().size(), 1u) << e.what();
+    EXPECT_EQ(e.issues()[0].field, "ground_link.delay_s");
+    EXPECT_EQ(e.issues()[0].line, 6);
+    EXPECT_NE(e.issues()[0].message.find("0 to 30"), std::string::npos) << e.issues()[0].message;
+  }
 }
 
 TEST(ExampleScenarios, PointAtTheRepoFiles) {
