@@ -403,7 +403,19 @@ struct FlightNode::Impl final : onboard::OnboardOutputs {
       node.wait(std::chrono::milliseconds(20));
       takeHeartbeats();
     }
+    // How much the link held the mission up (flight/machine.txt): a delayed
+    // link paces a lockstep run (docs/ground-link.md).
+    const double waited = Clock::wall_s() - w0;
+    ++link_waits.count;
+    link_waits.total_wall_s += waited;
+    link_waits.longest_wall_s = std::max(link_waits.longest_wall_s, waited);
+    if (onboard.groundLinkLossDue(t_s)) ++link_waits.given_up;
   }
+  struct LinkWaits {
+    std::uint64_t count = 0, given_up = 0;
+    double total_wall_s = 0.0, longest_wall_s = 0.0;
+  };
+  LinkWaits link_waits;
 
   void serveMap(const msg::MapRequest& req) {
     const std::string tmp = std::filesystem::temp_directory_path() /
@@ -648,7 +660,12 @@ struct FlightNode::Impl final : onboard::OnboardOutputs {
         << "loop_take_samples_wall_s: " << t.take_wall_s << "\n"
         << "loop_take_samples_cpu_s: " << t.take_cpu_s << "\n"
         << "loop_control_steps_wall_s: " << t.step_wall_s << "\n"
-        << "loop_control_steps_cpu_s: " << t.step_cpu_s << "\n";
+        << "loop_control_steps_cpu_s: " << t.step_cpu_s << "\n"
+        << "# lockstep steps held for the ground's heartbeat (limit " << config.link_wait_wall_s << " s a step)\n"
+        << "link_waits: " << link_waits.count << "\n"
+        << "link_waits_given_up: " << link_waits.given_up << "\n"
+        << "link_wait_wall_s: " << link_waits.total_wall_s << "\n"
+        << "link_wait_longest_wall_s: " << link_waits.longest_wall_s << "\n";
   }
 
   int run(const std::atomic<bool>& stop) {

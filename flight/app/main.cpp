@@ -58,6 +58,11 @@ int main(int argc, char** argv) {
   app.add_option("--ground-link-outage", outages,
                  "test bench: cut the ground link for FOR s of simulated time from AT s (AT:FOR; repeatable; "
                  "docs/ground-link.md)");
+  double link_wait_s = -1.0;
+  app.add_option("--ground-link-wait-s", link_wait_s,
+                 "lockstep: wall seconds a step where the ground link would be declared lost waits for a late "
+                 "heartbeat (default 2; a delayed link needs more than its round trip, docs/ground-link.md)")
+      ->check(CLI::Range(0.0, 600.0));
   bool print_tuning = false;
   app.add_flag("--print-tuning", print_tuning,
                "print the effective tuning (defaults, --config, map options) as YAML and exit");
@@ -96,6 +101,7 @@ int main(int argc, char** argv) {
       return 0;
     }
     cfg.onboard.ground_link = tuning.ground_link;
+    if (link_wait_s >= 0.0) cfg.link_wait_wall_s = link_wait_s;
     for (const auto& o : outages) {
       const auto colon = o.find(':');
       double at = -1.0, len = -1.0;

@@ -2,6 +2,7 @@
 #   mcq_ground   -- the operator CLI (validate/upload/commands/watch/record/map/report)
 #   mcq_scenario -- the mission runner (starts mcq_sim, mcq_flight, mcq_ground)
 #   mcq_campaign -- several scenario runs, then their comparison
+#   mcq_link_delay -- the link's delay line where the kernel has no netem (docs/ground-link.md)
 # Logic lives in small classes here; the DDS messages meet plain structs only
 # in convert.hpp. See docs/ground-station.md.
 
@@ -17,6 +18,7 @@ mcq_library(mcq_ground_app_core
     campaign_runner.cpp
     slurm_submit.cpp
     run_progress.cpp
+    link_namespace.cpp
   PUBLIC_LIBS mcq_ground_report mcq_dictionary mcq_tool mcq_dds_security Eigen3::Eigen
   PRIVATE_LIBS nlohmann_json::nlohmann_json)
 # dds/domain_lock.hpp (header-only, no Fast DDS): the runner reserves its domain.
@@ -59,3 +61,10 @@ target_compile_options(mcq_scenario PRIVATE ${MCQ_WARNINGS})
 add_executable(mcq_campaign main_campaign.cpp)
 target_link_libraries(mcq_campaign PRIVATE mcq_ground_app_core mcq_ground_plan mcq_tool)
 target_compile_options(mcq_campaign PRIVATE ${MCQ_WARNINGS})
+
+add_executable(mcq_link_delay main_link_delay.cpp)
+target_link_libraries(mcq_link_delay PRIVATE mcq_tool)
+target_include_directories(mcq_link_delay PRIVATE ${PROJECT_SOURCE_DIR}/ground)
+target_compile_options(mcq_link_delay PRIVATE ${MCQ_WARNINGS})
+# mcq_scenario starts it from its own folder for a run with link conditions.
+add_dependencies(mcq_scenario mcq_link_delay)

@@ -26,6 +26,17 @@ std::string secondsText(double s) {
   return buf;
 }
 
+double secondsSince(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+// "10.02": the time an answer took, as the outcome names it.
+std::string roundTripText(Clock::time_point sent) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.2f", secondsSince(sent));
+  return buf;
+}
+
 std::int64_t wallNs() {
   return std::chrono::duration_cast<std::chrono::nanoseconds>(
              std::chrono::system_clock::now().time_since_epoch())
@@ -132,7 +143,10 @@ Outcome GroundClient::command(mission::CommandKind kind, double timeout_s, const
   std::int64_t mission_ns = 0;
   bool have_status = false;
   msg::MissionStatus st;
-  const auto status_deadline = std::min(deadline, Clock::now() + std::chrono::seconds(1));
+  // A status is written at 2 Hz of mission time; over a delayed link the
+  // first one after the match takes a round trip more.
+  const auto status_deadline =
+      std::min(deadline, deadlineAfter(1.0 + 2.0 * config_.link_delay_s));
   waitUntil(*node_, status_deadline, [&] {
     while (status.take(st)) {
       mission_ns = std::max<std::int64_t>(mission_ns, st.stamp().t_ns());
@@ -153,6 +167,7 @@ Outcome GroundClient::command(mission::CommandKind kind, double timeout_s, const
     cmd.plan_id(plan.plan_id);
     cmd.plan_version(plan.version);
   }
+  const auto sent = Clock::now();
   if (!writer.write(cmd)) return {kExitFailed, "could not publish the command (DDS write failed)"};
 
   msg::CommandAck ack;
@@ -167,9 +182,12 @@ Outcome GroundClient::command(mission::CommandKind kind, double timeout_s, const
     return false;
   });
   if (!got) return {kExitNoAnswer, no_ack};
+  // The time from the write to the ack: the link's round trip and the
+  // flight's answer (docs/ground-link.md measures the delay with it).
+  const std::string rtt = "; ack " + roundTripText(sent) + " s after sending";
   if (ack.accepted())
-    return {kExitOk, "command '" + name + "' accepted" + (ack.reason().empty() ? "" : " (flight: " + ack.reason() + ")")};
-  return {kExitRejected, "command '" + name + "' rejected: " + ack.reason()};
+    return {kExitOk, "command '" + name + "' accepted" + (ack.reason().empty() ? "" : " (flight: " + ack.reason() + ")") + rtt};
+  return {kExitRejected, "command '" + name + "' rejected: " + ack.reason() + rtt};
 }
 
 MapResult GroundClient::fetchMap(double timeout_s) {
@@ -198,7 +216,10 @@ MapResult GroundClient::fetchMap(double timeout_s) {
   // Chunks are volatile: a flight that replies before it has matched our
   // chunk reader loses them. Asking again (same request id) is idempotent:
   // the assembler ignores chunks it already has.
-  constexpr auto kResendEvery = std::chrono::seconds(4);
+  // Over a delayed link the first chunk cannot come before a round trip.
+  const auto kResendEvery = std::chrono::duration_cast<Clock::duration>(
+      std::chrono::duration<double>(4.0 + 2.0 * config_.link_delay_s));
+  const auto sent = Clock::now();
   auto next_resend = Clock::now() + kResendEvery;
   waitUntil(*node_, deadline, [&] {
     if (Clock::now() >= next_resend && !assembler.complete()) {
@@ -223,7 +244,8 @@ MapResult GroundClient::fetchMap(double timeout_s) {
     result.bytes = assembler.bytes();
     result.resolution_m = assembler.resolution_m();
     result.outcome = {kExitOk, "map received: " + std::to_string(result.bytes.size()) + " bytes in " +
-                                   std::to_string(result.chunks) + " chunks"};
+                                   std::to_string(result.chunks) + " chunks, " + roundTripText(sent) +
+                                   " s after the request"};
   }
   return result;
 }

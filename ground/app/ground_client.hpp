@@ -25,6 +25,11 @@ struct ClientConfig {
   // A command expires this long (mission time) after the flight's newest
   // reported mission time (its status stamp; 0 before any status).
   double command_valid_for_s = 30.0;
+  // The one-way delay of the link to the vehicle, s of wall time (`mcq_ground
+  // --link-delay`; docs/ground-link.md): a wait for something that needs a
+  // round trip (the flight's newest status before a command, asking again for
+  // the map) allows for 2 x link_delay_s more. The caller's timeouts are its own.
+  double link_delay_s = 0.0;
 };
 
 // "ground-<pid>".

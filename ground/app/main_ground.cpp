@@ -93,6 +93,13 @@ int main(int argc, char** argv) {
         return std::string();
       });
 
+  // The one-way delay of the link to the vehicle (wall time): every wait for
+  // an answer that needs a round trip allows for it (docs/ground-link.md).
+  double link_delay_s = 0.0;
+  app.add_option("--link-delay", link_delay_s,
+                 "one-way delay of the link to the vehicle, s: waits for a round trip allow for it (default 0)")
+      ->check(CLI::Range(0.0, 30.0));
+
   std::string plan_path;
   auto* validate = app.add_subcommand("validate", "check a plan file (no DDS): OK or every issue");
   validate->add_option("plan", plan_path, "plan YAML")->required()->check(CLI::ExistingFile);
@@ -316,12 +323,14 @@ int main(int argc, char** argv) {
     if (record->parsed()) {
       rec_cfg.domain_id = domain_id;
       rec_cfg.mcap = !no_mcap;
+      allowForLinkDelay(rec_cfg, link_delay_s);
       return finish(runRecorder(rec_cfg, g_stop));
     }
 
     ClientConfig client_cfg;
     client_cfg.domain_id = domain_id;
     client_cfg.issuer = issuer;
+    client_cfg.link_delay_s = link_delay_s;
     if (upload->parsed()) {
       mcq::mission::MissionPlan plan;
       try {

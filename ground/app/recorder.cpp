@@ -59,6 +59,14 @@ std::string gapText(const SeqGap& g) {
   return g.first == g.last ? std::to_string(g.first) : std::to_string(g.first) + "-" + std::to_string(g.last);
 }
 
+void allowForLinkDelay(RecorderConfig& config, double link_delay_s) {
+  if (!(link_delay_s > 0.0)) return;
+  constexpr double kRepair_s = 3.0;  // Fast DDS's default heartbeat period of a reliable writer
+  config.downlink.retry_s += 2.0 * link_delay_s;
+  config.downlink.give_up_s += 6.0 * link_delay_s;
+  config.link_lost_after_s += kRepair_s + 2.0 * link_delay_s;
+}
+
 Outcome runRecorder(const RecorderConfig& config, const std::atomic<bool>& stop) {
   RecordSink sink(config.out_dir, config.append);
   std::optional<MissionLog> log;

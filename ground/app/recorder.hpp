@@ -30,6 +30,16 @@ struct RecorderConfig {
   ResequencerConfig downlink;       // store and forward: ask again, give up
 };
 
+// The recorder's waits over a link with this one-way delay (s of wall time;
+// `mcq_ground --link-delay`, docs/ground-link.md). A sample lost on the link
+// comes late by a repair of the reliable protocol: the writer's next
+// heartbeat (Fast DDS's default period, 3 s), the reader's negative ack and the
+// repair, so up to 3 s + 2 x delay, and everything after it in that stream
+// waits for it. The store is asked again after a round trip (retry_s + 2 x
+// delay), a gap is given up after three round trips more (give_up_s + 6 x
+// delay), and the wall-clock link watch allows for one repair (+ 3 s + 2 x delay).
+void allowForLinkDelay(RecorderConfig& config, double link_delay_s);
+
 // Runs until `stop` is set (exit 0), the mission ends (until_end, exit 0) or
 // the timeout passes. Throws CsvError / DdsError on set-up failures.
 Outcome runRecorder(const RecorderConfig& config, const std::atomic<bool>& stop);

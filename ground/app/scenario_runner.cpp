@@ -18,6 +18,7 @@
 #include <thread>
 
 #include "app/container_spec.hpp"
+#include "app/link_namespace.hpp"
 #include "dds/domain_lock.hpp"
 #include "dds/topology.hpp"
 #include "dds/transport_env.hpp"
@@ -141,7 +142,7 @@ namespace {
 // `cmd` with "MCQ_DOMAIN=<d>" and "--domain <d>" written as $DOMAIN.
 std::string withSymbolicDomain(std::string cmd, int domain) {
   const std::string d = std::to_string(domain);
-  for (const std::string& key : {std::string("MCQ_DOMAIN="), std::string("--domain ")}) {
+  for (const std::string& key : {std::string("MCQ_DOMAIN="), std::string("--domain "), std::string("netns exec mcq-g")}) {
     for (std::size_t at = cmd.find(key + d); at != std::string::npos; at = cmd.find(key + d, at + 1)) {
       const std::size_t end = at + key.size() + d.size();
       if (end < cmd.size() && cmd[end] != ' ') continue;  // 15 in "--domain 157"
@@ -202,8 +203,11 @@ std::string formatMachine(const RunSummary& s) {
     << "host: " << host << "\n"
     << "dds_domain: " << s.domain << "\n"
     << "dds_transports: "
-    << dds::transportsText(dds::transportsFromEnv().profile) << "\n"
-    << "wall_time_s: " << wall << "\n";
+    << dds::transportsText(dds::transportsFromEnv().profile)
+    << (s.ground_link.empty() ? "" : "; the ground processes: " + dds::transportsText("mcq.participant.udp_only"))
+    << "\n"
+    << "wall_time_s: " << wall << "\n"
+    << s.ground_link;
   for (const auto& step : s.steps) o << "command_" << step.name << ": " << step.command << "\n";
   return o.str();
 }
@@ -245,12 +249,41 @@ std::string fmt(double v) {
   return b;
 }
 
+// The flight's ground_link.lost_after_s as it would fly (mcq_flight
+// --print-tuning, with the run's tuning file if any); throws if unreadable.
+double flightLostAfter_s(const std::string& flight_exe, const std::string& config, const RunLayout& L) {
+  const std::string out = (fs::path(L.logs_dir) / "flight-link-tuning.log").string();
+  SpawnSpec print{flight_exe, {"--print-tuning"}, out, {}};
+  if (!config.empty()) print.args.insert(print.args.begin(), {"--config", config});
+  if (runToEnd(print, 30.0) != 0) throw ProcessError("mcq_flight --print-tuning failed: see " + out);
+  std::ifstream in(out);
+  bool section = false;
+  for (std::string line; std::getline(in, line);) {
+    if (!line.empty() && line[0] != ' ') section = line.rfind("ground_link:", 0) == 0;
+    const auto at = line.find("lost_after_s:");
+    if (section && at != std::string::npos) return std::stod(line.substr(at + 13));
+  }
+  throw ProcessError("no ground_link.lost_after_s in mcq_flight --print-tuning: see " + out);
+}
+
 }  // namespace
 
 int runScenario(const ScenarioOptions& options, std::FILE* out, std::FILE* log,
                 const std::atomic<bool>& stop) {
   const auto t0 = std::chrono::steady_clock::now();
   Scenario sc = applyOverrides(loadScenarioYaml(options.scenario_path), options);
+  const std::string bin = options.bin_dir.empty() ? selfBinDir() : options.bin_dir;
+  // Link conditions: the ground in a network namespace of its own, made
+  // below; what that needs is checked before anything is made.
+  const LinkConditions& link_cond = sc.ground_link;
+  LinkTools link_tools;
+  if (link_cond.any()) {
+    const char* path = std::getenv("PATH");
+    link_tools = LinkTools::find(path ? path : "", bin);
+    if (const std::string why = linkPrerequisiteProblem(static_cast<unsigned>(::geteuid()), link_tools); !why.empty())
+      throw ProcessError("scenario " + options.scenario_path + " has ground_link delay_s " + fmt(link_cond.delay_s) +
+                         " and loss " + fmt(link_cond.loss) + ", and cannot have them here: " + why);
+  }
   // Absolute, so the command lines in summary.txt work from anywhere.
   sc.world = fs::absolute(sc.world).string();
   sc.plan = fs::absolute(sc.plan).string();
@@ -304,7 +337,6 @@ int runScenario(const ScenarioOptions& options, std::FILE* out, std::FILE* log,
     std::fprintf(log, "[scenario] warning: plan-expanded.yaml not written: %s\n", e.what());
   }
 
-  const std::string bin = options.bin_dir.empty() ? selfBinDir() : options.bin_dir;
   const std::string sim_exe = (fs::path(bin) / "mcq_sim").string();
   const std::string flight_exe = (fs::path(bin) / "mcq_flight").string();
   const std::string ground_exe = (fs::path(bin) / "mcq_ground").string();
@@ -422,6 +454,35 @@ int runScenario(const ScenarioOptions& options, std::FILE* out, std::FILE* log,
     flight.args.push_back("--ground-link-outage");
     flight.args.push_back(fmt(o.at_s) + ":" + fmt(o.for_s));
   }
+  // Link conditions (docs/ground-link.md). The delay is wall-clock network
+  // delay, each way; every wait of the run that needs answers from across
+  // the link allows for it: discovery (with its secure handshake) and the
+  // answer are some twelve one-way trips, a sample lost on the way is
+  // repaired a heartbeat period and a round trip later.
+  const double link_delay_s = link_cond.delay_s;
+  const double link_allowance_s = link_cond.any() ? 3.0 + 12.0 * link_delay_s : 0.0;
+  const double upload_timeout_s = options.upload_timeout_s + link_allowance_s;
+  const double command_timeout_s = options.command_timeout_s + link_allowance_s;
+  const double map_timeout_s = options.map_timeout_s + link_allowance_s;
+  const double start_retry_s = options.start_retry_s + link_allowance_s;
+  if (link_cond.any()) {
+    // Lockstep: a step where the flight would call the link lost waits for
+    // the ground's heartbeat for a round trip and two repairs, so a delayed
+    // link that still answers is never called lost (it paces the mission).
+    flight.args.push_back("--ground-link-wait-s");
+    flight.args.push_back(fmt(8.0 + 6.0 * link_delay_s));
+    if (!sc.lockstep && link_delay_s > 0.0) {
+      // Real time: mission time is wall time, and the proof of the link is a
+      // round trip old at best (a status every 0.5 s, a heartbeat on each).
+      const double lost_after_s = flightLostAfter_s(flight_exe, sum.flight_config, L);
+      const double need_s = 2.0 * link_delay_s + 1.5;
+      if (lost_after_s <= need_s)
+        throw tool::BadInputError("ground_link.delay_s " + fmt(link_delay_s) + " in real time needs the flight's tuning " +
+                                  "ground_link.lost_after_s above " + fmt(need_s) + " s (a round trip, a status period "
+                                  "and a heartbeat period), and it is " + fmt(lost_after_s) +
+                                  " s: set it in the scenario's flight_config (docs/ground-link.md)");
+    }
+  }
   if (sc.map_snapshot_every_s > 0.0) {
     // Map snapshots for coverage over time, if this flight build has them;
     // without, the run goes on with the final map only (and says so).
@@ -474,20 +535,36 @@ int runScenario(const ScenarioOptions& options, std::FILE* out, std::FILE* log,
     sim = containerized(sim, {podman, options.sim_image, containers[0], {L.root}, sim_ro});
     flight = containerized(flight, {podman, options.flight_image, containers[1], {L.root}, ro_keys});
   }
-  SpawnSpec record{ground_exe, {"record", "--out", L.root, "--until-end"}, L.ground_log, env};
-  if (!sc.lockstep) record.args.push_back("--realtime");  // best-effort scans, as the simulator writes them
-  if (!options.mcap) record.args.push_back("--no-mcap");
+  // The ground's DDS processes: with link conditions inside the ground's
+  // namespace, UDP only, told the link's delay.
+  const LinkNames link_names = LinkNames::forDomain(domain);
+  auto env_ground = env;
+  std::vector<std::string> link_args;
+  if (link_cond.any()) {
+    env_ground.emplace_back("MCQ_DDS_UDP_ONLY", "1");
+    if (link_delay_s > 0.0) link_args = {"--link-delay", fmt(link_delay_s)};
+  }
+  auto acrossLink = [&](SpawnSpec spec) {
+    return link_cond.any() ? insideNamespace(spec, link_names, link_tools.ip) : spec;
+  };
+  std::vector<std::string> record_args = link_args;
+  record_args.insert(record_args.end(), {"record", "--out", L.root, "--until-end"});
+  if (!sc.lockstep) record_args.push_back("--realtime");  // best-effort scans, as the simulator writes them
+  if (!options.mcap) record_args.push_back("--no-mcap");
+  const SpawnSpec record = acrossLink({ground_exe, record_args, L.ground_log, env_ground});
   // One issuer for every ground command of the run: the flight's events name it,
   // and a run's records must not depend on process ids.
   auto ground = [&](std::vector<std::string> args) {
     args.insert(args.begin(), {"--issuer", "ground"});
-    return SpawnSpec{ground_exe, std::move(args), L.ground_log, env};
+    args.insert(args.begin(), link_args.begin(), link_args.end());
+    return acrossLink(SpawnSpec{ground_exe, std::move(args), L.ground_log, env_ground});
   };
-  SpawnSpec upload = ground({"upload", sc.plan, "--timeout", fmt(options.upload_timeout_s)});
-  SpawnSpec start = ground({"start", "--plan", sc.plan, "--timeout", fmt(options.command_timeout_s)});
+  SpawnSpec upload = ground({"upload", sc.plan, "--timeout", fmt(upload_timeout_s)});
+  SpawnSpec start = ground({"start", "--plan", sc.plan, "--timeout", fmt(command_timeout_s)});
   SpawnSpec map = ground({"map", "get", L.map_bt, "--pcd", L.map_pcd, "--xyz", L.map_xyz, "--timeout",
-                          fmt(options.map_timeout_s)});
-  SpawnSpec report = ground({"report", L.root});
+                          fmt(map_timeout_s)});
+  // The report reads the run folder only: no DDS, no link.
+  SpawnSpec report{ground_exe, {"--issuer", "ground", "report", L.root}, L.ground_log, env};
 
   enum { kSim, kFlight, kRecord, kUpload, kStart, kMap, kReport };
   sum.steps = {{"sim", commandLine(sim), {}},       {"flight", commandLine(flight), {}},
@@ -506,6 +583,27 @@ int runScenario(const ScenarioOptions& options, std::FILE* out, std::FILE* log,
   // removes only those, so runs going on beside this one are not touched.
   if (::access(kFastddsTool, X_OK) == 0)
     runToEnd(SpawnSpec{kFastddsTool, {"shm", "clean"}, L.ground_log, {}}, 30.0);
+  // The ground's namespace, before any participant starts (each one finds
+  // its interfaces when it starts), and gone after every child (declared
+  // first, destroyed last), on every way out of this function.
+  std::optional<GroundLinkNamespace> link;
+  if (link_cond.any()) {
+    GroundLinkNamespace::Options lo;
+    lo.domain = domain;
+    lo.conditions = link_cond;
+    lo.tools = link_tools;
+    lo.seed = sc.seed;
+    lo.log_path = (fs::path(L.logs_dir) / "link.log").string();
+    lo.delay_line_log = (fs::path(L.logs_dir) / "link-delay.log").string();
+    if (const char* e = std::getenv("MCQ_LINK_EMULATOR")) lo.emulator = e;
+    link.emplace(lo);
+    std::fprintf(log, "[scenario] ground link: delay %s s, loss %s each way; ground processes in network namespace %s "
+                      "(%s, UDP only), vehicle side %s; %s\n",
+                 fmt(link_delay_s).c_str(), fmt(link_cond.loss).c_str(), link_names.netns.c_str(),
+                 link_names.ground_ip.c_str(), link_names.vehicle_ip.c_str(),
+                 link->emulator() == LinkEmulator::Netem ? "tc netem on both ends of the veth pair"
+                                                         : "no netem in this kernel: the delay line (NFQUEUE)");
+  }
   std::optional<Child> viewer;
   // The recorder first, so it sees every event from the start.
   Child rec = Child::spawn(record);
@@ -513,7 +611,7 @@ int runScenario(const ScenarioOptions& options, std::FILE* out, std::FILE* log,
   Child flc = Child::spawn(flight);
 
   std::string outcome;
-  const int up_rc = runToEnd(upload, options.upload_timeout_s + 10.0);
+  const int up_rc = runToEnd(upload, upload_timeout_s + 10.0);
   sum.steps[kUpload].exit_code = up_rc;
   if (up_rc != 0) {
     outcome = up_rc == tool::kExitCheckFailed ? "plan rejected"
@@ -528,11 +626,11 @@ int runScenario(const ScenarioOptions& options, std::FILE* out, std::FILE* log,
     // the timeout): after an unanswered start it may have been executed, so it
     // is never repeated.
     const auto start_t0 = std::chrono::steady_clock::now();
-    int st_rc = runToEnd(start, options.command_timeout_s + 10.0);
-    while ((st_rc == tool::kExitCheckFailed || (st_rc == tool::kExitRuntimeFailure && neverSent(L.ground_log))) && secondsSince(start_t0) < options.start_retry_s &&
+    int st_rc = runToEnd(start, command_timeout_s + 10.0);
+    while ((st_rc == tool::kExitCheckFailed || (st_rc == tool::kExitRuntimeFailure && neverSent(L.ground_log))) && secondsSince(start_t0) < start_retry_s &&
            !stop.load()) {
       std::this_thread::sleep_for(std::chrono::seconds(2));
-      st_rc = runToEnd(start, options.command_timeout_s + 10.0);
+      st_rc = runToEnd(start, command_timeout_s + 10.0);
     }
     sum.steps[kStart].exit_code = st_rc;
     if (st_rc != 0) outcome = st_rc == tool::kExitCheckFailed ? "start rejected" : "start unanswered";
@@ -546,11 +644,15 @@ int runScenario(const ScenarioOptions& options, std::FILE* out, std::FILE* log,
     // flight's view topics and the status are latched; the trajectory begins
     // a moment into the take-off).
     if (options.view_port >= 0) {
-      SpawnSpec view{ground_exe, {"view", "--port", std::to_string(options.view_port)},
-                     (fs::path(L.logs_dir) / "view.log").string(), env};
+      // Across the link it listens on the ground's address of the pair (the
+      // namespace's 127.0.0.1 is not this machine's).
+      const std::string host = link_cond.any() ? link_names.ground_ip : "127.0.0.1";
+      std::vector<std::string> view_args = link_args;
+      view_args.insert(view_args.end(), {"view", "--port", std::to_string(options.view_port), "--host", host});
+      const SpawnSpec view = acrossLink({ground_exe, view_args, (fs::path(L.logs_dir) / "view.log").string(), env_ground});
       viewer.emplace(Child::spawn(view));
-      const std::string url = options.view_port > 0 ? "ws://127.0.0.1:" + std::to_string(options.view_port)
-                                                    : "ws://127.0.0.1 (a free port: its log names it)";
+      const std::string url = options.view_port > 0 ? "ws://" + host + ":" + std::to_string(options.view_port)
+                                                    : "ws://" + host + " (a free port: its log names it)";
       std::fprintf(log, "[scenario] live view for Foxglove: %s (Open connection -> Foxglove WebSocket; "
                         "layout docs/foxglove-layout.json; log %s)\n",
                    url.c_str(), view.log_path.c_str());
@@ -595,12 +697,20 @@ int runScenario(const ScenarioOptions& options, std::FILE* out, std::FILE* log,
   std::fprintf(log, "[scenario] outcome: %s after %.1f s\n", outcome.c_str(), secondsSince(t0));
 
   if (flc.running()) {
-    sum.steps[kMap].exit_code = runToEnd(map, options.map_timeout_s + 10.0);
+    sum.steps[kMap].exit_code = runToEnd(map, map_timeout_s + 10.0);
   }
   sum.steps[kFlight].exit_code = flc.stop(options.stop_grace_s);
   sum.steps[kSim].exit_code = simc.stop(options.stop_grace_s);
   sum.steps[kRecord].exit_code = rec.stop(5.0);
   if (viewer) viewer->stop(5.0);
+  if (link) {
+    if (!link->emulatorRunning())
+      std::fprintf(log, "[scenario] warning: the delay line stopped during the run (logs/link-delay.log): the link was "
+                        "cut from then on\n");
+    link->remove();
+    sum.ground_link = link->machineText();
+    std::fprintf(log, "[scenario] ground link removed; what crossed it:\n%s", sum.ground_link.c_str());
+  }
   // A podman run killed after its grace period leaves its container behind.
   for (const auto& name : containers) runToEnd(loggedTo(containerRemoval(podman, name), L.ground_log), 60.0);
 

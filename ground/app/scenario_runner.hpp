@@ -91,6 +91,7 @@ struct RunSummary {
   std::string report_path;     // empty if the report failed
   std::size_t faults = 0;      // test-bench faults scheduled in the simulator
   std::string verdict;         // "PASS", "FAIL (k of n checks)", empty: no expectations
+  std::string ground_link;     // machine.txt's lines on the ground's namespace, "" without link conditions
   RunLayout layout;
 };
 
