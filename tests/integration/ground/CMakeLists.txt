@@ -9,7 +9,7 @@ add_dependencies(test_ground_cli mcq_ground)
 
 # The DDS-free pieces of ground/app (assembly, validation, rows, runner args).
 mcq_test(test_ground_cli_units
-  SOURCES test_ground_app_units.cpp test_run_progress.cpp test_slurm_scripts.cpp
+  SOURCES test_ground_app_units.cpp test_run_progress.cpp test_slurm_scripts.cpp test_link_units.cpp
   LIBS mcq_ground_app_core mcq_ground_plan
   LABELS unit TIMEOUT 60)
 
