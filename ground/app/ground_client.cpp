@@ -74,6 +74,16 @@ GroundClient::GroundClient(const Config& config) : config_(config) {
 
 GroundClient::~GroundClient() = default;
 
+bool GroundClient::awaitSendAfter() {
+  if (config_.send_after_file.empty()) return true;
+  // Discovery goes on meanwhile (Fast DDS's own threads); this only waits.
+  while (::access(config_.send_after_file.c_str(), F_OK) != 0) {
+    if (config_.stop && config_.stop->load()) return false;
+    node_->wait(std::chrono::milliseconds(50));
+  }
+  return true;
+}
+
 Outcome GroundClient::upload(const mission::MissionPlan& plan, double timeout_s) {
   auto writer = node_->writer(dds::topics::kPlan);
   auto acks = node_->reader(dds::topics::kPlanAck);
@@ -128,8 +138,9 @@ Outcome GroundClient::command(mission::CommandKind kind, double timeout_s, const
   auto writer = node_->writer(dds::topics::kCommand);
   auto acks = node_->reader(dds::topics::kCommandAck);
   auto status = node_->reader(dds::topics::kStatus);
-  const auto deadline = deadlineAfter(timeout_s);
   const std::string name = mission::toString(kind);
+  if (!awaitSendAfter()) return {kExitNoAnswer, "command '" + name + "' not sent: stopped before " + config_.send_after_file};
+  const auto deadline = deadlineAfter(timeout_s);
   const std::string no_ack = "command '" + name + "' not acknowledged within " +
                              secondsText(timeout_s) + " s";
 
@@ -194,6 +205,10 @@ MapResult GroundClient::fetchMap(double timeout_s) {
   MapResult result;
   auto writer = node_->writer(dds::topics::kMapRequest);
   auto chunks = node_->reader(dds::topics::kMapChunk);
+  if (!awaitSendAfter()) {
+    result.outcome = {kExitNoAnswer, "map not asked for: stopped before " + config_.send_after_file};
+    return result;
+  }
   const auto deadline = deadlineAfter(timeout_s);
   const std::string late = "no complete map within " + secondsText(timeout_s) + " s";
 

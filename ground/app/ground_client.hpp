@@ -3,6 +3,7 @@
 // and wait for its PlanAck, send a command and wait for its CommandAck, fetch
 // the map. One DDS participant per client (per process). Every wait is
 // bounded by the caller's timeout; nothing is assumed without an answer.
+#include <atomic>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -30,6 +31,13 @@ struct ClientConfig {
   // round trip (the flight's newest status before a command, asking again for
   // the map) allows for 2 x link_delay_s more. The caller's timeouts are its own.
   double link_delay_s = 0.0;
+  // Not empty: a command or a map request is sent only once this file exists
+  // (`mcq_ground --send-after FILE`): a runner starts the process ahead of
+  // time, so that its discovery (tens of seconds over a delayed link) is done
+  // when the answer is wanted; the timeout counts from then. `stop` (a
+  // signal) ends the wait.
+  std::string send_after_file;
+  const std::atomic<bool>* stop = nullptr;
 };
 
 // "ground-<pid>".
@@ -74,6 +82,8 @@ class GroundClient {
   const Config& config() const { return config_; }
 
  private:
+  // Waits for config.send_after_file (if any); false if stopped first.
+  bool awaitSendAfter();
   Config config_;
   std::unique_ptr<dds::Node> node_;
 };

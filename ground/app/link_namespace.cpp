@@ -234,13 +234,35 @@ std::string GroundLinkNamespace::machineText() {
     << "ground_link_packets_to_ground: " << c.tx_packets << " (" << c.tx_bytes << " bytes)\n"
     << "ground_link_packets_to_vehicle: " << c.rx_packets << " (" << c.rx_bytes << " bytes)\n";
   if (!delay_line_counts_.empty()) o << "ground_link_delay_line: " << delay_line_counts_ << "\n";
+  if (!netem_dropped_.empty()) o << "ground_link_netem_dropped: " << netem_dropped_ << "\n";
   return o.str();
+}
+
+// netem's drop count of one end (`tc -s qdisc show dev X`: "Sent ... (dropped N, ...").
+std::string GroundLinkNamespace::netemDropped(const Argv& show) const {
+  const std::string out = options_.log_path + ".qdisc";
+  std::error_code ec;
+  fs::remove(out, ec);
+  runToEnd({show.at(0), Argv(show.begin() + 1, show.end()), out, {}}, 30.0);
+  const std::string text = readAll(out);
+  fs::remove(out, ec);
+  const auto at = text.find("(dropped ");
+  if (at == std::string::npos) return "?";
+  const auto b = at + 9, e = text.find_first_not_of("0123456789", b);
+  return text.substr(b, e - b);
 }
 
 void GroundLinkNamespace::remove() {
   if (!made_) return;
   made_ = false;
   final_counters_ = counters();
+  if (emulator_ == LinkEmulator::Netem && fs::exists("/sys/class/net/" + names_.vehicle_if)) {
+    const auto& t = options_.tools;
+    netem_dropped_ = netemDropped({t.tc, "-s", "qdisc", "show", "dev", names_.vehicle_if}) + " to the ground, " +
+                     netemDropped({t.ip, "netns", "exec", names_.netns, t.tc, "-s", "qdisc", "show", "dev",
+                                   names_.ground_if}) +
+                     " to the vehicle";
+  }
   if (delay_line_) {
     delay_line_->stop(5.0);
     const std::string last = lastLineWith(options_.delay_line_log, "mcq_link_delay: packets");

@@ -105,12 +105,14 @@ class GroundLinkNamespace {
 
  private:
   int run(const Argv& argv, double timeout_s = 30.0) const;
+  std::string netemDropped(const Argv& show) const;
   Options options_;
   LinkNames names_;
   LinkEmulator emulator_ = LinkEmulator::Netem;
   std::optional<Child> delay_line_;
   std::optional<VethCounters> final_counters_;
   std::string delay_line_counts_;
+  std::string netem_dropped_;
   bool made_ = false;
 };
 

@@ -100,6 +100,11 @@ int main(int argc, char** argv) {
                  "one-way delay of the link to the vehicle, s: waits for a round trip allow for it (default 0)")
       ->check(CLI::Range(0.0, 30.0));
 
+  std::string send_after;
+  app.add_option("--send-after", send_after,
+                 "commands and map get: discover the flight now, send only once FILE exists (a runner starting "
+                 "this ahead of time; the timeout counts from then)");
+
   std::string plan_path;
   auto* validate = app.add_subcommand("validate", "check a plan file (no DDS): OK or every issue");
   validate->add_option("plan", plan_path, "plan YAML")->required()->check(CLI::ExistingFile);
@@ -331,6 +336,8 @@ int main(int argc, char** argv) {
     client_cfg.domain_id = domain_id;
     client_cfg.issuer = issuer;
     client_cfg.link_delay_s = link_delay_s;
+    client_cfg.send_after_file = send_after;
+    client_cfg.stop = &g_stop;
     if (upload->parsed()) {
       mcq::mission::MissionPlan plan;
       try {

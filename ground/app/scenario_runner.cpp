@@ -559,10 +559,26 @@ int runScenario(const ScenarioOptions& options, std::FILE* out, std::FILE* log,
     args.insert(args.begin(), link_args.begin(), link_args.end());
     return acrossLink(SpawnSpec{ground_exe, std::move(args), L.ground_log, env_ground});
   };
+  // Over a delayed link a new ground process takes tens of seconds to find
+  // the flight (discovery and the secure handshake take several round
+  // trips): the start's and the map's processes are started ahead of time
+  // (the start's beside the upload, the map's once the mission flies) and
+  // send when their file appears (mcq_ground --send-after); once it exists, a
+  // process started again sends at once.
+  const bool ahead = link_delay_s > 0.0;
+  const std::string start_go = (fs::path(L.logs_dir) / "start.go").string();
+  const std::string map_go = (fs::path(L.logs_dir) / "map.go").string();
+  auto sendAfter = [&](const std::string& file, std::vector<std::string> args) {
+    if (ahead) args.insert(args.begin(), {"--send-after", file});
+    return args;
+  };
+  auto go = [&](const std::string& file) {
+    if (ahead) std::ofstream(file) << "go\n";
+  };
   SpawnSpec upload = ground({"upload", sc.plan, "--timeout", fmt(upload_timeout_s)});
-  SpawnSpec start = ground({"start", "--plan", sc.plan, "--timeout", fmt(command_timeout_s)});
-  SpawnSpec map = ground({"map", "get", L.map_bt, "--pcd", L.map_pcd, "--xyz", L.map_xyz, "--timeout",
-                          fmt(map_timeout_s)});
+  SpawnSpec start = ground(sendAfter(start_go, {"start", "--plan", sc.plan, "--timeout", fmt(command_timeout_s)}));
+  SpawnSpec map = ground(sendAfter(map_go, {"map", "get", L.map_bt, "--pcd", L.map_pcd, "--xyz", L.map_xyz,
+                                            "--timeout", fmt(map_timeout_s)}));
   // The report reads the run folder only: no DDS, no link.
   SpawnSpec report{ground_exe, {"--issuer", "ground", "report", L.root}, L.ground_log, env};
 
@@ -611,9 +627,12 @@ int runScenario(const ScenarioOptions& options, std::FILE* out, std::FILE* log,
   Child flc = Child::spawn(flight);
 
   std::string outcome;
+  std::optional<Child> start_ahead, map_ahead;
+  if (ahead) start_ahead.emplace(Child::spawn(start));
   const int up_rc = runToEnd(upload, upload_timeout_s + 10.0);
   sum.steps[kUpload].exit_code = up_rc;
   if (up_rc != 0) {
+    if (start_ahead) start_ahead->stop(5.0);
     outcome = up_rc == tool::kExitCheckFailed ? "plan rejected"
               : up_rc == tool::kExitBadInput  ? "plan invalid"
                                               : "plan upload unanswered";
@@ -626,7 +645,14 @@ int runScenario(const ScenarioOptions& options, std::FILE* out, std::FILE* log,
     // the timeout): after an unanswered start it may have been executed, so it
     // is never repeated.
     const auto start_t0 = std::chrono::steady_clock::now();
-    int st_rc = runToEnd(start, command_timeout_s + 10.0);
+    int st_rc = 0;
+    if (start_ahead) {
+      go(start_go);
+      const auto rc = start_ahead->waitFor(command_timeout_s + 10.0);
+      st_rc = rc ? *rc : start_ahead->stop(2.0);
+    } else {
+      st_rc = runToEnd(start, command_timeout_s + 10.0);
+    }
     while ((st_rc == tool::kExitCheckFailed || (st_rc == tool::kExitRuntimeFailure && neverSent(L.ground_log))) && secondsSince(start_t0) < start_retry_s &&
            !stop.load()) {
       std::this_thread::sleep_for(std::chrono::seconds(2));
@@ -636,6 +662,7 @@ int runScenario(const ScenarioOptions& options, std::FILE* out, std::FILE* log,
     if (st_rc != 0) outcome = st_rc == tool::kExitCheckFailed ? "start rejected" : "start unanswered";
   }
   std::fprintf(log, "[scenario] upload exit %d%s\n", up_rc, outcome.empty() ? ", mission started" : "");
+  if (outcome.empty() && ahead) map_ahead.emplace(Child::spawn(map));
   if (outcome.empty()) {
     // The live view (mcq_ground view) for Foxglove, when asked for: a reader of
     // the mission like the recorder, which changes nothing the mission computes.
@@ -697,8 +724,15 @@ int runScenario(const ScenarioOptions& options, std::FILE* out, std::FILE* log,
   std::fprintf(log, "[scenario] outcome: %s after %.1f s\n", outcome.c_str(), secondsSince(t0));
 
   if (flc.running()) {
-    sum.steps[kMap].exit_code = runToEnd(map, map_timeout_s + 10.0);
+    go(map_go);
+    if (map_ahead && map_ahead->running()) {
+      const auto rc = map_ahead->waitFor(map_timeout_s + 10.0);
+      sum.steps[kMap].exit_code = rc ? *rc : map_ahead->stop(2.0);
+    } else {
+      sum.steps[kMap].exit_code = runToEnd(map, map_timeout_s + 10.0);
+    }
   }
+  if (map_ahead) map_ahead->stop(2.0);
   sum.steps[kFlight].exit_code = flc.stop(options.stop_grace_s);
   sum.steps[kSim].exit_code = simc.stop(options.stop_grace_s);
   sum.steps[kRecord].exit_code = rec.stop(5.0);

@@ -70,3 +70,13 @@ mcq_test(test_integration_replay
 target_compile_definitions(test_integration_replay PRIVATE
   MCQ_GROUND_EXE="$<TARGET_FILE:mcq_ground>" MCQ_SCENARIO_EXE="$<TARGET_FILE:mcq_scenario>")
 add_dependencies(test_integration_replay mcq_ground mcq_scenario mcq_sim mcq_flight)
+
+# A mission over a ground link with 5 s delay and 5 % loss each way: the
+# ground's processes in a network namespace of their own (root and iproute2;
+# exit 77, skipped, without them; docs/ground-link.md).
+add_test(NAME integration.ground_link_delay_and_loss
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_ground_link_delay.sh ${PROJECT_BINARY_DIR}/bin
+                 ${CMAKE_CURRENT_SOURCE_DIR}/ground-link-delay.yaml $<TARGET_FILE:run_scenario_case>
+                 ${PROJECT_BINARY_DIR}/test-runs/ground-link-delay)
+set_tests_properties(integration.ground_link_delay_and_loss PROPERTIES
+                     LABELS integration TIMEOUT 600 SKIP_RETURN_CODE 77)
