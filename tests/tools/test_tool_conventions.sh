@@ -15,7 +15,7 @@ version="$(sed -n 's/^project(mcq VERSION \([0-9.]*\).*/\1/p' "$SRC/CMakeLists.t
 commit="unknown"
 if git -C "$SRC" rev-parse HEAD >/dev/null 2>&1; then commit="$(git -C "$SRC" rev-parse --short=12 HEAD)"; fi
 
-for p in mcq_flight mcq_sim mcq_ground mcq_scenario mcq_campaign mcq_world_tool mcq_topology_table; do
+for p in mcq_flight mcq_sim mcq_ground mcq_scenario mcq_campaign mcq_world_tool mcq_topology_table mcq_link_delay; do
   out="$("$BIN/$p" --version 2>&1)"; check $? 0 "$p --version exits 0"
   case "$out" in
     "$p $version (commit $commit)"|"$p $version (commit $commit-dirty)") echo "ok: $p --version: $out" ;;
