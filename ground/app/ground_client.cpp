@@ -26,6 +26,17 @@ std::string secondsText(double s) {
   return buf;
 }
 
+double secondsSince(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+// "10.02": the time an answer took, as the outcome names it.
+std::string roundTripText(Clock::time_point sent) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.2f", secondsSince(sent));
+  return buf;
+}
+
 std::int64_t wallNs() {
   return std::chrono::duration_cast<std::chrono::nanoseconds>(
              std::chrono::system_clock::now().time_since_epoch())
@@ -62,6 +73,16 @@ GroundClient::GroundClient(const Config& config) : config_(config) {
 }
 
 GroundClient::~GroundClient() = default;
+
+bool GroundClient::awaitSendAfter() {
+  if (config_.send_after_file.empty()) return true;
+  // Discovery goes on meanwhile (Fast DDS's own threads); this only waits.
+  while (::access(config_.send_after_file.c_str(), F_OK) != 0) {
+    if (config_.stop && config_.stop->load()) return false;
+    node_->wait(std::chrono::milliseconds(50));
+  }
+  return true;
+}
 
 Outcome GroundClient::upload(const mission::MissionPlan& plan, double timeout_s) {
   auto writer = node_->writer(dds::topics::kPlan);
@@ -127,8 +148,9 @@ Outcome GroundClient::command(mission::CommandKind kind, double timeout_s, const
   auto writer = node_->writer(dds::topics::kCommand);
   auto acks = node_->reader(dds::topics::kCommandAck);
   auto status = node_->reader(dds::topics::kStatus);
-  const auto deadline = deadlineAfter(timeout_s);
   const std::string name = mission::toString(kind);
+  if (!awaitSendAfter()) return {kExitNoAnswer, "command '" + name + "' not sent: stopped before " + config_.send_after_file};
+  const auto deadline = deadlineAfter(timeout_s);
   const std::string no_ack = "command '" + name + "' not acknowledged within " +
                              secondsText(timeout_s) + " s";
 
@@ -151,7 +173,10 @@ Outcome GroundClient::command(mission::CommandKind kind, double timeout_s, const
   std::int64_t mission_ns = 0;
   bool have_status = false;
   msg::MissionStatus st;
-  const auto status_deadline = std::min(deadline, Clock::now() + std::chrono::seconds(1));
+  // A status is written at 2 Hz of mission time; over a delayed link the
+  // first one after the match takes a round trip more.
+  const auto status_deadline =
+      std::min(deadline, deadlineAfter(1.0 + 2.0 * config_.link_delay_s));
   waitUntil(*node_, status_deadline, [&] {
     while (status.take(st)) {
       mission_ns = std::max<std::int64_t>(mission_ns, st.stamp().t_ns());
@@ -172,6 +197,7 @@ Outcome GroundClient::command(mission::CommandKind kind, double timeout_s, const
     cmd.plan_id(plan.plan_id);
     cmd.plan_version(plan.version);
   }
+  const auto sent = Clock::now();
   if (!writer.write(cmd)) return {kExitFailed, "could not publish the command (DDS write failed)"};
 
   msg::CommandAck ack;
@@ -186,15 +212,22 @@ Outcome GroundClient::command(mission::CommandKind kind, double timeout_s, const
     return false;
   });
   if (!got) return {kExitNoAnswer, no_ack};
+  // The time from the write to the ack: the link's round trip and the
+  // flight's answer (docs/ground-link.md measures the delay with it).
+  const std::string rtt = "; ack " + roundTripText(sent) + " s after sending";
   if (ack.accepted())
-    return {kExitOk, "command '" + name + "' accepted" + (ack.reason().empty() ? "" : " (flight: " + ack.reason() + ")")};
-  return {kExitRejected, "command '" + name + "' rejected: " + ack.reason()};
+    return {kExitOk, "command '" + name + "' accepted" + (ack.reason().empty() ? "" : " (flight: " + ack.reason() + ")") + rtt};
+  return {kExitRejected, "command '" + name + "' rejected: " + ack.reason() + rtt};
 }
 
 MapResult GroundClient::fetchMap(double timeout_s) {
   MapResult result;
   auto writer = node_->writer(dds::topics::kMapRequest);
   auto chunks = node_->reader(dds::topics::kMapChunk);
+  if (!awaitSendAfter()) {
+    result.outcome = {kExitNoAnswer, "map not asked for: stopped before " + config_.send_after_file};
+    return result;
+  }
   const auto deadline = deadlineAfter(timeout_s);
   const std::string late = "no complete map within " + secondsText(timeout_s) + " s";
 
@@ -217,7 +250,10 @@ MapResult GroundClient::fetchMap(double timeout_s) {
   // Chunks are volatile: a flight that replies before it has matched our
   // chunk reader loses them. Asking again (same request id) is idempotent:
   // the assembler ignores chunks it already has.
-  constexpr auto kResendEvery = std::chrono::seconds(4);
+  // Over a delayed link the first chunk cannot come before a round trip.
+  const auto kResendEvery = std::chrono::duration_cast<Clock::duration>(
+      std::chrono::duration<double>(4.0 + 2.0 * config_.link_delay_s));
+  const auto sent = Clock::now();
   auto next_resend = Clock::now() + kResendEvery;
   waitUntil(*node_, deadline, [&] {
     if (Clock::now() >= next_resend && !assembler.complete()) {
@@ -242,7 +278,8 @@ MapResult GroundClient::fetchMap(double timeout_s) {
     result.bytes = assembler.bytes();
     result.resolution_m = assembler.resolution_m();
     result.outcome = {kExitOk, "map received: " + std::to_string(result.bytes.size()) + " bytes in " +
-                                   std::to_string(result.chunks) + " chunks"};
+                                   std::to_string(result.chunks) + " chunks, " + roundTripText(sent) +
+                                   " s after the request"};
   }
   return result;
 }

@@ -64,18 +64,19 @@ int domainIdFromEnv(int fallback) {
   return static_cast<int>(v);
 }
 
-bool hostOnlyFromEnv() {
-  if (const auto host_only = hostOnlyTransportsFromEnv()) return *host_only;
-  throw DdsError(std::string("MCQ_DDS_HOST_ONLY must be 0 or 1, got '") + std::getenv("MCQ_DDS_HOST_ONLY") + "'");
+std::string participantProfileFromEnv() {
+  const auto choice = transportsFromEnv();
+  if (choice.profile.empty()) throw DdsError(choice.error);
+  return choice.profile;
 }
 
 Node::Node(const std::string& name, int domain_id, topology::Process role, const security::Settings& sec)
     : name_(name), role_(role), secure_(sec.enabled), domain_id_(domain_id) {
   loadProfilesOnce();
   auto* factory = fdds::DomainParticipantFactory::get_instance();
-  const char* profile = hostOnlyFromEnv() ? "mcq.participant.host_only" : "mcq.participant";
+  const std::string profile = participantProfileFromEnv();
   if (factory->get_participant_qos_from_profile(profile, qos_) != ReturnCode_t::RETCODE_OK)
-    throw DdsError(std::string("no participant profile ") + profile + " in " + qosFilePath());
+    throw DdsError("no participant profile " + profile + " in " + qosFilePath());
   qos_.name(name);
   if (sec.enabled) {
     // Checked first: Fast DDS only logs why a security plugin refused.

@@ -100,7 +100,7 @@ for label in s3 s4; do
   s="$out/$label/summary.txt"
   [ -f "$s" ] || fail "run $label left no summary.txt (its task's log: $out/slurm/run-*.log)"
   grep -q "^verdict: PASS" "$s" || fail "run $label: $(grep '^verdict' "$s")"
-  grep -q "^dds_transports: shared memory (MCQ_DDS_HOST_ONLY=1)" "$out/$label/machine.txt" ||
+  grep -q "^dds_transports: UDPv4 on loopback only (MCQ_DDS_HOST_ONLY=1)" "$out/$label/machine.txt" ||
     fail "run $label did not fly host-only: $(grep dds_transports "$out/$label/machine.txt")"
 done
 [ -f "$out/slurm/run-0.log" ] && [ -f "$out/slurm/run-1.log" ] || fail "one log per array task expected"
