@@ -43,6 +43,7 @@ constexpr long long kNever = std::numeric_limits<long long>::min();
 onboard::DownlinkStoreConfig storeConfig(const FlightNodeConfig& c) {
   onboard::DownlinkStoreConfig s;
   s.log_dir = c.onboard.recorder.log_dir;
+  s.resume = c.recover.has_value();
   return s;
 }
 }  // namespace
@@ -160,8 +161,18 @@ struct FlightNode::Impl final : onboard::OnboardOutputs {
         store(storeConfig(c)),
         onboard(withStopwatches(c.onboard), sc, timed(pc), runner, *this) {
     if (clock->known()) makeScanReader();
+    if (config.recover) {
+      const auto& cp = config.recover->checkpoint;
+      store.continueAfter(cp.last_status_seq, cp.last_event_seq);
+      onboard.restore(*config.recover);
+      spdlog::info("recovered from {} (checkpoint {}, t = {:.2f} s, phase {}); statuses go on after seq {}, events after {}",
+                   config.recover->map_path.empty() ? std::string("a checkpoint without a map") : config.recover->map_path,
+                   cp.number, cp.t_s, mission::toString(onboard.phase()), store.lastStatusSent(), store.lastEventSent());
+    }
   }
   ~Impl() override { runner.wait(); }
+  std::uint32_t lastStatusSeq() const override { return store.lastStatusSent(); }
+  std::uint32_t lastEventSeq() const override { return store.lastEventSent(); }
 
   // Mission time. Before the clock is known (nothing heard yet) events and
   // acknowledgements carry the last estimate's stamp (0 before any).

@@ -8,6 +8,7 @@
 
 #include <atomic>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "app/clock.hpp"
@@ -36,6 +37,11 @@ struct FlightNodeConfig {
   // Estimate source, exploration latency, status rate, recorder (log dir,
   // map.bt, map snapshots): onboard/onboard.hpp.
   onboard::OnboardConfig onboard;
+  // A restarted flight (mcq_flight --recover, docs/restart.md): the
+  // checkpoint it goes on from. Its logs are appended to (set
+  // onboard.recorder.resume too), its store reads its earlier rows back
+  // and its sequence numbers go on after the checkpoint's.
+  std::optional<onboard::LoadedCheckpoint> recover;
 };
 
 class FlightNode {

@@ -1,6 +1,7 @@
 // mcq_flight: the onboard flight stack process.
 //   mcq_flight [--config TUNING.yaml] [--log-dir DIR] [--domain N] [--clock sim|system]
 //              [--map-resolution M] [--max-range M] [--map-snapshot-every-s S]
+//              [--checkpoint-every-s S] [--recover DIR]
 #include <cmath>
 #include <csignal>
 #include <cstdio>
@@ -46,6 +47,16 @@ int main(int argc, char** argv) {
                  "write the map every S s of mission time to LOG_DIR/map_snapshots/map_SSSSS.bt (0 = off)")
       ->check(CLI::Number)
       ->check(CLI::Range(0.0, 1e6));
+  double checkpoint_every_s = 5.0;
+  app.add_option("--checkpoint-every-s", checkpoint_every_s,
+                 "write LOG_DIR/checkpoint/ every S s of mission time, at each phase change and accepted plan "
+                 "(0 = never; docs/restart.md)")
+      ->check(CLI::Number)
+      ->check(CLI::Range(0.0, 1e6));
+  std::string recover_dir;
+  app.add_option("--recover", recover_dir,
+                 "a restarted flight: go on with the mission from DIR/checkpoint (DIR is the earlier process's "
+                 "--log-dir, the default --log-dir here), appending to its logs (docs/restart.md)");
   app.add_option("--latency", latency, "exploration result latency after a scan, s")->check(CLI::Range(0.01, 2.0));
   std::string clock_name = "sim";
   app.add_option("--clock", clock_name,
@@ -69,16 +80,29 @@ int main(int argc, char** argv) {
   bool running = false;
   try {
     auto logger = spdlog::stderr_color_mt("flight");
+    // A restart appends to the process log, never truncates it.
     if (!log_file.empty())
-      logger->sinks().push_back(std::make_shared<spdlog::sinks::basic_file_sink_mt>(log_file, true));
+      logger->sinks().push_back(std::make_shared<spdlog::sinks::basic_file_sink_mt>(log_file, recover_dir.empty()));
     logger->flush_on(spdlog::level::info);
     spdlog::set_default_logger(logger);
 
     mcq::dds::security::setProcessSettings(mcq::dds::security::settingsFromOptions(keys_dir, no_security));
     mcq::flight::FlightNodeConfig cfg;
     cfg.domain_id = domain >= 0 ? domain : mcq::dds::domainIdFromEnv(0);
+    if (!recover_dir.empty()) {
+      namespace fs = std::filesystem;
+      if (log_dir.empty()) log_dir = recover_dir;
+      std::error_code ec1, ec2;
+      if (fs::weakly_canonical(log_dir, ec1) != fs::weakly_canonical(recover_dir, ec2))
+        throw std::invalid_argument("--recover " + recover_dir + " and --log-dir " + log_dir +
+                                    " name different folders: a restarted flight goes on with the logs of its checkpoint");
+      // A missing or damaged checkpoint is named here, before anything flies.
+      cfg.recover = mcq::onboard::CheckpointStore(log_dir).read();
+      cfg.onboard.recorder.resume = true;
+    }
     cfg.onboard.recorder.log_dir = log_dir;
     cfg.onboard.recorder.map_snapshot_every_s = snapshot_every_s;
+    cfg.onboard.recorder.checkpoint_every_s = checkpoint_every_s;
     mcq::onboard::validate(cfg.onboard.recorder);  // a fractional second below 1 s is refused here
     cfg.onboard.exploration.latency_s = latency;
 
@@ -120,8 +144,9 @@ int main(int argc, char** argv) {
     // make the run depend on the machine's load, so the cap clock reads 0.
     stack.controller.nmpc.max_solve_time_s = nmpc_cap_s;
     stack.controller.nmpc.now_s = [clock] { return clock->capClock_s(); };
-    // What was flown, beside the mission log.
-    if (!log_dir.empty()) {
+    // What was flown, beside the mission log (a restart keeps the first
+    // process's file: it flies the same tuning).
+    if (!log_dir.empty() && !cfg.recover) {
       std::filesystem::create_directories(log_dir);
       std::ofstream(std::filesystem::path(log_dir) / "tuning.yaml")
           << "# mcq_flight's effective tuning (defaults, " << (config_file.empty() ? "no file" : config_file)

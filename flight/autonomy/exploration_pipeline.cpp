@@ -96,6 +96,14 @@ void ExplorationPipeline::applyParams(const mission::ExplorationParams& p) {
   params_ = p;
 }
 
+std::size_t ExplorationPipeline::restoreMap(const std::string& path_bt,
+                                           const std::optional<mission::ExplorationParams>& params) {
+  if (params) applyParams(*params);
+  const std::size_t cells = mapper_->restoreBinary(path_bt);
+  home_due_ = true;
+  return cells;
+}
+
 void ExplorationPipeline::updateHomePath(const ExplorationInput& in, bool force) {
   if (!force && config_.home_path_every_scans > 1 && scans_ % static_cast<std::uint64_t>(config_.home_path_every_scans) != 0)
     return;
@@ -268,7 +276,8 @@ ExplorationOutput ExplorationPipeline::run(const ExplorationInput& in) {
   out.frontiers_indirect = r.num_indirect;
   out.explored_volume_m3 = mapper_->knownVolume_m3();
 
-  updateHomePath(in, in.plan_home);
+  updateHomePath(in, in.plan_home || home_due_);
+  home_due_ = false;
   lap_ms(out.timing.home_ms);
   counters_.layer_bytes = cost_layer_->memoryBytes();
   counters_.search_bytes = goal_planner_->searchBytes() + home_planner_->searchBytes();

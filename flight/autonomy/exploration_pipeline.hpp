@@ -158,6 +158,12 @@ class ExplorationPipeline : private GoalServices {
   const PlannerCounters& plannerCounters() const { return counters_; }
   const planner::CostMap& costLayer() const { return *cost_layer_; }
   bool writeMap(const std::string& path_bt) const { return mapper_->writeBinary(path_bt); }
+  // A restarted flight's map (mapping::Mapper::restoreBinary), after the
+  // plan's parameters if any (which would otherwise start the map afresh at
+  // the next scan). The next run() takes in the whole map (frontiers, cost
+  // layer) and prices the way home at once. Returns the known cells; throws
+  // std::runtime_error naming the file.
+  std::size_t restoreMap(const std::string& path_bt, const std::optional<mission::ExplorationParams>& params);
   // The goal strategy flown (the plan's exploration.strategy; the paper's before a plan).
   const char* strategyName() const { return strategy_->name(); }
 
@@ -190,6 +196,7 @@ class ExplorationPipeline : private GoalServices {
   GoalState goal_;
   std::unique_ptr<GoalStrategy> strategy_;
   bool home_planned_ = false;
+  bool home_due_ = false;  // restored: the way home is priced at the next scan
   Eigen::Vector3d home_W_ = Eigen::Vector3d::Zero();
   double home_path_length_m_ = -1.0;
   std::uint64_t scans_ = 0;

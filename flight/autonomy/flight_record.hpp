@@ -17,6 +17,14 @@ namespace mcq::autonomy {
 struct FlightStatus;
 struct VehicleEstimate;
 
+// The record's mission totals, for a checkpoint (the 10 Hz acceleration
+// and the control extremes start afresh).
+struct FlightRecordState {
+  double explore_time_s = 0.0;
+  double near_hover_time_s = 0.0;
+  std::uint64_t rejected_samples = 0;
+};
+
 class FlightRecord {
  public:
   explicit FlightRecord(double near_hover_speed_m_s) : near_hover_speed_m_s_(near_hover_speed_m_s) {}
@@ -33,6 +41,13 @@ class FlightRecord {
   std::uint64_t rejectedSamples() const { return rejected_samples_; }
   // Its part of the status: accel, near-hover fraction, rejected samples, extremes.
   void fill(FlightStatus& s) const;
+
+  FlightRecordState state() const { return {explore_time_s_, near_hover_time_s_, rejected_samples_}; }
+  void restore(const FlightRecordState& s) {
+    explore_time_s_ = s.explore_time_s;
+    near_hover_time_s_ = s.near_hover_time_s;
+    rejected_samples_ = s.rejected_samples;
+  }
 
  private:
   double near_hover_speed_m_s_;

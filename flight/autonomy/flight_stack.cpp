@@ -27,6 +27,16 @@ mission::PlanDecision FlightStack::offerPlan(const mission::MissionPlan& plan, d
   return d;
 }
 
+void FlightStack::restore(const FlightStackState& s) {
+  executive_.restore(s.executive);
+  record_.restore(s.record);
+  if (executive_.supervisor().hasPlan()) controller_.setMaxSpeed(executive_.supervisor().plan().max_speed_m_s);
+  controller_.reset();
+  record_.controllerReset();
+  reference_.reset();
+  prev_step_t_s_ = -1.0;
+}
+
 void FlightStack::onScan(double t_s, const std::vector<Eigen::Vector3f>& points_W, const Eigen::Vector3d& origin_W) {
   executive_.scanIn(t_s);
   reference_.onScan(points_W, origin_W, executive_.hasEstimate() ? &executive_.lastEstimate().p_W : nullptr);

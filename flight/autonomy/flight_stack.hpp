@@ -29,6 +29,13 @@
 
 namespace mcq::autonomy {
 
+// What a restarted flight needs of the stack to go on (onboard/checkpoint.hpp).
+// The controller, the avoidance and the path start afresh.
+struct FlightStackState {
+  ExecutiveState executive;
+  FlightRecordState record;
+};
+
 class FlightStack {
  public:
   explicit FlightStack(const FlightStackConfig& config = {});
@@ -65,6 +72,11 @@ class FlightStack {
   bool missionEnded() const { return executive_.missionEnded(); }
   // Starts a new interval of the control extremes in status() (after a log row).
   void clearControlExtremes() { record_.clearControlExtremes(); }
+
+  // For a checkpoint: the state, and a stack put back into one (the plan's
+  // speed limit set again; the controller starts from the next state).
+  FlightStackState state() const { return {executive_.state(), record_.state()}; }
+  void restore(const FlightStackState& s);
 
  private:
   MissionExecutive executive_;

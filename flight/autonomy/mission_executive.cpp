@@ -121,9 +121,100 @@ void MissionExecutive::updateReturnEnergy(const VehicleEstimate& est) {
   }
 }
 
+ExecutiveState MissionExecutive::state() const {
+  ExecutiveState s;
+  s.supervisor = supervisor_.state();
+  s.return_energy = return_energy_.state();
+  s.battery = battery_;
+  s.start_W = start_W_;
+  s.start_yaw = start_yaw_;
+  s.started = started_;
+  s.airborne_seen = airborne_seen_;
+  s.hold_W = hold_W_;
+  s.holding = holding_;
+  s.yaw_hold = yaw_hold_;
+  s.landed = landed_;
+  s.landing_align = landing_align_;
+  s.landing_align_since_t_s = landing_align_since_t_s_;
+  s.repositions = repositions_;
+  s.following = following_;
+  s.has_reposition_goal = has_reposition_goal_;
+  s.last_reposition_goal_W = last_reposition_goal_W_;
+  s.last_energy_to_home_J = last_energy_to_home_J_;
+  s.trajectory_tau_s = trajectory_tau_s_;
+  s.trajectory_yaw_rad = trajectory_yaw_rad_;
+  s.has_exploration = has_exploration_;
+  if (has_exploration_) {
+    const auto& e = last_exploration_;
+    s.exploration_kind = e.kind;
+    s.exploration_goal_W = e.goal_W;
+    s.no_reachable_frontier = e.no_reachable_frontier;
+    s.frontiers_direct = e.frontiers_direct;
+    s.frontiers_indirect = e.frontiers_indirect;
+    s.explored_volume_m3 = e.explored_volume_m3;
+    s.home_path_length_m = e.home_path_length_m;
+  }
+  return s;
+}
+
+void MissionExecutive::restore(const ExecutiveState& s) {
+  supervisor_.restore(s.supervisor);
+  if (supervisor_.hasPlan()) {
+    const auto& plan = supervisor_.plan();
+    gate_ = ExecutionGate({plan.exploration.stop_and_plan, plan.exploration.stop_planning_s,
+                           plan.exploration.stop_segment_m});
+  }
+  return_energy_.restore(s.return_energy);
+  battery_ = s.battery;
+  start_W_ = s.start_W;
+  start_yaw_ = s.start_yaw;
+  started_ = s.started;
+  airborne_seen_ = s.airborne_seen;
+  hold_W_ = s.hold_W;
+  yaw_hold_ = s.yaw_hold;
+  landed_ = s.landed;
+  landing_align_ = s.landing_align;
+  landing_align_since_t_s_ = s.landing_align_since_t_s;
+  repositions_ = s.repositions;
+  following_ = s.following;
+  has_reposition_goal_ = s.has_reposition_goal;
+  last_reposition_goal_W_ = s.last_reposition_goal_W;
+  last_energy_to_home_J_ = s.last_energy_to_home_J;
+  trajectory_tau_s_ = s.trajectory_tau_s;
+  trajectory_yaw_rad_ = s.trajectory_yaw_rad;
+  has_exploration_ = s.has_exploration;
+  last_exploration_ = ExplorationOutput{};
+  if (has_exploration_) {
+    auto& e = last_exploration_;
+    e.kind = s.exploration_kind;
+    e.goal_W = s.exploration_goal_W;
+    e.no_reachable_frontier = s.no_reachable_frontier;
+    e.frontiers_direct = static_cast<std::size_t>(s.frontiers_direct);
+    e.frontiers_indirect = static_cast<std::size_t>(s.frontiers_indirect);
+    e.explored_volume_m3 = s.explored_volume_m3;
+    e.home_path_length_m = s.home_path_length_m;
+  }
+  follower_.clear();
+  // No path: hold (where the next state is, unless the phase holds a point of its own).
+  holding_ = true;
+  const Phase ph = supervisor_.phase();
+  resume_hold_ = !holds(ph) && !descends(ph);
+  prev_phase_ = ph;  // no phase change to handle: the phase goes on
+  has_estimate_ = false;
+  slow_since_t_s_ = -1.0;
+  last_scan_t_s_ = -1.0;
+}
+
 MissionExecutive::Decision MissionExecutive::update(const VehicleEstimate& est, double dt_s) {
   last_est_ = est;
   has_estimate_ = true;
+  if (resume_hold_) {
+    // The first state after a restore: hold here, heading as the vehicle
+    // points, until the next exploration result plans from here.
+    hold_W_ = est.p_W;
+    yaw_hold_ = yawOf(est.q_WB);
+    resume_hold_ = false;
+  }
   updateReturnEnergy(est);
   Decision d;
   const Phase before = supervisor_.phase();

@@ -23,6 +23,42 @@
 
 namespace mcq::autonomy {
 
+// Everything the executive needs to go on with a mission, for a checkpoint
+// (onboard/checkpoint.hpp). The path being followed is not kept: a restored
+// executive holds where the vehicle is until the next exploration result
+// plans again from there. Of the last exploration result only what the
+// status and the supervisor read is kept (no path).
+struct ExecutiveState {
+  mission::SupervisorState supervisor;
+  mission::ReturnEnergyState return_energy;
+  BatteryReading battery;
+  Eigen::Vector3d start_W = Eigen::Vector3d::Zero();
+  double start_yaw = 0.0;
+  bool started = false;
+  bool airborne_seen = false;
+  Eigen::Vector3d hold_W = Eigen::Vector3d::Zero();
+  bool holding = false;
+  double yaw_hold = 0.0;
+  bool landed = true;
+  bool landing_align = false;
+  double landing_align_since_t_s = 0.0;
+  std::uint64_t repositions = 0;
+  GoalKind following = GoalKind::None;
+  bool has_reposition_goal = false;
+  Eigen::Vector3d last_reposition_goal_W = Eigen::Vector3d::Zero();
+  double last_energy_to_home_J = 0.0;
+  double trajectory_tau_s = -1.0;
+  std::vector<double> trajectory_yaw_rad;
+  // The last exploration result, without its path.
+  bool has_exploration = false;
+  GoalKind exploration_kind = GoalKind::None;
+  Eigen::Vector3d exploration_goal_W = Eigen::Vector3d::Zero();
+  bool no_reachable_frontier = false;
+  std::uint64_t frontiers_direct = 0, frontiers_indirect = 0;
+  double explored_volume_m3 = 0.0;
+  double home_path_length_m = -1.0;
+};
+
 class MissionExecutive {
  public:
   explicit MissionExecutive(const FlightStackConfig& config);
@@ -61,6 +97,15 @@ class MissionExecutive {
   // Its part of the status.
   void fill(FlightStatus& s) const;
 
+  // For a checkpoint. restore() needs the plan in the state (it is the
+  // accepted plan again: gate and return speed as offerPlan sets them); the
+  // phase goes on without a transition, so an airborne vehicle is never sent
+  // through a take-off again. Until the next exploration result with a path
+  // it holds where the first state after the restore finds it (in a hold or
+  // a descent: at the restored hold point).
+  ExecutiveState state() const;
+  void restore(const ExecutiveState& s);
+
  private:
   bool flyingTrajectory() const;
   bool detectLanded(const VehicleEstimate& est);
@@ -98,6 +143,8 @@ class MissionExecutive {
   Eigen::Vector3d v_fwd_W_ = Eigen::Vector3d::UnitX();
   mission::Phase prev_phase_ = mission::Phase::Idle;
   double last_energy_to_home_J_ = 0.0;
+
+  bool resume_hold_ = false;  // restored: hold at the next state's position
 
   // trajectory plan
   double trajectory_tau_s_ = -1.0;          // s since take-off height reached; -1 before

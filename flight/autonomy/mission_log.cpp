@@ -17,19 +17,46 @@ std::string csvQuote(const std::string& text) {
   return out + "\"";
 }
 
-MissionLog::MissionLog(const std::string& dir) : dir_(dir) {
+namespace {
+// To append: true if the file has content (a row cut short by the end of the
+// earlier process is ended, so the next one starts its own line).
+bool openToAppend(std::ofstream& out, const std::string& path) {
+  std::error_code ec;
+  const bool had = std::filesystem::exists(path, ec) && std::filesystem::file_size(path, ec) > 0;
+  bool cut = false;
+  if (had) {
+    std::ifstream in(path, std::ios::binary);
+    in.seekg(-1, std::ios::end);
+    char last = '\n';
+    in.get(last);
+    cut = last != '\n';
+  }
+  out.open(path, std::ios::app);
+  if (cut) out << '\n';
+  return had;
+}
+}  // namespace
+
+MissionLog::MissionLog(const std::string& dir, bool append) : dir_(dir) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
-  log_.open(dir + "/flight_log.csv");
-  events_.open(dir + "/events.csv");
+  bool had_log = false, had_events = false;
+  if (append) {
+    had_log = openToAppend(log_, dir + "/flight_log.csv");
+    had_events = openToAppend(events_, dir + "/events.csv");
+  } else {
+    log_.open(dir + "/flight_log.csv");
+    events_.open(dir + "/events.csv");
+  }
   if (!log_ || !events_) throw std::runtime_error("cannot write the mission log in " + dir);
-  log_ << "t_s,phase,mission_time_s,x_m,y_m,z_m,vx_m_s,vy_m_s,vz_m_s,yaw_rad,forward_speed_m_s,"
+  if (!had_log)
+    log_ << "t_s,phase,mission_time_s,x_m,y_m,z_m,vx_m_s,vy_m_s,vz_m_s,yaw_rad,forward_speed_m_s,"
           "accel_m_s2,yaw_rate_rad_s,battery_soc,energy_used_J,power_W,energy_to_home_J,"
           "explored_volume_m3,distance_from_base_m,goal_kind,goal_x_m,goal_y_m,goal_z_m,"
           "frontiers_direct,frontiers_indirect,repositions,rejected_samples,near_hover_frac,"
           "ref_x_m,ref_y_m,ref_z_m,trajectory_time_s,thrust_min_m_s2,thrust_max_m_s2,"
           "tilt_ref_max_rad,tilt_ref_step_max_rad\n";
-  events_ << "t_s,code,text\n";
+  if (!had_events) events_ << "t_s,code,text\n";
   log_.flush();
   events_.flush();
 }
@@ -56,7 +83,18 @@ void MissionLog::event(double t_s, const std::string& code, const std::string& t
 }
 
 void MissionLog::summary(const FlightStatus& s, const std::string& extra) {
-  std::ofstream out(dir_ + "/summary.txt");
+  // Through a temporary file and a rename: a reader (or a restarted flight's
+  // next summary) never finds half of one.
+  const std::string path = dir_ + "/summary.txt", tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp);
+    write(out, s, extra);
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+}
+
+void MissionLog::write(std::ostream& out, const FlightStatus& s, const std::string& extra) {
   out << "phase: " << mission::toString(s.phase) << "\n"
       << "mission_time_s: " << s.mission_time_s << "\n"
       << "explored_volume_m3: " << s.explored_volume_m3 << "\n"

@@ -15,13 +15,16 @@ namespace mcq::autonomy {
 class MissionLog {
  public:
   // Creates the folder and the files; throws std::runtime_error naming the path.
-  explicit MissionLog(const std::string& dir);
+  // append: a restarted flight goes on with the files of the earlier process
+  // (never truncated; the header only in a file that is new or empty).
+  explicit MissionLog(const std::string& dir, bool append = false);
   void record(const FlightStatus& s);
   void event(double t_s, const std::string& code, const std::string& text);
   void summary(const FlightStatus& s, const std::string& extra);
   const std::string& dir() const { return dir_; }
 
  private:
+  static void write(std::ostream& out, const FlightStatus& s, const std::string& extra);
   std::string dir_;
   std::ofstream log_;
   std::ofstream events_;

@@ -63,6 +63,34 @@ bool Mapper::writeBinary(const std::string& path) const {
   return tree_->writeBinaryConst(path);
 }
 
+std::size_t Mapper::restoreBinary(const std::string& path) {
+  if (known_cells_ != 0) throw std::runtime_error("cannot restore the map " + path + ": the map is not empty");
+  octomap::OcTree file_tree(config_.resolution_m);
+  if (!file_tree.readBinary(path)) throw std::runtime_error("cannot read the map " + path + " (OctoMap binary)");
+  if (std::abs(file_tree.getResolution() - config_.resolution_m) > 1e-9)
+    throw std::runtime_error("the map " + path + " has resolution " + std::to_string(file_tree.getResolution()) +
+                             " m, this flight maps at " + std::to_string(config_.resolution_m) + " m");
+  std::vector<octomap::OcTreeKey> free_cells, occupied_cells;
+  const unsigned depth = file_tree.getTreeDepth();
+  for (auto it = file_tree.begin_leafs(), end = file_tree.end_leafs(); it != end; ++it) {
+    auto& list = file_tree.isNodeOccupied(*it) ? occupied_cells : free_cells;
+    // A pruned leaf stands for a cube of cells: each of them.
+    const unsigned n = 1u << (depth - it.getDepth());
+    const octomap::OcTreeKey corner = it.getIndexKey();
+    for (unsigned x = 0; x < n; ++x)
+      for (unsigned y = 0; y < n; ++y)
+        for (unsigned z = 0; z < n; ++z)
+          list.emplace_back(static_cast<octomap::key_type>(corner[0] + x), static_cast<octomap::key_type>(corner[1] + y),
+                            static_cast<octomap::key_type>(corner[2] + z));
+  }
+  // One observation per pass, until every cell is at its bound (insertCells
+  // drops the updates of clamped cells): 5 passes at the default model.
+  const std::size_t total = free_cells.size() + occupied_cells.size();
+  for (int pass = 0; pass < 256 && total > 0; ++pass)
+    if (insertCells(free_cells, occupied_cells).clamped_skipped == total) break;
+  return known_cells_;
+}
+
 InsertStats Mapper::insertCells(const std::vector<octomap::OcTreeKey>& free_cells,
                                 const std::vector<octomap::OcTreeKey>& occupied_cells) {
   InsertStats stats;

@@ -115,6 +115,18 @@ class Mapper {
   /// Leaves the tree untouched (no maximum-likelihood conversion, no pruning).
   bool writeBinary(const std::string& path) const;
 
+  /// Puts a map written by writeBinary back into this one, which must be
+  /// empty (a restarted flight rebuilds its map from its checkpoint). A .bt
+  /// file holds each known cell's maximum-likelihood state, free or
+  /// occupied, not its log-odds: each cell is observed that way until it
+  /// reaches its clamping bound (a well-observed cell; later scans move it
+  /// as they would any such cell). The cells come out as newly known in
+  /// changedCells(), so the explorer and the planners take in the whole map
+  /// at the next scan. Returns the number of known cells; throws
+  /// std::runtime_error naming the file (unreadable, another resolution,
+  /// this map not empty).
+  std::size_t restoreBinary(const std::string& path);
+
  private:
   Config config_;
   std::unique_ptr<MapTree> tree_;

@@ -60,6 +60,30 @@ void ReturnEnergyEstimator::update(double t_s, double power_W, double speed_m_s,
   }
 }
 
+ReturnEnergyState ReturnEnergyEstimator::state() const {
+  ReturnEnergyState s;
+  s.plan_speed_m_s = plan_speed_m_s_;
+  s.power_sum = power_.sum();
+  s.power_weight = power_.weight();
+  s.speed_sum = speed_.sum();
+  s.speed_weight = speed_.weight();
+  s.power_t_s = power_t_s_;
+  s.speed_t_s = speed_t_s_;
+  s.has_power_t = has_power_t_;
+  s.has_speed_t = has_speed_t_;
+  return s;
+}
+
+void ReturnEnergyEstimator::restore(const ReturnEnergyState& s) {
+  plan_speed_m_s_ = s.plan_speed_m_s;
+  power_.restore(s.power_sum, s.power_weight);
+  speed_.restore(s.speed_sum, s.speed_weight);
+  power_t_s_ = s.power_t_s;
+  speed_t_s_ = s.speed_t_s;
+  has_power_t_ = s.has_power_t;
+  has_speed_t_ = s.has_speed_t;
+}
+
 double ReturnEnergyEstimator::returnSpeed_m_s() const {
   const double v = speed_.valid() ? speed_.value() : config_.initial_speed_frac * plan_speed_m_s_;
   return std::clamp(v, config_.min_speed_frac * plan_speed_m_s_, plan_speed_m_s_);

@@ -55,11 +55,27 @@ class TimeAverage {
   bool valid() const { return weight_ > 1e-9; }
   double value() const { return valid() ? sum_ / weight_ : -1.0; }
   void reset() { sum_ = weight_ = 0.0; }
+  // For a checkpoint: the decayed sum and weight, and an average put back.
+  double sum() const { return sum_; }
+  double weight() const { return weight_; }
+  void restore(double sum, double weight) {
+    sum_ = sum;
+    weight_ = weight;
+  }
 
  private:
   double tau_s_;
   double sum_ = 0.0;     // weighted sum (decayed)
   double weight_ = 0.0;  // total weight (decayed), -> 1 after a few tau
+};
+
+// What ReturnEnergyEstimator has measured, for a checkpoint.
+struct ReturnEnergyState {
+  double plan_speed_m_s = 0.8;
+  double power_sum = 0.0, power_weight = 0.0;
+  double speed_sum = 0.0, speed_weight = 0.0;
+  double power_t_s = 0.0, speed_t_s = 0.0;
+  bool has_power_t = false, has_speed_t = false;
 };
 
 class ReturnEnergyEstimator {
@@ -78,6 +94,9 @@ class ReturnEnergyEstimator {
   EnergyModelConfig model() const;                   // with v set
   // E_home for the path length; +infinity before any power sample.
   double energyToHome_J(double path_length_m) const;
+
+  ReturnEnergyState state() const;
+  void restore(const ReturnEnergyState& s);
 
  private:
   ReturnEnergyConfig config_;

@@ -33,6 +33,49 @@ std::vector<Transition> MissionSupervisor::takeTransitions() {
   return out;
 }
 
+SupervisorState MissionSupervisor::state() const {
+  SupervisorState s;
+  s.plan = plan_;
+  s.has_plan = has_plan_;
+  s.phase = phase_;
+  s.resume_phase = resume_phase_;
+  s.failsafe_from = failsafe_from_;
+  s.mission_start_t_s = mission_start_t_s_;
+  s.mission_time_s = mission_time_s_;
+  s.last_transition_t_s = last_transition_t_s_;
+  s.last_reason = last_reason_;
+  s.home_W = home_W_;
+  s.unhealthy_since_t_s = unhealthy_since_t_s_;
+  s.no_frontier_since_t_s = no_frontier_since_t_s_;
+  s.link_lost_since_t_s = link_lost_since_t_s_;
+  s.aborted_down = aborted_down_;
+  s.landing_at_home = landing_at_home_;
+  s.capacity_J = capacity_J_;
+  return s;
+}
+
+void MissionSupervisor::restore(const SupervisorState& s) {
+  plan_ = s.plan;
+  has_plan_ = s.has_plan;
+  phase_ = s.phase;
+  resume_phase_ = s.resume_phase;
+  failsafe_from_ = s.failsafe_from;
+  mission_start_t_s_ = s.mission_start_t_s;
+  mission_time_s_ = s.mission_time_s;
+  last_transition_t_s_ = s.last_transition_t_s;
+  last_reason_ = s.last_reason;
+  home_W_ = s.home_W;
+  unhealthy_since_t_s_ = s.unhealthy_since_t_s;
+  no_frontier_since_t_s_ = s.no_frontier_since_t_s;
+  link_lost_since_t_s_ = s.link_lost_since_t_s;
+  aborted_down_ = s.aborted_down;
+  landing_at_home_ = s.landing_at_home;
+  capacity_J_ = s.capacity_J;
+  has_input_ = false;
+  last_in_ = SupervisorInput{};
+  transitions_.clear();
+}
+
 void MissionSupervisor::transition(Phase to, double t_s, const std::string& reason) {
   transitions_.push_back({t_s, phase_, to, reason});
   landing_at_home_ = false;

@@ -61,6 +61,28 @@ struct PlanDecision {
   std::vector<PlanIssue> issues;   // validation issues when rejected for content
 };
 
+// Everything the supervisor holds, for a checkpoint (onboard/checkpoint.hpp):
+// restore() of a state() gives a supervisor that decides as this one would.
+// Times are mission-clock stamps (the simulator's, or the vehicle's).
+struct SupervisorState {
+  MissionPlan plan;
+  bool has_plan = false;
+  Phase phase = Phase::Idle;
+  Phase resume_phase = Phase::Explore;
+  Phase failsafe_from = Phase::Explore;
+  double mission_start_t_s = 0.0;
+  double mission_time_s = 0.0;
+  double last_transition_t_s = 0.0;
+  std::string last_reason;
+  Eigen::Vector3d home_W = Eigen::Vector3d::Zero();
+  double unhealthy_since_t_s = -1.0;
+  double no_frontier_since_t_s = -1.0;
+  double link_lost_since_t_s = -1.0;
+  bool aborted_down = false;
+  bool landing_at_home = false;
+  double capacity_J = 0.0;
+};
+
 struct CommandDecision {
   bool accepted = false;
   std::string reason;  // e.g. "start rejected: no plan accepted"
@@ -103,6 +125,12 @@ class MissionSupervisor {
 
   // Transitions since the last call (for event logs); rare, so a vector is fine.
   std::vector<Transition> takeTransitions();
+
+  // For a checkpoint: the whole state, and a supervisor put back into one
+  // (pending transitions dropped; the next update() is taken as the first
+  // input, so a start is refused until a state has been seen again).
+  SupervisorState state() const;
+  void restore(const SupervisorState& s);
 
  private:
   void transition(Phase to, double t_s, const std::string& reason);

@@ -9,9 +9,13 @@
 //   events  every flight Event, numbered from 1 (row n of the flight's
 //           events.csv is event n)
 //
-// With a log dir the statuses are also written as they are stored, one
-// flushed row each, to <log dir>/status_log.csv (seq, stamp and the main
-// values: the flight's own record of its telemetry). No DDS, no clock.
+// With a log dir both are also written as they are stored, one flushed row
+// each: the statuses to <log dir>/status_log.csv (seq, stamp and every value
+// of the status, numbers as the ground writes them: the flight's own record
+// of its telemetry), the events to <log dir>/event_log.csv (seq, stamp,
+// severity, code, text). A restarted flight (`resume`) reads both back: its
+// store holds what the first process sent, its seqs go on after the last
+// one, and the files are appended to, never truncated. No DDS, no clock.
 #include <cstdint>
 #include <deque>
 #include <fstream>
@@ -25,7 +29,8 @@ namespace mcq::onboard {
 struct DownlinkStoreConfig {
   std::size_t max_statuses = 20000;  // about 2.8 h of status at 2 Hz; older ones are dropped first
   std::size_t max_events = 20000;
-  std::string log_dir;               // empty: no status_log.csv
+  std::string log_dir;               // empty: no status_log.csv, event_log.csv
+  bool resume = false;               // a restart: read the logs back and append to them
 };
 
 struct StoredStatus {
@@ -58,14 +63,31 @@ class DownlinkStore {
   std::uint32_t firstEventSeq() const { return events_.empty() ? 0 : events_.front().seq; }
   std::uint32_t lastEventSeq() const { return events_.empty() ? 0 : events_.back().seq; }
 
+  // The seqs go on after these at least (a restart: the checkpoint's
+  // counters, in case a log was lost).
+  void continueAfter(std::uint32_t last_status, std::uint32_t last_event);
+  std::uint32_t lastStatusSent() const { return next_status_ - 1; }
+  std::uint32_t lastEventSent() const { return next_event_ - 1; }
+
   static constexpr const char* kStatusLog = "status_log.csv";
+  static constexpr const char* kEventLog = "event_log.csv";
 
  private:
+  void reload(const std::string& status_path, const std::string& event_path);
+
   DownlinkStoreConfig config_;
   std::deque<StoredStatus> status_;
   std::deque<StoredEvent> events_;
   std::uint32_t next_status_ = 1, next_event_ = 1;
   std::ofstream log_;
+  std::ofstream events_log_;
 };
+
+// One row of status_log.csv for a stored status, and back (false: not a
+// complete row). For the store's files and their tests.
+std::string statusLogRow(const StoredStatus& s);
+bool parseStatusLogRow(const std::string& line, StoredStatus& s);
+std::string eventLogRow(const StoredEvent& e);
+bool parseEventLogRow(const std::string& line, StoredEvent& e);
 
 }  // namespace mcq::onboard

@@ -2,6 +2,7 @@
 
 #include <exception>
 #include <filesystem>
+#include <stdexcept>
 #include <system_error>
 #include <utility>
 
@@ -80,6 +81,23 @@ void ExplorationStage::writeSnapshots(const std::vector<std::string>& paths) {
     for (const auto& p : paths) writeMapAtomically(pipeline_, p);
   });
   runner_.wait();
+}
+
+std::size_t ExplorationStage::restoreMap(const std::string& path_bt,
+                                        const std::optional<mission::ExplorationParams>& params) {
+  runner_.wait();
+  std::size_t cells = 0;
+  std::string error;
+  runner_.start([&] {
+    try {
+      cells = pipeline_.restoreMap(path_bt, params);
+    } catch (const std::exception& e) {
+      error = e.what();
+    }
+  });
+  runner_.wait();
+  if (!error.empty()) throw std::runtime_error(error);
+  return cells;
 }
 
 }  // namespace mcq::onboard

@@ -53,6 +53,9 @@ class ExplorationStage {
   bool writeMap(const std::string& path_bt);
   // The same, atomically (temp file + rename) to each path.
   void writeSnapshots(const std::vector<std::string>& paths);
+  // A restarted flight: the map of its checkpoint, before any scan
+  // (autonomy::ExplorationPipeline::restoreMap). Throws std::runtime_error.
+  std::size_t restoreMap(const std::string& path_bt, const std::optional<mission::ExplorationParams>& params);
 
   double resolution_m() const { return resolution_m_; }
   std::uint64_t lateResults() const { return late_results_; }

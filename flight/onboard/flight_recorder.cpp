@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
+#include <algorithm>
 
 namespace mcq::onboard {
 
@@ -15,6 +16,8 @@ void validate(const FlightRecorderConfig& c) {
   // Below a second two snapshots would share a file name (whole seconds).
   if (!std::isfinite(c.map_snapshot_every_s) || (c.map_snapshot_every_s != 0.0 && c.map_snapshot_every_s < 1.0))
     throw std::invalid_argument("recorder.map_snapshot_every_s: must be 0 (off) or at least 1 s");
+  if (!std::isfinite(c.checkpoint_every_s) || c.checkpoint_every_s < 0.0)
+    throw std::invalid_argument("recorder.checkpoint_every_s: must be 0 (off) or > 0 s");
 }
 
 std::string mapSnapshotPath(const std::string& log_dir, long second) {
@@ -26,7 +29,7 @@ std::string mapSnapshotPath(const std::string& log_dir, long second) {
 FlightRecorder::FlightRecorder(const FlightRecorderConfig& config) : config_(config) {
   validate(config_);
   if (config_.log_dir.empty()) return;
-  log_ = std::make_unique<autonomy::MissionLog>(config_.log_dir);
+  log_ = std::make_unique<autonomy::MissionLog>(config_.log_dir, config_.resume);
   if (config_.map_snapshot_every_s > 0.0) std::filesystem::create_directories(config_.log_dir + "/map_snapshots");
 }
 
@@ -82,8 +85,39 @@ std::vector<std::string> FlightRecorder::snapshotsAtEnd(double t_s) {
 
 void FlightRecorder::machine(const std::string& text) const {
   if (!on()) return;
-  std::ofstream out(config_.log_dir + "/machine.txt");
-  out << "# of the machine, not of the mission: the exploration steps' wall and CPU times, ms\n" << text;
+  try {
+    writeFileAtomically(config_.log_dir + "/machine.txt",
+                        "# of the machine, not of the mission: the exploration steps' wall and CPU times, ms\n" + text);
+  } catch (const CheckpointError&) {
+    // Of the machine only: the mission's record does not depend on it.
+  }
+}
+
+RecorderSchedule FlightRecorder::schedule() const {
+  return {next_map_t_s_, snapshots_on_, start_t_s_, next_snapshot_};
+}
+
+void FlightRecorder::resume(const RecorderSchedule& s, double now_s) {
+  next_row_t_s_ = 0.0;
+  next_map_t_s_ = s.next_map_t_s;
+  snapshots_on_ = log_ && s.snapshots_on && config_.map_snapshot_every_s > 0.0;
+  start_t_s_ = s.start_t_s;
+  next_snapshot_ = std::max(1L, s.next_snapshot);
+  // The earlier process wrote these after its checkpoint; the ones due
+  // since and not written come from the restored map at the next scan.
+  constexpr double kTol = 1e-6;
+  while (snapshots_on_) {
+    const double due_s = static_cast<double>(next_snapshot_) * config_.map_snapshot_every_s;
+    if (due_s > now_s - start_t_s_ + kTol) break;
+    if (!std::filesystem::exists(mapSnapshotPath(config_.log_dir, static_cast<long>(std::floor(due_s + kTol))))) break;
+    ++next_snapshot_;
+  }
+}
+
+void FlightRecorder::sync() const {
+  if (!on()) return;
+  for (const char* f : {"flight_log.csv", "events.csv", "status_log.csv", "event_log.csv"})
+    syncPath(config_.log_dir + "/" + f);
 }
 
 }  // namespace mcq::onboard

@@ -22,6 +22,7 @@
 
 #include "autonomy/flight_stack.hpp"
 #include "autonomy/mission_log.hpp"
+#include "onboard/checkpoint.hpp"
 
 namespace mcq::onboard {
 
@@ -30,6 +31,11 @@ struct FlightRecorderConfig {
   double log_period_s = 0.1;        // flight_log.csv at 10 Hz
   double map_save_period_s = 60.0;  // map.bt refreshed every this much simulated time
   double map_snapshot_every_s = 0.0;  // 0: no snapshots; else >= 1 s
+  // A checkpoint (onboard/checkpoint.hpp) every this much mission time while
+  // a mission is flown, and at each phase change and accepted plan; 0: none.
+  double checkpoint_every_s = 5.0;
+  // A restarted flight: the logs of the earlier process are appended to.
+  bool resume = false;
 };
 
 // Throws std::invalid_argument naming the field.
@@ -62,6 +68,15 @@ class FlightRecorder {
   void summary(const autonomy::FlightStatus& status, const std::string& extra) { log_->summary(status, extra); }
   // machine.txt: "key: value" lines of the machine's times.
   void machine(const std::string& text) const;
+
+  // For a checkpoint: the schedules, and a recorder going on with them after
+  // a restart at now_s (a row at the next step; the snapshots whose files
+  // the earlier process wrote are not written again).
+  RecorderSchedule schedule() const;
+  void resume(const RecorderSchedule& s, double now_s);
+  // Every file of the record that is written row by row, flushed to the
+  // disk (fsync): at phase changes and at the end.
+  void sync() const;
 
  private:
   std::vector<std::string> snapshotsUpTo(double mission_s, bool inclusive);

@@ -34,7 +34,8 @@ Onboard::Onboard(const OnboardConfig& config, const autonomy::FlightStackConfig&
       exploration_(pipeline, config.exploration, runner),
       recorder_(config.recorder),
       goal_stall_s_(pipeline.goal_progress.stall_s),
-      link_(config.ground_link) {}
+      link_(config.ground_link),
+      checkpoints_(config.recorder.log_dir) {}
 
 void Onboard::post(const std::string& code, const std::string& text, bool warning) {
   OnboardEvent e{now_s_, code, text, warning};
@@ -68,6 +69,8 @@ mission::PlanDecision Onboard::offerPlan(const mission::MissionPlan& plan, doubl
   const auto d = stack_.offerPlan(plan, now_s);
   post(d.accepted ? "plan_accepted" : "plan_rejected",
        "plan '" + plan.plan_id + "' v" + std::to_string(plan.version) + ": " + d.reason, !d.accepted);
+  // A new plan is what a restart before the start needs.
+  if (d.accepted && d.reason.find("already accepted") == std::string::npos) writeCheckpoint(now_s, "plan");
   return d;
 }
 
@@ -213,6 +216,7 @@ void Onboard::startExploration(const autonomy::VehicleEstimate& est) {
 Rotors Onboard::fly(const StepRequest& request) {
   const autonomy::VehicleEstimate& est = estimate_.estimate();
   const double t = est.t_s;
+  if (recovering_) finishRecovery(t);
   if (auto result = exploration_.due(t, request.lockstep)) applyResult(*result);
   watchGroundLink(t);
   if (scan_pending_ && !exploration_.busy()) {
@@ -242,7 +246,8 @@ Rotors Onboard::fly(const StepRequest& request) {
   answered_ns_ = request.stamp_ns;
   have_answered_ = true;
 
-  for (const auto& tr : stack_.takeTransitions())
+  const auto transitions = stack_.takeTransitions();
+  for (const auto& tr : transitions)
     post("phase", std::string(mission::toString(tr.from)) + " -> " + mission::toString(tr.to) + ": " + tr.reason,
          false);
   if (t >= next_status_t_s_) {
@@ -266,7 +271,86 @@ Rotors Onboard::fly(const StepRequest& request) {
     finish();
     out_.status(stack_.status());
   }
+  // Checkpoints: at each phase change (the end's included), and every
+  // checkpoint_every_s while a mission is flown.
+  if (!transitions.empty())
+    writeCheckpoint(t, end_reported_ ? "end" : "phase");
+  else if (!end_reported_ && stack_.phase() != Phase::Idle && t >= next_checkpoint_t_s_)
+    writeCheckpoint(t, "period");
   return omega;
+}
+
+bool Onboard::writeCheckpoint(double t_s, const std::string& reason) {
+  const double every = config_.recorder.checkpoint_every_s;
+  if (!recorder_.on() || every <= 0.0) return false;
+  next_checkpoint_t_s_ = t_s + every;
+  Checkpoint cp;
+  cp.t_s = t_s;
+  cp.reason = reason;
+  cp.stack = stack_.state();
+  cp.gate = gate_.state();
+  cp.onboard.control_gap_max_s = control_gap_max_s_;
+  cp.onboard.control_gaps = control_gaps_;
+  cp.onboard.scans_not_mapped = scans_not_mapped_;
+  cp.onboard.stalled_goals = stalled_goals_;
+  cp.onboard.rejected_by_kind = rejected_by_kind_;
+  cp.onboard.end_reported = end_reported_;
+  cp.recorder = recorder_.schedule();
+  cp.last_status_seq = out_.lastStatusSeq();
+  cp.last_event_seq = out_.lastEventSeq();
+  try {
+    // The logs first: what the checkpoint says was sent is on the disk.
+    recorder_.sync();
+    checkpoints_.write(cp, [this](const std::string& path) { return exploration_.writeMap(path); });
+  } catch (const std::exception& e) {
+    const std::string why = e.what();
+    if (why != last_checkpoint_error_) post("checkpoint_failed", "checkpoint not written: " + why, true);
+    last_checkpoint_error_ = why;
+    return false;
+  }
+  last_checkpoint_error_.clear();
+  ++checkpoints_written_;
+  return true;
+}
+
+void Onboard::restore(const LoadedCheckpoint& loaded) {
+  const Checkpoint& cp = loaded.checkpoint;
+  stack_.restore(cp.stack);
+  gate_.restore(cp.gate);
+  control_gap_max_s_ = cp.onboard.control_gap_max_s;
+  control_gaps_ = cp.onboard.control_gaps;
+  scans_not_mapped_ = cp.onboard.scans_not_mapped;
+  stalled_goals_ = cp.onboard.stalled_goals;
+  rejected_by_kind_ = cp.onboard.rejected_by_kind;
+  end_reported_ = cp.onboard.end_reported;
+  recovered_cells_ = 0;
+  if (!loaded.map_path.empty()) {
+    std::optional<mission::ExplorationParams> params;
+    if (stack_.supervisor().hasPlan()) params = stack_.supervisor().plan().exploration;
+    recovered_cells_ = exploration_.restoreMap(loaded.map_path, params);
+  }
+  checkpoints_.continueAfter(cp.number);
+  recovered_ = cp;
+  recovering_ = true;
+}
+
+void Onboard::finishRecovery(double t_s) {
+  recovering_ = false;
+  const Checkpoint& cp = recovered_;
+  recorder_.resume(cp.recorder, t_s);
+  const Phase ph = stack_.phase();
+  // The start came over the link: a mission in flight watches it again from
+  // now, as after a start (a stale proof from the checkpoint would declare
+  // the link lost at once).
+  if (!end_reported_ && mission::isAirborne(ph)) link_.missionStarted(t_s);
+  next_checkpoint_t_s_ = t_s + config_.recorder.checkpoint_every_s;
+  next_status_t_s_ = t_s;
+  post("flight_recovered",
+       "restarted from checkpoint " + std::to_string(cp.number) + " of t = " + fmt2(cp.t_s) + " s (" +
+           fmt2(t_s - cp.t_s) + " s before this step): phase " + mission::toString(ph) + ", mission time " +
+           fmt2(stack_.status().mission_time_s) + " s, map of " + std::to_string(recovered_cells_) +
+           " cells" + (mission::isAirborne(ph) ? "; holding here until the next plan from the current state" : ""),
+       true);
 }
 
 // The ground link, judged on the step's mission time: loss and reconnection
@@ -311,6 +395,7 @@ void Onboard::shutdown(double now_s) {
 void Onboard::finish() {
   if (!recorder_.on()) return;
   saveMap();
+  recorder_.sync();
   std::ostringstream extra, machine;
   auto d = exploration_.wallMs();
   if (!d.empty()) {

@@ -25,6 +25,7 @@
 #include "mission/command_gate.hpp"
 #include "mission/ground_link.hpp"
 #include "autonomy/flight_stack.hpp"
+#include "onboard/checkpoint.hpp"
 #include "onboard/estimate_source.hpp"
 #include "onboard/exploration_stage.hpp"
 #include "onboard/flight_recorder.hpp"
@@ -68,6 +69,10 @@ class OnboardOutputs {
   // An exploration step's result carrying a view copy (step.view is set),
   // when it takes effect (docs/foxglove.md). By default dropped.
   virtual void view(const autonomy::ExplorationOutput& step) { (void)step; }
+  // The newest status and event sequence numbers sent (0: none, or the
+  // outputs do not number them), for the checkpoint.
+  virtual std::uint32_t lastStatusSeq() const { return 0; }
+  virtual std::uint32_t lastEventSeq() const { return 0; }
 };
 
 // How a step is asked for.
@@ -139,6 +144,22 @@ class Onboard {
   // written (unless the mission's end wrote it) and a last status sent.
   void shutdown(double now_s);
 
+  // ---- restarts (onboard/checkpoint.hpp, docs/restart.md)
+  // A checkpoint to <log dir>/checkpoint now (the recorder writes them by
+  // itself: at an accepted plan, at each phase change, every
+  // checkpoint_every_s of a mission). False when the recorder is off or the
+  // write failed (reported once per kind of failure, as checkpoint_failed).
+  bool writeCheckpoint(double t_s, const std::string& reason);
+  std::uint64_t checkpointsWritten() const { return checkpoints_written_; }
+  // A restarted flight, before its first step: the stack, the counters, the
+  // schedules and the map of the checkpoint. The phase goes on (an airborne
+  // vehicle is never sent through a take-off again): it holds where the
+  // first state finds it until the next exploration result plans from
+  // there. At that first step the ground-link watch starts afresh and a
+  // flight_recovered event says what was restored. Throws std::runtime_error
+  // when the map cannot be restored.
+  void restore(const LoadedCheckpoint& checkpoint);
+
   mission::Phase phase() const { return stack_.phase(); }
   // The supervisor has seen a state (commands are decided on it).
   bool stepped() const { return stepped_; }
@@ -154,6 +175,7 @@ class Onboard {
   void post(const std::string& code, const std::string& text, bool warning);
   void saveMap();
   void finish();
+  void finishRecovery(double t_s);
   void watchGroundLink(double t_s);
 
   OnboardConfig config_;
@@ -184,6 +206,15 @@ class Onboard {
   std::map<std::string, std::uint64_t> rejected_by_kind_;
   mission::CommandGate gate_;
   mission::GroundLinkWatch link_;
+
+  CheckpointStore checkpoints_;
+  double next_checkpoint_t_s_ = 0.0;
+  std::uint64_t checkpoints_written_ = 0;
+  std::string last_checkpoint_error_;
+  // Restored and not yet stepped: what the first step completes.
+  bool recovering_ = false;
+  Checkpoint recovered_;
+  std::size_t recovered_cells_ = 0;
 };
 
 }  // namespace mcq::onboard

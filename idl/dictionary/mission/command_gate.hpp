@@ -29,6 +29,13 @@ struct PlanRef {
   std::uint32_t version = 0;
 };
 
+// What the gate remembers, for a checkpoint: a restarted flight must not
+// take a replay of a command the first one admitted.
+struct CommandGateState {
+  std::map<std::string, std::uint64_t> last_sequence;
+  std::uint64_t refused = 0, replays = 0, stale = 0;
+};
+
 class CommandGate {
  public:
   // At most this many issuers are remembered; a new one beyond them is
@@ -42,6 +49,14 @@ class CommandGate {
   std::uint64_t refused() const { return refused_; }
   std::uint64_t replays() const { return replays_; }
   std::uint64_t stale() const { return stale_; }
+
+  CommandGateState state() const { return {last_sequence_, refused_, replays_, stale_}; }
+  void restore(const CommandGateState& s) {
+    last_sequence_ = s.last_sequence;
+    refused_ = s.refused;
+    replays_ = s.replays;
+    stale_ = s.stale;
+  }
 
  private:
   std::optional<std::string> problem(const CommandEnvelope& c, std::int64_t now_ns, const PlanRef& accepted) const;
