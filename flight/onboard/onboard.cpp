@@ -348,7 +348,8 @@ void Onboard::finishRecovery(double t_s) {
   post("flight_recovered",
        "restarted from checkpoint " + std::to_string(cp.number) + " of t = " + fmt2(cp.t_s) + " s (" +
            fmt2(t_s - cp.t_s) + " s before this step): phase " + mission::toString(ph) + ", mission time " +
-           fmt2(stack_.status().mission_time_s) + " s, map of " + std::to_string(recovered_cells_) +
+           fmt2(ph == Phase::Idle ? 0.0 : t_s - cp.stack.executive.supervisor.mission_start_t_s) + " s, map of " +
+           std::to_string(recovered_cells_) +
            " cells" + (mission::isAirborne(ph) ? "; holding here until the next plan from the current state" : ""),
        true);
 }

@@ -55,6 +55,10 @@ int main(int argc, char** argv) {
   app.add_option("--view", o.view_port,
                  "also serve a live view for Foxglove on ws://127.0.0.1:PORT (mcq_ground view, docs/foxglove.md)")
       ->check(CLI::Range(0, 65535));
+  app.add_option("--max-flight-restarts", o.max_flight_restarts,
+                 "restart a flight process that dies unexpectedly with --recover at most N times (0: a dead "
+                 "flight ends the run; docs/restart.md)")
+      ->check(CLI::Range(0, 100));
   app.add_flag("--quiet", o.quiet, "no progress line (mission time, phase, volume, battery, speed-up)");
   app.add_flag("--mcap", o.mcap,
                "the recorder also writes mission.mcap, every topic's samples (docs/mcap.md; about 270 MB a "

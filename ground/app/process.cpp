@@ -136,6 +136,15 @@ int Child::stop(double grace_s) {
   return *exit_code_;
 }
 
+int Child::kill() {
+  if (!running()) return exit_code_.value_or(-1);
+  ::kill(pid_, SIGKILL);
+  int status = 0;
+  ::waitpid(pid_, &status, 0);
+  exit_code_ = exitCodeOf(status);
+  return *exit_code_;
+}
+
 int runToEnd(const SpawnSpec& spec, double timeout_s) {
   Child c = Child::spawn(spec);
   if (auto code = c.waitFor(timeout_s)) return *code;

@@ -52,6 +52,9 @@ class Child {
   std::optional<int> waitFor(double timeout_s);
   // SIGTERM, wait up to grace_s, then SIGKILL; returns the exit code.
   int stop(double grace_s);
+  // SIGKILL at once (no chance to clean up: a crash, as a test bench makes
+  // one), waited for; returns the exit code (128 + 9).
+  int kill();
 
  private:
   pid_t pid_ = -1;

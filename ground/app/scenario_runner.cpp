@@ -152,6 +152,32 @@ std::string withSymbolicDomain(std::string cmd, int domain) {
 }
 }  // namespace
 
+std::optional<std::pair<std::string, double>> lastFlightStatus(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return std::nullopt;
+  in.seekg(0, std::ios::end);
+  const std::streamoff size = in.tellg();
+  const std::streamoff from = std::max<std::streamoff>(0, size - 8192);
+  in.seekg(from);
+  std::string tail(static_cast<std::size_t>(size - from), '\0');
+  in.read(tail.data(), static_cast<std::streamsize>(tail.size()));
+  // The last line that is complete (ends with a newline) and is a row.
+  const auto end = tail.rfind('\n');
+  if (end == std::string::npos) return std::nullopt;
+  const auto begin = tail.rfind('\n', end == 0 ? 0 : end - 1);
+  const std::string line = tail.substr(begin == std::string::npos || begin >= end ? 0 : begin + 1,
+                                       end - (begin == std::string::npos || begin >= end ? 0 : begin + 1));
+  // seq,t_s,phase,mission_time_s,...
+  std::vector<std::string> f;
+  std::stringstream ss(line);
+  for (std::string x; f.size() < 4 && std::getline(ss, x, ',');) f.push_back(x);
+  if (f.size() < 4 || f[0] == "seq") return std::nullopt;
+  char* e = nullptr;
+  const double t = std::strtod(f[3].c_str(), &e);
+  if (f[3].empty() || *e != '\0') return std::nullopt;
+  return std::make_pair(f[2], t);
+}
+
 std::string formatSummary(const RunSummary& s) {
   std::ostringstream o;
   o << "scenario: " << s.scenario_name << "\n"
@@ -168,7 +194,13 @@ std::string formatSummary(const RunSummary& s) {
     << "outcome: " << s.outcome << "\n"
     << "clean_end: " << (s.clean ? "yes" : "no") << "\n"
     << "faults: " << s.faults << "\n"
-    << "verdict: " << (s.verdict.empty() ? "(no expectations)" : s.verdict) << "\n";
+    << "verdict: " << (s.verdict.empty() ? "(no expectations)" : s.verdict) << "\n"
+    << "flight_restarts: " << s.flight_restarts.size() << "\n";
+  for (std::size_t i = 0; i < s.flight_restarts.size(); ++i) {
+    const auto& r = s.flight_restarts[i];
+    o << "flight_restart_" << i + 1 << ": " << r.cause << ", exit " << r.exit_code << "; "
+      << (r.restarted ? "restarted: " : "not restarted: ") << r.note << "\n";
+  }
   for (const auto& step : s.steps) {
     o << "exit_" << step.name << ": ";
     if (step.exit_code)
@@ -206,6 +238,13 @@ std::string formatMachine(const RunSummary& s) {
     << "\n"
     << "wall_time_s: " << wall << "\n";
   for (const auto& step : s.steps) o << "command_" << step.name << ": " << step.command << "\n";
+  for (std::size_t i = 0; i < s.flight_restarts.size(); ++i) {
+    const auto& r = s.flight_restarts[i];
+    char b[160];
+    std::snprintf(b, sizeof b, "flight_restart_%zu: last status at mission time %.2f s, down %.1f s of wall time\n",
+                  i + 1, r.mission_time_s, r.down_wall_s);
+    o << b;
+  }
   return o.str();
 }
 
@@ -384,6 +423,14 @@ int runScenario(const ScenarioOptions& options, std::FILE* out, std::FILE* log,
   if (sc.sim_time_limit_s > 0) {
     sim.args.push_back("--duration");
     sim.args.push_back(fmt(sc.sim_time_limit_s));
+  }
+  if (sc.flight_restart) {
+    if (options.containers)
+      throw tool::BadInputError("flight_restart: the test bench restarts host processes, not containers (no --containers)");
+    // Lockstep: the simulator waits for the step's command while the flight
+    // is down; its stall limit (60 s) must outlast the gap and the restart.
+    sim.args.push_back("--stall-timeout");
+    sim.args.push_back(fmt(60.0 + sc.flight_restart->down_s));
   }
   SpawnSpec flight{flight_exe, {"--log-dir", L.flight_dir, "--domain", std::to_string(domain)}, L.flight_log, env};
   if (!sc.flight_config.empty()) {
@@ -565,14 +612,80 @@ int runScenario(const ScenarioOptions& options, std::FILE* out, std::FILE* log,
                               : mode == ProgressMode::kInPlace ? 0.5
                                                                  : 10.0);
     // Wait for the recorder (mission end), a dead process, or the wall limit.
+    // The flight is watched (docs/restart.md): the scenario's flight_restart
+    // kills it (SIGKILL) at its mission time and starts it again with
+    // --recover after down_s; a flight that dies by itself is started again
+    // at once, at most max_flight_restarts times.
+    SpawnSpec recover = flight;
+    recover.args.push_back("--recover");
+    recover.args.push_back(L.flight_dir);
+    bool fault_done = !sc.flight_restart;
+    std::optional<std::chrono::steady_clock::time_point> restart_due;
+    std::chrono::steady_clock::time_point down_since;
+    int unexpected = 0;
+    double last_mission_s = -1.0;
+    const std::string status_log = (fs::path(L.flight_dir) / "status_log.csv").string();
+    const std::string checkpoint = (fs::path(L.flight_dir) / "checkpoint" / "checkpoint.txt").string();
+    auto restartFlight = [&](RunSummary::FlightRestart& r) {
+      // A killed participant's shared-memory files can leave the new one deaf.
+      if (::access(kFastddsTool, X_OK) == 0) runToEnd(SpawnSpec{kFastddsTool, {"shm", "clean"}, L.ground_log, {}}, 30.0);
+      r.down_wall_s = secondsSince(down_since);
+      flc = Child::spawn(recover);
+      r.restarted = true;
+      r.note = "mcq_flight --recover " + L.flight_dir;
+      std::fprintf(log, "[scenario] flight restarted with --recover after %.1f s down\n", r.down_wall_s);
+    };
     for (;;) {
       progress.poll(secondsSince(t0));
       if (!rec.running()) break;
-      if (!simc.running() || !flc.running()) {
-        // Give the recorder a moment to see the last status, then stop.
+      if (!fault_done && flc.running()) {
+        if (const auto st = lastFlightStatus(status_log); st && st->first != "idle" && st->second >= sc.flight_restart->at_s) {
+          RunSummary::FlightRestart r;
+          r.cause = "flight_restart fault at mission time " + fmt(sc.flight_restart->at_s) + " s (SIGKILL)";
+          r.mission_time_s = st->second;
+          r.exit_code = flc.kill();
+          down_since = std::chrono::steady_clock::now();
+          std::fprintf(log, "[scenario] flight_restart: mcq_flight killed at mission time %.2f s (exit %d); down for %s s\n",
+                       st->second, r.exit_code, fmt(sc.flight_restart->down_s).c_str());
+          sum.flight_restarts.push_back(r);
+          restart_due = down_since + std::chrono::microseconds(static_cast<long long>(sc.flight_restart->down_s * 1e6));
+          fault_done = true;
+        }
+      }
+      if (restart_due && std::chrono::steady_clock::now() >= *restart_due) {
+        restart_due.reset();
+        restartFlight(sum.flight_restarts.back());
+      }
+      if (!restart_due && flc.running())
+        if (const auto st = lastFlightStatus(status_log)) last_mission_s = st->second;
+      if (!simc.running()) {
         rec.waitFor(5.0);
-        if (rec.running()) outcome = !simc.running() ? "simulator stopped" : "flight stack exited";
+        if (rec.running()) outcome = "simulator stopped";
         break;
+      }
+      if (!restart_due && !flc.running()) {
+        // Died by itself: the watchdog's part.
+        RunSummary::FlightRestart r;
+        r.cause = "died unexpectedly";
+        r.exit_code = flc.exitCode().value_or(-1);
+        r.mission_time_s = last_mission_s;
+        down_since = std::chrono::steady_clock::now();
+        std::fprintf(log, "[scenario] mcq_flight exited with code %d while the mission ran\n", r.exit_code);
+        if (options.containers) r.note = "not with --containers";
+        else if (unexpected >= options.max_flight_restarts)
+          r.note = "at most " + std::to_string(options.max_flight_restarts) + " restarts (--max-flight-restarts)";
+        else if (!fs::exists(checkpoint)) r.note = "no checkpoint yet (" + checkpoint + ")";
+        if (r.note.empty()) {
+          ++unexpected;
+          sum.flight_restarts.push_back(r);
+          restartFlight(sum.flight_restarts.back());
+        } else {
+          sum.flight_restarts.push_back(r);
+          // Give the recorder a moment to see the last status, then stop.
+          rec.waitFor(5.0);
+          if (rec.running()) outcome = "flight stack exited";
+          break;
+        }
       }
       if (stop.load()) {
         outcome = "interrupted";

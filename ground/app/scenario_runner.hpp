@@ -56,6 +56,10 @@ struct ScenarioOptions {
   // $MCQ_KEYS); without one, a fresh set is made in the run folder (keys/).
   std::string keys_dir;
   bool no_security = false;                // --no-security (or $MCQ_SECURITY=off): measuring its cost
+  // The flight's watchdog (docs/restart.md): a flight process that dies
+  // while the mission runs is started again with --recover, at most this
+  // many times (the scenario's own flight_restart is not counted).
+  int max_flight_restarts = 3;
 };
 
 // The scenario with the command-line overrides applied. Throws
@@ -92,7 +96,21 @@ struct RunSummary {
   std::size_t faults = 0;      // test-bench faults scheduled in the simulator
   std::string verdict;         // "PASS", "FAIL (k of n checks)", empty: no expectations
   RunLayout layout;
+  // Each time the flight process went down and what the watchdog did.
+  struct FlightRestart {
+    std::string cause;           // "flight_restart fault (SIGKILL)" or "died unexpectedly"
+    int exit_code = 0;           // of the process that went down
+    bool restarted = false;      // started again with --recover
+    std::string note;            // why not, or what it was restarted with
+    double mission_time_s = -1;  // the last status's mission time before it went down (machine.txt)
+    double down_wall_s = 0.0;    // wall time from its end to the restart (machine.txt)
+  };
+  std::vector<FlightRestart> flight_restarts;
 };
+
+// The phase and mission time of the last complete row of a flight's
+// status_log.csv (nullopt: no row yet). Reads the end of the file only.
+std::optional<std::pair<std::string, double>> lastFlightStatus(const std::string& status_log_csv);
 
 // The text of summary.txt ("key: value" lines): what a lockstep run gives
 // the same for a seed (and the same command).

@@ -63,6 +63,18 @@ Scenario parseScenarioYaml(const std::string& text, const std::string& scenario_
         }
         gl->finish();
       }
+      if (auto fr = top.child("flight_restart")) {
+        FlightRestart r;
+        fr->number("at_s", r.at_s, true);
+        fr->number("down_s", r.down_s, true);
+        if (!std::isfinite(r.at_s) || r.at_s < 0.0)
+          report.add("flight_restart.at_s", "must be a finite number >= 0 s of mission time", line("flight_restart.at_s"));
+        if (!std::isfinite(r.down_s) || r.down_s < 0.0 || r.down_s > 600.0)
+          report.add("flight_restart.down_s", "must be a finite number in [0, 600] s of wall time",
+                     line("flight_restart.down_s"));
+        fr->finish();
+        s.flight_restart = r;
+      }
       if (auto ex = top.child("expect")) {
         auto& x = s.expect;
         auto opt_number = [&](const char* k, std::optional<double>& out) {
@@ -119,6 +131,11 @@ Scenario parseScenarioYaml(const std::string& text, const std::string& scenario_
       if (!std::isfinite(v) || v <= 0.0)
         report.add(f, "must be a finite number > 0 s, got " + std::to_string(v), line(f));
     }
+    if (s.flight_restart && std::isfinite(s.flight_restart->at_s) && s.flight_restart->at_s >= s.sim_time_limit_s)
+      report.add("flight_restart.at_s",
+                 "must be before sim_time_limit_s (" + std::to_string(s.sim_time_limit_s) + " s), got " +
+                     std::to_string(s.flight_restart->at_s),
+                 line("flight_restart.at_s"));
     if (!std::isfinite(s.map_snapshot_every_s) || s.map_snapshot_every_s < 0.0 ||
         (s.map_snapshot_every_s > 0.0 && s.map_snapshot_every_s < 1.0) || s.map_snapshot_every_s > 3600.0)
       report.add("map_snapshot_every_s",

@@ -41,6 +41,14 @@ struct LinkOutage {
   double for_s = 0.0;  // length, s
 };
 
+// The test bench kills the flight process (SIGKILL) at mission time at_s and
+// restarts it with --recover after down_s of wall time (`flight_restart:
+// {at_s, down_s}`; docs/restart.md).
+struct FlightRestart {
+  double at_s = 0.0;    // mission time (the flight's status), s
+  double down_s = 0.0;  // wall time the flight stays down, s
+};
+
 struct Scenario {
   std::string name;
   std::string world;               // resolved path of the world file
@@ -66,6 +74,7 @@ struct Scenario {
   std::size_t fault_count = 0;
   std::string faults_file;            // the scenario file itself when it has faults
   std::vector<LinkOutage> ground_link_outages;  // docs/ground-link.md
+  std::optional<FlightRestart> flight_restart;  // docs/restart.md
   ScenarioExpectations expect;
 };
 

@@ -109,6 +109,13 @@ class Writer {
     writer_->get_publication_matched_status(s);
     return s.current_count;
   }
+  // Readers ever matched (never goes down: a reader that joins late, such
+  // as a restarted peer's, raises it even if one that left is still counted).
+  int matchedTotal() const {
+    fdds::PublicationMatchedStatus s;
+    writer_->get_publication_matched_status(s);
+    return s.total_count;
+  }
   // True if the reader this writer matched most recently belongs to the
   // participant that wrote the sample described by `info` (e.g. a command):
   // on a volatile topic a reply written before that match is lost for good,

@@ -66,6 +66,11 @@ int main(int argc, char** argv) {
   app.add_option("--record", record_dir, "folder for the ground-truth record (sim_truth.csv)");
   app.add_option("--log-file", log_file, "also log to this file");
   app.add_option("--stall-timeout", stall_timeout, "lockstep: wall s without a command before giving up");
+  double command_stale = 0.25;
+  app.add_option("--command-stale", command_stale,
+                 "real time: report a gap of this many s of simulated time without a rotor command (the rotors "
+                 "hold the last one meanwhile; 0 = not reported)")
+      ->check(CLI::Range(0.0, 60.0));
   app.add_option("--peer-timeout", first_timeout, "lockstep: wall s to wait for the first command (0 = forever)");
   app.add_option("--faults", faults_path,
                  "YAML file with a 'faults:' list (a scenario file carries its own): lidar_dropout, "
@@ -133,6 +138,7 @@ int main(int argc, char** argv) {
     node_cfg.realtime_factor = rt_factor;
     node_cfg.stall_timeout_s = stall_timeout;
     node_cfg.first_command_timeout_s = first_timeout;
+    node_cfg.command_stale_s = command_stale;
     node_cfg.record_dir = record_dir;
     if (!record_dir.empty()) std::filesystem::create_directories(record_dir);
 

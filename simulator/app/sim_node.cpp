@@ -3,6 +3,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <optional>
 #include <thread>
@@ -46,6 +47,13 @@ struct SimNode::Impl {
   std::ofstream truth_csv;
   std::optional<std::uint64_t> truth_step;  // step of the last truth row
   bool released = false;                    // lockstep: the flight asked for no further step
+  bool scan_written = false;                // scan_msg holds the newest scan published
+  std::uint64_t reoffers = 0;               // steps re-offered to a reader that joined late
+  // Real time: gaps in the rotor commands (SimNodeConfig::command_stale_s).
+  bool have_command = false;
+  double last_command_t_s = 0.0;
+  bool stale = false;
+  std::uint64_t stale_gaps = 0;
   // Where the wall time went (machine.txt): publishing, the wait for the
   // flight's command (the first step's, until the start, apart), the hold.
   double publish_wall_s = 0.0, wait_wall_s = 0.0, start_wait_wall_s = 0.0, hold_wall_s = 0.0;
@@ -90,6 +98,7 @@ struct SimNode::Impl {
     if (sim->scanDue()) {
       fillScan(*sim, scan_msg);
       scan_w.write(scan_msg);
+      scan_written = true;
     }
     if (sim->batteryDue()) {
       fillBattery(*sim, battery_msg);
@@ -140,6 +149,41 @@ struct SimNode::Impl {
     std::array<double, 8> omega{};
     for (int i = 0; i < 8; ++i) omega[i] = c.omega_rad_s()[i];
     sim->applyCommand(omega);
+    have_command = true;
+    last_command_t_s = sim->time_s();
+  }
+
+  void publishSimEvent(const char* code, const std::string& text, bool error) {
+    if (error) spdlog::warn("[{:.2f}s] {}: {}", sim->time_s(), code, text);
+    else spdlog::info("[{:.2f}s] {}: {}", sim->time_s(), code, text);
+    SimEvent ev{sim->time_s(), code, text, error};
+    msg::Event m;
+    fillEvent(ev, sim->time_ns(), ++event_seq, m);
+    event_w.write(m);
+  }
+
+  // Real time, after the step's commands were taken: a gap in the commands
+  // longer than command_stale_s is reported once, and its end. The rotors
+  // hold the last command meanwhile (as ESCs do): the vehicle is not
+  // controlled, which is what a real-time restart of the flight costs
+  // (docs/restart.md).
+  void watchCommands(bool commanded) {
+    if (commanded) {
+      if (stale) {
+        char b[64];
+        std::snprintf(b, sizeof b, "rotor commands again after %.2f s", sim->time_s() - last_command_t_s);
+        publishSimEvent("rotor_commands_resumed", b, false);
+      }
+      stale = false;
+      return;
+    }
+    const double limit = config.command_stale_s;
+    if (!have_command || stale || limit <= 0.0 || sim->time_s() - last_command_t_s < limit) return;
+    stale = true;
+    ++stale_gaps;
+    char b[96];
+    std::snprintf(b, sizeof b, "no rotor command for %.2f s: the rotors hold the last command", limit);
+    publishSimEvent("rotor_commands_stale", std::string(b) + ", the vehicle is not controlled", true);
   }
 
   void reject(const char* why) {
@@ -151,12 +195,32 @@ struct SimNode::Impl {
     event_w.write(m);
   }
 
+  // Readers matched so far by the writers of a step's samples.
+  int readersSeen() const {
+    return clock_w.matchedTotal() + imu_w.matchedTotal() + state_w.matchedTotal() + scan_w.matchedTotal();
+  }
+
+  // Lockstep: the step's samples again, as they were published, for a reader
+  // that matched after them (a restarted flight: its readers are volatile,
+  // so nothing written before they matched reaches it). The clock says
+  // which scan and battery sample belong to the step: the newest scan goes
+  // with it (the battery topic is transient-local: a late reader has it).
+  // The flight ignores what it already has (same stamps, same scan seq).
+  void reofferStep() {
+    imu_w.write(imu_msg);
+    if (sim->estimateAvailable()) state_w.write(state_msg);
+    if (scan_written) scan_w.write(scan_msg);
+    publishClock(true);
+    ++reoffers;
+  }
+
   // Lockstep: wait for the command answering this step.
   // Returns 0 to go on, 1 to stop quietly, 3 on a stall.
   int awaitCommand(const std::atomic<bool>& stop, bool first) {
     const auto start = Clock::now();
     auto last_note = start;
     const std::uint64_t want = sim->step();
+    int readers = readersSeen();
     while (!stop.load()) {
       while (command_r.take(command_msg)) {
         if (command_msg.step() < want) continue;  // an old answer
@@ -191,6 +255,17 @@ struct SimNode::Impl {
       }
       // Re-publish the clock so a peer that joined late sees where we are.
       if (first) publishStep();
+      // A reader that joined while we wait (a restarted flight re-joining
+      // the run) gets this step, so it can answer it. Each of its readers
+      // matches on its own (the flight makes its scan reader once it has
+      // the clock): the step goes again at each new match.
+      if (const int now_seen = readersSeen(); now_seen != readers) {
+        readers = now_seen;
+        if (!first) {
+          spdlog::info("a reader joined while step {} waits for its command: the step is offered again", want);
+          reofferStep();
+        }
+      }
     }
     return 1;
   }
@@ -229,6 +304,8 @@ struct SimNode::Impl {
         << "stage_wait_for_flight_wall_s: " << wait_wall_s << "\n"
         << "wait_for_start_wall_s: " << start_wait_wall_s << "\n"
         << "hold_after_release_wall_s: " << hold_wall_s << "\n"
+        << "steps_offered_again: " << reoffers << "\n"
+        << "rotor_command_gaps_reported: " << stale_gaps << "\n"
         << "stage_other_wall_s: " << wall_s - staged << "\n";
   }
 
@@ -256,10 +333,17 @@ struct SimNode::Impl {
           break;
         }
       } else {
+        bool commanded = false;
         while (command_r.take(command_msg)) {
-          if (validCommand(command_msg)) applyCommand(command_msg);
-          else reject("non-finite, negative or absurd rotor speed");
+          if (validCommand(command_msg)) {
+            watchCommands(true);
+            applyCommand(command_msg);
+            commanded = true;
+          } else {
+            reject("non-finite, negative or absurd rotor speed");
+          }
         }
+        if (!commanded) watchCommands(false);
         const auto due = wall0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(
                                      sim->time_s() / config.realtime_factor));
         std::this_thread::sleep_until(due);  // the process layer owns the pacing

@@ -19,6 +19,11 @@ struct SimNodeConfig {
   double first_command_timeout_s = 0; // wall s to wait for the flight stack, 0 = forever
   double stall_timeout_s = 60.0;      // wall s without the awaited command -> stop with error
   double realtime_factor = 1.0;       // real-time mode: simulated s per wall s
+  // Real time: no rotor command for this much simulated time (a flight
+  // computer that stopped or restarts) is reported (sim event
+  // rotor_commands_stale, then rotor_commands_resumed); the rotors hold the
+  // last command meanwhile, as ESCs do. 0: not reported.
+  double command_stale_s = 0.25;
   std::string record_dir;             // if set: sim_truth.csv (ground truth at 10 Hz)
 };
 

@@ -106,6 +106,25 @@ std::string incompleteRecord(const std::string& out) {
     if (recorded[i] != logged[i]) return "flight event " + std::to_string(i + 1) + " differs: " + recorded[i];
   return "";
 }
+// A scenario that restarts the flight: its statuses are numbered on across
+// the restart (1, 2, ... in status_log.csv, each once: a restarted flight
+// that numbered from 1 again would repeat seqs, and the ground would drop
+// its statuses as duplicates), and its own record shows the restart.
+std::string brokenNumbering(const std::string& out) {
+  const auto sent = rows(out + "/flight/status_log.csv");
+  if (sent.size() < 2) return "no status_log.csv rows";
+  for (std::size_t i = 1; i < sent.size(); ++i)
+    if (sent[i].empty() || sent[i][0] != std::to_string(i))
+      return "status_log.csv row " + std::to_string(i) + " has seq " + (sent[i].empty() ? "" : sent[i][0]);
+  const auto ev = rows(out + "/flight/event_log.csv");
+  for (std::size_t i = 1; i < ev.size(); ++i)
+    if (ev[i].empty() || ev[i][0] != std::to_string(i))
+      return "event_log.csv row " + std::to_string(i) + " has seq " + (ev[i].empty() ? "" : ev[i][0]);
+  std::ifstream flog(out + "/logs/flight.log");
+  const std::string text((std::istreambuf_iterator<char>(flog)), std::istreambuf_iterator<char>());
+  if (text.find("--recover") == std::string::npos) return "logs/flight.log shows no restart with --recover";
+  return "";
+}
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -152,10 +171,19 @@ int main(int argc, char** argv) {
     }
     std::cout << "flight flew the scenario's flight_config (flight/tuning.yaml)\n";
   }
-  // A scenario that cuts the ground link: nothing of the record is lost.
+  // A scenario that cuts the ground link or restarts the flight: nothing of
+  // the record is lost.
   std::ifstream sc(scenario);
   const std::string text((std::istreambuf_iterator<char>(sc)), std::istreambuf_iterator<char>());
-  if (rc == 0 && text.find("\nground_link:") != std::string::npos) {
+  if (rc == 0 && text.find("\nflight_restart:") != std::string::npos) {
+    if (const std::string why = brokenNumbering(out); !why.empty()) {
+      std::cout << "the restarted flight's record is not numbered on: " << why << "\n";
+      return 3;
+    }
+    std::cout << "the flight's statuses and events are numbered on across the restart, each seq once\n";
+  }
+  if (rc == 0 && (text.find("\nground_link:") != std::string::npos ||
+                  text.find("\nflight_restart:") != std::string::npos)) {
     if (const std::string why = incompleteRecord(out); !why.empty()) {
       std::cout << "the ground's record is not complete: " << why << "\n";
       return 3;

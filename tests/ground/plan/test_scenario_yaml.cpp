@@ -165,6 +165,20 @@ INSTANTIATE_TEST_SUITE_P(
                           "ground_link.outages.for_s"},
                       Bad{"outage_unknown", "name: n\nworld: w\nplan: p\nground_link:\n  outages:\n    - {at_s: 1, for_s: 2, x: 3}\n",
                           "ground_link.outages[0].x"},
+                      Bad{"restart_negative", "name: n\nworld: w\nplan: p\nflight_restart: {at_s: -2, down_s: 1}\n",
+                          "flight_restart.at_s"},
+                      Bad{"restart_down_text", "name: n\nworld: w\nplan: p\nflight_restart: {at_s: 2, down_s: soon}\n",
+                          "flight_restart.down_s"},
+                      Bad{"restart_down_long", "name: n\nworld: w\nplan: p\nflight_restart: {at_s: 2, down_s: 601}\n",
+                          "flight_restart.down_s"},
+                      Bad{"restart_no_down", "name: n\nworld: w\nplan: p\nflight_restart: {at_s: 2}\n",
+                          "flight_restart.down_s"},
+                      Bad{"restart_unknown", "name: n\nworld: w\nplan: p\nflight_restart: {at_s: 2, down_s: 1, signal: 9}\n",
+                          "flight_restart.signal"},
+                      Bad{"restart_list", "name: n\nworld: w\nplan: p\nflight_restart: [1, 2]\n", "flight_restart"},
+                      Bad{"restart_after_limit",
+                          "name: n\nworld: w\nplan: p\nsim_time_limit_s: 60\nflight_restart: {at_s: 60, down_s: 1}\n",
+                          "flight_restart.at_s"},
                       Bad{"empty", "", "file"}),
     [](const ::testing::TestParamInfo<Bad>& i) { return std::string(i.param.name); });
 
@@ -178,6 +192,25 @@ TEST(ScenarioGroundLink, OutagesAreRead) {
   EXPECT_DOUBLE_EQ(s.ground_link_outages[1].at_s, 40.5);
   EXPECT_DOUBLE_EQ(s.ground_link_outages[1].for_s, 3.0);
   EXPECT_TRUE(parseScenarioYaml("name: n\nworld: w\nplan: p\n", "/tmp", o).ground_link_outages.empty());
+}
+
+TEST(ScenarioFlightRestart, IsReadWithItsLines) {
+  ScenarioLoadOptions o;
+  o.require_files = false;
+  const Scenario s =
+      parseScenarioYaml("name: n\nworld: w\nplan: p\nflight_restart: {at_s: 14.5, down_s: 3}\n", "/tmp", o);
+  ASSERT_TRUE(s.flight_restart.has_value());
+  EXPECT_DOUBLE_EQ(s.flight_restart->at_s, 14.5);
+  EXPECT_DOUBLE_EQ(s.flight_restart->down_s, 3.0);
+  EXPECT_FALSE(parseScenarioYaml("name: n\nworld: w\nplan: p\n", "/tmp", o).flight_restart.has_value());
+  try {
+    parseScenarioYaml("name: n\nworld: w\nplan: p\nflight_restart:\n  at_s: 3\n  down_s: -1\n", "/tmp", o);
+    FAIL() << "accepted";
+  } catch (const ScenarioError& e) {
+    ASSERT_EQ(e.issues().size(), 1u) << e.what();
+    EXPECT_EQ(e.issues()[0].field, "flight_restart.down_s");
+    EXPECT_EQ(e.issues()[0].line, 6) << "the line of the field";
+  }
 }
 
 TEST(ExampleScenarios, PointAtTheRepoFiles) {
