@@ -298,10 +298,14 @@ bool Onboard::writeCheckpoint(double t_s, const std::string& reason) {
   cp.recorder = recorder_.schedule();
   cp.last_status_seq = out_.lastStatusSeq();
   cp.last_event_seq = out_.lastEventSeq();
+  const auto& wall = config_.exploration.wall_s;
+  const double w0 = wall ? wall() : 0.0;
   try {
-    // The logs first: what the checkpoint says was sent is on the disk.
-    recorder_.sync();
+    // At a phase change the logs first: what the checkpoint says was sent
+    // is on the disk (the periodic ones leave that to the kernel's flush).
+    if (reason != "period") recorder_.sync();
     checkpoints_.write(cp, [this](const std::string& path) { return exploration_.writeMap(path); });
+    if (wall) checkpoint_ms_.push_back(1e3 * (wall() - w0));
   } catch (const std::exception& e) {
     const std::string why = e.what();
     if (why != last_checkpoint_error_) post("checkpoint_failed", "checkpoint not written: " + why, true);
@@ -450,6 +454,13 @@ void Onboard::finish() {
         << ")\n"
         << "planner_layer_mb_max: " << last_planner_.max_layer_bytes / 1e6 << "\n"
         << "planner_search_mb_max: " << last_planner_.max_search_bytes / 1e6 << "\n";
+  if (!checkpoint_ms_.empty()) {
+    auto c = checkpoint_ms_;
+    std::sort(c.begin(), c.end());
+    machine << "checkpoints_written: " << c.size() << "\n"
+            << "checkpoint_write_ms_median: " << c[c.size() / 2] << "\n"
+            << "checkpoint_write_ms_max: " << c.back() << "\n";
+  }
   recorder_.summary(stack_.status(), extra.str());
   recorder_.machine(machine.str());
 }

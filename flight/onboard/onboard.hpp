@@ -210,6 +210,7 @@ class Onboard {
   CheckpointStore checkpoints_;
   double next_checkpoint_t_s_ = 0.0;
   std::uint64_t checkpoints_written_ = 0;
+  std::vector<double> checkpoint_ms_;  // wall time of each write (machine.txt)
   std::string last_checkpoint_error_;
   // Restored and not yet stepped: what the first step completes.
   bool recovering_ = false;
