@@ -58,7 +58,7 @@ int main(int argc, char** argv) {
   app.add_option("--max-flight-restarts", o.max_flight_restarts,
                  "restart a flight process that dies unexpectedly with --recover at most N times (0: a dead "
                  "flight ends the run; docs/restart.md)")
-      ->check(CLI::Range(0, 100));
+      ->check(CLI::Range(0, 10));
   app.add_flag("--quiet", o.quiet, "no progress line (mission time, phase, volume, battery, speed-up)");
   app.add_flag("--mcap", o.mcap,
                "the recorder also writes mission.mcap, every topic's samples (docs/mcap.md; about 270 MB a "

@@ -620,8 +620,8 @@ int runScenario(const ScenarioOptions& options, std::FILE* out, std::FILE* log,
     recover.args.push_back("--recover");
     recover.args.push_back(L.flight_dir);
     bool fault_done = !sc.flight_restart;
-    std::optional<std::chrono::steady_clock::time_point> restart_due;
-    std::chrono::steady_clock::time_point down_since;
+    bool restart_pending = false;  // killed by the fault, restarted at restart_at
+    std::chrono::steady_clock::time_point restart_at, down_since;
     int unexpected = 0;
     double last_mission_s = -1.0;
     const std::string status_log = (fs::path(L.flight_dir) / "status_log.csv").string();
@@ -630,7 +630,12 @@ int runScenario(const ScenarioOptions& options, std::FILE* out, std::FILE* log,
       // A killed participant's shared-memory files can leave the new one deaf.
       if (::access(kFastddsTool, X_OK) == 0) runToEnd(SpawnSpec{kFastddsTool, {"shm", "clean"}, L.ground_log, {}}, 30.0);
       r.down_wall_s = secondsSince(down_since);
-      flc = Child::spawn(recover);
+      // A participant id of its own: the peers still hold the dead flight's
+      // shared-memory port, and a new flight on it went unheard by the
+      // simulator (dds/transport_env.hpp). 100, 101, ... for the restarts.
+      SpawnSpec again = recover;
+      again.env.emplace_back("MCQ_DDS_PARTICIPANT_ID", std::to_string(100 + sum.flight_restarts.size() - 1));
+      flc = Child::spawn(again);
       r.restarted = true;
       r.note = "mcq_flight --recover " + L.flight_dir;
       std::fprintf(log, "[scenario] flight restarted with --recover after %.1f s down\n", r.down_wall_s);
@@ -648,22 +653,23 @@ int runScenario(const ScenarioOptions& options, std::FILE* out, std::FILE* log,
           std::fprintf(log, "[scenario] flight_restart: mcq_flight killed at mission time %.2f s (exit %d); down for %s s\n",
                        st->second, r.exit_code, fmt(sc.flight_restart->down_s).c_str());
           sum.flight_restarts.push_back(r);
-          restart_due = down_since + std::chrono::microseconds(static_cast<long long>(sc.flight_restart->down_s * 1e6));
+          restart_at = down_since + std::chrono::microseconds(static_cast<long long>(sc.flight_restart->down_s * 1e6));
+          restart_pending = true;
           fault_done = true;
         }
       }
-      if (restart_due && std::chrono::steady_clock::now() >= *restart_due) {
-        restart_due.reset();
+      if (restart_pending && std::chrono::steady_clock::now() >= restart_at) {
+        restart_pending = false;
         restartFlight(sum.flight_restarts.back());
       }
-      if (!restart_due && flc.running())
+      if (!restart_pending && flc.running())
         if (const auto st = lastFlightStatus(status_log)) last_mission_s = st->second;
       if (!simc.running()) {
         rec.waitFor(5.0);
         if (rec.running()) outcome = "simulator stopped";
         break;
       }
-      if (!restart_due && !flc.running()) {
+      if (!restart_pending && !flc.running()) {
         // Died by itself: the watchdog's part.
         RunSummary::FlightRestart r;
         r.cause = "died unexpectedly";

@@ -64,6 +64,12 @@ Node::Node(const std::string& name, int domain_id, topology::Process role, const
   if (factory->get_participant_qos_from_profile(profile, qos) != ReturnCode_t::RETCODE_OK)
     throw DdsError(std::string("no participant profile ") + profile + " in " + qosFilePath());
   qos.name(name);
+  if (const auto id = participantIdFromEnv()) {
+    if (*id < 0)
+      throw DdsError(std::string("MCQ_DDS_PARTICIPANT_ID must be an integer in 0..119, got '") +
+                     std::getenv("MCQ_DDS_PARTICIPANT_ID") + "'");
+    qos.wire_protocol().participant_id = *id;
+  }
   if (sec.enabled) {
     // Checked first: Fast DDS only logs why a security plugin refused.
     security::checkRoleFiles(sec.keys_dir, role);
