@@ -53,6 +53,14 @@ struct LinkConditions {
   bool any() const { return delay_s > 0.0 || loss > 0.0; }
 };
 
+// The test bench kills the flight process (SIGKILL) at mission time at_s and
+// restarts it with --recover after down_s of wall time (`flight_restart:
+// {at_s, down_s}`; docs/restart.md).
+struct FlightRestart {
+  double at_s = 0.0;    // mission time (the flight's status), s
+  double down_s = 0.0;  // wall time the flight stays down, s
+};
+
 struct Scenario {
   std::string name;
   std::string world;               // resolved path of the world file
@@ -79,6 +87,7 @@ struct Scenario {
   std::string faults_file;            // the scenario file itself when it has faults
   std::vector<LinkOutage> ground_link_outages;  // docs/ground-link.md
   LinkConditions ground_link;                   // delay and loss (docs/ground-link.md)
+  std::optional<FlightRestart> flight_restart;  // docs/restart.md
   ScenarioExpectations expect;
 };
 

@@ -54,4 +54,19 @@ inline std::string transportsText(const std::string& profile) {
   return "UDPv4";
 }
 
+// $MCQ_DDS_PARTICIPANT_ID: the participant id (0..119; it picks the
+// participant's ports on the host) instead of the first free one. A process
+// started again in place of one that was killed takes another id than the
+// dead one, so ports of its own (with shared memory, a new participant on the
+// dead one's port was not heard by its peers; docs/restart.md). Unset or empty: nullopt (the first free id); -1 for a
+// value that is not an integer in 0..119.
+inline std::optional<int> participantIdFromEnv() {
+  const char* env = std::getenv("MCQ_DDS_PARTICIPANT_ID");
+  if (!env || !*env) return std::nullopt;
+  char* end = nullptr;
+  const long v = std::strtol(env, &end, 10);
+  if (*end != '\0' || v < 0 || v > 119) return -1;
+  return static_cast<int>(v);
+}
+
 }  // namespace mcq::dds
