@@ -221,7 +221,17 @@ struct SimNode::Impl {
     auto last_note = start;
     const std::uint64_t want = sim->step();
     int readers = readersSeen();
+    // A flight stack that is there but never matches (dds/node.hpp, rejoin).
+    dds::RejoinWatch rejoin_watch(std::chrono::milliseconds(static_cast<long long>(config.rejoin_after_s * 1000.0)));
     while (!stop.load()) {
+      if (config.rejoin_after_s > 0.0 && rejoin_watch.due(command_r.matched() > 0)) {
+        node.rejoin();
+        readers = readersSeen();  // the new writers' matches count from 0: each offers the step again
+        spdlog::warn("no flight stack's command reader matched for {:.0f} s while step {} waits: joined the DDS "
+                     "domain again ({} so far)",
+                     config.rejoin_after_s, want, node.rejoins());
+        if (first) publishStep();
+      }
       while (command_r.take(command_msg)) {
         if (command_msg.step() < want) continue;  // an old answer
         if (command_msg.step() > want) {

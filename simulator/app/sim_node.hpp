@@ -24,6 +24,10 @@ struct SimNodeConfig {
   // rotor_commands_stale, then rotor_commands_resumed); the rotors hold the
   // last command meanwhile, as ESCs do. 0: not reported.
   double command_stale_s = 0.25;
+  // Lockstep: no flight stack matched on the command topic this long (wall s)
+  // while a step waits: the simulator joins the DDS domain again
+  // (dds::Node::rejoin) and offers the step anew. 0: never.
+  double rejoin_after_s = 20.0;
   std::string record_dir;             // if set: sim_truth.csv (ground truth at 10 Hz)
 };
 

@@ -7,6 +7,9 @@
 #include <cstdlib>
 #include <fstream>
 #include <filesystem>
+#include <functional>
+#include <string>
+#include <thread>
 #include <vector>
 
 #include <Eigen/Core>
@@ -42,21 +45,25 @@ struct FlightRecord {
 };
 
 // Flies `duration` s of `world` in lockstep: rotors at `omega` after `lift_s`.
+// `sim_args`: more options of mcq_sim; `before_peer(log)`: run once the
+// simulator is started and before the stand-in joins the domain.
 FlightRecord fly(const std::string& world, double duration, std::uint64_t seed, int domain, double omega,
-        const std::string& tag) {
+        const std::string& tag, const std::vector<std::string>& sim_args = {},
+        const std::function<void(const std::string&)>& before_peer = {}) {
   FlightRecord run;
   const std::string log = std::filesystem::temp_directory_path() / ("mcq_sim_test_" + tag + ".log");
+  std::vector<std::string> args{MCQ_SIM_BIN, "--world", std::string(MCQ_SOURCE_DIR) + "/simulator/worlds/" + world,
+                                "--duration", std::to_string(duration), "--seed", std::to_string(seed), "--domain",
+                                std::to_string(domain), "--peer-timeout", "60", "--stall-timeout", "30"};
+  args.insert(args.end(), sim_args.begin(), sim_args.end());
+  testing::ChildProcess sim(args, log);
+  if (before_peer) before_peer(log);
   dds::Node node("test_peer", domain, dds::topology::Process::Flight);
   auto clock_r = node.reader(topics::kClock);
   auto state_r = node.reader(topics::kVehicleState);
   auto scan_r = node.reader(topics::kLidarLockstep);
   auto battery_r = node.reader(topics::kBattery);
   auto cmd_w = node.writer(topics::kActuators);
-
-  testing::ChildProcess sim({MCQ_SIM_BIN, "--world", std::string(MCQ_SOURCE_DIR) + "/simulator/worlds/" + world,
-                             "--duration", std::to_string(duration), "--seed", std::to_string(seed), "--domain",
-                             std::to_string(domain), "--peer-timeout", "60", "--stall-timeout", "30"},
-                            log);
   msg::SimClock clock;
   msg::VehicleState state;
   msg::LidarScan scan;
@@ -181,3 +188,25 @@ TEST(SimDds, BadWorldIsRejectedWithTheFieldNamed) {
 }
 
 }  // namespace
+
+// A simulator that no flight stack matched for --rejoin-after joins the
+// domain again (dds::Node::rejoin) and still serves a stand-in that comes
+// after: every step from 0 delivered, the run ended cleanly.
+TEST(SimDds, ASimulatorAloneRejoinsTheDomainAndStillServesALateFlightStack) {
+  const FlightRecord r = fly("straight.yaml", 0.5, 3, testDomain(0), 0.0, "rejoin", {"--rejoin-after", "1"},
+                             [](const std::string& log) {
+                               const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+                               while (std::chrono::steady_clock::now() < end) {
+                                 std::ifstream in(log);
+                                 const std::string text{std::istreambuf_iterator<char>(in), {}};
+                                 if (text.find("joined the DDS domain again (2 so far)") != std::string::npos) return;
+                                 std::this_thread::sleep_for(std::chrono::milliseconds(100));
+                               }
+                               ADD_FAILURE() << "the simulator never joined the domain again twice: see " << log;
+                             });
+  EXPECT_TRUE(r.ended_cleanly);
+  EXPECT_EQ(r.sim_exit, 0);
+  ASSERT_FALSE(r.steps.empty());
+  EXPECT_EQ(r.steps.front(), 0u);
+  EXPECT_EQ(r.steps.size(), 100u) << "0.5 s at 200 Hz";
+}
