@@ -96,7 +96,8 @@ Outcome GroundClient::upload(const mission::MissionPlan& plan, double timeout_s)
   if (!writer.write(m)) return {kExitFailed, "could not publish the plan (DDS write failed)"};
   // No flight stack matched by half the timeout: join the domain again once
   // (dds::Node::rejoin: a pair Fast DDS left unmatched), and write the plan
-  // again from the new writer.
+  // again from the new writer. Not over a delayed link (--link-delay), where
+  // discovery itself takes many round trips.
   const auto rejoin_at = deadlineAfter(timeout_s / 2.0);
   bool rejoined = false;
 
@@ -109,7 +110,7 @@ Outcome GroundClient::upload(const mission::MissionPlan& plan, double timeout_s)
   eprosima::fastdds::dds::SampleInfo info;
   std::optional<msg::PlanAck> fresh, stale;
   waitUntil(*node_, deadline, [&] {
-    if (!rejoined && writer.matched() == 0 && Clock::now() >= rejoin_at) {
+    if (!rejoined && config_.link_delay_s == 0.0 && writer.matched() == 0 && Clock::now() >= rejoin_at) {
       rejoined = true;
       node_->rejoin();
       writer.write(m);
@@ -160,7 +161,9 @@ Outcome GroundClient::command(mission::CommandKind kind, double timeout_s, const
   bool rejoined = false;
   if (!waitUntil(*node_, deadline, [&] {
         if (writer.matched() > 0 && acks.matched() > 0) return true;
-        if (!rejoined && Clock::now() >= rejoin_at) {  // as in upload(): join the domain again once
+        // As in upload(): join the domain again once (not over a delayed
+        // link, where discovery itself takes many round trips).
+        if (!rejoined && config_.link_delay_s == 0.0 && Clock::now() >= rejoin_at) {
           rejoined = true;
           node_->rejoin();
         }

@@ -329,6 +329,7 @@ int main(int argc, char** argv) {
     }
     if (view->parsed()) {
       view_cfg.domain_id = domain_id;
+      if (view_cfg.rejoin_after_s > 0.0) view_cfg.rejoin_after_s += kRejoinPerDelay * link_delay_s;
       return finish(runView(view_cfg, g_stop, stdout));
     }
     if (record->parsed()) {

@@ -65,6 +65,10 @@ void allowForLinkDelay(RecorderConfig& config, double link_delay_s) {
   config.downlink.retry_s += 2.0 * link_delay_s;
   config.downlink.give_up_s += 6.0 * link_delay_s;
   config.link_lost_after_s += kRepair_s + 2.0 * link_delay_s;
+  // A new participant's discovery and secure handshakes take many round
+  // trips over the link (about 48 s at 5 s one way): joining again sooner
+  // would start them over for ever.
+  if (config.rejoin_after_s > 0.0) config.rejoin_after_s += kRejoinPerDelay * link_delay_s;
 }
 
 Outcome runRecorder(const RecorderConfig& config, const std::atomic<bool>& stop) {

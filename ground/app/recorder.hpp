@@ -43,6 +43,9 @@ struct RecorderConfig {
 // delay), a gap is given up after three round trips more (give_up_s + 6 x
 // delay), and the wall-clock link watch allows for one repair (+ 3 s + 2 x delay).
 void allowForLinkDelay(RecorderConfig& config, double link_delay_s);
+// Seconds added to a --rejoin-after wait per second of one-way link delay
+// (the recorder's and the live view's).
+inline constexpr double kRejoinPerDelay = 24.0;
 
 // Runs until `stop` is set (exit 0), the mission ends (until_end, exit 0) or
 // the timeout passes. Throws CsvError / DdsError on set-up failures.
