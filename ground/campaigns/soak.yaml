@@ -1,5 +1,6 @@
 # The soak: ten missions back to back, each with a fault of the test bench
-# (tests/scenarios) or a ground-link outage, checked run by run for a failed
+# (tests/scenarios): a flight computer killed and restarted, a ground-link
+# outage, sensor, battery and rotor faults; checked run by run for a failed
 # verdict, a failed or crashed process and a lost telemetry row
 # (docs/campaigns.md "Soak"):
 #   ./mcq soak [--out DIR]
@@ -7,8 +8,8 @@
 campaign: soak
 description: ten fault missions back to back, no row lost, nothing crashed
 runs:
-  - label: nominal-straight
-    scenario: tests/scenarios/nominal-straight.yaml
+  - label: flight-restart
+    scenario: tests/scenarios/flight-restart.yaml
   - label: ground-link-outage
     scenario: tests/scenarios/ground-link-outage.yaml
   - label: imu-glitch
