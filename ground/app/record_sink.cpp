@@ -96,6 +96,7 @@ void RecordSink::onEvent(const EventSample& e) {
     return;
   }
   if (e.source == "sim" && e.seq <= recorded_sim_events_) return;
+  if (e.source == "flight" && e.code == "mission_end") mission_end_event_ = true;
   events_.append(toCsvFields(toRecord(e)));
 }
 

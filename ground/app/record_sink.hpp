@@ -41,6 +41,8 @@ class RecordSink {
   void note(const std::string& severity, const std::string& code, const std::string& text);
 
   bool missionEnded() const { return end_.ended(); }
+  // The flight's own last word, its `mission_end` event, has been recorded.
+  bool missionEndEventSeen() const { return mission_end_event_; }
   mission::Phase endPhase() const { return end_.endPhase(); }
   std::size_t statusRows() const { return telemetry_.rows(); }
   std::size_t eventRows() const { return events_.rows(); }
@@ -67,6 +69,7 @@ class RecordSink {
   std::size_t skip_flight_events_ = 0;
   std::uint32_t recorded_sim_events_ = 0;
   double recorded_battery_t_s_ = -1e300;
+  bool mission_end_event_ = false;
 };
 
 // Equal in every field but the sequence number (a re-publication).

@@ -243,6 +243,7 @@ Outcome runRecorder(const RecorderConfig& config, const std::atomic<bool>& stop)
   };
   // A flight stack that is there but never matches (dds/node.hpp, rejoin):
   // a new participant of ours matches it afresh.
+  std::optional<Clock::time_point> ended_at;  // when the mission's end was first seen
   dds::RejoinWatch rejoin_watch(std::chrono::milliseconds(static_cast<long long>(config.rejoin_after_s * 1000.0)));
   // Samples are reused: no allocation per sample once the strings have grown.
   while (!stop.load()) {
@@ -309,7 +310,11 @@ Outcome runRecorder(const RecorderConfig& config, const std::atomic<bool>& stop)
     }
     noteLogError();
 
-    if (config.until_end && sink.missionEnded() && !event_seq.waiting()) {
+    // The end: the mission's last status, and the flight's mission_end event
+    // that follows it (a few seconds at most: it may be on its way still).
+    if (config.until_end && sink.missionEnded() && !ended_at) ended_at = Clock::now();
+    if (config.until_end && sink.missionEnded() && !event_seq.waiting() &&
+        (sink.missionEndEventSeen() || Clock::now() - *ended_at > std::chrono::seconds(5))) {
       const char* how = sink.endPhase() == mission::Phase::Aborted ? "aborted" : "landed";
       sink.note("info", "record_end", std::string("mission ended: ") + how);
       return finishLog({kExitOk, std::string("mission ended (") + how + "): " +
