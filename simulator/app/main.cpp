@@ -40,7 +40,7 @@ int main(int argc, char** argv) {
   std::string world_path, vehicle_path, record_dir, log_file, truth_out, faults_path;
   std::vector<double> start;
   double start_yaw = 0.0, resolution = 0.2, duration = 0.0, rate_hz = 200.0, rt_factor = 1.0;
-  double stall_timeout = 60.0, first_timeout = 0.0, rejoin_after = 20.0;
+  double stall_timeout = 60.0, first_timeout = 0.0, rejoin_after = 10.0;
   double range_noise = -1, pos_noise = -1, vel_noise = -1, att_noise = -1, rate_noise = -1;
   std::uint64_t seed = 1;
   bool realtime = false;
@@ -72,7 +72,7 @@ int main(int argc, char** argv) {
                  "hold the last one meanwhile; 0 = not reported)")
       ->check(CLI::Range(0.0, 60.0));
   app.add_option("--rejoin-after", rejoin_after,
-                 "lockstep: no flight stack matched for S s while a step waits: join the DDS domain again (default 20; 0: never)")
+                 "lockstep: no flight stack matched for S s while a step waits: join the DDS domain again (default 10; 0: never)")
       ->check(CLI::NonNegativeNumber);
   app.add_option("--peer-timeout", first_timeout, "lockstep: wall s to wait for the first command (0 = forever)");
   app.add_option("--faults", faults_path,

@@ -27,7 +27,7 @@ struct SimNodeConfig {
   // Lockstep: no flight stack matched on the command topic this long (wall s)
   // while a step waits: the simulator joins the DDS domain again
   // (dds::Node::rejoin) and offers the step anew. 0: never.
-  double rejoin_after_s = 20.0;
+  double rejoin_after_s = 10.0;
   std::string record_dir;             // if set: sim_truth.csv (ground truth at 10 Hz)
 };
 
