@@ -19,6 +19,7 @@
 #include "control/inertial_navigator.hpp"
 #include "dds/conversions.hpp"
 #include "mission/command.hpp"
+#include "mission/command_gate.hpp"
 #include "mission/plan.hpp"
 #include "onboard/lidar_scan.hpp"
 
@@ -129,6 +130,19 @@ inline std::optional<std::string> toBattery(const msg::BatteryState& m, autonomy
 
 inline mission::MissionPlan toPlan(const msg::MissionPlan& m) { return dds::planFromMsg(m); }
 inline std::optional<mission::CommandKind> toCommand(msg::CommandKind k) { return dds::commandFromMsg(k); }
+// A command as the command gate checks it; nullopt for an unknown kind.
+inline std::optional<mission::CommandEnvelope> toCommandEnvelope(const msg::MissionCommand& m) {
+  const auto kind = toCommand(m.kind());
+  if (!kind) return std::nullopt;
+  mission::CommandEnvelope c;
+  c.kind = *kind;
+  c.issuer = m.issuer();
+  c.sequence = m.sequence_number();
+  c.expires_t_ns = m.expires_t_ns();
+  c.plan_id = m.plan_id();
+  c.plan_version = m.plan_version();
+  return c;
+}
 
 inline void fillStatus(const autonomy::FlightStatus& s, std::uint32_t seq, msg::MissionStatus& m) {
   m.stamp(stampOf(s.t_s));

@@ -298,15 +298,8 @@ struct FlightNode::Impl final : onboard::OnboardOutputs {
       ack.command_id(command_in.command_id());
       ack.issuer(command_in.issuer());
       ack.kind(command_in.kind());
-      if (const auto kind = toCommand(command_in.kind())) {
-        mission::CommandEnvelope c;
-        c.kind = *kind;
-        c.issuer = command_in.issuer();
-        c.sequence = command_in.sequence_number();
-        c.expires_t_ns = command_in.expires_t_ns();
-        c.plan_id = command_in.plan_id();
-        c.plan_version = command_in.plan_version();
-        const auto d = onboard.command(c, now_s());
+      if (const auto c = toCommandEnvelope(command_in)) {
+        const auto d = onboard.command(*c, now_s());
         ack.accepted(d.accepted);
         ack.reason(d.reason);
       } else {

@@ -72,19 +72,12 @@ void handle(std::uint8_t kind, const std::string& bytes) {
     default: {
       msg::MissionCommand m;
       if (!decode(bytes, m)) break;
-      const auto k = flight::toCommand(m.kind());
-      if (!k) break;  // refused: unknown kind
-      mission::CommandEnvelope c;
-      c.kind = *k;
-      c.issuer = m.issuer();
-      c.sequence = m.sequence_number();
-      c.expires_t_ns = m.expires_t_ns();
-      c.plan_id = m.plan_id();
-      c.plan_version = m.plan_version();
+      const auto c = flight::toCommandEnvelope(m);
+      if (!c) break;  // refused: unknown kind
       mission::CommandGate gate;
       const mission::PlanRef accepted{"plan", 1};
-      (void)gate.admit(c, 1'000'000'000, accepted);
-      (void)gate.admit(c, 1'000'000'000, accepted);  // the same again: a replay
+      (void)gate.admit(*c, 1'000'000'000, accepted);
+      (void)gate.admit(*c, 1'000'000'000, accepted);  // the same again: a replay
       break;
     }
   }
