@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "autonomy/append_file.hpp"
 #include "mission/command.hpp"
 
 namespace mcq::autonomy {
@@ -16,26 +17,6 @@ std::string csvQuote(const std::string& text) {
   }
   return out + "\"";
 }
-
-namespace {
-// To append: true if the file has content (a row cut short by the end of the
-// earlier process is ended, so the next one starts its own line).
-bool openToAppend(std::ofstream& out, const std::string& path) {
-  std::error_code ec;
-  const bool had = std::filesystem::exists(path, ec) && std::filesystem::file_size(path, ec) > 0;
-  bool cut = false;
-  if (had) {
-    std::ifstream in(path, std::ios::binary);
-    in.seekg(-1, std::ios::end);
-    char last = '\n';
-    in.get(last);
-    cut = last != '\n';
-  }
-  out.open(path, std::ios::app);
-  if (cut) out << '\n';
-  return had;
-}
-}  // namespace
 
 MissionLog::MissionLog(const std::string& dir, bool append) : dir_(dir) {
   std::error_code ec;

@@ -1,5 +1,7 @@
 #include "onboard/downlink_store.hpp"
 
+#include "autonomy/append_file.hpp"
+
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -71,19 +73,12 @@ bool toU64(const std::string& s, std::uint64_t& v) {
 // short by the end of the earlier process is ended first, so the next row
 // starts a line of its own (the reader skips the short one).
 void openLog(std::ofstream& out, const std::string& path, const char* header, bool resume) {
-  std::error_code ec;
-  const bool had = resume && std::filesystem::exists(path, ec) && std::filesystem::file_size(path, ec) > 0;
-  bool cut = false;
-  if (had) {
-    std::ifstream in(path, std::ios::binary);
-    in.seekg(-1, std::ios::end);
-    char last = '\n';
-    in.get(last);
-    cut = last != '\n';
-  }
-  out.open(path, had ? std::ios::app : std::ios::trunc);
+  bool had = false;
+  if (resume)
+    had = autonomy::openToAppend(out, path);
+  else
+    out.open(path, std::ios::trunc);
   if (!out) throw std::runtime_error("cannot write " + path);
-  if (cut) out << '\n';
   if (!had) out << header;
   out.flush();
 }
